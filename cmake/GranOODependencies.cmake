@@ -1,0 +1,12 @@
+# Third-party packages, all from Debian (see scripts/install-deps.sh).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(tinyxml2 REQUIRED)
+find_package(Boost 1.71 REQUIRED COMPONENTS serialization iostreams)
+find_package(OpenMP COMPONENTS CXX)
+find_package(Threads REQUIRED)
+if(GRANOO_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+endif()
+if(GRANOO_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()

@@ -1,0 +1,32 @@
+# Build type, compiler flags and user options.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+option(GRANOO_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(GRANOO_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(GRANOO_NATIVE "Optimise for the building machine (-march=native)" ON)
+
+# Contract checks (preconditions, frame consistency, index bounds): on in Debug, off otherwise.
+if(CMAKE_BUILD_TYPE STREQUAL "Debug")
+  set(_granoo_contracts_default ON)
+else()
+  set(_granoo_contracts_default OFF)
+endif()
+option(GRANOO_CONTRACTS "Enable contract checks" ${_granoo_contracts_default})
+
+# Release is -O3 in CMake; -fno-math-errno lets sqrt vectorise.
+set(GRANOO_OPT_FLAGS -fno-math-errno)
+if(GRANOO_NATIVE)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native GRANOO_HAS_MARCH_NATIVE)
+  if(GRANOO_HAS_MARCH_NATIVE)
+    list(APPEND GRANOO_OPT_FLAGS -march=native)
+  endif()
+endif()
+set(GRANOO_WARNING_FLAGS -Wall -Wextra -Wpedantic)
