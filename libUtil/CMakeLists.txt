@@ -1,6 +1,24 @@
 granoo_add_library(granoo_util Util
   SOURCES
+    src/AttributeSpec.cpp
+    src/ConstantFunction.cpp
     src/Contract.cpp
     src/Error.cpp
+    src/LinearFunction.cpp
+    src/Logger.cpp
+    src/MathFunction.cpp
+    src/NameRegistry.cpp
+    src/PiecewiseLinearFunction.cpp
+    src/ProgressBar.cpp
+    src/RampAndConstant.cpp
+    src/SinusoidFunction.cpp
+    src/Statistics.cpp
+    src/StringConversion.cpp
+    src/StringDistance.cpp
+    src/XmlDocument.cpp
+    src/XmlElement.cpp
+    src/XmlParameters.cpp
   PUBLIC_DEPENDS
-    tinyxml2::tinyxml2)
+    tinyxml2::tinyxml2
+  PRIVATE_DEPENDS
+    Threads::Threads)

@@ -1,1 +1,25 @@
-
+# The standard plugins (SPEC §3.9, Appendix B): one plugin per src/<PluginName>.cpp, registered
+# there with GRANOO_REGISTER_PLUGIN together with its attributes.
+granoo_add_library(granoo_plugins Plugins
+  SOURCES
+    src/ApplyBondLoad.cpp
+    src/ApplyBoundaryCondition.cpp
+    src/ApplyLoad.cpp
+    src/ApplyLocalDamping.cpp
+    src/CalculusInfo.cpp
+    src/Check.cpp
+    src/ComputeElasticProperties.cpp
+    src/ComputeOptimalTimeStep.cpp
+    src/ConvertBondToBeam.cpp
+    src/ConvertBondToSpring.cpp
+    src/IntegrateAccelerationAngular.cpp
+    src/IntegrateAccelerationLinear.cpp
+    src/PlugInSupport.cpp
+    src/ResetLoad.cpp
+    src/SaveDomain.cpp
+    src/SetDensity.cpp
+    src/StandardPlugIns.cpp
+    src/UpdateDiscreteShape.cpp
+    src/WriteSensors.cpp
+  PUBLIC_DEPENDS
+    GranOO::DEM)

@@ -14,4 +14,5 @@ endfunction()
 
 add_subdirectory(util)
 add_subdirectory(geometrical)
+add_subdirectory(dem)
 add_subdirectory(package)

@@ -1,0 +1,161 @@
+#include "Commands.hpp"
+#include "Output.hpp"
+
+#include "GranOO/DEM/DomainFile.hpp"
+#include "GranOO/Util/Error.hpp"
+
+#include <algorithm>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <sstream>
+
+namespace App {
+namespace {
+
+const char* const InfoUsage =
+    "usage: granoo info FILE.gdd [--json]\n"
+    "\n"
+    "Summarises a .gdd sample: element, bond, broken-bond and contact counts, the element and\n"
+    "bond sets with their sizes, the bounding box of the element spheres (centre +/- radius),\n"
+    "the radius statistics, the time and the iteration.\n"
+    "\n"
+    "  --json   machine-readable output (one JSON object)\n"
+    "  --help   prints this help\n";
+
+struct Summary {
+  std::size_t elements = 0, bonds = 0, brokenBonds = 0, contacts = 0, spheres = 0;
+  std::map<std::string, std::size_t> elementSets, bondSets;
+  Eigen::Vector3d min, max;
+  double radiusMean = 0., radiusMin = 0., radiusMax = 0.;
+  double time = 0.;
+  long long iteration = 0;
+};
+
+Summary Summarise(const DEM::DiscreteDomain& domain) {
+  Summary s;
+  s.elements = domain.ElementCount();
+  s.bonds = domain.BondCount();
+  s.brokenBonds = domain.BrokenBondCount();
+  s.contacts = 0; // contacts are not stored in .gdd files yet
+  s.elementSets[DEM::DiscreteDomain::GlobalSetId] = s.elements;
+  for (const auto& [id, set] : domain.ElementSets()) s.elementSets[id] = set.Size();
+  s.bondSets[DEM::DiscreteDomain::GlobalSetId] = s.bonds;
+  for (const auto& [id, set] : domain.BondSets()) s.bondSets[id] = set.Size();
+
+  const DEM::ElementArrays& e = domain.Elements();
+  const double inf = std::numeric_limits<double>::infinity();
+  s.min = Eigen::Vector3d::Constant(inf);
+  s.max = Eigen::Vector3d::Constant(-inf);
+  s.radiusMin = inf;
+  s.radiusMax = -inf;
+  double radiusSum = 0.;
+  for (std::size_t i = 0; i < e.Size(); ++i) {
+    if (e.shape[i] != DEM::ElementShape::Sphere) continue;
+    const double r = e.radius[i];
+    const Eigen::Vector3d p = e.position.Get(i);
+    s.min = s.min.cwiseMin(p - Eigen::Vector3d::Constant(r));
+    s.max = s.max.cwiseMax(p + Eigen::Vector3d::Constant(r));
+    s.radiusMin = std::min(s.radiusMin, r);
+    s.radiusMax = std::max(s.radiusMax, r);
+    radiusSum += r;
+    ++s.spheres;
+  }
+  if (s.spheres > 0) s.radiusMean = radiusSum / static_cast<double>(s.spheres);
+  s.time = domain.time;
+  s.iteration = static_cast<long long>(domain.iteration);
+  return s;
+}
+
+std::string JsonVector(const Eigen::Vector3d& v) {
+  return "[" + JsonNumber(v.x()) + ", " + JsonNumber(v.y()) + ", " + JsonNumber(v.z()) + "]";
+}
+
+std::string JsonSizes(const std::map<std::string, std::size_t>& sizes) {
+  std::string out = "{";
+  bool first = true;
+  for (const auto& [id, size] : sizes) {
+    out += (first ? "" : ", ") + JsonString(id) + ": " + std::to_string(size);
+    first = false;
+  }
+  return out + "}";
+}
+
+void PrintJson(const std::string& file, const Summary& s) {
+  std::ostringstream out;
+  out << "{\n"
+      << "  \"file\": " << JsonString(file) << ",\n"
+      << "  \"elements\": " << s.elements << ",\n"
+      << "  \"bonds\": " << s.bonds << ",\n"
+      << "  \"broken_bonds\": " << s.brokenBonds << ",\n"
+      << "  \"contacts\": " << s.contacts << ",\n"
+      << "  \"sets\": " << JsonSizes(s.elementSets) << ",\n"
+      << "  \"bond_sets\": " << JsonSizes(s.bondSets) << ",\n";
+  if (s.spheres > 0) {
+    out << "  \"bounding_box\": {\"min\": " << JsonVector(s.min) << ", \"max\": "
+        << JsonVector(s.max) << "},\n"
+        << "  \"radius\": {\"mean\": " << JsonNumber(s.radiusMean)
+        << ", \"min\": " << JsonNumber(s.radiusMin) << ", \"max\": " << JsonNumber(s.radiusMax)
+        << "},\n";
+  } else {
+    out << "  \"bounding_box\": null,\n  \"radius\": null,\n";
+  }
+  out << "  \"time\": " << JsonNumber(s.time) << ",\n"
+      << "  \"iteration\": " << s.iteration << "\n}\n";
+  std::cout << out.str();
+}
+
+std::string TextVector(const Eigen::Vector3d& v) {
+  return "(" + NumberText(v.x()) + ", " + NumberText(v.y()) + ", " + NumberText(v.z()) + ")";
+}
+
+void PrintText(const std::string& file, const Summary& s) {
+  std::ostringstream out;
+  out << "file:         " << file << "\n"
+      << "elements:     " << s.elements << "\n"
+      << "bonds:        " << s.bonds << " (" << s.brokenBonds << " broken)\n"
+      << "contacts:     " << s.contacts << "\n"
+      << "time:         " << NumberText(s.time) << " s\n"
+      << "iteration:    " << s.iteration << "\n";
+  if (s.spheres > 0) {
+    out << "bounding box: " << TextVector(s.min) << " to " << TextVector(s.max) << " m\n"
+        << "radius:       mean " << NumberText(s.radiusMean) << ", min "
+        << NumberText(s.radiusMin) << ", max " << NumberText(s.radiusMax) << " m\n";
+  } else {
+    out << "bounding box: none (no sphere)\n";
+  }
+  std::size_t width = 0;
+  for (const auto* sets : {&s.elementSets, &s.bondSets})
+    for (const auto& [id, size] : *sets) width = std::max(width, id.size());
+  out << "element sets:\n";
+  for (const auto& [id, size] : s.elementSets)
+    out << "  " << id << std::string(width - id.size() + 2, ' ') << size << "\n";
+  out << "bond sets:\n";
+  for (const auto& [id, size] : s.bondSets)
+    out << "  " << id << std::string(width - id.size() + 2, ' ') << size << "\n";
+  std::cout << out.str();
+}
+
+} // namespace
+
+int InfoCommand(const std::vector<std::string>& arguments) {
+  std::string file;
+  bool json = false;
+  for (const std::string& argument : arguments) {
+    if (argument == "--help" || argument == "-h") {
+      std::cout << InfoUsage;
+      return 0;
+    }
+    if (argument == "--json") json = true;
+    else if (!argument.empty() && argument[0] == '-') UnknownArgument("info", argument, {"--json", "--help"});
+    else if (file.empty()) file = argument;
+    else throw Util::Error("info takes one FILE.gdd, got '" + file + "' and '" + argument + "'");
+  }
+  if (file.empty()) throw Util::Error("no sample file given", {}, "usage: granoo info FILE.gdd [--json]");
+  const Summary summary = Summarise(DEM::DomainFile::Load(file));
+  if (json) PrintJson(file, summary);
+  else PrintText(file, summary);
+  return 0;
+}
+
+} // namespace App

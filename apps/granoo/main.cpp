@@ -1,0 +1,102 @@
+// granoo: the command-line front end of GranOO.
+//   granoo run FILE.inp [-D name=value]... [--threads N] [--quiet]   (DEM::ComputeProblem)
+//   granoo info FILE.gdd [--json]
+//   granoo dump FILE.gdd [--bonds] [--csv|--json]
+//   granoo plugins [--markdown]
+#include "Commands.hpp"
+
+#include "GranOO/DEM/ComputeProblem.hpp"
+#include "GranOO/DEM/PlugIn.hpp"
+#include "GranOO/Util/Error.hpp"
+#include "GranOO/Util/StringDistance.hpp"
+
+#include <iostream>
+#include <string>
+#include <vector>
+
+#ifndef GRANOO_VERSION
+#define GRANOO_VERSION "unknown"
+#endif
+
+namespace {
+
+const char* const Usage =
+    "usage: granoo <command> [arguments]   (granoo <command> --help for details)\n"
+    "\n"
+    "commands:\n"
+    "  run FILE.inp [-D name=value]... [--threads N] [--quiet]\n"
+    "                 runs the simulation of an input file (SPEC Appendix B)\n"
+    "  info FILE.gdd [--json]\n"
+    "                 summarises a sample: counts, sets, bounding box, radii, clock\n"
+    "  dump FILE.gdd [--bonds] [--csv|--json]\n"
+    "                 one row per element (or per bond) of a sample\n"
+    "  plugins [--markdown]\n"
+    "                 the registered plugins and their attributes\n"
+    "\n"
+    "  --help         prints this help\n"
+    "  --version      prints the version\n";
+
+const std::vector<std::string> Commands{"run", "info", "dump", "plugins"};
+
+int Fail(const std::string& message) {
+  std::cerr << "granoo: error: " << message << std::endl;
+  return 1;
+}
+
+} // namespace
+
+namespace App {
+
+void UnknownArgument(const std::string& command, const std::string& argument,
+                     const std::vector<std::string>& options) {
+  const std::string hint = Util::StringDistance::DidYouMean(
+      Util::StringDistance::ClosestNames(argument, options));
+  throw Util::Error("granoo " + command + " has no option '" + argument + "'", {},
+                    (hint.empty() ? std::string() : hint + ' ') + "see granoo " + command +
+                        " --help");
+}
+
+} // namespace App
+
+int main(int argc, char* argv[]) {
+  const std::vector<std::string> arguments(argv + 1, argv + argc);
+  if (arguments.empty()) {
+    std::cerr << Usage;
+    return 1;
+  }
+  const std::string& command = arguments.front();
+  if (command == "--help" || command == "-h" || command == "help") {
+    std::cout << Usage;
+    return 0;
+  }
+  if (command == "--version") {
+    std::cout << "granoo " << GRANOO_VERSION << '\n';
+    return 0;
+  }
+  // The standard plugins register themselves when their library loads: none means the
+  // GranOO::Plugins library was not linked, and no input could run.
+  if (DEM::PlugInFactory::Instance().Entries().empty())
+    return Fail("no plugin is registered: granoo was built without the standard plugins "
+                "library (GranOO::Plugins)");
+
+  const std::vector<std::string> rest(arguments.begin() + 1, arguments.end());
+  try {
+    if (command == "run") {
+      std::string program = "granoo run";
+      std::vector<char*> runArguments{program.data()};
+      for (int i = 2; i < argc; ++i) runArguments.push_back(argv[i]);
+      runArguments.push_back(nullptr);
+      return DEM::ComputeProblem::Run(argc - 1, runArguments.data());
+    }
+    if (command == "info") return App::InfoCommand(rest);
+    if (command == "dump") return App::DumpCommand(rest);
+    if (command == "plugins") return App::PluginsCommand(rest);
+    const std::string hint =
+        Util::StringDistance::DidYouMean(Util::StringDistance::ClosestNames(command, Commands));
+    throw Util::Error("unknown command '" + command + "'", {},
+                      (hint.empty() ? std::string() : hint + ' ') + "commands: " +
+                          Util::StringDistance::QuotedList(Commands) + " (see granoo --help)");
+  } catch (const std::exception& error) {
+    return Fail(error.what());
+  }
+}

@@ -1,0 +1,111 @@
+#pragma once
+
+#include "GranOO/DEM/DiscreteDomain.hpp"
+#include "GranOO/DEM/PlugIn.hpp"
+#include "GranOO/Util/MathFunction.hpp"
+
+#include <Eigen/Geometry>
+
+#include <array>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace DEM {
+
+// One scalar of a <Vector3D>/<Quaternion3D>/<Rotation3D>: a number, or the Id of a
+// <MathFunction> evaluated at the current iteration or time (SPEC §3.9).
+struct ScalarInput {
+  double constant = 0.;
+  const Util::MathFunction* function = nullptr;
+};
+
+// <Load Id DiscreteElement3DSetId><TotalForce><Vector3D X Y Z/></TotalForce></Load>: a total
+// force spread equally over the set's elements (SPEC §3.9, eq 3.10).
+struct LoadInput {
+  std::string id, setId;
+  std::array<ScalarInput, 3> totalForce;
+};
+
+// <BoundaryCondition Id DiscreteElement3DSetId><Displacement><Vector3D …/>
+// [<Quaternion3D Qx Qy Qz Qreal/> | <Rotation3D X Y Z/>]</Displacement></BoundaryCondition>:
+// displacement from the initial position and rotation from the initial orientation imposed on
+// every element of the set. The rotation is about the set's initial centroid, so a face turns
+// as a rigid body (Appendices F-G); Rotation3D is a rotation vector in rad (our extension,
+// convenient for ramps); a missing rotation leaves orientations free.
+struct BoundaryConditionInput {
+  std::string id, setId;
+  std::array<ScalarInput, 3> displacement;
+  std::optional<std::array<ScalarInput, 4>> quaternion; // Qx, Qy, Qz, Qreal
+  std::optional<std::array<ScalarInput, 3>> rotationVector;
+};
+
+// Runs an .inp file (SPEC §3.6, Appendix B): reads it, loads the sample, runs the
+// PreProcessing sequence once, the Processing sequence TotIteration times (each plugin every
+// IterLoop iterations) and the PostProcessing sequence once. Errors in the input stop it before
+// any simulation, with file, line and attribute.
+class ComputeProblem {
+public:
+  struct Options {
+    std::map<std::string, std::string> parameters; // -D name=value
+    int threads = 0;                               // 0 = OpenMP default
+    bool quiet = false;                            // no progress line, fewer messages
+  };
+
+  // The thesis's Main.cpp pattern: `return DEM::ComputeProblem::Run(argc, argv);` with
+  // arguments FILE.inp [-D name=value]... [--threads N] [--quiet]. Returns the exit code; prints
+  // errors to stderr.
+  static int Run(int argc, char* argv[]);
+
+  ComputeProblem(const std::string& inputFile, Options options);
+  ~ComputeProblem();
+  void Execute(); // throws Util::Error
+
+  DiscreteDomain& Domain() { return domain_; }
+  const std::string& InputFile() const { return inputFile_; }
+  const std::string& SampleFile() const { return sampleFile_; } // resolved; empty if none
+  const std::string& OutDir() const { return outDir_; }         // created before plugins run
+  std::string OutputPath(const std::string& fileName) const;    // OutDir/fileName
+  std::int64_t TotalIterations() const { return totalIterations_; }
+  bool Quiet() const { return options_.quiet; }
+
+  const Util::MathFunction& Function(const std::string& id) const;
+  double Evaluate(const ScalarInput& input) const; // at the domain's iteration and time
+  Eigen::Vector3d Evaluate(const std::array<ScalarInput, 3>& input) const;
+  const std::vector<LoadInput>& Loads() const { return loads_; }
+  const std::vector<BoundaryConditionInput>& BoundaryConditions() const { return conditions_; }
+
+  // Results of post-processing: written to OutDir/results.json at the end and printed.
+  void SetResult(const std::string& key, double value);
+  void SetResult(const std::string& key, const std::string& value);
+  const std::map<std::string, std::string>& Results() const { return results_; } // JSON texts
+
+private:
+  struct ScheduledPlugIn {
+    std::string name;
+    int iterLoop = 1;
+    std::unique_ptr<PlugIn> plugin;
+    Util::SourceLocation where; // the <PlugIn> element, for run-time errors
+  };
+  void Read();
+  void RunSequence(std::vector<ScheduledPlugIn>& sequence, bool everyIterLoop);
+  void WriteResults() const;
+
+  std::string inputFile_;
+  Options options_;
+  DiscreteDomain domain_;
+  std::string outDir_;
+  std::int64_t totalIterations_ = 0;
+  std::map<std::string, std::unique_ptr<Util::MathFunction>> functions_;
+  std::vector<LoadInput> loads_;
+  std::vector<BoundaryConditionInput> conditions_;
+  std::vector<ScheduledPlugIn> preProcessing_, processing_, postProcessing_;
+  std::map<std::string, std::string> results_;
+  std::map<std::string, std::string> resultDisplay_; // "key = value" texts for stdout
+  Util::SourceLocation computeProblemWhere_;         // the <ComputeProblem> element
+  std::string sampleFile_;                           // resolved path; empty without a sample
+};
+
+} // namespace DEM

@@ -1,0 +1,107 @@
+#pragma once
+
+#include "GranOO/DEM/BondArrays.hpp"
+#include "GranOO/DEM/ElementArrays.hpp"
+#include "GranOO/DEM/SetOf.hpp"
+
+#include <Eigen/Geometry>
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace DEM {
+
+class DiscreteElement;
+class Bond;
+
+// Totals refreshed by the step plugins (J). Strain energies are the closed forms of the linear
+// beam (SPEC §6.3); external work accumulates loads and boundary-condition reactions (eq D.3).
+struct EnergyAccount {
+  double kineticLinear = 0., kineticAngular = 0.;
+  double tension = 0., bending = 0., torsion = 0., spring = 0.;
+  double externalWork = 0.;
+  double Kinetic() const { return kineticLinear + kineticAngular; }
+  double Strain() const { return tension + bending + torsion + spring; }
+};
+
+// Owns every discrete element and bond of a simulation in contiguous arrays, the named sets,
+// the clock and the element -> bond adjacency used to gather bond reactions (SPEC §3.4, §3.7).
+// DiscreteElement and Bond are handles (domain + index) over this storage.
+class DiscreteDomain {
+public:
+  static constexpr const char* GlobalSetId = "Global";
+
+  // --- elements
+  std::uint32_t AddSphere(const Eigen::Vector3d& position, double radius, double density,
+                          const Eigen::Quaterniond& orientation = Eigen::Quaterniond::Identity());
+  std::size_t ElementCount() const { return elements_.Size(); }
+  DiscreteElement Element(std::uint32_t index);
+  ElementArrays& Elements() { return elements_; }
+  const ElementArrays& Elements() const { return elements_; }
+  void SetDensity(std::uint32_t index, double density); // mass and inertia follow
+  // Current positions and orientations become the reference of displacements and BCs.
+  void ResetReferenceState();
+  // Removes elements (and the bonds touching them) from the arrays and from every set;
+  // remaining indices are renumbered, preserving order.
+  void RemoveElements(const std::vector<std::uint32_t>& indices);
+
+  // --- bonds
+  // Ties two elements with a Plain bond whose rest geometry is their current placement.
+  std::uint32_t AddBond(std::uint32_t first, std::uint32_t second);
+  std::size_t BondCount() const { return bonds_.Size(); }
+  std::size_t BrokenBondCount() const;
+  Bond GetBond(std::uint32_t index);
+  BondArrays& Bonds() { return bonds_; }
+  const BondArrays& Bonds() const { return bonds_; }
+  void MakeBeam(std::uint32_t bond, double youngModulus, double poissonRatio, double radiusRatio,
+                double failureStress);
+  void MakeSpring(std::uint32_t bond, double stiffness);
+  void Break(std::uint32_t bond);
+
+  // Element -> incident bonds (compressed rows), rebuilt lazily after bonds change.
+  struct Adjacency {
+    std::vector<std::uint32_t> start; // size ElementCount()+1
+    std::vector<std::uint32_t> bond;  // incident bond indices, sorted per element
+  };
+  const Adjacency& GetAdjacency();
+
+  // --- named sets ("Global" is implicit and always holds everything)
+  ElementSet& CreateElementSet(const std::string& id); // error if it exists
+  BondSet& CreateBondSet(const std::string& id);
+  bool HasElementSet(const std::string& id) const;
+  bool HasBondSet(const std::string& id) const;
+  // Lookup by id; "Global" returns all. A thesis-style shape-prefixed id ("Cylinder-xMin") also
+  // finds "xMin". Unknown ids throw Util::Error listing the known ones.
+  ElementSet GetElementSet(const std::string& id) const;
+  BondSet GetBondSet(const std::string& id) const;
+  ElementSet& ElementSetRef(const std::string& id);
+  const std::map<std::string, ElementSet>& ElementSets() const { return elementSets_; }
+  const std::map<std::string, BondSet>& BondSets() const { return bondSets_; }
+  std::vector<std::string> SetsOfElement(std::uint32_t index) const;
+  std::vector<std::string> SetsOfBond(std::uint32_t index) const;
+
+  // --- clock
+  double time = 0.;
+  std::int64_t iteration = 0;
+  double timeStep = 0.;
+  EnergyAccount energy;
+
+  void Clear();
+  bool operator==(const DiscreteDomain& other) const;
+
+private:
+  void InvalidateAdjacency() { adjacencyValid_ = false; }
+
+  ElementArrays elements_;
+  BondArrays bonds_;
+  std::map<std::string, ElementSet> elementSets_;
+  std::map<std::string, BondSet> bondSets_;
+  Adjacency adjacency_;
+  bool adjacencyValid_ = false;
+
+  friend class DomainFile;
+};
+
+} // namespace DEM

@@ -1,0 +1,24 @@
+#pragma once
+
+#include "GranOO/DEM/DiscreteDomain.hpp"
+
+#include <string>
+
+namespace DEM {
+
+// .gdd files (SPEC §3.7): a versioned Boost.Serialization text archive of the full state of a
+// DiscreteDomain (elements, bonds with parameters and broken state, named sets, clock, units),
+// optionally gzip-compressed. Writes are atomic (temporary file + rename); loading detects
+// compression, checks the header and reports truncated or foreign files as Util::Error naming
+// the file.
+class DomainFile {
+public:
+  enum class Compression { None, Gzip };
+  static constexpr unsigned CurrentVersion = 2;
+
+  static void Save(const DiscreteDomain& domain, const std::string& path,
+                   Compression compression = Compression::None);
+  static DiscreteDomain Load(const std::string& path);
+};
+
+} // namespace DEM

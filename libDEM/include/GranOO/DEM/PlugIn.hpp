@@ -1,0 +1,45 @@
+#pragma once
+
+#include "GranOO/Util/AttributeSpec.hpp"
+#include "GranOO/Util/Factory.hpp"
+#include "GranOO/Util/FactoryRegistration.hpp"
+#include "GranOO/Util/XmlElement.hpp"
+
+namespace DEM {
+
+class ComputeProblem;
+
+// A step of a simulation, scheduled by the .inp file in the PreProcessing, Processing or
+// PostProcessing sequence (SPEC §3.6). Every plugin is registered by name in
+// Util::Factory<PlugIn> together with its declared XML attributes, so unknown attributes are
+// rejected and `granoo plugins` / docs/plugins.md are generated from the declarations.
+// `IterLoop` (run every n iterations, Processing only) is common to all plugins and handled by
+// ComputeProblem: it is not part of a plugin's own declaration.
+class PlugIn {
+public:
+  virtual ~PlugIn() = default;
+  // Reads the plugin's attributes and child elements; they were checked against the
+  // declaration before this is called. Throw Util::Error(…, element.Where(attr), hint) for a
+  // non-physical value.
+  virtual void ReadXml(const Util::XmlElement& element) { (void)element; }
+  // Called once, after the sample is loaded and all plugins are read, before any sequence runs.
+  virtual void Init(ComputeProblem& problem) { (void)problem; }
+  virtual void Run(ComputeProblem& problem) = 0;
+};
+
+using PlugInFactory = Util::Factory<PlugIn>;
+
+} // namespace DEM
+
+// Registers plugin Class under Name with aliases, a one-line doc and its attributes:
+//   GRANOO_REGISTER_PLUGIN(ApplyLoad, "ApplyLoad", ({"ApplyLoad3D"}),
+//                          "Updates and applies the external loads (<Load> tags)", ({}));
+#define GRANOO_PLUGIN_CONCAT_(a, b) a##b
+#define GRANOO_PLUGIN_CONCAT(a, b) GRANOO_PLUGIN_CONCAT_(a, b)
+#define GRANOO_REGISTER_PLUGIN(Class, Name, Aliases, Doc, Attributes)                              \
+  namespace {                                                                                      \
+  const ::Util::FactoryRegistration<::DEM::PlugIn> GRANOO_PLUGIN_CONCAT(granooPlugInRegistration_, \
+                                                                        __LINE__)(                 \
+      {Name, std::vector<std::string> Aliases, Doc, std::vector<::Util::AttributeSpec> Attributes, \
+       ::DEM::PlugInFactory::CreatorOf<Class>()});                                                 \
+  }

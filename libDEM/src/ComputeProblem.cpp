@@ -1,0 +1,693 @@
+#include "GranOO/DEM/ComputeProblem.hpp"
+
+#include "GranOO/DEM/DomainFile.hpp"
+#include "GranOO/Util/Logger.hpp"
+#include "GranOO/Util/ProgressBar.hpp"
+#include "GranOO/Util/StringConversion.hpp"
+#include "GranOO/Util/StringDistance.hpp"
+#include "GranOO/Util/XmlDocument.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <set>
+#include <sstream>
+#include <system_error>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace DEM {
+
+namespace fs = std::filesystem;
+using Util::Error;
+using Util::SourceLocation;
+using Util::StringDistance;
+using Util::XmlElement;
+
+namespace {
+
+// The root element. "Gran00" is the thesis's OCR misprint of "GranOO" (SPEC GAP-8), accepted
+// so that the B.8 listing reads as printed (its <!DOCTYPE> is ignored, like any DOCTYPE).
+const char* const RootName = "GranOO";
+const char* const MisprintedRootName = "Gran00";
+
+// The attribute naming the element set of a <Load>/<BoundaryCondition>: the thesis's name and a
+// shorter alias accepted as well (exactly one of them).
+const char* const SetAttribute = "DiscreteElement3DSetId";
+const char* const SetAttributeAlias = "DiscreteElementSet";
+
+const std::vector<std::string>& RootChildren() {
+  static const std::vector<std::string> names{
+      "Parameter",     "ComputeProblem", "SampleFile", "PreProcessing",    "Processing",
+      "PostProcessing", "MathFunction",  "Load",       "BoundaryCondition"};
+  return names;
+}
+
+std::string WithHint(const std::string& first, const std::string& second) {
+  if (first.empty()) return second;
+  if (second.empty()) return first;
+  return first + ' ' + second;
+}
+
+// "did you mean 'a'?" among candidates, empty when nothing is close.
+std::string Suggest(const std::string& word, const std::vector<std::string>& candidates) {
+  return StringDistance::DidYouMean(StringDistance::ClosestNames(word, candidates));
+}
+
+// The shortest "%.Ng" text that reads back as the same double (up to 17 digits).
+std::string NumberText(double value) {
+  char buffer[40];
+  for (int digits = 15; digits <= 17; ++digits) {
+    std::snprintf(buffer, sizeof buffer, "%.*g", digits, value);
+    if (std::strtod(buffer, nullptr) == value) break;
+  }
+  return buffer;
+}
+
+std::string JsonString(const std::string& text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    switch (c) {
+    case '"': out += "\\\""; break;
+    case '\\': out += "\\\\"; break;
+    case '\b': out += "\\b"; break;
+    case '\f': out += "\\f"; break;
+    case '\n': out += "\\n"; break;
+    case '\r': out += "\\r"; break;
+    case '\t': out += "\\t"; break;
+    default:
+      if (static_cast<unsigned char>(c) < 0x20) {
+        char escaped[8];
+        std::snprintf(escaped, sizeof escaped, "\\u%04x", static_cast<unsigned>(c));
+        out += escaped;
+      } else {
+        out += c;
+      }
+    }
+  }
+  return out + '"';
+}
+
+// The only child called name, or nothing; a second one is an error at its line.
+std::optional<XmlElement> UniqueChild(const XmlElement& parent, const std::string& name,
+                                      bool required) {
+  const std::vector<XmlElement> found = parent.Children(name);
+  if (found.size() > 1)
+    throw Error("a second <" + name + "> inside <" + parent.Name() + ">", found[1].Where(),
+                "the first is on line " + std::to_string(found[0].Line()) +
+                    "; write it only once");
+  if (found.empty()) {
+    if (required) parent.RequiredChild(name); // throws, naming the parent and its line
+    return std::nullopt;
+  }
+  return found.front();
+}
+
+// Reads every attribute once (with ${name} substitution) so that an undefined parameter is
+// reported wherever it is written, even in an attribute nobody else reads. <Parameter> values
+// directly under the root are literal and are skipped.
+void SubstituteAll(const XmlElement& element, bool isRoot) {
+  for (const std::string& attribute : element.AttributeNames())
+    (void)element.Get<std::string>(attribute);
+  for (const XmlElement& child : element.Children()) {
+    if (isRoot && child.Name() == "Parameter") continue;
+    SubstituteAll(child, false);
+  }
+}
+
+// Converts a declared attribute by its declared type so that "1.e9x" fails here with the
+// line, even before the plugin reads it.
+void CheckDeclaredType(const XmlElement& element, const Util::AttributeSpec& spec) {
+  if (!element.Has(spec.name)) return;
+  if (spec.type == "double") (void)element.Get<double>(spec.name);
+  else if (spec.type == "int") (void)element.Get<int>(spec.name);
+  else if (spec.type == "long") (void)element.Get<long>(spec.name);
+  else if (spec.type == "bool") (void)element.Get<bool>(spec.name);
+  else (void)element.Get<std::string>(spec.name);
+}
+
+std::string SpecDescription(const Util::AttributeSpec& spec) {
+  std::string text = spec.type.empty() ? std::string("value") : spec.type;
+  if (!spec.unit.empty()) text += " in " + spec.unit;
+  if (!spec.doc.empty()) text += ": " + spec.doc;
+  return text;
+}
+
+std::string Usage(const std::string& program) {
+  return "usage: " + program +
+         " FILE.inp [-D name=value]... [--threads N] [--quiet] [--help]\n"
+         "\n"
+         "Runs the simulation described by the input file FILE.inp (SPEC Appendix B).\n"
+         "\n"
+         "  -D name=value   sets the parameter ${name} (overrides <Parameter Name=\"name\"/>);\n"
+         "                  also written -Dname=value; may be repeated\n"
+         "  --threads N     number of OpenMP threads (default: the OpenMP default)\n"
+         "  --quiet         no progress line, no informational messages, no result lines\n"
+         "  --help          prints this help\n"
+         "\n"
+         "Results are written to OutDir/results.json and printed as 'key = value'.\n";
+}
+
+struct Arguments {
+  std::string input;
+  ComputeProblem::Options options;
+  bool help = false;
+};
+
+void AddOverride(const std::string& assignment, ComputeProblem::Options& options) {
+  const auto [name, value] = Util::XmlDocument::ParseOverride(assignment);
+  options.parameters[name] = value;
+}
+
+Arguments ParseArguments(int argc, char* argv[]) {
+  Arguments parsed;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    const auto next = [&](const std::string& option) -> std::string {
+      if (i + 1 >= argc)
+        throw Error("option " + option + " needs a value", {}, "see --help");
+      return argv[++i];
+    };
+    if (arg == "--help" || arg == "-h") {
+      parsed.help = true;
+    } else if (arg == "--quiet" || arg == "-q") {
+      parsed.options.quiet = true;
+    } else if (arg == "-D") {
+      AddOverride(next("-D"), parsed.options);
+    } else if (arg.size() > 2 && arg.compare(0, 2, "-D") == 0) {
+      AddOverride(arg.substr(2), parsed.options);
+    } else if (arg == "--threads" || arg.compare(0, 10, "--threads=") == 0) {
+      const std::string text = arg == "--threads" ? next("--threads") : arg.substr(10);
+      const std::optional<int> threads = Util::StringConversion::ToInt(text);
+      if (!threads || *threads < 1)
+        throw Error("--threads takes a positive whole number, not '" + text + "'");
+      parsed.options.threads = *threads;
+    } else if (!arg.empty() && arg[0] == '-') {
+      throw Error("unknown option '" + arg + "'",
+                  {}, WithHint(Suggest(arg, {"--help", "--quiet", "--threads", "-D"}),
+                               "see --help"));
+    } else if (parsed.input.empty()) {
+      parsed.input = arg;
+    } else {
+      throw Error("a second input file '" + arg + "' (the first is '" + parsed.input + "')",
+                  {}, "give one FILE.inp");
+    }
+  }
+  if (!parsed.help && parsed.input.empty())
+    throw Error("no input file given", {}, "usage: FILE.inp [-D name=value]... (see --help)");
+  return parsed;
+}
+
+} // namespace
+
+// ----------------------------------------------------------------------------- construction
+
+ComputeProblem::ComputeProblem(const std::string& inputFile, Options options)
+    : inputFile_(inputFile), options_(std::move(options)) {
+  PlugInFactory::Instance().SetKindName("plugin");
+}
+
+ComputeProblem::~ComputeProblem() = default;
+
+int ComputeProblem::Run(int argc, char* argv[]) {
+  const std::string program =
+      argc > 0 && argv[0] != nullptr ? fs::path(argv[0]).filename().string() : "granoo";
+  try {
+    const Arguments arguments = ParseArguments(argc, argv);
+    if (arguments.help) {
+      std::cout << Usage(program);
+      return 0;
+    }
+    ComputeProblem problem(arguments.input, arguments.options);
+    problem.Execute();
+    return 0;
+  } catch (const Error& error) {
+    std::cerr << "granoo: error: " << error.what() << std::endl;
+  } catch (const std::exception& error) {
+    std::cerr << "granoo: error: " << error.what() << std::endl;
+  }
+  return 1;
+}
+
+// ----------------------------------------------------------------------------- reading
+
+void ComputeProblem::Read() {
+  functions_.clear();
+  loads_.clear();
+  conditions_.clear();
+  preProcessing_.clear();
+  processing_.clear();
+  postProcessing_.clear();
+  results_.clear();
+  resultDisplay_.clear();
+  sampleFile_.clear();
+
+  const Util::XmlDocument document = Util::XmlDocument::Load(inputFile_, options_.parameters);
+  const XmlElement root = document.Root();
+  if (root.Name() != RootName && root.Name() != MisprintedRootName)
+    throw Error("the root element is <" + root.Name() + ">, not <" + RootName + ">", root.Where(),
+                "wrap the input in <GranOO Version=\"1.0\"> ... </GranOO>");
+  root.CheckAttributes({"Version"});
+  root.CheckChildren(RootChildren());
+
+  // A -D naming no parameter of the file is most likely a typo: refuse it.
+  const std::vector<std::string> unused = document.UnusedOverrides();
+  if (!unused.empty()) {
+    std::vector<std::string> known;
+    for (const auto& [name, value] : document.Parameters())
+      if (std::find(unused.begin(), unused.end(), name) == unused.end()) known.push_back(name);
+    throw Error("-D " + unused.front() + " names no parameter of the input",
+                SourceLocation{document.File(), 0, {}, {}},
+                WithHint(Suggest(unused.front(), known),
+                         known.empty() ? std::string("the input uses no ${...} parameter")
+                                       : "its parameters: " + StringDistance::QuotedList(known)));
+  }
+  SubstituteAll(root, true);
+
+  // <ComputeProblem TotIteration OutDir [TimeStep]/>
+  const XmlElement general = *UniqueChild(root, "ComputeProblem", true);
+  general.CheckAttributes({"TotIteration", "OutDir", "TimeStep"});
+  general.CheckChildren({});
+  computeProblemWhere_ = general.Where();
+  const long total = general.Get<long>("TotIteration");
+  if (total < 0)
+    throw Error("TotIteration must be zero or positive, not " + std::to_string(total),
+                general.Where("TotIteration"));
+  totalIterations_ = total;
+  outDir_ = general.Get<std::string>("OutDir");
+  if (outDir_.empty())
+    throw Error("OutDir is empty", general.Where("OutDir"),
+                "give a directory, relative to the current directory or absolute");
+  std::optional<double> timeStep;
+  if (general.Has("TimeStep")) {
+    timeStep = general.Get<double>("TimeStep");
+    if (!(*timeStep > 0.))
+      throw Error("the time step must be positive, not " + NumberText(*timeStep),
+                  general.Where("TimeStep"), "TimeStep is in seconds, e.g. 1e-10");
+  }
+
+  // <MathFunction Id> (read first: loads and boundary conditions refer to them by Id).
+  for (const XmlElement& element : root.Children("MathFunction")) {
+    std::unique_ptr<Util::MathFunction> function = Util::MathFunction::FromXml(element);
+    const std::string id = function->Id();
+    if (functions_.count(id))
+      throw Error("a second MathFunction '" + id + "'", element.Where("Id"),
+                  "every MathFunction Id must be unique");
+    functions_.emplace(id, std::move(function));
+  }
+  std::vector<std::string> functionIds;
+  for (const auto& [id, function] : functions_) functionIds.push_back(id);
+
+  const auto readScalar = [&](const XmlElement& element, const std::string& attribute) {
+    ScalarInput input;
+    const std::string text = element.Get<std::string>(attribute);
+    if (const std::optional<double> number = Util::StringConversion::ToDouble(text)) {
+      input.constant = *number;
+      return input;
+    }
+    const auto found = functions_.find(Util::StringConversion::Trim(text));
+    if (found == functions_.end())
+      throw Error("'" + text + "' is neither a number nor the Id of a <MathFunction>",
+                  element.Where(attribute),
+                  WithHint(Suggest(text, functionIds),
+                           functionIds.empty()
+                               ? std::string("the input defines no MathFunction")
+                               : "MathFunction Ids: " + StringDistance::QuotedList(functionIds)));
+    input.function = found->second.get();
+    return input;
+  };
+  const auto readVector = [&](const XmlElement& parent, const std::string& name,
+                              const std::vector<std::string>& components, bool required) {
+    std::vector<ScalarInput> values;
+    const std::optional<XmlElement> element = UniqueChild(parent, name, required);
+    if (!element) return values;
+    element->CheckAttributes(components);
+    element->CheckChildren({});
+    for (const std::string& component : components) values.push_back(readScalar(*element, component));
+    return values;
+  };
+  const auto readSetId = [](const XmlElement& element) {
+    const bool primary = element.Has(SetAttribute), alias = element.Has(SetAttributeAlias);
+    if (primary && alias)
+      throw Error("both " + std::string(SetAttribute) + " and " + SetAttributeAlias + " are given",
+                  element.Where(SetAttributeAlias), "write only one of them");
+    return element.Get<std::string>(alias ? SetAttributeAlias : SetAttribute);
+  };
+
+  // Set ids are checked against the sample once it is loaded.
+  struct SetReference {
+    std::string setId;
+    SourceLocation where;
+  };
+  std::vector<SetReference> setReferences;
+  const auto setWhere = [](const XmlElement& element) {
+    return element.Where(element.Has(SetAttributeAlias) ? SetAttributeAlias : SetAttribute);
+  };
+
+  // <Load Id DiscreteElement3DSetId><TotalForce><Vector3D X Y Z/></TotalForce></Load>
+  std::set<std::string> loadIds;
+  for (const XmlElement& element : root.Children("Load")) {
+    element.CheckAttributes({"Id", SetAttribute, SetAttributeAlias});
+    element.CheckChildren({"TotalForce"});
+    LoadInput load;
+    load.id = element.Get<std::string>("Id");
+    if (!loadIds.insert(load.id).second)
+      throw Error("a second Load '" + load.id + "'", element.Where("Id"),
+                  "every Load Id must be unique");
+    load.setId = readSetId(element);
+    const XmlElement totalForce = *UniqueChild(element, "TotalForce", true);
+    totalForce.CheckAttributes({});
+    totalForce.CheckChildren({"Vector3D"});
+    const std::vector<ScalarInput> force = readVector(totalForce, "Vector3D", {"X", "Y", "Z"}, true);
+    std::copy(force.begin(), force.end(), load.totalForce.begin());
+    setReferences.push_back({load.setId, setWhere(element)});
+    loads_.push_back(std::move(load));
+  }
+
+  // <BoundaryCondition Id DiscreteElement3DSetId><Displacement><Vector3D/>
+  //   [<Quaternion3D Qx Qy Qz Qreal/> | <Rotation3D X Y Z/>]</Displacement></BoundaryCondition>
+  std::set<std::string> conditionIds;
+  for (const XmlElement& element : root.Children("BoundaryCondition")) {
+    element.CheckAttributes({"Id", SetAttribute, SetAttributeAlias});
+    element.CheckChildren({"Displacement"});
+    BoundaryConditionInput condition;
+    condition.id = element.Get<std::string>("Id");
+    if (!conditionIds.insert(condition.id).second)
+      throw Error("a second BoundaryCondition '" + condition.id + "'", element.Where("Id"),
+                  "every BoundaryCondition Id must be unique");
+    condition.setId = readSetId(element);
+    const XmlElement displacement = *UniqueChild(element, "Displacement", true);
+    displacement.CheckAttributes({});
+    displacement.CheckChildren({"Vector3D", "Quaternion3D", "Rotation3D"});
+    const std::vector<ScalarInput> move =
+        readVector(displacement, "Vector3D", {"X", "Y", "Z"}, true);
+    std::copy(move.begin(), move.end(), condition.displacement.begin());
+    const std::optional<XmlElement> quaternionElement =
+        UniqueChild(displacement, "Quaternion3D", false);
+    const std::optional<XmlElement> rotationElement =
+        UniqueChild(displacement, "Rotation3D", false);
+    if (quaternionElement && rotationElement)
+      throw Error("both <Quaternion3D> and <Rotation3D> are given", rotationElement->Where(),
+                  "impose the rotation once: <Quaternion3D> (line " +
+                      std::to_string(quaternionElement->Line()) + ") or <Rotation3D>");
+    if (quaternionElement) {
+      const std::vector<ScalarInput> q =
+          readVector(displacement, "Quaternion3D", {"Qx", "Qy", "Qz", "Qreal"}, true);
+      std::array<ScalarInput, 4> quaternion;
+      std::copy(q.begin(), q.end(), quaternion.begin());
+      bool constant = true;
+      double norm2 = 0.;
+      for (const ScalarInput& c : quaternion) {
+        constant = constant && c.function == nullptr;
+        norm2 += c.constant * c.constant;
+      }
+      if (constant && !(norm2 > 1e-24))
+        throw Error("the quaternion is zero", quaternionElement->Where(),
+                    "the identity (no rotation) is Qx=\"0\" Qy=\"0\" Qz=\"0\" Qreal=\"1\"");
+      condition.quaternion = quaternion;
+    }
+    if (rotationElement) {
+      const std::vector<ScalarInput> r =
+          readVector(displacement, "Rotation3D", {"X", "Y", "Z"}, true);
+      std::array<ScalarInput, 3> rotation;
+      std::copy(r.begin(), r.end(), rotation.begin());
+      condition.rotationVector = rotation;
+    }
+    setReferences.push_back({condition.setId, setWhere(element)});
+    conditions_.push_back(std::move(condition));
+  }
+
+  // <PreProcessing>, <Processing>, <PostProcessing>: ordered <PlugIn Id [IterLoop] .../>.
+  const PlugInFactory& factory = PlugInFactory::Instance();
+  const auto readPhase = [&](const std::string& phaseName, bool processing,
+                             std::vector<ScheduledPlugIn>& sequence) {
+    const std::optional<XmlElement> phase = UniqueChild(root, phaseName, false);
+    if (!phase) return;
+    phase->CheckAttributes({});
+    phase->CheckChildren({"PlugIn"});
+    for (const XmlElement& element : phase->Children("PlugIn")) {
+      const std::string id = element.Get<std::string>("Id");
+      const PlugInFactory::Entry& entry = factory.Get(id, element.Where("Id"));
+      std::vector<std::string> declared = Util::AttributeSpec::Names(entry.attributes);
+      const bool declaresIterLoop =
+          std::find(declared.begin(), declared.end(), "IterLoop") != declared.end();
+      if (!processing && element.Has("IterLoop") && !declaresIterLoop)
+        throw Error("IterLoop only applies to the plugins of <Processing>",
+                    element.Where("IterLoop"),
+                    "a <" + phaseName + "> plugin runs exactly once; remove IterLoop");
+      declared.insert(declared.begin(), "Id");
+      if (processing && !declaresIterLoop) declared.insert(declared.begin() + 1, "IterLoop");
+      element.CheckAttributes(declared);
+      for (const Util::AttributeSpec& spec : entry.attributes) {
+        if (spec.IsRequired() && !element.Has(spec.name))
+          throw Error("required attribute of plugin '" + entry.name + "' is missing",
+                      element.Where(spec.name),
+                      "add " + spec.name + "=\"...\" (" + SpecDescription(spec) + ") on line " +
+                          std::to_string(element.Line()));
+        CheckDeclaredType(element, spec);
+      }
+      ScheduledPlugIn scheduled;
+      scheduled.name = entry.name;
+      scheduled.where = element.Where();
+      if (processing) {
+        scheduled.iterLoop = element.Get<int>("IterLoop", 1);
+        if (scheduled.iterLoop < 1)
+          throw Error("IterLoop must be at least 1, not " + std::to_string(scheduled.iterLoop),
+                      element.Where("IterLoop"), "IterLoop=\"n\" runs the plugin every n iterations");
+      }
+      scheduled.plugin = factory.Create(entry.name, element.Where("Id"));
+      try {
+        scheduled.plugin->ReadXml(element);
+      } catch (const Error&) {
+        throw;
+      } catch (const std::exception& failure) {
+        throw Error("plugin '" + entry.name + "' cannot read its element: " + failure.what(),
+                    element.Where());
+      }
+      sequence.push_back(std::move(scheduled));
+    }
+  };
+  readPhase("PreProcessing", false, preProcessing_);
+  readPhase("Processing", true, processing_);
+  readPhase("PostProcessing", false, postProcessing_);
+
+  // <SampleFile File/>: relative to the directory of the input file. Without it the domain
+  // starts empty (a PreProcessing plugin may build it).
+  if (const std::optional<XmlElement> sample = UniqueChild(root, "SampleFile", false)) {
+    sample->CheckAttributes({"File"});
+    sample->CheckChildren({});
+    const std::string written = sample->Get<std::string>("File");
+    fs::path path(written);
+    if (path.is_relative()) path = fs::path(inputFile_).parent_path() / path;
+    sampleFile_ = path.lexically_normal().string();
+    std::error_code status;
+    if (!fs::exists(path, status))
+      throw Error("sample file '" + sampleFile_ + "' not found", sample->Where("File"),
+                  "a relative File is read from the directory of the input file");
+    if (fs::is_directory(path, status))
+      throw Error("sample file '" + sampleFile_ + "' is a directory", sample->Where("File"),
+                  "give the path of a .gdd file");
+    try {
+      domain_ = DomainFile::Load(sampleFile_);
+    } catch (const Error& failure) {
+      std::string message = "cannot load sample file '" + sampleFile_ + "': " + failure.Message();
+      if (failure.Where().line > 0) message += " (line " + std::to_string(failure.Where().line) + ")";
+      throw Error(message, sample->Where("File"),
+                  WithHint(failure.Hint(), "is it a .gdd file written by GranOO?"));
+    } catch (const std::exception& failure) {
+      throw Error("cannot load sample file '" + sampleFile_ + "': " + failure.what(),
+                  sample->Where("File"), "is it a .gdd file written by GranOO?");
+    }
+  } else {
+    domain_ = DiscreteDomain();
+  }
+
+  // The set ids of loads and boundary conditions must exist in the sample ("Cylinder-xMax"
+  // finds "xMax", see DiscreteDomain::GetElementSet).
+  std::vector<std::string> setIds{DiscreteDomain::GlobalSetId};
+  for (const auto& [id, set] : domain_.ElementSets()) setIds.push_back(id);
+  for (const SetReference& reference : setReferences)
+    if (!domain_.HasElementSet(reference.setId))
+      throw Error("no element set '" + reference.setId + "' in the sample", reference.where,
+                  WithHint(Suggest(reference.setId, setIds),
+                           "sets of " + (sampleFile_.empty() ? std::string("the empty domain")
+                                                              : "'" + sampleFile_ + "'") +
+                               ": " + StringDistance::QuotedList(setIds)));
+
+  // A new run starts its clock at iteration 0, time 0 (the sample is its initial state). The
+  // time step is TimeStep when given, else the sample's, and a PreProcessing plugin
+  // (ComputeOptimalTimeStep) may set it.
+  domain_.iteration = 0;
+  domain_.time = 0.;
+  if (timeStep) domain_.timeStep = *timeStep;
+}
+
+// ----------------------------------------------------------------------------- running
+
+void ComputeProblem::RunSequence(std::vector<ScheduledPlugIn>& sequence, bool everyIterLoop) {
+  for (ScheduledPlugIn& scheduled : sequence) {
+    if (everyIterLoop && domain_.iteration % scheduled.iterLoop != 0) continue;
+    try {
+      scheduled.plugin->Run(*this);
+    } catch (const Error& failure) {
+      if (!failure.Where().file.empty()) throw;
+      throw Error("plugin '" + scheduled.name + "' failed at iteration " +
+                      std::to_string(domain_.iteration) + ": " + failure.Message(),
+                  scheduled.where, failure.Hint());
+    } catch (const std::exception& failure) {
+      throw Error("plugin '" + scheduled.name + "' failed at iteration " +
+                      std::to_string(domain_.iteration) + ": " + failure.what(),
+                  scheduled.where);
+    }
+  }
+}
+
+void ComputeProblem::Execute() {
+#ifdef _OPENMP
+  if (options_.threads > 0) omp_set_num_threads(options_.threads);
+#endif
+  // Everything is read and validated before anything runs.
+  Read();
+  const bool verbose = !options_.quiet;
+  if (verbose && !sampleFile_.empty())
+    Util::Log(Util::Logger::Level::Info)
+        << "sample '" << sampleFile_ << "': " << domain_.ElementCount() << " elements, "
+        << domain_.BondCount() << " bonds";
+
+  // OutDir is relative to the current directory (the thesis: "relative or absolute").
+  std::error_code status;
+  fs::create_directories(outDir_, status);
+  if (status || !fs::is_directory(outDir_)) {
+    SourceLocation where = computeProblemWhere_;
+    where.attribute = "OutDir";
+    throw Error("cannot create the output directory '" + outDir_ + "'" +
+                    (status ? ": " + status.message() : std::string()),
+                where, "check the path and its permissions");
+  }
+
+  for (auto* sequence : {&preProcessing_, &processing_, &postProcessing_})
+    for (ScheduledPlugIn& scheduled : *sequence) {
+      try {
+        scheduled.plugin->Init(*this);
+      } catch (const Error& failure) {
+        if (!failure.Where().file.empty()) throw;
+        throw Error("plugin '" + scheduled.name + "' cannot start: " + failure.Message(),
+                    scheduled.where, failure.Hint());
+      } catch (const std::exception& failure) {
+        throw Error("plugin '" + scheduled.name + "' cannot start: " + failure.what(),
+                    scheduled.where);
+      }
+    }
+
+  RunSequence(preProcessing_, false);
+
+  if (totalIterations_ > 0 && !(std::isfinite(domain_.timeStep) && domain_.timeStep > 0.)) {
+    SourceLocation where = computeProblemWhere_;
+    where.attribute = "TimeStep";
+    throw Error("no valid time step after PreProcessing (" + NumberText(domain_.timeStep) + " s)",
+                where,
+                "write TimeStep=\"...\" (s) or run ComputeOptimalTimeStep3D in <PreProcessing>");
+  }
+  if (verbose && totalIterations_ > 0)
+    Util::Log(Util::Logger::Level::Info)
+        << totalIterations_ << " iterations of " << NumberText(domain_.timeStep) << " s";
+
+  {
+    Util::ProgressBar::Options progressOptions;
+    progressOptions.quiet = options_.quiet;
+    Util::ProgressBar progress(totalIterations_, progressOptions);
+    for (std::int64_t n = 0; n < totalIterations_; ++n) {
+      // Clock convention: the plugins of iteration n see domain.iteration == n and
+      // domain.time == n·dt (the state at the start of the step); the clock advances after the
+      // whole Processing sequence has run.
+      RunSequence(processing_, true);
+      domain_.iteration += 1;
+      domain_.time += domain_.timeStep;
+      progress.Update(n + 1);
+    }
+    progress.Finish();
+  }
+
+  RunSequence(postProcessing_, false);
+  WriteResults();
+  if (verbose)
+    for (const auto& [key, value] : resultDisplay_) std::cout << key << " = " << value << '\n';
+  std::cout.flush();
+}
+
+// ----------------------------------------------------------------------------- accessors
+
+std::string ComputeProblem::OutputPath(const std::string& fileName) const {
+  return (fs::path(outDir_) / fileName).string();
+}
+
+const Util::MathFunction& ComputeProblem::Function(const std::string& id) const {
+  const auto found = functions_.find(id);
+  if (found != functions_.end()) return *found->second;
+  std::vector<std::string> ids;
+  for (const auto& [known, function] : functions_) ids.push_back(known);
+  throw Error("no MathFunction '" + id + "'", SourceLocation{inputFile_, 0, {}, {}},
+              WithHint(Suggest(id, ids), ids.empty() ? std::string("the input defines none")
+                                                     : "defined: " + StringDistance::QuotedList(ids)));
+}
+
+double ComputeProblem::Evaluate(const ScalarInput& input) const {
+  return input.function ? input.function->ValueAt(domain_.iteration, domain_.time)
+                        : input.constant;
+}
+
+Eigen::Vector3d ComputeProblem::Evaluate(const std::array<ScalarInput, 3>& input) const {
+  return {Evaluate(input[0]), Evaluate(input[1]), Evaluate(input[2])};
+}
+
+// ----------------------------------------------------------------------------- results
+
+void ComputeProblem::SetResult(const std::string& key, double value) {
+  if (key.empty()) throw Error("a result needs a non-empty key");
+  // JSON has no NaN or infinity: such a result is written as null.
+  results_[key] = std::isfinite(value) ? NumberText(value) : std::string("null");
+  resultDisplay_[key] = NumberText(value);
+}
+
+void ComputeProblem::SetResult(const std::string& key, const std::string& value) {
+  if (key.empty()) throw Error("a result needs a non-empty key");
+  results_[key] = JsonString(value);
+  resultDisplay_[key] = value;
+}
+
+void ComputeProblem::WriteResults() const {
+  std::ostringstream json;
+  json << "{";
+  bool first = true;
+  for (const auto& [key, value] : results_) {
+    json << (first ? "\n  " : ",\n  ") << JsonString(key) << ": " << value;
+    first = false;
+  }
+  json << (first ? "}\n" : "\n}\n");
+
+  // Atomic: a reader never sees a half-written results.json.
+  const std::string path = OutputPath("results.json");
+  const std::string temporary = path + ".tmp";
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    out << json.str();
+    out.close();
+    if (!out)
+      throw Error("cannot write '" + temporary + "'", {}, "check the disk space and permissions");
+  }
+  std::error_code status;
+  fs::rename(temporary, path, status);
+  if (status) {
+    const std::string reason = status.message();
+    fs::remove(temporary, status);
+    throw Error("cannot rename '" + temporary + "' to '" + path + "'", {}, reason);
+  }
+}
+
+} // namespace DEM

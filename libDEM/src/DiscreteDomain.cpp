@@ -1,0 +1,361 @@
+#include "GranOO/DEM/DiscreteDomain.hpp"
+
+#include "GranOO/DEM/BeamLaw.hpp"
+#include "GranOO/DEM/Bond.hpp"
+#include "GranOO/DEM/DiscreteElement.hpp"
+#include "GranOO/Util/Contract.hpp"
+#include "GranOO/Util/Error.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace DEM {
+
+namespace {
+
+// A unit vector orthogonal to unit u, chosen from the coordinate axis least aligned with u.
+Eigen::Vector3d OrthogonalUnit(const Eigen::Vector3d& u) {
+  Eigen::Index axis;
+  u.cwiseAbs().minCoeff(&axis);
+  return u.cross(Eigen::Vector3d::Unit(axis)).normalized();
+}
+
+template <class T> void KeepIf(std::vector<T>& v, const std::vector<std::uint32_t>& newIndex) {
+  std::size_t out = 0;
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (newIndex[i] != UINT32_MAX) v[out++] = v[i];
+  v.resize(out);
+}
+
+void KeepIf(Vec3Array& a, const std::vector<std::uint32_t>& n) {
+  KeepIf(a.x, n);
+  KeepIf(a.y, n);
+  KeepIf(a.z, n);
+}
+
+void KeepIf(QuaternionArray& a, const std::vector<std::uint32_t>& n) {
+  KeepIf(a.w, n);
+  KeepIf(a.x, n);
+  KeepIf(a.y, n);
+  KeepIf(a.z, n);
+}
+
+std::string KnownIds(const std::vector<std::string>& ids) {
+  std::string out = DiscreteDomain::GlobalSetId;
+  for (const auto& id : ids)
+    out += ", " + id;
+  return out;
+}
+
+template <class Map> std::vector<std::string> Keys(const Map& m) {
+  std::vector<std::string> keys;
+  for (const auto& [k, v] : m)
+    keys.push_back(k);
+  return keys;
+}
+
+// "Cylinder-xMin" -> "xMin": the thesis prefixes face sets with the sample's shape.
+std::string WithoutShapePrefix(const std::string& id) {
+  const auto dash = id.find('-');
+  return dash == std::string::npos ? std::string() : id.substr(dash + 1);
+}
+
+template <class Set, class Map>
+Set FindSet(const Map& sets, const std::string& id, std::size_t count, const char* what) {
+  if (id == DiscreteDomain::GlobalSetId) {
+    Set all(id);
+    for (std::uint32_t i = 0; i < count; ++i)
+      all.Add(i);
+    return all;
+  }
+  if (auto it = sets.find(id); it != sets.end()) return it->second;
+  if (auto it = sets.find(WithoutShapePrefix(id)); it != sets.end()) return it->second;
+  throw Util::Error(std::string("no ") + what + " set '" + id + "' in the sample", {},
+                    "known sets: " + KnownIds(Keys(sets)));
+}
+
+} // namespace
+
+std::uint32_t DiscreteDomain::AddSphere(const Eigen::Vector3d& position, double radius,
+                                        double density, const Eigen::Quaterniond& orientation) {
+  if (!(radius > 0.) || !std::isfinite(radius))
+    throw Util::Error("element radius must be positive and finite, got " + std::to_string(radius));
+  if (!(density > 0.) || !std::isfinite(density))
+    throw Util::Error("element density must be positive and finite, got " +
+                      std::to_string(density));
+  ElementArrays& e = elements_;
+  const auto q = orientation.normalized();
+  e.position.PushBack(position);
+  e.orientation.PushBack(q);
+  e.initialPosition.PushBack(position);
+  e.initialOrientation.PushBack(q);
+  for (Vec3Array* a : {&e.velocity, &e.angularVelocity, &e.acceleration, &e.angularAcceleration,
+                       &e.force, &e.torque})
+    a->PushBack(Eigen::Vector3d::Zero());
+  e.radius.push_back(radius);
+  e.density.push_back(0.);
+  e.mass.push_back(0.);
+  e.inertia.push_back(0.);
+  e.material.push_back(0);
+  e.shape.push_back(ElementShape::Sphere);
+  const auto index = static_cast<std::uint32_t>(e.Size() - 1);
+  SetDensity(index, density);
+  InvalidateAdjacency();
+  return index;
+}
+
+DiscreteElement DiscreteDomain::Element(std::uint32_t index) {
+  GRANOO_REQUIRE(index < ElementCount(), "element index out of range");
+  return DiscreteElement(*this, index);
+}
+
+void DiscreteDomain::SetDensity(std::uint32_t index, double density) {
+  if (!(density > 0.) || !std::isfinite(density))
+    throw Util::Error("density must be positive and finite, got " + std::to_string(density));
+  const double r = elements_.radius[index];
+  const double mass = density * 4. / 3. * M_PI * r * r * r;
+  elements_.density[index] = density;
+  elements_.mass[index] = mass;
+  elements_.inertia[index] = 0.4 * mass * r * r; // solid sphere: 2/5 m r^2
+}
+
+void DiscreteDomain::ResetReferenceState() {
+  elements_.initialPosition = elements_.position;
+  elements_.initialOrientation = elements_.orientation;
+}
+
+std::uint32_t DiscreteDomain::AddBond(std::uint32_t first, std::uint32_t second) {
+  if (first >= ElementCount() || second >= ElementCount() || first == second)
+    throw Util::Error("a bond needs two distinct existing elements, got " + std::to_string(first) +
+                      " and " + std::to_string(second));
+  const Eigen::Vector3d d = elements_.position.Get(second) - elements_.position.Get(first);
+  const double length = d.norm();
+  if (!(length > 0.)) throw Util::Error("cannot bond two coincident elements");
+  const Eigen::Vector3d u = d / length;
+  const Eigen::Vector3d v = OrthogonalUnit(u);
+  const Eigen::Quaterniond q1c = elements_.orientation.Get(first).conjugate();
+  const Eigen::Quaterniond q2c = elements_.orientation.Get(second).conjugate();
+
+  BondArrays& b = bonds_;
+  b.first.push_back(first);
+  b.second.push_back(second);
+  b.kind.push_back(BondKind::Plain);
+  b.axis1.PushBack(q1c * u);
+  b.axis2.PushBack(q2c * (-u));
+  b.reference1.PushBack(q1c * v);
+  b.reference2.PushBack(q2c * v);
+  b.restLength.push_back(length);
+  for (auto* a : {&b.youngModulus, &b.poissonRatio, &b.beamRadius, &b.failureStress, &b.axial,
+                  &b.bending, &b.shear, &b.torsion, &b.axialForce, &b.stressRatio, &b.brokenTime})
+    a->push_back(0.);
+  for (auto* a : {&b.force1, &b.torque1, &b.torque2, &b.brokenPosition})
+    a->PushBack(Eigen::Vector3d::Zero());
+  b.broken.push_back(0);
+  b.brokenIteration.push_back(-1);
+  InvalidateAdjacency();
+  return static_cast<std::uint32_t>(b.Size() - 1);
+}
+
+std::size_t DiscreteDomain::BrokenBondCount() const {
+  return static_cast<std::size_t>(std::count(bonds_.broken.begin(), bonds_.broken.end(), 1));
+}
+
+Bond DiscreteDomain::GetBond(std::uint32_t index) {
+  GRANOO_REQUIRE(index < BondCount(), "bond index out of range");
+  return Bond(*this, index);
+}
+
+void DiscreteDomain::MakeBeam(std::uint32_t bond, double youngModulus, double poissonRatio,
+                              double radiusRatio, double failureStress) {
+  BondArrays& b = bonds_;
+  const double meanRadius =
+      0.5 * (elements_.radius[b.first[bond]] + elements_.radius[b.second[bond]]);
+  const double beamRadius = radiusRatio * meanRadius; // SPEC eq 3.5
+  const BeamStiffness k = BeamStiffness::From(youngModulus, poissonRatio, beamRadius,
+                                              b.restLength[bond], failureStress);
+  b.kind[bond] = BondKind::Beam;
+  b.youngModulus[bond] = youngModulus;
+  b.poissonRatio[bond] = poissonRatio;
+  b.beamRadius[bond] = beamRadius;
+  b.failureStress[bond] = failureStress;
+  b.axial[bond] = k.axial;
+  b.bending[bond] = k.bending;
+  b.shear[bond] = k.shear;
+  b.torsion[bond] = k.torsion;
+}
+
+void DiscreteDomain::MakeSpring(std::uint32_t bond, double stiffness) {
+  BondArrays& b = bonds_;
+  b.kind[bond] = BondKind::Spring;
+  b.axial[bond] = stiffness;
+  b.bending[bond] = b.shear[bond] = b.torsion[bond] = 0.;
+}
+
+void DiscreteDomain::Break(std::uint32_t bond) {
+  BondArrays& b = bonds_;
+  if (b.broken[bond]) return;
+  b.broken[bond] = 1;
+  b.brokenIteration[bond] = iteration;
+  b.brokenTime[bond] = time;
+  b.brokenPosition.Set(
+      bond, 0.5 * (elements_.position.Get(b.first[bond]) + elements_.position.Get(b.second[bond])));
+  b.force1.Set(bond, Eigen::Vector3d::Zero());
+  b.torque1.Set(bond, Eigen::Vector3d::Zero());
+  b.torque2.Set(bond, Eigen::Vector3d::Zero());
+  b.axialForce[bond] = 0.;
+}
+
+const DiscreteDomain::Adjacency& DiscreteDomain::GetAdjacency() {
+  if (adjacencyValid_) return adjacency_;
+  const std::size_t n = ElementCount();
+  Adjacency& a = adjacency_;
+  a.start.assign(n + 1, 0);
+  for (std::size_t b = 0; b < BondCount(); ++b) {
+    ++a.start[bonds_.first[b] + 1];
+    ++a.start[bonds_.second[b] + 1];
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    a.start[i + 1] += a.start[i];
+  a.bond.assign(a.start[n], 0);
+  std::vector<std::uint32_t> fill(a.start.begin(), a.start.end() - 1);
+  for (std::uint32_t b = 0; b < BondCount(); ++b) {
+    a.bond[fill[bonds_.first[b]]++] = b;
+    a.bond[fill[bonds_.second[b]]++] = b;
+  }
+  adjacencyValid_ = true;
+  return a;
+}
+
+void DiscreteDomain::RemoveElements(const std::vector<std::uint32_t>& indices) {
+  std::vector<std::uint32_t> newElement(ElementCount(), 0);
+  for (auto i : indices) {
+    if (i >= ElementCount())
+      throw Util::Error("cannot remove missing element " + std::to_string(i));
+    newElement[i] = UINT32_MAX;
+  }
+  std::uint32_t next = 0;
+  for (auto& n : newElement)
+    n = (n == UINT32_MAX) ? UINT32_MAX : next++;
+
+  std::vector<std::uint32_t> newBond(BondCount());
+  next = 0;
+  for (std::size_t b = 0; b < BondCount(); ++b) {
+    const bool gone =
+        newElement[bonds_.first[b]] == UINT32_MAX || newElement[bonds_.second[b]] == UINT32_MAX;
+    newBond[b] = gone ? UINT32_MAX : next++;
+  }
+
+  ElementArrays& e = elements_;
+  for (Vec3Array* a : {&e.position, &e.velocity, &e.angularVelocity, &e.acceleration,
+                       &e.angularAcceleration, &e.force, &e.torque, &e.initialPosition})
+    KeepIf(*a, newElement);
+  KeepIf(e.orientation, newElement);
+  KeepIf(e.initialOrientation, newElement);
+  KeepIf(e.radius, newElement);
+  KeepIf(e.density, newElement);
+  KeepIf(e.mass, newElement);
+  KeepIf(e.inertia, newElement);
+  KeepIf(e.material, newElement);
+  KeepIf(e.shape, newElement);
+
+  BondArrays& b = bonds_;
+  KeepIf(b.first, newBond);
+  KeepIf(b.second, newBond);
+  for (auto& i : b.first)
+    i = newElement[i];
+  for (auto& i : b.second)
+    i = newElement[i];
+  KeepIf(b.kind, newBond);
+  for (Vec3Array* a : {&b.axis1, &b.axis2, &b.reference1, &b.reference2, &b.force1, &b.torque1,
+                       &b.torque2, &b.brokenPosition})
+    KeepIf(*a, newBond);
+  for (auto* a :
+       {&b.restLength, &b.youngModulus, &b.poissonRatio, &b.beamRadius, &b.failureStress, &b.axial,
+        &b.bending, &b.shear, &b.torsion, &b.axialForce, &b.stressRatio, &b.brokenTime})
+    KeepIf(*a, newBond);
+  KeepIf(b.broken, newBond);
+  KeepIf(b.brokenIteration, newBond);
+
+  for (auto& [id, set] : elementSets_)
+    set.Renumber(newElement);
+  for (auto& [id, set] : bondSets_)
+    set.Renumber(newBond);
+  InvalidateAdjacency();
+}
+
+ElementSet& DiscreteDomain::CreateElementSet(const std::string& id) {
+  if (id == GlobalSetId || elementSets_.count(id))
+    throw Util::Error("element set '" + id + "' already exists");
+  return elementSets_.emplace(id, ElementSet(id)).first->second;
+}
+
+BondSet& DiscreteDomain::CreateBondSet(const std::string& id) {
+  if (id == GlobalSetId || bondSets_.count(id))
+    throw Util::Error("bond set '" + id + "' already exists");
+  return bondSets_.emplace(id, BondSet(id)).first->second;
+}
+
+bool DiscreteDomain::HasElementSet(const std::string& id) const {
+  return id == GlobalSetId || elementSets_.count(id) || elementSets_.count(WithoutShapePrefix(id));
+}
+
+bool DiscreteDomain::HasBondSet(const std::string& id) const {
+  return id == GlobalSetId || bondSets_.count(id) || bondSets_.count(WithoutShapePrefix(id));
+}
+
+ElementSet DiscreteDomain::GetElementSet(const std::string& id) const {
+  return FindSet<ElementSet>(elementSets_, id, ElementCount(), "element");
+}
+
+BondSet DiscreteDomain::GetBondSet(const std::string& id) const {
+  return FindSet<BondSet>(bondSets_, id, BondCount(), "bond");
+}
+
+ElementSet& DiscreteDomain::ElementSetRef(const std::string& id) {
+  auto it = elementSets_.find(id);
+  if (it == elementSets_.end())
+    throw Util::Error("no element set '" + id + "'", {},
+                      "known sets: " + KnownIds(Keys(elementSets_)));
+  return it->second;
+}
+
+std::vector<std::string> DiscreteDomain::SetsOfElement(std::uint32_t index) const {
+  std::vector<std::string> ids{GlobalSetId};
+  for (const auto& [id, set] : elementSets_)
+    if (set.Contains(index)) ids.push_back(id);
+  return ids;
+}
+
+std::vector<std::string> DiscreteDomain::SetsOfBond(std::uint32_t index) const {
+  std::vector<std::string> ids{GlobalSetId};
+  for (const auto& [id, set] : bondSets_)
+    if (set.Contains(index)) ids.push_back(id);
+  return ids;
+}
+
+void DiscreteDomain::Clear() { *this = DiscreteDomain(); }
+
+bool DiscreteDomain::operator==(const DiscreteDomain& o) const {
+  const ElementArrays &a = elements_, &b = o.elements_;
+  const bool sameElements =
+      a.position == b.position && a.orientation == b.orientation && a.velocity == b.velocity &&
+      a.angularVelocity == b.angularVelocity && a.acceleration == b.acceleration &&
+      a.angularAcceleration == b.angularAcceleration && a.initialPosition == b.initialPosition &&
+      a.initialOrientation == b.initialOrientation && a.radius == b.radius &&
+      a.density == b.density && a.mass == b.mass && a.inertia == b.inertia &&
+      a.material == b.material && a.shape == b.shape;
+  const BondArrays &c = bonds_, &d = o.bonds_;
+  const bool sameBonds = c.first == d.first && c.second == d.second && c.kind == d.kind &&
+                         c.axis1 == d.axis1 && c.axis2 == d.axis2 && c.reference1 == d.reference1 &&
+                         c.reference2 == d.reference2 && c.restLength == d.restLength &&
+                         c.youngModulus == d.youngModulus && c.poissonRatio == d.poissonRatio &&
+                         c.beamRadius == d.beamRadius && c.failureStress == d.failureStress &&
+                         c.axial == d.axial && c.bending == d.bending && c.shear == d.shear &&
+                         c.torsion == d.torsion && c.broken == d.broken &&
+                         c.brokenIteration == d.brokenIteration && c.brokenTime == d.brokenTime &&
+                         c.brokenPosition == d.brokenPosition;
+  return sameElements && sameBonds && elementSets_ == o.elementSets_ && bondSets_ == o.bondSets_ &&
+         time == o.time && iteration == o.iteration && timeStep == o.timeStep;
+}
+
+} // namespace DEM

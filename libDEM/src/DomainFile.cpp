@@ -1,0 +1,659 @@
+#include "GranOO/DEM/DomainFile.hpp"
+
+#include "GranOO/Util/Error.hpp"
+
+#include <boost/archive/archive_exception.hpp>
+#include <boost/archive/text_iarchive.hpp>
+#include <boost/archive/text_oarchive.hpp>
+#include <boost/iostreams/device/array.hpp>
+#include <boost/iostreams/device/back_inserter.hpp>
+#include <boost/iostreams/filter/gzip.hpp>
+#include <boost/iostreams/filtering_stream.hpp>
+#include <boost/serialization/string.hpp>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <locale>
+#include <sstream>
+#include <stdexcept>
+#include <type_traits>
+#include <vector>
+
+// .gdd file layout (SPEC §3.7)
+// ----------------------------
+// The file is either plain or one gzip member (RFC 1952, no name, no comment, MTIME 0) of the
+// plain form; Load recognises gzip by its first two bytes (1f 8b), whatever the extension.
+// The plain form is:
+//   line 1   "GranOO-gdd <format version>\n"  (checked before Boost sees anything)
+//   then     a Boost.Serialization text archive (its own "22 serialization::archive N" header),
+//            in the classic "C" locale, holding in order:
+//     format version (repeats line 1)   units ("SI")
+//     clock doubles {time, timeStep}     iteration
+//     [v2] energy doubles {kineticLinear, kineticAngular, tension, bending, torsion, spring,
+//          externalWork}
+//     element arrays (ElementArrays order; [v2] material between inertia and shape)
+//     bond arrays (BondArrays order)
+//     element sets   [v2] bond sets      end marker "end-of-gdd"
+// Arrays: a count then the values. Doubles are written by the archive with max_digits10
+// significant digits (exact round trip); non-finite values (a text archive cannot read them
+// back) are written as 0 and listed after the values as (index, IEEE-754 bits) pairs.
+// Integers and enums are written as plain decimal numbers. A set is its name then its indices.
+//
+// Format versions
+//   1: units, clock, iteration; every ElementArrays array except `material`; every BondArrays
+//      array; element sets. (tests/dem/data/chain_v1.gdd is a version 1 file.)
+//   2: the EnergyAccount, element `material`, bond sets. Loading a version 1 file gives a zero
+//      EnergyAccount, material 0 for every element and no bond sets.
+
+namespace DEM {
+
+namespace {
+
+constexpr const char* Magic = "GranOO-gdd";
+constexpr const char* EndMarker = "end-of-gdd";
+constexpr const char* Units = "SI";
+constexpr unsigned WriteVersion = DomainFile::CurrentVersion;
+
+// A defect of the file's content, turned into a Util::Error naming the file by Load.
+struct FormatError : std::runtime_error {
+  explicit FormatError(const std::string& message, std::string hintText = {})
+      : std::runtime_error(message), hint(std::move(hintText)) {}
+  std::string hint;
+};
+
+template <class T, bool = std::is_enum_v<T>>
+struct Underlying {
+  using type = T;
+};
+template <class T>
+struct Underlying<T, true> {
+  using type = std::underlying_type_t<T>;
+};
+
+// Integers travel as 64-bit values of the same signedness, then are range-checked on load.
+template <class T>
+using WideOf = std::conditional_t<std::is_signed_v<typename Underlying<T>::type>, std::int64_t,
+                                  std::uint64_t>;
+
+// ---------------------------------------------------------------------------------- writer
+
+class Writer {
+public:
+  explicit Writer(boost::archive::text_oarchive& ar) : ar_(ar) {}
+
+  template <class T>
+  void Integer(const std::string&, const T& value) {
+    const WideOf<T> wide = static_cast<WideOf<T>>(value);
+    ar_ << wide;
+  }
+  void Text(const std::string&, const std::string& text) { ar_ << text; }
+
+  void Doubles(const std::string&, const std::vector<double>& values) {
+    const std::uint64_t count = values.size();
+    ar_ << count;
+    std::vector<std::uint64_t> nonFinite;
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      const double value = values[i];
+      if (std::isfinite(value)) {
+        ar_ << value;
+      } else {
+        const double zero = 0.;
+        ar_ << zero;
+        nonFinite.push_back(i);
+      }
+    }
+    const std::uint64_t patches = nonFinite.size();
+    ar_ << patches;
+    for (std::uint64_t i : nonFinite) {
+      std::uint64_t bits;
+      std::memcpy(&bits, &values[i], sizeof bits);
+      ar_ << i << bits;
+    }
+  }
+
+  template <class T>
+  void Integers(const std::string& name, const std::vector<T>& values) {
+    const std::uint64_t count = values.size();
+    ar_ << count;
+    for (const T& v : values) Integer(name, v);
+  }
+
+  template <class Set>
+  void Sets(const std::string& name, const std::map<std::string, Set>& sets) {
+    const std::uint64_t count = sets.size();
+    ar_ << count;
+    for (const auto& [id, set] : sets) {
+      Text(name, id);
+      Integers(name, set.Items());
+    }
+  }
+
+private:
+  boost::archive::text_oarchive& ar_;
+};
+
+// ---------------------------------------------------------------------------------- reader
+
+class Reader {
+public:
+  // `bound` caps every count read (no array can hold more entries than the text has bytes),
+  // so a corrupted count fails cleanly instead of allocating without limit.
+  Reader(boost::archive::text_iarchive& ar, std::istream& in, std::uint64_t bound)
+      : ar_(ar), in_(in), bound_(bound) {}
+
+  const std::string& Field() const { return field_; }
+
+  template <class T>
+  void Integer(const std::string& name, T& value) {
+    field_ = name;
+    value = ReadInteger<T>();
+  }
+
+  void Text(const std::string& name, std::string& text) {
+    field_ = name;
+    // Peek at the length Boost is about to read, so a corrupted one cannot make it allocate.
+    const auto start = in_.tellg();
+    std::uint64_t length = 0;
+    if (!(in_ >> length)) throw FormatError("cannot read the length of text '" + name + "'");
+    if (length > bound_)
+      throw FormatError("implausible length " + std::to_string(length) + " for text '" + name +
+                        "'");
+    in_.clear();
+    in_.seekg(start);
+    ar_ >> text;
+    if (text.size() != length) throw FormatError("text '" + name + "' is cut short");
+  }
+
+  void Doubles(const std::string& name, std::vector<double>& values) {
+    field_ = name;
+    const std::uint64_t count = Count(name);
+    values.clear();
+    values.reserve(count);
+    for (std::uint64_t i = 0; i < count; ++i) {
+      double value;
+      ar_ >> value;
+      values.push_back(value);
+    }
+    const std::uint64_t patches = Count(name);
+    for (std::uint64_t p = 0; p < patches; ++p) {
+      std::uint64_t index, bits;
+      ar_ >> index >> bits;
+      if (index >= count)
+        throw FormatError("non-finite value index " + std::to_string(index) + " out of range in '" +
+                          name + "'");
+      double value;
+      std::memcpy(&value, &bits, sizeof value);
+      if (std::isfinite(value))
+        throw FormatError("non-finite value entry of '" + name + "' holds a finite number");
+      values[index] = value;
+    }
+  }
+
+  template <class T>
+  void Integers(const std::string& name, std::vector<T>& values) {
+    field_ = name;
+    const std::uint64_t count = Count(name);
+    values.clear();
+    values.reserve(count);
+    for (std::uint64_t i = 0; i < count; ++i) values.push_back(ReadInteger<T>());
+  }
+
+  template <class Set>
+  void Sets(const std::string& name, std::map<std::string, Set>& sets) {
+    field_ = name;
+    const std::uint64_t count = Count(name);
+    for (std::uint64_t s = 0; s < count; ++s) {
+      std::string id;
+      Text(name + " name", id);
+      if (id.empty() || id == DiscreteDomain::GlobalSetId)
+        throw FormatError("invalid " + name + " name '" + id + "'");
+      if (sets.count(id)) throw FormatError("duplicate " + name + " '" + id + "'");
+      std::vector<std::uint32_t> items;
+      Integers(name + " '" + id + "'", items);
+      Set set(id);
+      for (auto i : items) set.Add(i);
+      sets.emplace(id, std::move(set));
+    }
+  }
+
+private:
+  std::uint64_t Count(const std::string& name) {
+    std::uint64_t count;
+    ar_ >> count;
+    if (count > bound_)
+      throw FormatError("implausible entry count " + std::to_string(count) + " for '" + name +
+                        "'");
+    return count;
+  }
+
+  template <class T>
+  T ReadInteger() {
+    using U = typename Underlying<T>::type;
+    WideOf<T> wide;
+    ar_ >> wide;
+    bool inRange = wide <= static_cast<WideOf<T>>(std::numeric_limits<U>::max());
+    if constexpr (std::is_signed_v<U>)
+      inRange = inRange && wide >= static_cast<WideOf<T>>(std::numeric_limits<U>::min());
+    if (!inRange)
+      throw FormatError("value " + std::to_string(wide) + " out of range in '" + field_ + "'");
+    return static_cast<T>(static_cast<U>(wide));
+  }
+
+  boost::archive::text_iarchive& ar_;
+  std::istream& in_;
+  std::uint64_t bound_;
+  std::string field_;
+};
+
+// ------------------------------------------------------------- size check (validation pass)
+
+// Visits the arrays like Writer/Reader and records the first one whose length differs.
+class SizeCheck {
+public:
+  SizeCheck(const char* what, std::size_t expected) : what_(what), expected_(expected) {}
+
+  template <class T>
+  void Integers(const std::string& name, const std::vector<T>& v) { Check(name, v.size()); }
+  void Doubles(const std::string& name, const std::vector<double>& v) { Check(name, v.size()); }
+
+private:
+  void Check(const std::string& name, std::size_t size) {
+    if (size != expected_)
+      throw FormatError(std::string(what_) + " array '" + name + "' has " +
+                        std::to_string(size) + " entries, expected " + std::to_string(expected_));
+  }
+  const char* what_;
+  std::size_t expected_;
+};
+
+// ---------------------------------------------------------------- field lists (per version)
+
+template <class IO, class A>
+void Vec3(IO& io, const std::string& name, A& a) {
+  io.Doubles(name + ".x", a.x);
+  io.Doubles(name + ".y", a.y);
+  io.Doubles(name + ".z", a.z);
+}
+
+template <class IO, class A>
+void Quaternion(IO& io, const std::string& name, A& a) {
+  io.Doubles(name + ".w", a.w);
+  io.Doubles(name + ".x", a.x);
+  io.Doubles(name + ".y", a.y);
+  io.Doubles(name + ".z", a.z);
+}
+
+template <class IO, class E>
+void VisitElements(IO& io, E& e, unsigned version) {
+  Vec3(io, "position", e.position);
+  Quaternion(io, "orientation", e.orientation);
+  Vec3(io, "velocity", e.velocity);
+  Vec3(io, "angularVelocity", e.angularVelocity);
+  Vec3(io, "acceleration", e.acceleration);
+  Vec3(io, "angularAcceleration", e.angularAcceleration);
+  Vec3(io, "force", e.force);
+  Vec3(io, "torque", e.torque);
+  Vec3(io, "initialPosition", e.initialPosition);
+  Quaternion(io, "initialOrientation", e.initialOrientation);
+  io.Doubles("radius", e.radius);
+  io.Doubles("density", e.density);
+  io.Doubles("mass", e.mass);
+  io.Doubles("inertia", e.inertia);
+  if (version >= 2) io.Integers("material", e.material);
+  io.Integers("shape", e.shape);
+}
+
+template <class IO, class B>
+void VisitBonds(IO& io, B& b, unsigned /*version*/) {
+  io.Integers("first", b.first);
+  io.Integers("second", b.second);
+  io.Integers("kind", b.kind);
+  Vec3(io, "axis1", b.axis1);
+  Vec3(io, "axis2", b.axis2);
+  Vec3(io, "reference1", b.reference1);
+  Vec3(io, "reference2", b.reference2);
+  io.Doubles("restLength", b.restLength);
+  io.Doubles("youngModulus", b.youngModulus);
+  io.Doubles("poissonRatio", b.poissonRatio);
+  io.Doubles("beamRadius", b.beamRadius);
+  io.Doubles("failureStress", b.failureStress);
+  io.Doubles("axial", b.axial);
+  io.Doubles("bending", b.bending);
+  io.Doubles("shear", b.shear);
+  io.Doubles("torsion", b.torsion);
+  Vec3(io, "force1", b.force1);
+  Vec3(io, "torque1", b.torque1);
+  Vec3(io, "torque2", b.torque2);
+  io.Doubles("axialForce", b.axialForce);
+  io.Doubles("stressRatio", b.stressRatio);
+  io.Integers("broken", b.broken);
+  io.Integers("brokenIteration", b.brokenIteration);
+  io.Doubles("brokenTime", b.brokenTime);
+  Vec3(io, "brokenPosition", b.brokenPosition);
+}
+
+// Everything Load must find consistent in memory (whatever the file's version), and Save
+// refuses to write otherwise.
+void Validate(const DiscreteDomain& d) {
+  const unsigned version = DomainFile::CurrentVersion;
+  const ElementArrays& e = d.Elements();
+  const BondArrays& b = d.Bonds();
+  const std::size_t n = e.Size(), m = b.Size();
+  if (n > std::numeric_limits<std::uint32_t>::max() || m > std::numeric_limits<std::uint32_t>::max())
+    throw FormatError("too many elements or bonds for 32-bit indices");
+  SizeCheck elementSizes("element", n);
+  VisitElements(elementSizes, e, version);
+  SizeCheck bondSizes("bond", m);
+  VisitBonds(bondSizes, b, version);
+
+  for (std::size_t i = 0; i < n; ++i)
+    if (static_cast<unsigned>(e.shape[i]) > static_cast<unsigned>(ElementShape::Plane))
+      throw FormatError("element " + std::to_string(i) + " has an unknown shape " +
+                        std::to_string(static_cast<unsigned>(e.shape[i])));
+  for (std::size_t i = 0; i < m; ++i) {
+    if (b.first[i] >= n || b.second[i] >= n)
+      throw FormatError("bond " + std::to_string(i) + " ties elements " +
+                        std::to_string(b.first[i]) + " and " + std::to_string(b.second[i]) +
+                        ", out of range (" + std::to_string(n) + " elements)");
+    if (b.first[i] == b.second[i])
+      throw FormatError("bond " + std::to_string(i) + " ties element " +
+                        std::to_string(b.first[i]) + " to itself");
+    if (static_cast<unsigned>(b.kind[i]) > static_cast<unsigned>(BondKind::Spring))
+      throw FormatError("bond " + std::to_string(i) + " has an unknown kind " +
+                        std::to_string(static_cast<unsigned>(b.kind[i])));
+    if (b.broken[i] > 1)
+      throw FormatError("bond " + std::to_string(i) + " has a broken flag " +
+                        std::to_string(b.broken[i]) + " (0 or 1 expected)");
+  }
+  auto checkSets = [](const auto& sets, std::size_t count, const char* what) {
+    for (const auto& [id, set] : sets)
+      for (auto i : set.Items())
+        if (i >= count)
+          throw FormatError(std::string(what) + " set '" + id + "' holds index " +
+                            std::to_string(i) + ", out of range (" + std::to_string(count) +
+                            " " + what + "s)");
+  };
+  checkSets(d.ElementSets(), n, "element");
+  checkSets(d.BondSets(), m, "bond");
+}
+
+// ------------------------------------------------------------------------- byte transport
+
+Util::SourceLocation At(const std::string& path) {
+  Util::SourceLocation where;
+  where.file = path;
+  return where;
+}
+
+bool IsGzip(const std::string& bytes) {
+  return bytes.size() >= 2 && static_cast<unsigned char>(bytes[0]) == 0x1f &&
+         static_cast<unsigned char>(bytes[1]) == 0x8b;
+}
+
+std::string Compress(const std::string& plain) {
+  namespace io = boost::iostreams;
+  std::string out;
+  io::gzip_params params(io::gzip::default_compression); // no name, no comment, MTIME 0
+  io::filtering_ostream stream;
+  stream.exceptions(std::ios_base::badbit | std::ios_base::failbit);
+  stream.push(io::gzip_compressor(params));
+  stream.push(io::back_inserter(out));
+  stream.write(plain.data(), static_cast<std::streamsize>(plain.size()));
+  stream.reset(); // flushes and writes the footer
+  return out;
+}
+
+std::string Decompress(const std::string& compressed) {
+  namespace io = boost::iostreams;
+  std::string out;
+  io::filtering_istream stream;
+  stream.exceptions(std::ios_base::badbit);
+  stream.push(io::gzip_decompressor());
+  stream.push(io::array_source(compressed.data(), compressed.size()));
+  char buffer[1 << 16];
+  while (stream.read(buffer, sizeof buffer) || stream.gcount() > 0)
+    out.append(buffer, static_cast<std::size_t>(stream.gcount()));
+  if (!stream.eof()) throw FormatError("the gzip stream ends unexpectedly");
+  return out;
+}
+
+std::string ReadFile(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) {
+    const int err = errno;
+    throw Util::Error("cannot open: " + std::string(std::strerror(err)), At(path),
+                      err == ENOENT ? "check the SampleFile path, or run cooker to build the sample"
+                                    : "check the file's permissions");
+  }
+  struct stat info {};
+  if (::fstat(fd, &info) == 0 && S_ISDIR(info.st_mode)) {
+    ::close(fd);
+    throw Util::Error("is a directory, not a .gdd file", At(path),
+                      "check the SampleFile path, or run cooker to build the sample");
+  }
+  std::string bytes;
+  if (info.st_size > 0) bytes.reserve(static_cast<std::size_t>(info.st_size));
+  char buffer[1 << 16];
+  for (;;) {
+    const ssize_t got = ::read(fd, buffer, sizeof buffer);
+    if (got == 0) break;
+    if (got < 0) {
+      if (errno == EINTR) continue;
+      const int err = errno;
+      ::close(fd);
+      throw Util::Error("cannot read: " + std::string(std::strerror(err)), At(path));
+    }
+    bytes.append(buffer, static_cast<std::size_t>(got));
+  }
+  ::close(fd);
+  return bytes;
+}
+
+// Writes `bytes` to "<path>.tmp.<pid>", syncs it and renames it over `path`: the target is
+// either its old content or the complete new one, never half-written.
+void WriteFileAtomically(const std::string& path, const std::string& bytes) {
+  const std::string temp = path + ".tmp." + std::to_string(::getpid());
+  const char* hint = "check that the directory exists, is writable and has free space";
+  auto fail = [&](const std::string& what, int err, bool removeTemp) {
+    if (removeTemp) ::unlink(temp.c_str());
+    throw Util::Error(what + ": " + std::strerror(err), At(path), hint);
+  };
+  const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd < 0) fail("cannot create the temporary file '" + temp + "'", errno, false);
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t put = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (put < 0) {
+      if (errno == EINTR) continue;
+      const int err = errno;
+      ::close(fd);
+      fail("cannot write", err, true);
+    }
+    done += static_cast<std::size_t>(put);
+  }
+  if (::fsync(fd) != 0) {
+    const int err = errno;
+    ::close(fd);
+    fail("cannot flush to disk", err, true);
+  }
+  if (::close(fd) != 0) fail("cannot close", errno, true);
+  if (std::rename(temp.c_str(), path.c_str()) != 0)
+    fail("cannot replace the file", errno, true);
+  // Make the rename itself durable (best effort: some file systems refuse to sync a folder).
+  const auto slash = path.find_last_of('/');
+  const std::string folder = slash == std::string::npos ? "." : path.substr(0, slash + 1);
+  const int dir = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dir >= 0) {
+    ::fsync(dir);
+    ::close(dir);
+  }
+}
+
+// "GranOO-gdd <version>\n" -> version, and the offset of the archive.
+unsigned ReadMagicLine(const std::string& plain, std::size_t& archiveStart) {
+  const std::string prefix = std::string(Magic) + ' ';
+  const auto newline = plain.find('\n');
+  const std::string line = plain.substr(0, std::min(newline, std::size_t(64)));
+  if (newline == std::string::npos && prefix.compare(0, plain.size(), plain) == 0)
+    throw FormatError("is truncated (it ends inside its first line)");
+  if (line.compare(0, prefix.size(), prefix) != 0)
+    throw FormatError("is not a GranOO .gdd file (its first line is not '" + prefix +
+                          "<version>')",
+                      "give the path of a .gdd sample written by GranOO (cooker or SaveDomain)");
+  const std::string digits = line.substr(prefix.size());
+  if (newline == std::string::npos || newline > 64 || digits.empty() || digits.size() > 9 ||
+      digits.find_first_not_of("0123456789") != std::string::npos)
+    throw FormatError("has a malformed first line '" + line + "'");
+  const unsigned version = static_cast<unsigned>(std::stoul(digits));
+  if (version == 0) throw FormatError("has an invalid format version 0");
+  if (version > DomainFile::CurrentVersion)
+    throw FormatError("was written by a newer GranOO (format version " + digits +
+                          "; this build reads versions 1 to " +
+                          std::to_string(DomainFile::CurrentVersion) + ")",
+                      "upgrade GranOO to read this file");
+  archiveStart = newline + 1;
+  return version;
+}
+
+} // namespace
+
+// ------------------------------------------------------------------------------ interface
+
+void DomainFile::Save(const DiscreteDomain& domain, const std::string& path,
+                      Compression compression) {
+  try {
+    Validate(domain);
+  } catch (const FormatError& e) {
+    throw Util::Error("not saved: the domain is inconsistent: " + std::string(e.what()), At(path),
+                      "a plugin left the element or bond arrays out of step");
+  }
+  std::string bytes;
+  try {
+    std::ostringstream out;
+    out.imbue(std::locale::classic());
+    out << Magic << ' ' << WriteVersion << '\n';
+    {
+      boost::archive::text_oarchive ar(out);
+      Writer w(ar);
+      w.Integer("format version", WriteVersion);
+      w.Text("units", Units);
+      std::vector<double> clock{domain.time, domain.timeStep};
+      w.Doubles("clock", clock);
+      w.Integer("iteration", domain.iteration);
+      const EnergyAccount& en = domain.energy;
+      std::vector<double> energy{en.kineticLinear, en.kineticAngular, en.tension, en.bending,
+                                 en.torsion,       en.spring,         en.externalWork};
+      w.Doubles("energy", energy);
+      VisitElements(w, domain.Elements(), WriteVersion);
+      VisitBonds(w, domain.Bonds(), WriteVersion);
+      w.Sets("element set", domain.ElementSets());
+      w.Sets("bond set", domain.BondSets());
+      w.Text("end marker", EndMarker);
+    } // the archive writes its final newline when destroyed
+    if (!out) throw std::runtime_error("the archive stream failed");
+    bytes = out.str();
+    if (compression == Compression::Gzip) bytes = Compress(bytes);
+  } catch (const std::exception& e) {
+    throw Util::Error("cannot encode the domain: " + std::string(e.what()), At(path));
+  }
+  WriteFileAtomically(path, bytes);
+}
+
+DiscreteDomain DomainFile::Load(const std::string& path) {
+  const std::string raw = ReadFile(path);
+  const char* corruptHint =
+      "the file is incomplete or damaged (interrupted write or copy, full disk); "
+      "write it again or restore a copy";
+  std::string field = "gzip data";
+  try {
+    const std::string plain = IsGzip(raw) ? Decompress(raw) : raw;
+    field = "first line";
+    std::size_t archiveStart = 0;
+    const unsigned version = ReadMagicLine(plain, archiveStart);
+
+    std::istringstream in(plain.substr(archiveStart));
+    in.imbue(std::locale::classic());
+    DiscreteDomain d;
+    field = "archive header";
+    {
+      boost::archive::text_iarchive ar(in);
+      Reader r(ar, in, plain.size());
+      try {
+        unsigned archiveVersion = 0;
+        r.Integer("format version", archiveVersion);
+        if (archiveVersion != version)
+          throw FormatError("its archive says format version " + std::to_string(archiveVersion) +
+                            " but its first line says " + std::to_string(version));
+        std::string units;
+        r.Text("units", units);
+        if (units != Units)
+          throw FormatError("uses units '" + units + "'; only '" + Units + "' is supported");
+        std::vector<double> clock;
+        r.Doubles("clock", clock);
+        if (clock.size() != 2) throw FormatError("its clock has " + std::to_string(clock.size()) +
+                                                 " values, expected 2");
+        d.time = clock[0];
+        d.timeStep = clock[1];
+        r.Integer("iteration", d.iteration);
+        if (version >= 2) {
+          std::vector<double> energy;
+          r.Doubles("energy", energy);
+          if (energy.size() != 7)
+            throw FormatError("its energy account has " + std::to_string(energy.size()) +
+                              " values, expected 7");
+          EnergyAccount& en = d.energy;
+          en.kineticLinear = energy[0];
+          en.kineticAngular = energy[1];
+          en.tension = energy[2];
+          en.bending = energy[3];
+          en.torsion = energy[4];
+          en.spring = energy[5];
+          en.externalWork = energy[6];
+        }
+        VisitElements(r, d.Elements(), version);
+        if (version < 2) d.Elements().material.assign(d.Elements().Size(), 0);
+        VisitBonds(r, d.Bonds(), version);
+        std::map<std::string, ElementSet> elementSets;
+        r.Sets("element set", elementSets);
+        for (auto& [id, set] : elementSets) d.CreateElementSet(id) = std::move(set);
+        if (version >= 2) {
+          std::map<std::string, BondSet> bondSets;
+          r.Sets("bond set", bondSets);
+          for (auto& [id, set] : bondSets) d.CreateBondSet(id) = std::move(set);
+        }
+        std::string marker;
+        r.Text("end marker", marker);
+        if (marker != EndMarker) throw FormatError("its end marker is missing");
+      } catch (...) {
+        field = r.Field();
+        throw;
+      }
+    }
+    in >> std::ws;
+    if (in.peek() != std::char_traits<char>::eof())
+      throw FormatError("has unexpected data after its end marker");
+    Validate(d);
+    return d;
+  } catch (const Util::Error&) {
+    throw;
+  } catch (const FormatError& e) {
+    throw Util::Error(e.what(), At(path), e.hint.empty() ? corruptHint : e.hint);
+  } catch (const boost::archive::archive_exception& e) {
+    if (e.code == boost::archive::archive_exception::unsupported_version)
+      throw Util::Error("was written by a newer Boost.Serialization than this build's", At(path),
+                        "upgrade Boost or re-save the file with this GranOO build");
+    throw Util::Error("is truncated or corrupted (reading '" + field + "': " + e.what() + ")",
+                      At(path), corruptHint);
+  } catch (const std::exception& e) {
+    throw Util::Error("is truncated or corrupted (reading '" + field + "': " + e.what() + ")",
+                      At(path), corruptHint);
+  }
+}
+
+} // namespace DEM

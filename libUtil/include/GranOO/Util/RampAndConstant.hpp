@@ -1,0 +1,29 @@
+#pragma once
+
+#include "GranOO/Util/MathFunction.hpp"
+
+#include <memory>
+
+namespace Util {
+
+// "An affine function, then a constant" (SPEC §3.9, B.6, meaning [INFERRED]):
+//   f(x) = Constant · x / Limit   for x < Limit,
+//   f(x) = Constant               for x >= Limit.     Limit must be > 0.
+// XML: <RampAndConstant Limit="1000." Constant="1.e9" [VariableRef="Iteration|Time"]/>
+class RampAndConstant : public MathFunction {
+public:
+  // Throws Util::Error unless limit > 0 (and finite).
+  RampAndConstant(double limit, double constant, Variable variable = Variable::Iteration);
+
+  double Value(double x) const override;
+  double Limit() const { return limit_; }
+  double Constant() const { return constant_; }
+
+  static std::unique_ptr<RampAndConstant> FromXml(const XmlElement& kindElement);
+
+private:
+  double limit_;
+  double constant_;
+};
+
+} // namespace Util

@@ -1,0 +1,73 @@
+// ApplyLocalDamping (ApplyLocalDamping3D): Cundall's non-viscous local damping for quasi-static
+// runs, our documented replacement for the thesis's unspecified Tchamwa-Wielgosz scheme
+// (SPEC §6.1, GAP-17). Per component of every element:
+//
+//   f_i <- f_i - alpha |f_i| sign(v_i),        tau_i <- tau_i - alpha |tau_i| sign(omega_i)
+//
+// The damping force opposes the motion and is proportional to the out-of-balance force, so it
+// vanishes with it: the run converges to the static solution whatever alpha, with no viscosity
+// to tune to a frequency, and rigid-body motion at constant velocity is not damped.
+//
+// Placement: after every force computation (ApplyLoad, ApplyBondLoad) and before the
+// Integrate plugins. The velocity used is the one in the arrays at that point, v_{n-1} (the
+// velocity Verlet update to v_n needs the very forces being damped); for a slowly varying
+// motion its sign is that of v_n.
+
+#include "PlugInSupport.hpp"
+
+#include "GranOO/DEM/ComputeProblem.hpp"
+#include "GranOO/DEM/PlugIn.hpp"
+
+#include <cmath>
+
+namespace Plugins {
+namespace {
+
+const std::vector<Util::AttributeSpec> attributeSpecs = {
+    {"Coefficient", "double", "0.7", "",
+     "damping coefficient alpha in [0, 1): the fraction of the out-of-balance force removed"},
+};
+
+// Damps one component array: f <- f - alpha |f| sign(v).
+void Damp(std::vector<double>& f, const std::vector<double>& v, double alpha) {
+  const long n = static_cast<long>(f.size());
+  double* const force = f.data();
+  const double* const velocity = v.data();
+#pragma omp parallel for simd schedule(static)
+  for (long i = 0; i < n; ++i) {
+    const double sign = (velocity[i] > 0.) - (velocity[i] < 0.);
+    force[i] -= alpha * std::abs(force[i]) * sign;
+  }
+}
+
+class ApplyLocalDamping final : public DEM::PlugIn {
+public:
+  void ReadXml(const Util::XmlElement& element) override {
+    alpha_ = ReadDouble(element, attributeSpecs, "Coefficient");
+    Require(alpha_ >= 0. && alpha_ < 1., element, "Coefficient",
+            "the damping coefficient must lie in [0, 1), not " + Text(alpha_),
+            "1 would remove the whole force; 0.7 (Cundall's usual value) is the default");
+  }
+
+  void Run(DEM::ComputeProblem& problem) override {
+    DEM::ElementArrays& e = problem.Domain().Elements();
+    Damp(e.force.x, e.velocity.x, alpha_);
+    Damp(e.force.y, e.velocity.y, alpha_);
+    Damp(e.force.z, e.velocity.z, alpha_);
+    Damp(e.torque.x, e.angularVelocity.x, alpha_);
+    Damp(e.torque.y, e.angularVelocity.y, alpha_);
+    Damp(e.torque.z, e.angularVelocity.z, alpha_);
+  }
+
+private:
+  double alpha_ = 0.;
+};
+
+} // namespace
+
+GRANOO_REGISTER_PLUGIN(ApplyLocalDamping, "ApplyLocalDamping", ({"ApplyLocalDamping3D"}),
+                       "Cundall local damping f -= alpha |f| sign(v) for quasi-static runs; "
+                       "place it after the force plugins, before the integrators",
+                       (attributeSpecs))
+
+} // namespace Plugins

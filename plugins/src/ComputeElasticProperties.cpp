@@ -1,0 +1,119 @@
+// ComputeElasticProperties (ComputeElasticProperties3D): the macroscopic Young's modulus and
+// Poisson's ratio of a quasi-static tension test (SPEC §6.1), run in <PostProcessing>:
+//
+//   E_M = (F / S0) (L0 / dL)              (eq 3.11),  S0 = pi R0^2
+//   nu_M = -(dR / R0) (L0 / dL)           (eq 3.12)
+//
+// L, R are the equivalent cylinder (DEM::EquivalentCylinder, eqs 3.8-3.9 with GAP-9) of the
+// current positions, L0, R0 that of the reference positions. F is the total force of the load
+// (the first <Load>, or LoadId) at the end of the run, projected on the outward X direction of
+// the face it pulls (+X for a face beyond the middle of the sample, -X otherwise), so tension
+// is positive whichever face carries the load. Results: young_modulus, poisson_ratio, L0, R0,
+// dL, dR, force.
+
+#include "PlugInSupport.hpp"
+
+#include "GranOO/DEM/ComputeProblem.hpp"
+#include "GranOO/DEM/EquivalentCylinder.hpp"
+#include "GranOO/DEM/PlugIn.hpp"
+#include "GranOO/Util/Logger.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace Plugins {
+namespace {
+
+const std::vector<Util::AttributeSpec> attributeSpecs = {
+    {"LoadId", "string", "", "", "Id of the <Load> whose total force is F (default: the first)"},
+    {"MinSet", "string", "xMin", "", "element set of the xMin end face"},
+    {"MaxSet", "string", "xMax", "", "element set of the xMax end face"},
+    {"RadiusSet", "string", "radius", "", "element set of the lateral surface"},
+};
+
+class ComputeElasticProperties final : public DEM::PlugIn {
+public:
+  void ReadXml(const Util::XmlElement& element) override {
+    loadId_ = ReadString(element, attributeSpecs, "LoadId");
+    minSet_ = ReadString(element, attributeSpecs, "MinSet");
+    maxSet_ = ReadString(element, attributeSpecs, "MaxSet");
+    radiusSet_ = ReadString(element, attributeSpecs, "RadiusSet");
+  }
+
+  void Init(DEM::ComputeProblem& problem) override {
+    const std::vector<DEM::LoadInput>& loads = problem.Loads();
+    load_ = nullptr;
+    if (loads.empty())
+      throw Util::Error("the input has no <Load>, so there is no force F for eq 3.11", {},
+                        "apply the tension with a <Load> on a face (SPEC §6.1) and ApplyLoad");
+    std::string ids;
+    for (const DEM::LoadInput& load : loads) {
+      if (loadId_.empty() || load.id == loadId_) {
+        load_ = &load;
+        break;
+      }
+      ids += (ids.empty() ? "'" : ", '") + load.id + "'";
+    }
+    if (!load_)
+      throw Util::Error("no <Load> '" + loadId_ + "'", {}, "the loads are " + ids);
+    const DEM::DiscreteDomain& domain = problem.Domain();
+    // Errors now, before the run, rather than after it.
+    (void)DEM::EquivalentCylinder::Compute(domain, minSet_, maxSet_, radiusSet_, true);
+    loaded_ = domain.GetElementSet(load_->setId);
+  }
+
+  void Run(DEM::ComputeProblem& problem) override {
+    const DEM::DiscreteDomain& domain = problem.Domain();
+    const DEM::EquivalentCylinder initial =
+        DEM::EquivalentCylinder::Compute(domain, minSet_, maxSet_, radiusSet_, true);
+    const DEM::EquivalentCylinder current =
+        DEM::EquivalentCylinder::Compute(domain, minSet_, maxSet_, radiusSet_, false);
+    const double l0 = initial.length, r0 = initial.radius;
+    const double dl = current.length - l0, dr = current.radius - r0;
+
+    // Outward direction of the loaded face, from its reference centroid.
+    double faceX = 0.;
+    for (std::uint32_t i : loaded_) faceX += domain.Elements().initialPosition.x[i];
+    faceX /= static_cast<double>(loaded_.Size());
+    const double middle = initial.axisOrigin.x() + 0.5 * l0;
+    const double outward = faceX >= middle ? 1. : -1.;
+    const double force = outward * problem.Evaluate(load_->totalForce).x();
+
+    double youngModulus = std::numeric_limits<double>::quiet_NaN();
+    double poissonRatio = youngModulus;
+    if (dl != 0.) {
+      youngModulus = force / (M_PI * r0 * r0) * (l0 / dl); // SPEC eq 3.11
+      poissonRatio = -(dr / r0) * (l0 / dl);              // SPEC eq 3.12
+    } else {
+      Util::Log(Util::Logger::Level::Warning)
+          << "ComputeElasticProperties: the sample did not lengthen (dL = 0): E and nu are "
+             "undefined; did the Processing sequence run and the load act?";
+    }
+    problem.SetResult("young_modulus", youngModulus);
+    problem.SetResult("poisson_ratio", poissonRatio);
+    problem.SetResult("L0", l0);
+    problem.SetResult("R0", r0);
+    problem.SetResult("dL", dl);
+    problem.SetResult("dR", dr);
+    problem.SetResult("force", force);
+    if (!problem.Quiet())
+      Util::Log(Util::Logger::Level::Info)
+          << "ComputeElasticProperties: L0 = " << Text(l0) << " m, R0 = " << Text(r0)
+          << " m, dL = " << Text(dl) << " m, dR = " << Text(dr) << " m, F = " << Text(force)
+          << " N: E_M = " << Text(youngModulus) << " Pa, nu_M = " << Text(poissonRatio);
+  }
+
+private:
+  std::string loadId_, minSet_, maxSet_, radiusSet_;
+  const DEM::LoadInput* load_ = nullptr;
+  DEM::ElementSet loaded_;
+};
+
+} // namespace
+
+GRANOO_REGISTER_PLUGIN(ComputeElasticProperties, "ComputeElasticProperties",
+                       ({"ComputeElasticProperties3D"}),
+                       "Macroscopic E and nu of a quasi-static tension test from the equivalent "
+                       "cylinder (SPEC §6.1, eqs 3.11-3.12)", (attributeSpecs))
+
+} // namespace Plugins

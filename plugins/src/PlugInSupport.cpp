@@ -1,0 +1,100 @@
+#include "PlugInSupport.hpp"
+
+#include "GranOO/Util/StringConversion.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <mutex>
+#include <optional>
+
+namespace Plugins {
+
+using Util::StringConversion;
+
+const Util::AttributeSpec& FindSpec(const std::vector<Util::AttributeSpec>& specs,
+                                    const std::string& name) {
+  for (const Util::AttributeSpec& spec : specs)
+    if (spec.name == name) return spec;
+  throw Util::Error("internal: attribute '" + name + "' is not declared by the plugin");
+}
+
+namespace {
+
+template <class T, class Parse>
+T ReadWith(const Util::XmlElement& element, const std::vector<Util::AttributeSpec>& specs,
+           const std::string& name, Parse parse) {
+  const Util::AttributeSpec& spec = FindSpec(specs, name);
+  if (element.Has(name) || spec.IsRequired()) return element.Get<T>(name);
+  const std::optional<T> value = parse(*spec.defaultValue);
+  if (!value)
+    throw Util::Error("internal: default '" + *spec.defaultValue + "' of " + name +
+                      " is not a " + spec.type);
+  return *value;
+}
+
+} // namespace
+
+double ReadDouble(const Util::XmlElement& element, const std::vector<Util::AttributeSpec>& specs,
+                  const std::string& name) {
+  return ReadWith<double>(element, specs, name, StringConversion::ToDouble);
+}
+
+int ReadInt(const Util::XmlElement& element, const std::vector<Util::AttributeSpec>& specs,
+            const std::string& name) {
+  return ReadWith<int>(element, specs, name, StringConversion::ToInt);
+}
+
+bool ReadBool(const Util::XmlElement& element, const std::vector<Util::AttributeSpec>& specs,
+              const std::string& name) {
+  return ReadWith<bool>(element, specs, name, StringConversion::ToBool);
+}
+
+std::string ReadString(const Util::XmlElement& element,
+                       const std::vector<Util::AttributeSpec>& specs, const std::string& name) {
+  return ReadWith<std::string>(element, specs, name,
+                               [](const std::string& text) { return std::optional(text); });
+}
+
+void Require(bool ok, const Util::XmlElement& element, const std::string& attribute,
+             const std::string& message, const std::string& hint) {
+  if (!ok) throw Util::Error(message, element.Where(attribute), hint);
+}
+
+std::string Text(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.6g", value);
+  return buffer;
+}
+
+std::string IterationFile(const DEM::ComputeProblem& problem, const std::string& name,
+                          std::int64_t iteration) {
+  char number[24];
+  std::snprintf(number, sizeof number, "%08lld", static_cast<long long>(iteration));
+  return problem.OutputPath(name + "_" + number + ".gdd");
+}
+
+std::vector<std::uint32_t> ElementIndices(const DEM::DiscreteDomain& domain,
+                                          const std::string& id) {
+  return domain.GetElementSet(id).Items();
+}
+
+Eigen::Vector3d RotationVector(const Eigen::Quaterniond& quaternion) {
+  Eigen::Quaterniond q = quaternion.normalized();
+  if (q.w() < 0.) q.coeffs() = -q.coeffs(); // same rotation, angle in [0, pi]
+  const Eigen::Vector3d v = q.vec();
+  const double s = v.norm(); // sin(angle/2)
+  if (s < 1e-8) return 2. * v; // angle = 2 asin(s) = 2 s (1 + s^2/6 + ...): exact to 1e-17
+  return v * (2. * std::atan2(s, q.w()) / s);
+}
+
+DiscreteShape& DiscreteShapeOf(const DEM::ComputeProblem& problem) {
+  // One entry per problem. Every plugin using it resets it in Init (before any Run), so a later
+  // problem at the same address never sees a stale cylinder.
+  static std::map<const DEM::ComputeProblem*, DiscreteShape> shapes;
+  static std::mutex lock;
+  const std::lock_guard<std::mutex> guard(lock);
+  return shapes[&problem];
+}
+
+} // namespace Plugins

@@ -1,0 +1,63 @@
+#pragma once
+
+// Helpers shared by the standard plugins (internal to the plugins library, not installed).
+
+#include "GranOO/DEM/ComputeProblem.hpp"
+#include "GranOO/DEM/EquivalentCylinder.hpp"
+#include "GranOO/Util/AttributeSpec.hpp"
+#include "GranOO/Util/Error.hpp"
+#include "GranOO/Util/XmlElement.hpp"
+
+#include <Eigen/Geometry>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace Plugins {
+
+// The attribute name of specs, or a programming error.
+const Util::AttributeSpec& FindSpec(const std::vector<Util::AttributeSpec>& specs,
+                                    const std::string& name);
+
+// The value of a declared attribute: as written in the element, else the declaration's default
+// (so each default is written once, in the plugin's declaration). A required attribute that is
+// absent throws at the element.
+double ReadDouble(const Util::XmlElement& element, const std::vector<Util::AttributeSpec>& specs,
+                  const std::string& name);
+int ReadInt(const Util::XmlElement& element, const std::vector<Util::AttributeSpec>& specs,
+            const std::string& name);
+bool ReadBool(const Util::XmlElement& element, const std::vector<Util::AttributeSpec>& specs,
+              const std::string& name);
+std::string ReadString(const Util::XmlElement& element,
+                       const std::vector<Util::AttributeSpec>& specs, const std::string& name);
+
+// Throws Util::Error(message, element.Where(attribute), hint) unless ok.
+void Require(bool ok, const Util::XmlElement& element, const std::string& attribute,
+             const std::string& message, const std::string& hint);
+
+// A number for messages ("1.2e-06"), six significant digits.
+std::string Text(double value);
+
+// "OutDir/<name>_<iteration zero-padded to 8 digits>.gdd", so that the names sort.
+std::string IterationFile(const DEM::ComputeProblem& problem, const std::string& name,
+                          std::int64_t iteration);
+
+// The indices of an element set of the domain (Util::Error listing the known sets otherwise).
+std::vector<std::uint32_t> ElementIndices(const DEM::DiscreteDomain& domain, const std::string& id);
+
+// Rotation vector (axis * angle, angle in [0, pi]) of a unit quaternion: the inverse of
+// DEM::RotationMath::FromRotationVector.
+Eigen::Vector3d RotationVector(const Eigen::Quaterniond& q);
+
+// The equivalent cylinder last computed by UpdateDiscreteShape for a problem, shared with the
+// sensors. valid is false until UpdateDiscreteShape has run once in this problem; the plugins
+// that use it reset it in their Init.
+struct DiscreteShape {
+  bool valid = false;
+  std::int64_t iteration = -1;
+  DEM::EquivalentCylinder cylinder;
+};
+DiscreteShape& DiscreteShapeOf(const DEM::ComputeProblem& problem);
+
+} // namespace Plugins

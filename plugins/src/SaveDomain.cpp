@@ -1,0 +1,45 @@
+// SaveDomain (SaveDomain3D): writes the domain to OutDir/<Name>_<iteration>.gdd (SPEC §3.7),
+// the iteration zero-padded to 8 digits so that the files sort in time order. With
+// IterLoop="100" it saves every 100 iterations.
+
+#include "PlugInSupport.hpp"
+
+#include "GranOO/DEM/ComputeProblem.hpp"
+#include "GranOO/DEM/DomainFile.hpp"
+#include "GranOO/DEM/PlugIn.hpp"
+
+namespace Plugins {
+namespace {
+
+const std::vector<Util::AttributeSpec> attributeSpecs = {
+    {"Name", "string", "Domain", "", "file name prefix: OutDir/<Name>_<iteration>.gdd"},
+    {"Compress", "bool", "no", "", "gzip the file (DomainFile detects it when loading)"},
+};
+
+class SaveDomain final : public DEM::PlugIn {
+public:
+  void ReadXml(const Util::XmlElement& element) override {
+    name_ = ReadString(element, attributeSpecs, "Name");
+    Require(!name_.empty() && name_.find_first_of("/\\") == std::string::npos, element, "Name",
+            "the file name prefix must be a plain, non-empty name, not '" + name_ + "'",
+            "the files go to OutDir; write e.g. Name=\"Tension\"");
+    compression_ = ReadBool(element, attributeSpecs, "Compress") ? DEM::DomainFile::Compression::Gzip
+                                                                 : DEM::DomainFile::Compression::None;
+  }
+
+  void Run(DEM::ComputeProblem& problem) override {
+    const DEM::DiscreteDomain& domain = problem.Domain();
+    DEM::DomainFile::Save(domain, IterationFile(problem, name_, domain.iteration), compression_);
+  }
+
+private:
+  std::string name_;
+  DEM::DomainFile::Compression compression_ = DEM::DomainFile::Compression::None;
+};
+
+} // namespace
+
+GRANOO_REGISTER_PLUGIN(SaveDomain, "SaveDomain", ({"SaveDomain3D"}),
+                       "Writes the domain to OutDir/<Name>_<iteration>.gdd", (attributeSpecs))
+
+} // namespace Plugins

@@ -1,0 +1,17 @@
+#include "GranOO/Plugins/StandardPlugIns.hpp"
+
+namespace Plugins {
+
+std::vector<std::string> StandardPlugInNames() {
+  return {"ApplyBondLoad",          "ApplyBoundaryCondition",
+          "ApplyLoad",              "ApplyLocalDamping",
+          "CalculusInfo",           "Check",
+          "ComputeElasticProperties", "ComputeOptimalTimeStep",
+          "ConvertBondToBeam",      "ConvertBondToSpring",
+          "IntegrateAccelerationAngular", "IntegrateAccelerationLinear",
+          "ResetLoad",              "SaveDomain",
+          "SetDensity",             "UpdateDiscreteShape",
+          "WriteSensors"};
+}
+
+} // namespace Plugins

@@ -1,0 +1,69 @@
+// UpdateDiscreteShape (UpdateDiscreteShape3D): refreshes the equivalent cylinder of the sample
+// (SPEC §6.1, DEM::EquivalentCylinder) from the current positions for the sensors
+// (EquivalentLength, EquivalentRadius). The thesis lists the plugin without describing it
+// (GAP-8); this is our reading. Without the face sets it does nothing and warns once.
+
+#include "PlugInSupport.hpp"
+
+#include "GranOO/DEM/ComputeProblem.hpp"
+#include "GranOO/DEM/EquivalentCylinder.hpp"
+#include "GranOO/DEM/PlugIn.hpp"
+#include "GranOO/Util/Logger.hpp"
+
+namespace Plugins {
+namespace {
+
+const std::vector<Util::AttributeSpec> attributeSpecs = {
+    {"MinSet", "string", "xMin", "", "element set of the xMin end face"},
+    {"MaxSet", "string", "xMax", "", "element set of the xMax end face"},
+    {"RadiusSet", "string", "radius", "", "element set of the lateral surface"},
+};
+
+class UpdateDiscreteShape final : public DEM::PlugIn {
+public:
+  void ReadXml(const Util::XmlElement& element) override {
+    minSet_ = ReadString(element, attributeSpecs, "MinSet");
+    maxSet_ = ReadString(element, attributeSpecs, "MaxSet");
+    radiusSet_ = ReadString(element, attributeSpecs, "RadiusSet");
+  }
+
+  void Init(DEM::ComputeProblem& problem) override {
+    DiscreteShapeOf(problem) = DiscreteShape{};
+    const DEM::DiscreteDomain& domain = problem.Domain();
+    usable_ = true;
+    for (const std::string* id : {&minSet_, &maxSet_, &radiusSet_})
+      if (!domain.HasElementSet(*id) || domain.GetElementSet(*id).Empty()) {
+        Util::Log(Util::Logger::Level::Warning)
+            << "UpdateDiscreteShape: the sample has no non-empty element set '" << *id
+            << "', the equivalent cylinder is not computed";
+        usable_ = false;
+        return;
+      }
+    minElements_ = domain.GetElementSet(minSet_);
+    maxElements_ = domain.GetElementSet(maxSet_);
+    radiusElements_ = domain.GetElementSet(radiusSet_);
+  }
+
+  void Run(DEM::ComputeProblem& problem) override {
+    if (!usable_) return;
+    const DEM::DiscreteDomain& domain = problem.Domain();
+    DiscreteShape& shape = DiscreteShapeOf(problem);
+    shape.cylinder =
+        DEM::EquivalentCylinder::Compute(domain, minElements_, maxElements_, radiusElements_, false);
+    shape.iteration = domain.iteration;
+    shape.valid = true;
+  }
+
+private:
+  std::string minSet_, maxSet_, radiusSet_;
+  DEM::ElementSet minElements_, maxElements_, radiusElements_;
+  bool usable_ = false;
+};
+
+} // namespace
+
+GRANOO_REGISTER_PLUGIN(UpdateDiscreteShape, "UpdateDiscreteShape", ({"UpdateDiscreteShape3D"}),
+                       "Refreshes the equivalent cylinder of the sample for the sensors (our "
+                       "reading of the undocumented thesis plugin, GAP-8)", (attributeSpecs))
+
+} // namespace Plugins

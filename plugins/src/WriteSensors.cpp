@@ -1,0 +1,325 @@
+// WriteSensors (WriteSensors3D): the numerical sensors of SPEC §3.8, one row per run in the
+// tab-separated file OutDir/Sensors.txt. Child elements choose the columns:
+//
+//   <PlugIn Id="WriteSensors" IterLoop="100">
+//     <Sensor Type="MeanDisplacement" Set="xMax"/>          xMax_DisplacementX[m] ... Z
+//     <Sensor Type="TotalForce" Set="xMin" Id="Support"/>   Support_ForceX[N] ... Z
+//     <Sensor Type="Energy"/>                               Energy_Kinetic[J] ...
+//   </PlugIn>
+//
+// Types: MeanDisplacement (mean x - x0 of the set, m), MeanRotation (rotation vector of the
+// mean orientation change q q0^-1 of the set, rad), TotalForce (sum of the forces, N),
+// TotalTorque (sum of the torques plus the moments of the forces about the set's current
+// centroid, N.m), Energy (kinetic, strain tension/bending/torsion/spring and external work, J;
+// the strain terms need ApplyBondLoad ComputeDeformationEnergy="yes"), BrokenBonds (count in a
+// bond set, default Global), EquivalentLength and EquivalentRadius (m, the cylinder of the last
+// UpdateDiscreteShape, else computed from the sets xMin/xMax/radius when the sample has them,
+// else NaN). Id names the columns (default: the Set, or the Type). The first two columns are
+// always Iteration[-] and Time[s].
+//
+// Placement: right after the force plugins (ApplyBondLoad, ApplyLoad) and before
+// ApplyLocalDamping and the integrators. Then the positions (x_n), the forces (f_n, what the
+// elements received; the reaction of a support is its opposite), the strain energies and the
+// Time column all refer to step n; the kinetic energy is that of the last integration (n-1).
+//
+// Numbers are written with %.17g, which reads back as the same double: displacements are tiny
+// differences of positions (dL/L ~ 1e-4 and below) and post-processing divides them, so no
+// digit is dropped. Each row is flushed; after the first row, writing one allocates nothing.
+
+#include "PlugInSupport.hpp"
+
+#include "GranOO/DEM/ComputeProblem.hpp"
+#include "GranOO/DEM/EquivalentCylinder.hpp"
+#include "GranOO/DEM/PlugIn.hpp"
+#include "GranOO/Util/StringDistance.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+#include <memory>
+#include <set>
+
+namespace Plugins {
+namespace {
+
+const std::vector<Util::AttributeSpec> attributeSpecs = {
+    {"File", "string", "Sensors.txt", "", "output file name, in OutDir"},
+};
+
+enum class Kind {
+  MeanDisplacement,
+  MeanRotation,
+  TotalForce,
+  TotalTorque,
+  Energy,
+  BrokenBonds,
+  EquivalentLength,
+  EquivalentRadius
+};
+
+enum class SetUse { Elements, Bonds, None };
+
+struct KindInfo {
+  const char* name;
+  Kind kind;
+  SetUse set;
+  std::vector<std::pair<const char*, const char*>> columns; // quantity, unit
+};
+
+const std::vector<KindInfo>& Kinds() {
+  static const std::vector<KindInfo> kinds = {
+      {"MeanDisplacement", Kind::MeanDisplacement, SetUse::Elements,
+       {{"DisplacementX", "m"}, {"DisplacementY", "m"}, {"DisplacementZ", "m"}}},
+      {"MeanRotation", Kind::MeanRotation, SetUse::Elements,
+       {{"RotationX", "rad"}, {"RotationY", "rad"}, {"RotationZ", "rad"}}},
+      {"TotalForce", Kind::TotalForce, SetUse::Elements,
+       {{"ForceX", "N"}, {"ForceY", "N"}, {"ForceZ", "N"}}},
+      {"TotalTorque", Kind::TotalTorque, SetUse::Elements,
+       {{"TorqueX", "N.m"}, {"TorqueY", "N.m"}, {"TorqueZ", "N.m"}}},
+      {"Energy", Kind::Energy, SetUse::None,
+       {{"Kinetic", "J"},
+        {"Tension", "J"},
+        {"Bending", "J"},
+        {"Torsion", "J"},
+        {"Spring", "J"},
+        {"ExternalWork", "J"}}},
+      {"BrokenBonds", Kind::BrokenBonds, SetUse::Bonds, {{"BrokenBonds", "-"}}},
+      {"EquivalentLength", Kind::EquivalentLength, SetUse::None, {{"EquivalentLength", "m"}}},
+      {"EquivalentRadius", Kind::EquivalentRadius, SetUse::None, {{"EquivalentRadius", "m"}}},
+  };
+  return kinds;
+}
+
+struct Sensor {
+  const KindInfo* info = nullptr;
+  std::string id, setId;
+  Util::SourceLocation where;
+  std::vector<std::uint32_t> items; // element or bond indices; empty with allBonds
+  bool allBonds = false;
+};
+
+class WriteSensors final : public DEM::PlugIn {
+public:
+  void ReadXml(const Util::XmlElement& element) override {
+    fileName_ = ReadString(element, attributeSpecs, "File");
+    Require(!fileName_.empty(), element, "File", "the sensor file name is empty",
+            "write e.g. File=\"Sensors.txt\"");
+    element.CheckChildren({"Sensor"});
+    std::vector<std::string> kindNames;
+    for (const KindInfo& k : Kinds()) kindNames.push_back(k.name);
+    std::set<std::string> columnNames{"Iteration[-]", "Time[s]"};
+    header_ = "Iteration[-]\tTime[s]";
+    for (const Util::XmlElement& child : element.Children("Sensor")) {
+      child.CheckAttributes({"Type", "Set", "Id"});
+      Sensor sensor;
+      const std::string type = child.Get<std::string>("Type");
+      for (const KindInfo& k : Kinds())
+        if (type == k.name) sensor.info = &k;
+      if (!sensor.info) {
+        const std::string guess = Util::StringDistance::DidYouMean(
+            Util::StringDistance::ClosestNames(type, kindNames));
+        throw Util::Error("unknown sensor type '" + type + "'", child.Where("Type"),
+                          (guess.empty() ? std::string() : guess + " ") +
+                              "the types are " + Util::StringDistance::QuotedList(kindNames));
+      }
+      const SetUse use = sensor.info->set;
+      if (use == SetUse::Elements && !child.Has("Set"))
+        throw Util::Error("a " + type + " sensor needs the element set it measures",
+                          child.Where("Set"), "add Set=\"xMax\" (an element set of the sample)");
+      if (use == SetUse::None && child.Has("Set"))
+        throw Util::Error("a " + type + " sensor measures the whole sample and takes no Set",
+                          child.Where("Set"), "remove Set");
+      sensor.setId = child.Get<std::string>("Set", std::string(DEM::DiscreteDomain::GlobalSetId));
+      sensor.id = child.Get<std::string>("Id", child.Has("Set") ? sensor.setId : type);
+      Require(!sensor.id.empty(), child, "Id", "the sensor Id is empty",
+              "Id prefixes the column names");
+      sensor.where = child.Where();
+      for (const auto& [quantity, unit] : sensor.info->columns) {
+        const std::string column = sensor.id + "_" + quantity + "[" + unit + "]";
+        if (!columnNames.insert(column).second)
+          throw Util::Error("a second column '" + column + "'", child.Where(),
+                            "give this sensor another Id");
+        header_ += "\t" + column;
+      }
+      sensors_.push_back(std::move(sensor));
+    }
+    if (sensors_.empty())
+      throw Util::Error("WriteSensors has no <Sensor>", element.Where(),
+                        "add e.g. <Sensor Type=\"MeanDisplacement\" Set=\"xMax\"/> inside it");
+  }
+
+  void Init(DEM::ComputeProblem& problem) override {
+    const DEM::DiscreteDomain& domain = problem.Domain();
+    bool shaped = false;
+    for (Sensor& sensor : sensors_) {
+      try {
+        if (sensor.info->set == SetUse::Elements) {
+          sensor.items = domain.GetElementSet(sensor.setId).Items();
+          if (sensor.items.empty())
+            throw Util::Error("the element set '" + sensor.setId + "' is empty", {},
+                              "a sensor needs at least one element");
+        } else if (sensor.info->set == SetUse::Bonds) {
+          sensor.allBonds = sensor.setId == DEM::DiscreteDomain::GlobalSetId;
+          if (!sensor.allBonds) sensor.items = domain.GetBondSet(sensor.setId).Items();
+        }
+      } catch (const Util::Error& error) {
+        throw Util::Error(error.Message(), sensor.where, error.Hint());
+      }
+      shaped = shaped || sensor.info->kind == Kind::EquivalentLength ||
+               sensor.info->kind == Kind::EquivalentRadius;
+    }
+    if (shaped) {
+      DiscreteShapeOf(problem) = DiscreteShape{};
+      fallbackShape_ = true;
+      for (const char* id : {"xMin", "xMax", "radius"})
+        fallbackShape_ = fallbackShape_ && domain.HasElementSet(id) &&
+                         !domain.GetElementSet(id).Empty();
+      if (fallbackShape_) {
+        xMin_ = domain.GetElementSet("xMin");
+        xMax_ = domain.GetElementSet("xMax");
+        radius_ = domain.GetElementSet("radius");
+      }
+    }
+
+    const std::string path = problem.OutputPath(fileName_);
+    file_.reset(std::fopen(path.c_str(), "w"));
+    if (!file_)
+      throw Util::Error("cannot write the sensor file '" + path + "': " + std::strerror(errno), {},
+                        "check OutDir and its permissions");
+    std::fprintf(file_.get(), "%s\n", header_.c_str());
+    std::fflush(file_.get());
+    row_.reserve(32 * (2 + header_.size() / 8));
+  }
+
+  void Run(DEM::ComputeProblem& problem) override {
+    DEM::DiscreteDomain& domain = problem.Domain();
+    row_.clear();
+    Append(static_cast<double>(domain.iteration), true);
+    Append(domain.time);
+    for (const Sensor& sensor : sensors_) Measure(problem, domain, sensor);
+    row_ += '\n';
+    std::fwrite(row_.data(), 1, row_.size(), file_.get());
+    std::fflush(file_.get());
+  }
+
+private:
+  void Append(double value, bool first = false) {
+    char text[32];
+    const int n = std::snprintf(text, sizeof text, "%.17g", value);
+    if (!first) row_ += '\t';
+    row_.append(text, static_cast<std::size_t>(n));
+  }
+  void Append(const Eigen::Vector3d& v) {
+    Append(v.x());
+    Append(v.y());
+    Append(v.z());
+  }
+
+  void Measure(const DEM::ComputeProblem& problem, DEM::DiscreteDomain& domain,
+               const Sensor& sensor) {
+    const DEM::ElementArrays& e = domain.Elements();
+    const double count = static_cast<double>(sensor.items.size());
+    switch (sensor.info->kind) {
+    case Kind::MeanDisplacement: {
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      for (std::uint32_t i : sensor.items) sum += e.position.Get(i) - e.initialPosition.Get(i);
+      Append(sum / count);
+      return;
+    }
+    case Kind::MeanRotation: {
+      // Mean of the unit quaternions q q0^-1 taken in one hemisphere, renormalised: exact for
+      // a rigid rotation of the set, and the usual chordal mean otherwise.
+      Eigen::Vector4d sum = Eigen::Vector4d::Zero();
+      Eigen::Vector4d first = Eigen::Vector4d::Zero();
+      for (std::uint32_t i : sensor.items) {
+        Eigen::Vector4d c =
+            (e.orientation.Get(i) * e.initialOrientation.Get(i).conjugate()).coeffs();
+        if (i == sensor.items.front()) first = c;
+        if (c.dot(first) < 0.) c = -c;
+        sum += c;
+      }
+      Append(RotationVector(Eigen::Quaterniond(sum(3), sum(0), sum(1), sum(2))));
+      return;
+    }
+    case Kind::TotalForce: {
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      for (std::uint32_t i : sensor.items) sum += e.force.Get(i);
+      Append(sum);
+      return;
+    }
+    case Kind::TotalTorque: {
+      Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+      for (std::uint32_t i : sensor.items) centroid += e.position.Get(i);
+      centroid /= count;
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      for (std::uint32_t i : sensor.items)
+        sum += e.torque.Get(i) + (e.position.Get(i) - centroid).cross(e.force.Get(i));
+      Append(sum);
+      return;
+    }
+    case Kind::Energy: {
+      const DEM::EnergyAccount& a = domain.energy;
+      for (double value : {a.Kinetic(), a.tension, a.bending, a.torsion, a.spring, a.externalWork})
+        Append(value);
+      return;
+    }
+    case Kind::BrokenBonds: {
+      std::size_t broken = 0;
+      if (sensor.allBonds) {
+        broken = domain.BrokenBondCount();
+      } else {
+        const std::vector<std::uint8_t>& flags = domain.Bonds().broken;
+        for (std::uint32_t b : sensor.items) broken += flags[b];
+      }
+      Append(static_cast<double>(broken));
+      return;
+    }
+    case Kind::EquivalentLength:
+    case Kind::EquivalentRadius: {
+      const DEM::EquivalentCylinder* cylinder = Cylinder(problem, domain);
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      Append(!cylinder ? nan
+                       : sensor.info->kind == Kind::EquivalentLength ? cylinder->length
+                                                                     : cylinder->radius);
+      return;
+    }
+    }
+  }
+
+  // The cylinder of the last UpdateDiscreteShape, else one computed now from the default face
+  // sets (at most once per row), else nothing.
+  const DEM::EquivalentCylinder* Cylinder(const DEM::ComputeProblem& problem,
+                                          const DEM::DiscreteDomain& domain) {
+    const DiscreteShape& shape = DiscreteShapeOf(problem);
+    if (shape.valid) return &shape.cylinder;
+    if (!fallbackShape_) return nullptr;
+    if (fallbackIteration_ != domain.iteration) {
+      fallback_ = DEM::EquivalentCylinder::Compute(domain, xMin_, xMax_, radius_, false);
+      fallbackIteration_ = domain.iteration;
+    }
+    return &fallback_;
+  }
+
+  struct FileCloser {
+    void operator()(std::FILE* file) const { std::fclose(file); }
+  };
+
+  std::string fileName_, header_, row_;
+  std::vector<Sensor> sensors_;
+  std::unique_ptr<std::FILE, FileCloser> file_;
+  bool fallbackShape_ = false;
+  DEM::ElementSet xMin_, xMax_, radius_;
+  DEM::EquivalentCylinder fallback_;
+  std::int64_t fallbackIteration_ = -1;
+};
+
+} // namespace
+
+GRANOO_REGISTER_PLUGIN(WriteSensors, "WriteSensors", ({"WriteSensors3D"}),
+                       "Writes the <Sensor> columns (displacements, rotations, forces, torques, "
+                       "energies, broken bonds, equivalent cylinder) to OutDir/Sensors.txt",
+                       (attributeSpecs))
+
+} // namespace Plugins

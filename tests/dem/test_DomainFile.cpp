@@ -1,0 +1,779 @@
+// .gdd persistence (SPEC §3.7): round trips, byte identity, version 1 compatibility, errors on
+// missing, foreign, newer, truncated and corrupted files, and atomic writes.
+#include "GranOO/DEM/DomainFile.hpp"
+
+#include "GranOO/Util/Error.hpp"
+
+#include <gtest/gtest.h>
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iterator>
+#include <limits>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+using DEM::BondKind;
+using DEM::DiscreteDomain;
+using DEM::DomainFile;
+using DEM::ElementShape;
+using Compression = DEM::DomainFile::Compression;
+
+namespace {
+
+const std::string SampleV1 = std::string(GRANOO_TEST_DATA_DIR) + "/chain_v1.gdd";
+
+std::string ReadBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void WriteBytes(const std::string& path, const std::string& bytes) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  ASSERT_TRUE(out.good()) << path;
+}
+
+std::uint64_t Bits(double v) {
+  std::uint64_t b;
+  std::memcpy(&b, &v, sizeof b);
+  return b;
+}
+
+// Bitwise equality (NaN payloads and signed zeros included), reporting the first difference.
+void ExpectSameBits(const std::vector<double>& a, const std::vector<double>& b,
+                    const std::string& name) {
+  ASSERT_EQ(a.size(), b.size()) << name;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    ASSERT_EQ(Bits(a[i]), Bits(b[i])) << name << "[" << i << "]: " << a[i] << " vs " << b[i];
+}
+
+void ExpectSameBits(const DEM::Vec3Array& a, const DEM::Vec3Array& b, const std::string& name) {
+  ExpectSameBits(a.x, b.x, name + ".x");
+  ExpectSameBits(a.y, b.y, name + ".y");
+  ExpectSameBits(a.z, b.z, name + ".z");
+}
+
+void ExpectSameBits(const DEM::QuaternionArray& a, const DEM::QuaternionArray& b,
+                    const std::string& name) {
+  ExpectSameBits(a.w, b.w, name + ".w");
+  ExpectSameBits(a.x, b.x, name + ".x");
+  ExpectSameBits(a.y, b.y, name + ".y");
+  ExpectSameBits(a.z, b.z, name + ".z");
+}
+
+// Every stored field, including those DiscreteDomain::operator== leaves out (loads, last bond
+// response, energy account).
+void ExpectIdentical(const DiscreteDomain& a, const DiscreteDomain& b) {
+  const auto &ea = a.Elements(), &eb = b.Elements();
+  ExpectSameBits(ea.position, eb.position, "position");
+  ExpectSameBits(ea.orientation, eb.orientation, "orientation");
+  ExpectSameBits(ea.velocity, eb.velocity, "velocity");
+  ExpectSameBits(ea.angularVelocity, eb.angularVelocity, "angularVelocity");
+  ExpectSameBits(ea.acceleration, eb.acceleration, "acceleration");
+  ExpectSameBits(ea.angularAcceleration, eb.angularAcceleration, "angularAcceleration");
+  ExpectSameBits(ea.force, eb.force, "force");
+  ExpectSameBits(ea.torque, eb.torque, "torque");
+  ExpectSameBits(ea.initialPosition, eb.initialPosition, "initialPosition");
+  ExpectSameBits(ea.initialOrientation, eb.initialOrientation, "initialOrientation");
+  ExpectSameBits(ea.radius, eb.radius, "radius");
+  ExpectSameBits(ea.density, eb.density, "density");
+  ExpectSameBits(ea.mass, eb.mass, "mass");
+  ExpectSameBits(ea.inertia, eb.inertia, "inertia");
+  EXPECT_EQ(ea.material, eb.material);
+  EXPECT_EQ(ea.shape, eb.shape);
+
+  const auto &ba = a.Bonds(), &bb = b.Bonds();
+  EXPECT_EQ(ba.first, bb.first);
+  EXPECT_EQ(ba.second, bb.second);
+  EXPECT_EQ(ba.kind, bb.kind);
+  ExpectSameBits(ba.axis1, bb.axis1, "axis1");
+  ExpectSameBits(ba.axis2, bb.axis2, "axis2");
+  ExpectSameBits(ba.reference1, bb.reference1, "reference1");
+  ExpectSameBits(ba.reference2, bb.reference2, "reference2");
+  ExpectSameBits(ba.restLength, bb.restLength, "restLength");
+  ExpectSameBits(ba.youngModulus, bb.youngModulus, "youngModulus");
+  ExpectSameBits(ba.poissonRatio, bb.poissonRatio, "poissonRatio");
+  ExpectSameBits(ba.beamRadius, bb.beamRadius, "beamRadius");
+  ExpectSameBits(ba.failureStress, bb.failureStress, "failureStress");
+  ExpectSameBits(ba.axial, bb.axial, "axial");
+  ExpectSameBits(ba.bending, bb.bending, "bending");
+  ExpectSameBits(ba.shear, bb.shear, "shear");
+  ExpectSameBits(ba.torsion, bb.torsion, "torsion");
+  ExpectSameBits(ba.force1, bb.force1, "force1");
+  ExpectSameBits(ba.torque1, bb.torque1, "torque1");
+  ExpectSameBits(ba.torque2, bb.torque2, "torque2");
+  ExpectSameBits(ba.axialForce, bb.axialForce, "axialForce");
+  ExpectSameBits(ba.stressRatio, bb.stressRatio, "stressRatio");
+  EXPECT_EQ(ba.broken, bb.broken);
+  EXPECT_EQ(ba.brokenIteration, bb.brokenIteration);
+  ExpectSameBits(ba.brokenTime, bb.brokenTime, "brokenTime");
+  ExpectSameBits(ba.brokenPosition, bb.brokenPosition, "brokenPosition");
+
+  EXPECT_TRUE(a.ElementSets() == b.ElementSets());
+  EXPECT_TRUE(a.BondSets() == b.BondSets());
+  EXPECT_EQ(Bits(a.time), Bits(b.time));
+  EXPECT_EQ(a.iteration, b.iteration);
+  EXPECT_EQ(Bits(a.timeStep), Bits(b.timeStep));
+  const auto &na = a.energy, &nb = b.energy;
+  EXPECT_EQ(Bits(na.kineticLinear), Bits(nb.kineticLinear));
+  EXPECT_EQ(Bits(na.kineticAngular), Bits(nb.kineticAngular));
+  EXPECT_EQ(Bits(na.tension), Bits(nb.tension));
+  EXPECT_EQ(Bits(na.bending), Bits(nb.bending));
+  EXPECT_EQ(Bits(na.torsion), Bits(nb.torsion));
+  EXPECT_EQ(Bits(na.spring), Bits(nb.spring));
+  EXPECT_EQ(Bits(na.externalWork), Bits(nb.externalWork));
+}
+
+// Random doubles over many binades, with full mantissas.
+class Noise {
+public:
+  explicit Noise(std::uint64_t seed) : rng_(seed) {}
+  double operator()() {
+    std::uniform_real_distribution<double> mantissa(-1., 1.);
+    std::uniform_int_distribution<int> exponent(-60, 60);
+    return std::ldexp(mantissa(rng_), exponent(rng_));
+  }
+  void Fill(std::vector<double>& v) {
+    for (auto& x : v) x = (*this)();
+  }
+  void Fill(DEM::Vec3Array& a) {
+    Fill(a.x);
+    Fill(a.y);
+    Fill(a.z);
+  }
+
+private:
+  std::mt19937_64 rng_;
+};
+
+// A domain with every array filled with distinct, non-round values, both shapes, every bond
+// kind, a broken bond, element and bond sets (one empty, names with spaces and UTF-8).
+DiscreteDomain MakeRich() {
+  DiscreteDomain d;
+  Noise noise(20260101);
+  for (int i = 0; i < 6; ++i)
+    d.AddSphere({1e-3 * i + 1e-5 * noise(), 1e-5 * noise(), 1e-5 * noise()},
+                4e-4 + 1e-6 * std::abs(noise()), 2200. + std::abs(noise()),
+                Eigen::Quaterniond(1., 0.1 * i, -0.2, 0.05 * i));
+  auto& e = d.Elements();
+  for (auto* a : {&e.velocity, &e.angularVelocity, &e.acceleration, &e.angularAcceleration,
+                  &e.force, &e.torque})
+    noise.Fill(*a);
+  for (std::size_t i = 0; i < e.Size(); ++i) e.material[i] = static_cast<std::uint16_t>(1000 * i + 7);
+  e.shape[3] = ElementShape::Plane;
+
+  for (std::uint32_t i = 0; i < 5; ++i) d.AddBond(i, i + 1);
+  d.AddBond(0, 5);
+  d.MakeBeam(0, 72.5e9, 0.17, 0.6, 1.0e8);
+  d.MakeBeam(2, 70e9, 0.2, 0.55, 2.0e8);
+  d.MakeSpring(1, 1.5e6);
+  auto& b = d.Bonds();
+  for (auto* a : {&b.force1, &b.torque1, &b.torque2}) noise.Fill(*a);
+  noise.Fill(b.axialForce);
+  noise.Fill(b.stressRatio);
+  d.time = 1.234567890123e-5;
+  d.iteration = 123456789012LL;
+  d.timeStep = 3.3e-9;
+  d.Break(4);
+  auto& en = d.energy;
+  for (double* v : {&en.kineticLinear, &en.kineticAngular, &en.tension, &en.bending, &en.torsion,
+                    &en.spring, &en.externalWork})
+    *v = noise();
+
+  for (std::uint32_t i : {0u, 1u}) d.CreateElementSet("xMin").Add(i);
+  d.CreateElementSet("xMax").Add(5);
+  for (std::uint32_t i : {2u, 3u, 4u}) d.CreateElementSet("lateral surface").Add(i);
+  d.CreateElementSet("silice \xc3\xa9prouvette");
+  d.CreateBondSet("beams").Add(0);
+  d.GetBond(2); // (handle access must not disturb anything)
+  d.CreateBondSet("beams2").Add(2);
+  d.CreateBondSet("broken").Add(4);
+  return d;
+}
+
+// The committed version 1 sample tests/dem/data/chain_v1.gdd was written, before version 2
+// existed, from exactly this domain: four spheres in a row along x, a beam, a spring and a
+// broken plain bond, two element sets.
+DiscreteDomain MakeChain() {
+  DiscreteDomain d;
+  for (int i = 0; i < 4; ++i) d.AddSphere({1e-3 * i, 0., 0.}, 0.5e-3, 2200.);
+  d.Elements().velocity.Set(3, {0.25, -0.5, 0.});
+  d.Elements().angularVelocity.Set(1, {0., 0., 2.});
+  d.AddBond(0, 1);
+  d.AddBond(1, 2);
+  d.AddBond(2, 3);
+  d.MakeBeam(0, 72.5e9, 0.17, 0.6, 1.0e8);
+  d.MakeSpring(1, 1.5e6);
+  d.time = 4.2e-6;
+  d.iteration = 42;
+  d.timeStep = 1e-7;
+  d.Break(2);
+  d.CreateElementSet("xMin").Add(0);
+  d.CreateElementSet("xMax").Add(3);
+  return d;
+}
+
+// Twelve spheres; one bond 7-11 and a set {11}: their integers are unique tokens in the text,
+// so tests can corrupt them by editing it.
+DiscreteDomain MakeTwelve() {
+  DiscreteDomain d;
+  for (int i = 0; i < 12; ++i) d.AddSphere({1e-3 * i, 0., 0.}, 0.5e-3, 2200.);
+  d.Elements().material.assign(12, 3);
+  d.AddBond(7, 11);
+  d.CreateElementSet("xMax").Add(11);
+  return d;
+}
+
+class DomainFileTest : public ::testing::Test {
+protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() /
+           ("granoo_gdd_" + std::to_string(::getpid()) + "_" + info->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    std::error_code ec;
+    fs::permissions(dir_, fs::perms::owner_all, fs::perm_options::add, ec);
+    for (const auto& entry : fs::recursive_directory_iterator(dir_, ec))
+      fs::permissions(entry.path(), fs::perms::owner_all, fs::perm_options::add, ec);
+    fs::remove_all(dir_, ec);
+  }
+  std::string Path(const std::string& name) const { return (dir_ / name).string(); }
+
+  // Load must throw a Util::Error naming `path` whose message contains `needle`.
+  void ExpectLoadError(const std::string& path, const std::string& needle) {
+    try {
+      (void)DomainFile::Load(path);
+      ADD_FAILURE() << "loading " << path << " did not throw (expected '" << needle << "')";
+    } catch (const Util::Error& e) {
+      EXPECT_EQ(e.Where().file, path);
+      EXPECT_NE(e.Message().find(needle), std::string::npos)
+          << "message: " << e.what() << "\nexpected to contain: " << needle;
+      EXPECT_FALSE(e.Hint().empty()) << e.what();
+    }
+  }
+
+  // Saves `d`, applies `edit` to the plain text, writes it back; returns the path.
+  std::string SaveEdited(const DiscreteDomain& d, const std::string& from, const std::string& to) {
+    const std::string path = Path("edited.gdd");
+    DomainFile::Save(d, path);
+    std::string text = ReadBytes(path);
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << "'" << from << "' not in the file";
+    EXPECT_EQ(text.find(from, at + 1), std::string::npos) << "'" << from << "' is not unique";
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+    WriteBytes(path, text);
+    return path;
+  }
+
+  std::vector<std::string> Entries() const {
+    std::vector<std::string> names;
+    for (const auto& entry : fs::directory_iterator(dir_)) names.push_back(entry.path().filename());
+    std::sort(names.begin(), names.end());
+    return names;
+  }
+
+  fs::path dir_;
+};
+
+// ------------------------------------------------------------------------------ round trips
+
+TEST_F(DomainFileTest, RoundTripRestoresEveryField) {
+  const DiscreteDomain d = MakeRich();
+  for (auto compression : {Compression::None, Compression::Gzip}) {
+    const std::string path = Path("rich.gdd");
+    DomainFile::Save(d, path, compression);
+    const DiscreteDomain loaded = DomainFile::Load(path);
+    EXPECT_TRUE(loaded == d); // Load(Save(d)) == d
+    ExpectIdentical(loaded, d);
+    EXPECT_EQ(loaded.GetElementSet("lateral surface").Items(),
+              (std::vector<std::uint32_t>{2, 3, 4}));
+    EXPECT_TRUE(loaded.GetElementSet("silice \xc3\xa9prouvette").Empty());
+    EXPECT_EQ(loaded.GetBondSet("broken").Items(), (std::vector<std::uint32_t>{4}));
+  }
+}
+
+TEST_F(DomainFileTest, EmptyDomainRoundTrips) {
+  const DiscreteDomain d;
+  DomainFile::Save(d, Path("empty.gdd"));
+  const DiscreteDomain loaded = DomainFile::Load(Path("empty.gdd"));
+  EXPECT_TRUE(loaded == d);
+  EXPECT_EQ(loaded.ElementCount(), 0u);
+  EXPECT_EQ(loaded.BondCount(), 0u);
+}
+
+TEST_F(DomainFileTest, LoadedDomainIsUsable) {
+  DiscreteDomain loaded = [&] {
+    DomainFile::Save(MakeRich(), Path("rich.gdd"));
+    return DomainFile::Load(Path("rich.gdd"));
+  }();
+  // The adjacency is rebuilt from the loaded bonds, and new objects append normally.
+  const auto& adjacency = loaded.GetAdjacency();
+  EXPECT_EQ(adjacency.start.size(), loaded.ElementCount() + 1);
+  EXPECT_EQ(adjacency.bond.size(), 2 * loaded.BondCount());
+  EXPECT_EQ(loaded.AddBond(1, 4), 6u);
+  EXPECT_EQ(loaded.Bonds().Size(), 7u);
+}
+
+// Doubles must come back bit for bit, including the values a text archive cannot parse.
+TEST_F(DomainFileTest, DoublesRoundTripBitExact) {
+  using L = std::numeric_limits<double>;
+  double nanPayload;
+  const std::uint64_t payloadBits = 0x7ff8000000012345ULL;
+  std::memcpy(&nanPayload, &payloadBits, sizeof nanPayload);
+  const std::vector<double> specials = {
+      0.,          -0.,         1. / 3.,        M_PI,           0.1,          L::epsilon(),
+      L::min(),    L::max(),    L::lowest(),    L::denorm_min(), 1e-310,      -4.9e-320,
+      std::nextafter(1., 2.), std::nextafter(1., 0.), 123456789.123456789, 2.2250738585072009e-308,
+      L::infinity(), -L::infinity(), L::quiet_NaN(), nanPayload, -L::quiet_NaN()};
+  DiscreteDomain d;
+  for (std::size_t i = 0; i < specials.size(); ++i)
+    d.AddSphere({double(i), 0., 0.}, 1., 1.);
+  d.Elements().velocity.x = specials;
+  d.Elements().force.z = specials;
+  std::vector<double> reversed(specials.rbegin(), specials.rend());
+  d.Elements().mass = reversed;
+  d.AddBond(0, 1);
+  d.Bonds().failureStress[0] = L::infinity(); // an unbreakable bond
+  d.Bonds().stressRatio[0] = L::quiet_NaN();
+  d.time = L::denorm_min();
+  d.timeStep = L::max();
+  d.energy.externalWork = -L::infinity();
+  d.energy.tension = nanPayload;
+  for (auto compression : {Compression::None, Compression::Gzip}) {
+    DomainFile::Save(d, Path("special.gdd"), compression);
+    ExpectIdentical(DomainFile::Load(Path("special.gdd")), d);
+  }
+}
+
+// Many random doubles over the whole finite range, exact to the bit.
+TEST_F(DomainFileTest, RandomDoublesRoundTripBitExact) {
+  DiscreteDomain d;
+  for (int i = 0; i < 200; ++i) d.AddSphere({double(i), 0., 0.}, 1., 1.);
+  std::mt19937_64 rng(7);
+  auto& v = d.Elements().angularAcceleration;
+  for (auto* c : {&v.x, &v.y, &v.z})
+    for (auto& x : *c) {
+      std::uint64_t bits = rng();
+      std::memcpy(&x, &bits, sizeof x); // any pattern: normals, subnormals, inf, NaN
+    }
+  DomainFile::Save(d, Path("random.gdd"));
+  ExpectIdentical(DomainFile::Load(Path("random.gdd")), d);
+}
+
+// ---------------------------------------------------------------- bytes: identity, format
+
+TEST_F(DomainFileTest, SaveLoadSaveIsByteIdentical) {
+  for (auto compression : {Compression::None, Compression::Gzip}) {
+    DomainFile::Save(MakeRich(), Path("a.gdd"), compression);
+    DomainFile::Save(DomainFile::Load(Path("a.gdd")), Path("b.gdd"), compression);
+    const std::string a = ReadBytes(Path("a.gdd")), b = ReadBytes(Path("b.gdd"));
+    EXPECT_FALSE(a.empty());
+    EXPECT_EQ(a, b) << (compression == Compression::Gzip ? "gzip" : "plain");
+  }
+}
+
+TEST_F(DomainFileTest, SameDomainGivesSameBytes) {
+  for (auto compression : {Compression::None, Compression::Gzip}) {
+    DomainFile::Save(MakeRich(), Path("a.gdd"), compression);
+    const DiscreteDomain copy = MakeRich();
+    DomainFile::Save(copy, Path("b.gdd"), compression);
+    DomainFile::Save(copy, Path("b.gdd"), compression); // overwriting gives the same again
+    EXPECT_EQ(ReadBytes(Path("a.gdd")), ReadBytes(Path("b.gdd")));
+  }
+}
+
+TEST_F(DomainFileTest, PlainFileStartsWithMagicLineThenBoostTextArchive) {
+  DomainFile::Save(MakeRich(), Path("a.gdd"));
+  const std::string text = ReadBytes(Path("a.gdd"));
+  const auto firstLine = text.substr(0, text.find('\n'));
+  EXPECT_EQ(firstLine, "GranOO-gdd " + std::to_string(DomainFile::CurrentVersion));
+  EXPECT_EQ(text.compare(firstLine.size() + 1, 26, "22 serialization::archive "), 0)
+      << text.substr(0, 80);
+  EXPECT_NE(text.find(" 2 SI "), std::string::npos); // units
+  EXPECT_EQ(text.back(), '\n');
+}
+
+// The gzip header has no file name, no comment, no extra field and MTIME 0, so the bytes do not
+// depend on when or where the file was written (RFC 1952 §2.3).
+TEST_F(DomainFileTest, GzipHeaderIsFixed) {
+  DomainFile::Save(MakeRich(), Path("a.gdd"), Compression::Gzip);
+  const std::string z = ReadBytes(Path("a.gdd"));
+  ASSERT_GE(z.size(), 18u);
+  const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(z[i]); };
+  EXPECT_EQ(byte(0), 0x1f);
+  EXPECT_EQ(byte(1), 0x8b);
+  EXPECT_EQ(byte(2), 8);    // deflate
+  EXPECT_EQ(byte(3), 0);    // FLG: no FTEXT/FHCRC/FEXTRA/FNAME/FCOMMENT
+  EXPECT_EQ(byte(4), 0);    // MTIME
+  EXPECT_EQ(byte(5), 0);
+  EXPECT_EQ(byte(6), 0);
+  EXPECT_EQ(byte(7), 0);
+  EXPECT_EQ(byte(9), 255);  // OS unknown
+  // The footer's ISIZE is the plain file's size.
+  DomainFile::Save(MakeRich(), Path("plain.gdd"));
+  const std::uint32_t isize = byte(z.size() - 4) | byte(z.size() - 3) << 8 |
+                              byte(z.size() - 2) << 16 | std::uint32_t(byte(z.size() - 1)) << 24;
+  EXPECT_EQ(isize, ReadBytes(Path("plain.gdd")).size());
+  EXPECT_LT(z.size(), ReadBytes(Path("plain.gdd")).size());
+}
+
+TEST_F(DomainFileTest, GzipIsDetectedByContentNotExtension) {
+  const DiscreteDomain d = MakeRich();
+  DomainFile::Save(d, Path("compressed.gdd"), Compression::Gzip);
+  DomainFile::Save(d, Path("plain.gz"), Compression::None);
+  DomainFile::Save(d, Path("noextension"), Compression::Gzip);
+  EXPECT_EQ(static_cast<unsigned char>(ReadBytes(Path("compressed.gdd"))[0]), 0x1f);
+  EXPECT_EQ(ReadBytes(Path("plain.gz")).rfind("GranOO-gdd ", 0), 0u);
+  for (const char* name : {"compressed.gdd", "plain.gz", "noextension"})
+    EXPECT_TRUE(DomainFile::Load(Path(name)) == d) << name;
+}
+
+// ------------------------------------------------------------------------------- version 1
+
+TEST_F(DomainFileTest, LoadsCommittedVersion1Sample) {
+  const std::string text = ReadBytes(SampleV1);
+  ASSERT_EQ(text.rfind("GranOO-gdd 1\n", 0), 0u) << "the sample must stay a version 1 file";
+
+  const DiscreteDomain d = DomainFile::Load(SampleV1);
+  // Clock.
+  EXPECT_EQ(d.time, 4.2e-6);
+  EXPECT_EQ(d.iteration, 42);
+  EXPECT_EQ(d.timeStep, 1e-7);
+  // Elements: the values written in the file, exactly.
+  ASSERT_EQ(d.ElementCount(), 4u);
+  const auto& e = d.Elements();
+  EXPECT_EQ(e.position.x, (std::vector<double>{0., 1e-3, 2e-3, 3e-3}));
+  EXPECT_EQ(e.position.y, (std::vector<double>(4, 0.)));
+  EXPECT_EQ(e.radius, (std::vector<double>(4, 0.5e-3)));
+  EXPECT_EQ(e.density, (std::vector<double>(4, 2200.)));
+  EXPECT_EQ(e.mass[2], 1.1519173063162576e-06);
+  EXPECT_EQ(e.inertia[2], 1.1519173063162577e-13);
+  EXPECT_EQ(e.velocity.Get(3), Eigen::Vector3d(0.25, -0.5, 0.));
+  EXPECT_EQ(e.angularVelocity.Get(1), Eigen::Vector3d(0., 0., 2.));
+  EXPECT_EQ(e.orientation.w, (std::vector<double>(4, 1.)));
+  EXPECT_EQ(e.initialPosition, e.position);
+  EXPECT_EQ(e.shape, (std::vector<ElementShape>(4, ElementShape::Sphere)));
+  // Bonds: a beam, a spring and a broken plain bond.
+  ASSERT_EQ(d.BondCount(), 3u);
+  const auto& b = d.Bonds();
+  EXPECT_EQ(b.first, (std::vector<std::uint32_t>{0, 1, 2}));
+  EXPECT_EQ(b.second, (std::vector<std::uint32_t>{1, 2, 3}));
+  EXPECT_EQ(b.kind, (std::vector<BondKind>{BondKind::Beam, BondKind::Spring, BondKind::Plain}));
+  EXPECT_EQ(b.restLength[0], 1e-3);
+  EXPECT_EQ(b.axis1.Get(0), Eigen::Vector3d(1., 0., 0.));
+  EXPECT_EQ(b.axis2.Get(0), Eigen::Vector3d(-1., 0., 0.));
+  EXPECT_EQ(b.youngModulus[0], 72.5e9);
+  EXPECT_EQ(b.poissonRatio[0], 0.17);
+  EXPECT_EQ(b.beamRadius[0], 0.6 * 0.5e-3);
+  EXPECT_EQ(b.failureStress[0], 1e8);
+  EXPECT_EQ(b.axial[0], 20498892.064673398);
+  EXPECT_EQ(b.bending[0], 0.92245014291030258);
+  EXPECT_EQ(b.shear[0], 2767.3504287309083);
+  EXPECT_EQ(b.torsion[0], 0.39420946278218066);
+  EXPECT_EQ(b.axial[1], 1.5e6);
+  EXPECT_EQ(b.broken, (std::vector<std::uint8_t>{0, 0, 1}));
+  EXPECT_EQ(b.brokenIteration, (std::vector<std::int64_t>{-1, -1, 42}));
+  EXPECT_EQ(b.brokenTime[2], 4.2e-6);
+  EXPECT_EQ(b.brokenPosition.Get(2), Eigen::Vector3d(2.5e-3, 0., 0.));
+  EXPECT_EQ(d.BrokenBondCount(), 1u);
+  // Sets.
+  ASSERT_EQ(d.ElementSets().size(), 2u);
+  EXPECT_EQ(d.GetElementSet("xMin").Items(), (std::vector<std::uint32_t>{0}));
+  EXPECT_EQ(d.GetElementSet("Cylinder-xMax").Items(), (std::vector<std::uint32_t>{3}));
+  // Version 2 fields take their defaults.
+  EXPECT_EQ(e.material, (std::vector<std::uint16_t>(4, 0)));
+  EXPECT_TRUE(d.BondSets().empty());
+  EXPECT_EQ(d.energy.Kinetic(), 0.);
+  EXPECT_EQ(d.energy.Strain(), 0.);
+  EXPECT_EQ(d.energy.externalWork, 0.);
+  // And it is the domain it was written from.
+  EXPECT_TRUE(d == MakeChain());
+}
+
+TEST_F(DomainFileTest, Version1SampleResavesAsCurrentVersion) {
+  const DiscreteDomain v1 = DomainFile::Load(SampleV1);
+  DomainFile::Save(v1, Path("upgraded.gdd"));
+  EXPECT_EQ(ReadBytes(Path("upgraded.gdd")).rfind("GranOO-gdd 2\n", 0), 0u);
+  ExpectIdentical(DomainFile::Load(Path("upgraded.gdd")), v1);
+}
+
+// ----------------------------------------------------------------------------------- errors
+
+TEST_F(DomainFileTest, MissingFileIsReported) {
+  const std::string path = Path("no_such_sample.gdd");
+  try {
+    (void)DomainFile::Load(path);
+    FAIL() << "no error";
+  } catch (const Util::Error& e) {
+    EXPECT_EQ(e.Where().file, path);
+    EXPECT_NE(e.Message().find("cannot open"), std::string::npos) << e.what();
+    EXPECT_NE(e.Message().find("No such file"), std::string::npos) << e.what();
+    EXPECT_NE(e.Hint().find("SampleFile"), std::string::npos) << e.what();
+    EXPECT_NE(e.Hint().find("cooker"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+  }
+  ExpectLoadError(dir_.string(), "is a directory");
+}
+
+TEST_F(DomainFileTest, ForeignFilesAreRecognised) {
+  const std::string path = Path("foreign.gdd");
+  for (const std::string& content :
+       {std::string("<GranOO>\n  <SampleFile Path=\"x.gdd\"/>\n</GranOO>\n"),
+        std::string("22 serialization::archive 18 1 2 SI\n"), std::string("GranOO-gddX 2\n"),
+        std::string("granoo-gdd 2\n"), std::string("\x7f" "ELF\x02\x01\x01\0\0\0", 10),
+        std::string(100000, 'x')}) {
+    WriteBytes(path, content);
+    ExpectLoadError(path, "is not a GranOO .gdd file");
+  }
+  WriteBytes(path, "");
+  ExpectLoadError(path, "is empty");
+  // A gzip file whose content is not ours.
+  DomainFile::Save(MakeChain(), Path("ours.gdd"), Compression::Gzip);
+  WriteBytes(path, std::string("\x1f\x8b", 2) + "not really gzip");
+  ExpectLoadError(path, "truncated or corrupted");
+}
+
+TEST_F(DomainFileTest, GzipOfForeignTextIsRecognised) {
+  // Compress a foreign text through the same code path by saving a domain, then swapping the
+  // first line's magic inside the plain file and gzip-ing that is not available here, so build
+  // the gzip stream with a plain file that is foreign after decompression instead: a v2 file
+  // with its magic line edited, saved compressed via a round trip is impossible too. Use a
+  // known tiny gzip member of "hello\n" (RFC 1952 stored by gzip -n).
+  const unsigned char hello[] = {0x1f, 0x8b, 0x08, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x03,
+                                 0xcb, 0x48, 0xcd, 0xc9, 0xc9, 0xe7, 0x02, 0x00, 0x20, 0x30,
+                                 0x3a, 0x36, 0x06, 0x00, 0x00, 0x00};
+  WriteBytes(Path("hello.gz"), std::string(reinterpret_cast<const char*>(hello), sizeof hello));
+  ExpectLoadError(Path("hello.gz"), "is not a GranOO .gdd file");
+}
+
+TEST_F(DomainFileTest, NewerVersionIsRefused) {
+  DomainFile::Save(MakeChain(), Path("a.gdd"));
+  std::string text = ReadBytes(Path("a.gdd"));
+  const std::string current = "GranOO-gdd " + std::to_string(DomainFile::CurrentVersion) + "\n";
+  ASSERT_EQ(text.rfind(current, 0), 0u);
+  text.replace(0, current.size(), "GranOO-gdd " + std::to_string(DomainFile::CurrentVersion + 1) + "\n");
+  WriteBytes(Path("newer.gdd"), text);
+  ExpectLoadError(Path("newer.gdd"), "newer GranOO");
+  try {
+    (void)DomainFile::Load(Path("newer.gdd"));
+  } catch (const Util::Error& e) {
+    EXPECT_NE(e.Hint().find("upgrade"), std::string::npos) << e.what();
+  }
+  text.replace(0, 13, "GranOO-gdd 999");
+  WriteBytes(Path("newer.gdd"), text);
+  ExpectLoadError(Path("newer.gdd"), "newer GranOO");
+}
+
+TEST_F(DomainFileTest, VersionLineMustMatchArchive) {
+  DomainFile::Save(MakeChain(), Path("a.gdd"));
+  std::string text = ReadBytes(Path("a.gdd"));
+  text.replace(0, 13, "GranOO-gdd 1\n");
+  WriteBytes(Path("mismatch.gdd"), text);
+  ExpectLoadError(Path("mismatch.gdd"), "first line says 1");
+  text.replace(0, 13, "GranOO-gdd 0\n");
+  WriteBytes(Path("mismatch.gdd"), text);
+  ExpectLoadError(Path("mismatch.gdd"), "invalid format version 0");
+  text.replace(0, 13, "GranOO-gdd x\n");
+  WriteBytes(Path("mismatch.gdd"), text);
+  ExpectLoadError(Path("mismatch.gdd"), "malformed first line");
+}
+
+// Every 7th cut point of a small file, plain and gzip: always a Util::Error naming the file,
+// never a crash, a hang or a silently partial domain.
+TEST_F(DomainFileTest, TruncatedFilesAreReported) {
+  for (auto compression : {Compression::None, Compression::Gzip}) {
+    DomainFile::Save(MakeChain(), Path("whole.gdd"), compression);
+    const std::string whole = ReadBytes(Path("whole.gdd"));
+    // The plain form may lose its final newline and still be complete.
+    const std::size_t end = compression == Compression::None ? whole.size() - 1 : whole.size();
+    const std::string path = Path("cut.gdd");
+    int cuts = 0;
+    const auto start = std::chrono::steady_clock::now();
+    for (std::size_t cut = 0; cut < end; cut += 7, ++cuts) {
+      WriteBytes(path, whole.substr(0, cut));
+      try {
+        (void)DomainFile::Load(path);
+        ADD_FAILURE() << "a file cut at byte " << cut << " of " << whole.size() << " loaded";
+      } catch (const Util::Error& e) {
+        ASSERT_EQ(e.Where().file, path) << e.what();
+      }
+    }
+    EXPECT_GT(cuts, 100);
+    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(20));
+    WriteBytes(path, whole.substr(0, end)); // the last byte only (plain: the newline)
+    if (compression == Compression::None) EXPECT_TRUE(DomainFile::Load(path) == MakeChain());
+  }
+}
+
+// Same, at every single byte of the committed v1 sample.
+TEST_F(DomainFileTest, TruncatedVersion1SampleIsReportedAtEveryByte) {
+  const std::string whole = ReadBytes(SampleV1);
+  const std::string path = Path("cut.gdd");
+  for (std::size_t cut = 0; cut + 1 < whole.size(); ++cut) {
+    WriteBytes(path, whole.substr(0, cut));
+    EXPECT_THROW((void)DomainFile::Load(path), Util::Error) << "cut at " << cut;
+  }
+}
+
+TEST_F(DomainFileTest, CorruptedGzipIsReported) {
+  DomainFile::Save(MakeRich(), Path("a.gdd"), Compression::Gzip);
+  const std::string whole = ReadBytes(Path("a.gdd"));
+  const std::string path = Path("flipped.gdd");
+  for (std::size_t at = 10; at < whole.size(); at += 13) {
+    std::string bytes = whole;
+    bytes[at] = static_cast<char>(bytes[at] ^ 0x5a);
+    WriteBytes(path, bytes);
+    EXPECT_THROW((void)DomainFile::Load(path), Util::Error) << "byte " << at;
+  }
+  WriteBytes(path, whole + "trailing");
+  EXPECT_THROW((void)DomainFile::Load(path), Util::Error);
+}
+
+TEST_F(DomainFileTest, BondIndexOutOfRangeIsReported) {
+  const std::string path = SaveEdited(MakeTwelve(), " 1 7 1 11 ", " 1 7 1 12 ");
+  ExpectLoadError(path, "bond 0 ties elements 7 and 12, out of range (12 elements)");
+  SaveEdited(MakeTwelve(), " 1 7 1 11 ", " 1 7 1 -1 ");
+  ExpectLoadError(path, "out of range");
+  SaveEdited(MakeTwelve(), " 1 7 1 11 ", " 1 7 1 7 ");
+  ExpectLoadError(path, "to itself");
+}
+
+TEST_F(DomainFileTest, SetIndexOutOfRangeIsReported) {
+  const std::string path = SaveEdited(MakeTwelve(), " 4 xMax 1 11 ", " 4 xMax 1 99 ");
+  ExpectLoadError(path, "element set 'xMax' holds index 99, out of range");
+}
+
+TEST_F(DomainFileTest, ArrayLengthMismatchIsReported) {
+  const std::string path =
+      SaveEdited(MakeTwelve(), " 12 3 3 3 3 3 3 3 3 3 3 3 3 12 ", " 11 3 3 3 3 3 3 3 3 3 3 3 12 ");
+  ExpectLoadError(path, "element array 'material' has 11 entries, expected 12");
+}
+
+TEST_F(DomainFileTest, InvalidEnumValuesAreReported) {
+  const std::string path = SaveEdited(MakeTwelve(), " 1 7 1 11 1 0 ", " 1 7 1 11 1 9 ");
+  ExpectLoadError(path, "unknown kind 9");
+  SaveEdited(MakeTwelve(), " 1 7 1 11 1 0 ", " 1 7 1 11 1 300 ");
+  ExpectLoadError(path, "out of range in 'kind'");
+}
+
+TEST_F(DomainFileTest, ImplausibleCountsFailWithoutAllocating) {
+  const auto start = std::chrono::steady_clock::now();
+  std::string path = SaveEdited(MakeTwelve(), " 4 xMax 1 11 ", " 4 xMax 9000000000000000000 11 ");
+  ExpectLoadError(path, "implausible entry count");
+  SaveEdited(MakeTwelve(), " 4 xMax 1 11 ", " 4000000000000 xMax 1 11 ");
+  ExpectLoadError(path, "implausible length");
+  SaveEdited(MakeTwelve(), " 4 xMax 1 11 ", " 400000 xMax 1 11 ");
+  ExpectLoadError(path, "truncated or corrupted");
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5));
+}
+
+TEST_F(DomainFileTest, GarbledTextIsReported) {
+  std::string path = SaveEdited(MakeTwelve(), "1.00000000000000002e-03", "1.0000000000000#e-03");
+  ExpectLoadError(path, "truncated or corrupted");
+  SaveEdited(MakeTwelve(), " 2 SI ", " 2 mm ");
+  ExpectLoadError(path, "units 'mm'");
+  SaveEdited(MakeTwelve(), " 10 end-of-gdd", " 10 end-of-ggg");
+  ExpectLoadError(path, "end marker");
+  SaveEdited(MakeTwelve(), " 10 end-of-gdd", " 10 end-of-gdd 7");
+  ExpectLoadError(path, "unexpected data after");
+}
+
+// ----------------------------------------------------------------------------- atomic write
+
+TEST_F(DomainFileTest, SaveLeavesNoTemporaryFile) {
+  DomainFile::Save(MakeChain(), Path("a.gdd"));
+  DomainFile::Save(MakeRich(), Path("a.gdd"), Compression::Gzip);
+  EXPECT_EQ(Entries(), (std::vector<std::string>{"a.gdd"}));
+  EXPECT_TRUE(DomainFile::Load(Path("a.gdd")) == MakeRich());
+}
+
+// Saving fails with a Util::Error naming the target, and the previous file is left intact.
+void ExpectSaveFailsKeepingOld(const std::string& path, const std::string& oldBytes) {
+  try {
+    DomainFile::Save(MakeRich(), path);
+    ADD_FAILURE() << "saving to " << path << " did not fail";
+  } catch (const Util::Error& e) {
+    EXPECT_EQ(e.Where().file, path);
+    EXPECT_FALSE(e.Hint().empty());
+  }
+  if (!oldBytes.empty()) EXPECT_EQ(ReadBytes(path), oldBytes);
+}
+
+TEST_F(DomainFileTest, ReadOnlyDirectoryKeepsOldFile) {
+  const std::string path = Path("locked/sample.gdd");
+  fs::create_directories(Path("locked"));
+  DomainFile::Save(MakeChain(), path);
+  const std::string old = ReadBytes(path);
+  fs::permissions(Path("locked"), fs::perms::owner_read | fs::perms::owner_exec);
+  if (::access(Path("locked").c_str(), W_OK) == 0) {
+    fs::permissions(Path("locked"), fs::perms::owner_all);
+    GTEST_SKIP() << "permissions do not apply to this user (root); see the tests below";
+  }
+  ExpectSaveFailsKeepingOld(path, old);
+  fs::permissions(Path("locked"), fs::perms::owner_all);
+  EXPECT_EQ(Entries(), (std::vector<std::string>{"locked"}));
+  EXPECT_TRUE(DomainFile::Load(path) == MakeChain());
+}
+
+TEST_F(DomainFileTest, ParentIsARegularFile) {
+  WriteBytes(Path("plainfile"), "not a folder");
+  ExpectSaveFailsKeepingOld(Path("plainfile/sample.gdd"), "");
+  EXPECT_EQ(ReadBytes(Path("plainfile")), "not a folder");
+}
+
+// Even root cannot open a directory for writing: block the temporary file's path with one.
+TEST_F(DomainFileTest, BlockedTemporaryKeepsOldFile) {
+  const std::string path = Path("sample.gdd");
+  DomainFile::Save(MakeChain(), path);
+  const std::string old = ReadBytes(path);
+  fs::create_directory(path + ".tmp." + std::to_string(::getpid()));
+  ExpectSaveFailsKeepingOld(path, old);
+  EXPECT_TRUE(DomainFile::Load(path) == MakeChain());
+}
+
+// The rename fails (the target is a non-empty directory): the temporary file is removed.
+TEST_F(DomainFileTest, FailedRenameRemovesTemporary) {
+  const std::string path = Path("target.gdd");
+  fs::create_directories(path + "/inside");
+  ExpectSaveFailsKeepingOld(path, "");
+  EXPECT_EQ(Entries(), (std::vector<std::string>{"target.gdd"}));
+  EXPECT_TRUE(fs::is_directory(path + "/inside"));
+}
+
+TEST_F(DomainFileTest, InconsistentDomainIsNotSaved) {
+  const std::string path = Path("sample.gdd");
+  DomainFile::Save(MakeChain(), path);
+  const std::string old = ReadBytes(path);
+  DiscreteDomain broken = MakeRich();
+  broken.Elements().velocity.y.pop_back();
+  try {
+    DomainFile::Save(broken, path);
+    FAIL() << "no error";
+  } catch (const Util::Error& e) {
+    EXPECT_EQ(e.Where().file, path);
+    EXPECT_NE(e.Message().find("'velocity.y' has 5 entries, expected 6"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(ReadBytes(path), old);
+  DiscreteDomain badSet = MakeChain();
+  badSet.CreateBondSet("ghost").Add(17);
+  EXPECT_THROW(DomainFile::Save(badSet, path), Util::Error);
+  EXPECT_EQ(ReadBytes(path), old);
+  EXPECT_EQ(Entries(), (std::vector<std::string>{"sample.gdd"}));
+}
+
+} // namespace

@@ -1,0 +1,25 @@
+# Configures, builds and runs tests/package/consumer against GranOO found at GRANOO_DIR.
+# Invoked by CTest with -DGRANOO_DIR=... -DSOURCE=... -DWORK=... [-DINSTALL_FROM=build dir].
+if(DEFINED INSTALL_FROM)
+  file(REMOVE_RECURSE ${WORK}/prefix)
+  execute_process(COMMAND ${CMAKE_COMMAND} --install ${INSTALL_FROM} --prefix ${WORK}/prefix
+                  RESULT_VARIABLE rc OUTPUT_QUIET)
+  if(rc)
+    message(FATAL_ERROR "install into ${WORK}/prefix failed")
+  endif()
+  set(GRANOO_DIR ${WORK}/prefix/lib/cmake/GranOO)
+endif()
+file(REMOVE_RECURSE ${WORK}/build)
+execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE} -B ${WORK}/build -DGranOO_DIR=${GRANOO_DIR}
+                RESULT_VARIABLE rc)
+if(rc)
+  message(FATAL_ERROR "configuring the outside project failed")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} --build ${WORK}/build RESULT_VARIABLE rc)
+if(rc)
+  message(FATAL_ERROR "building the outside project failed")
+endif()
+execute_process(COMMAND ${WORK}/build/consumer RESULT_VARIABLE rc)
+if(rc)
+  message(FATAL_ERROR "the outside project's program failed")
+endif()
