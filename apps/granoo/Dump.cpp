@@ -64,9 +64,10 @@ private:
 };
 
 void AddVector(std::vector<Cell>& row, const DEM::Vec3Array& a, std::size_t i, double sign = 1.) {
-  row.push_back(Num(sign * a.x[i]));
-  row.push_back(Num(sign * a.y[i]));
-  row.push_back(Num(sign * a.z[i]));
+  // "+ 0." turns the -0 of a negated zero into 0.
+  row.push_back(Num(sign * a.x[i] + 0.));
+  row.push_back(Num(sign * a.y[i] + 0.));
+  row.push_back(Num(sign * a.z[i] + 0.));
 }
 
 Table Elements(const DEM::DiscreteDomain& domain) {

@@ -24,11 +24,22 @@ std::string DefaultText(const Util::AttributeSpec& spec) {
   return spec.IsRequired() ? std::string("required") : "\"" + *spec.defaultValue + "\"";
 }
 
-// A Markdown table cell: one line, '|' escaped.
+// Markdown text: '<' escaped so that "<Load>" is shown, not taken for an HTML tag.
+std::string Prose(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    if (c == '<') out += "\\<";
+    else out += c;
+  }
+  return out;
+}
+
+// A Markdown table cell: one line, '|' and '<' escaped.
 std::string Cell(const std::string& text) {
   std::string out;
   for (const char c : text) {
     if (c == '|') out += "\\|";
+    else if (c == '<') out += "\\<";
     else if (c == '\n' || c == '\r') out += ' ';
     else out += c;
   }
@@ -37,9 +48,26 @@ std::string Cell(const std::string& text) {
 
 std::string Code(const std::string& text) { return text.empty() ? std::string() : "`" + text + "`"; }
 
+// Code in a table cell: backslash escapes do not apply in code spans, except GFM's "\\|".
+std::string CodeCell(const std::string& text) {
+  std::string out;
+  for (const char c : Code(text)) {
+    if (c == '|') out += "\\|";
+    else if (c == '\n' || c == '\r') out += ' ';
+    else out += c;
+  }
+  return out;
+}
+
 std::string CodeList(const std::vector<std::string>& names) {
   std::vector<std::string> coded;
   for (const std::string& name : names) coded.push_back(Code(name));
+  return Join(coded, ", ");
+}
+
+std::string CodeListCell(const std::vector<std::string>& names) {
+  std::vector<std::string> coded;
+  for (const std::string& name : names) coded.push_back(CodeCell(name));
   return Join(coded, ", ");
 }
 
@@ -72,22 +100,22 @@ void WriteMarkdown(std::ostream& out, const std::vector<const Entry*>& entries) 
          "that are multiples of n (default 1).\n\n"
          "| Plugin | Aliases | Description |\n|---|---|---|\n";
   for (const Entry* entry : entries)
-    out << "| " << Code(entry->name) << " | " << Cell(CodeList(entry->aliases)) << " | "
+    out << "| " << CodeCell(entry->name) << " | " << CodeListCell(entry->aliases) << " | "
         << Cell(entry->doc) << " |\n";
   for (const Entry* entry : entries) {
     out << "\n## " << entry->name << "\n\n";
     if (!entry->aliases.empty()) out << "Aliases: " << CodeList(entry->aliases) << "\n\n";
-    out << entry->doc << "\n\n";
+    out << Prose(entry->doc) << "\n\n";
     if (entry->attributes.empty()) {
       out << "No attributes.\n";
       continue;
     }
     out << "| Attribute | Type | Default | Unit | Description |\n|---|---|---|---|---|\n";
     for (const Util::AttributeSpec& spec : entry->attributes)
-      out << "| " << Code(spec.name) << " | " << Cell(spec.type) << " | "
+      out << "| " << CodeCell(spec.name) << " | " << Cell(spec.type) << " | "
           << (spec.IsRequired()               ? std::string("required")
               : spec.defaultValue->empty() ? std::string("`\"\"`")
-                                           : Cell(Code(*spec.defaultValue)))
+                                           : CodeCell(*spec.defaultValue))
           << " | " << Cell(spec.unit) << " | " << Cell(spec.doc) << " |\n";
   }
 }

@@ -224,6 +224,9 @@ int ComputeProblem::Run(int argc, char* argv[]) {
       std::cout << Usage(program);
       return 0;
     }
+    // --quiet also silences the informational log lines of the plugins (warnings remain).
+    if (arguments.options.quiet && Util::Logger::IsEnabled(Util::Logger::Level::Info))
+      Util::Logger::SetLevel(Util::Logger::Level::Warning);
     ComputeProblem problem(arguments.input, arguments.options);
     problem.Execute();
     return 0;

@@ -1,8 +1,12 @@
 #include "GranOO/DEM/CriticalTimeStep.hpp"
 
+#include "GranOO/DEM/BondUpdate.hpp"
+#include "GranOO/DEM/RotationMath.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <random>
 
 namespace DEM {
 
@@ -25,6 +29,80 @@ double CriticalTimeStep::Compute(DiscreteDomain& domain) {
     if (kAngular > 0.) best = std::min(best, std::sqrt(e.inertia[i] / kAngular));
   }
   return best;
+}
+
+namespace {
+
+// y holds 6 mass-scaled coordinates per element (3 translations * sqrt(m), 3 rotations *
+// sqrt(I)). Returns A y = -M^-1/2 dF/dx M^-1/2 y by a forward difference of the bond forces.
+void ApplyStiffness(const DiscreteDomain& reference, DiscreteDomain& work,
+                    const std::vector<double>& baseForce, const std::vector<double>& y,
+                    double epsilon, std::vector<double>& out) {
+  const ElementArrays& r = reference.Elements();
+  ElementArrays& e = work.Elements();
+  const std::size_t n = r.Size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double sm = 1. / std::sqrt(r.mass[i]), si = 1. / std::sqrt(r.inertia[i]);
+    e.position.Set(i, r.position.Get(i) + epsilon * sm * Eigen::Vector3d(y[6 * i], y[6 * i + 1], y[6 * i + 2]));
+    const Eigen::Vector3d turn = epsilon * si * Eigen::Vector3d(y[6 * i + 3], y[6 * i + 4], y[6 * i + 5]);
+    e.orientation.Set(i, (RotationMath::FromRotationVector(turn) * r.orientation.Get(i)).normalized());
+  }
+  e.force.Fill(0.);
+  e.torque.Fill(0.);
+  BondUpdate::Apply(work, {false, false});
+  for (std::size_t i = 0; i < n; ++i) {
+    const double sm = 1. / std::sqrt(r.mass[i]), si = 1. / std::sqrt(r.inertia[i]);
+    const Eigen::Vector3d df = e.force.Get(i), dt = e.torque.Get(i);
+    for (int c = 0; c < 3; ++c) {
+      out[6 * i + c] = -(df[c] - baseForce[6 * i + c]) * sm / epsilon;
+      out[6 * i + 3 + c] = -(dt[c] - baseForce[6 * i + 3 + c]) * si / epsilon;
+    }
+  }
+}
+
+double Norm(const std::vector<double>& v) {
+  double s = 0.;
+  for (double x : v) s += x * x;
+  return std::sqrt(s);
+}
+
+} // namespace
+
+CriticalTimeStep::Stability CriticalTimeStep::EstimateStabilityLimit(const DiscreteDomain& domain,
+                                                                     int iterations) {
+  const std::size_t n = domain.ElementCount();
+  DiscreteDomain work = domain;
+  std::vector<double> base(6 * n), y(6 * n), ay(6 * n);
+  work.Elements().force.Fill(0.);
+  work.Elements().torque.Fill(0.);
+  BondUpdate::Apply(work, {false, false});
+  for (std::size_t i = 0; i < n; ++i)
+    for (int c = 0; c < 3; ++c) {
+      base[6 * i + c] = work.Elements().force.Get(i)[c];
+      base[6 * i + 3 + c] = work.Elements().torque.Get(i)[c];
+    }
+  // Perturbation size: 1e-7 of the smallest radius in displacement (linear regime, far above
+  // round-off of the forces).
+  const double rMin = *std::min_element(domain.Elements().radius.begin(), domain.Elements().radius.end());
+  const double mMin = *std::min_element(domain.Elements().mass.begin(), domain.Elements().mass.end());
+  const double epsilon = 1e-7 * rMin * std::sqrt(mMin);
+  std::mt19937 rng(12345);
+  std::uniform_real_distribution<double> u(-1., 1.);
+  for (double& v : y) v = u(rng);
+  double lambda = 0.;
+  for (int it = 0; it < iterations; ++it) {
+    const double norm = Norm(y);
+    for (double& v : y) v /= norm;
+    ApplyStiffness(domain, work, base, y, epsilon, ay);
+    double rayleigh = 0.;
+    for (std::size_t k = 0; k < y.size(); ++k) rayleigh += y[k] * ay[k];
+    lambda = std::max(lambda, rayleigh);
+    y.swap(ay);
+  }
+  Stability s;
+  s.maxFrequency = std::sqrt(lambda);
+  s.criticalStep = lambda > 0. ? 2. / s.maxFrequency : std::numeric_limits<double>::infinity();
+  return s;
 }
 
 } // namespace DEM

@@ -355,7 +355,9 @@ bool DiscreteDomain::operator==(const DiscreteDomain& o) const {
                          c.brokenIteration == d.brokenIteration && c.brokenTime == d.brokenTime &&
                          c.brokenPosition == d.brokenPosition;
   return sameElements && sameBonds && elementSets_ == o.elementSets_ && bondSets_ == o.bondSets_ &&
-         time == o.time && iteration == o.iteration && timeStep == o.timeStep;
+         time == o.time && iteration == o.iteration && timeStep == o.timeStep &&
+         linearAccelerationKnown == o.linearAccelerationKnown &&
+         angularAccelerationKnown == o.angularAccelerationKnown;
 }
 
 } // namespace DEM

@@ -15,13 +15,17 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <limits>
 #include <locale>
+#include <map>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 #include <type_traits>
 #include <vector>
 
@@ -44,6 +48,14 @@
 // significant digits (exact round trip); non-finite values (a text archive cannot read them
 // back) are written as 0 and listed after the values as (index, IEEE-754 bits) pairs.
 // Integers and enums are written as plain decimal numbers. A set is its name then its indices.
+// Fields go through the archive one by one (no Boost class serializers), so the archive holds
+// no class-information or tracking tokens; the format version is the first line's and the
+// archive's first number, and each field list below says which version added what. Boost's own
+// header number (18 for Boost 1.74) is checked by Boost: a newer Boost's file is refused.
+// Load reads the whole file, then bounds every count by the text's size, range-checks every
+// integer, requires the end marker and nothing but white space after it, and validates the
+// domain (array lengths, bond ends, enums, set indices): any defect is a Util::Error naming the
+// file. A gzip file must be a single member whose footer (CRC-32 and size) matches.
 //
 // Format versions
 //   1: units, clock, iteration; every ElementArrays array except `material`; every BondArrays
@@ -93,6 +105,11 @@ public:
     ar_ << wide;
   }
   void Text(const std::string&, const std::string& text) { ar_ << text; }
+
+  template <class... D>
+  void Scalars(const std::string& name, const D&... values) {
+    Doubles(name, std::vector<double>{values...});
+  }
 
   void Doubles(const std::string&, const std::vector<double>& values) {
     const std::uint64_t count = values.size();
@@ -168,6 +185,18 @@ public:
     in_.seekg(start);
     ar_ >> text;
     if (text.size() != length) throw FormatError("text '" + name + "' is cut short");
+  }
+
+  // A fixed group of scalars, stored like an array of doubles (so non-finite values survive).
+  template <class... D>
+  void Scalars(const std::string& name, D&... values) {
+    std::vector<double> stored;
+    Doubles(name, stored);
+    if (stored.size() != sizeof...(values))
+      throw FormatError("'" + name + "' has " + std::to_string(stored.size()) +
+                        " values, expected " + std::to_string(sizeof...(values)));
+    std::size_t i = 0;
+    ((values = stored[i++]), ...);
   }
 
   void Doubles(const std::string& name, std::vector<double>& values) {
@@ -338,6 +367,21 @@ void VisitBonds(IO& io, B& b, unsigned /*version*/) {
   Vec3(io, "brokenPosition", b.brokenPosition);
 }
 
+// The archive's body between the units and the sets, for a const (Save) or mutable (Load)
+// domain. The sets are written and read separately: loading creates them through the domain.
+template <class IO, class D>
+void VisitState(IO& io, D& d, unsigned version) {
+  io.Scalars("clock", d.time, d.timeStep);
+  io.Integer("iteration", d.iteration);
+  if (version >= 2) {
+    auto& en = d.energy;
+    io.Scalars("energy", en.kineticLinear, en.kineticAngular, en.tension, en.bending, en.torsion,
+               en.spring, en.externalWork);
+  }
+  VisitElements(io, d.Elements(), version);
+  VisitBonds(io, d.Bonds(), version);
+}
+
 // Everything Load must find consistent in memory (whatever the file's version), and Save
 // refuses to write otherwise.
 void Validate(const DiscreteDomain& d) {
@@ -401,9 +445,9 @@ std::string Compress(const std::string& plain) {
   std::string out;
   io::gzip_params params(io::gzip::default_compression); // no name, no comment, MTIME 0
   io::filtering_ostream stream;
-  stream.exceptions(std::ios_base::badbit | std::ios_base::failbit);
   stream.push(io::gzip_compressor(params));
   stream.push(io::back_inserter(out));
+  stream.exceptions(std::ios_base::badbit | std::ios_base::failbit); // once complete
   stream.write(plain.data(), static_cast<std::streamsize>(plain.size()));
   stream.reset(); // flushes and writes the footer
   return out;
@@ -413,13 +457,24 @@ std::string Decompress(const std::string& compressed) {
   namespace io = boost::iostreams;
   std::string out;
   io::filtering_istream stream;
-  stream.exceptions(std::ios_base::badbit);
   stream.push(io::gzip_decompressor());
   stream.push(io::array_source(compressed.data(), compressed.size()));
+  stream.exceptions(std::ios_base::badbit); // once complete; reports gzip errors
   char buffer[1 << 16];
   while (stream.read(buffer, sizeof buffer) || stream.gcount() > 0)
     out.append(buffer, static_cast<std::size_t>(stream.gcount()));
   if (!stream.eof()) throw FormatError("the gzip stream ends unexpectedly");
+  // Boost checks the footer's CRC-32 but not its ISIZE (the plain size modulo 2^32); check it
+  // too, so that no byte of a (single-member) gzip file can be damaged unnoticed.
+  const auto byte = [&](std::size_t i) {
+    return static_cast<std::uint32_t>(static_cast<unsigned char>(compressed[i]));
+  };
+  const std::size_t n = compressed.size();
+  const std::uint32_t isize =
+      byte(n - 4) | byte(n - 3) << 8 | byte(n - 2) << 16 | byte(n - 1) << 24;
+  if (isize != static_cast<std::uint32_t>(out.size()))
+    throw FormatError("its gzip footer gives a size of " + std::to_string(isize) +
+                      " bytes, but it holds " + std::to_string(out.size()));
   return out;
 }
 
@@ -447,7 +502,8 @@ std::string ReadFile(const std::string& path) {
       if (errno == EINTR) continue;
       const int err = errno;
       ::close(fd);
-      throw Util::Error("cannot read: " + std::string(std::strerror(err)), At(path));
+      throw Util::Error("cannot read: " + std::string(std::strerror(err)), At(path),
+                        "check the disk or the network file system");
     }
     bytes.append(buffer, static_cast<std::size_t>(got));
   }
@@ -498,6 +554,7 @@ void WriteFileAtomically(const std::string& path, const std::string& bytes) {
 // "GranOO-gdd <version>\n" -> version, and the offset of the archive.
 unsigned ReadMagicLine(const std::string& plain, std::size_t& archiveStart) {
   const std::string prefix = std::string(Magic) + ' ';
+  if (plain.empty()) throw FormatError("is empty, not a GranOO .gdd file");
   const auto newline = plain.find('\n');
   const std::string line = plain.substr(0, std::min(newline, std::size_t(64)));
   if (newline == std::string::npos && prefix.compare(0, plain.size(), plain) == 0)
@@ -543,15 +600,7 @@ void DomainFile::Save(const DiscreteDomain& domain, const std::string& path,
       Writer w(ar);
       w.Integer("format version", WriteVersion);
       w.Text("units", Units);
-      std::vector<double> clock{domain.time, domain.timeStep};
-      w.Doubles("clock", clock);
-      w.Integer("iteration", domain.iteration);
-      const EnergyAccount& en = domain.energy;
-      std::vector<double> energy{en.kineticLinear, en.kineticAngular, en.tension, en.bending,
-                                 en.torsion,       en.spring,         en.externalWork};
-      w.Doubles("energy", energy);
-      VisitElements(w, domain.Elements(), WriteVersion);
-      VisitBonds(w, domain.Bonds(), WriteVersion);
+      VisitState(w, domain, WriteVersion);
       w.Sets("element set", domain.ElementSets());
       w.Sets("bond set", domain.BondSets());
       w.Text("end marker", EndMarker);
@@ -560,7 +609,8 @@ void DomainFile::Save(const DiscreteDomain& domain, const std::string& path,
     bytes = out.str();
     if (compression == Compression::Gzip) bytes = Compress(bytes);
   } catch (const std::exception& e) {
-    throw Util::Error("cannot encode the domain: " + std::string(e.what()), At(path));
+    throw Util::Error("cannot encode the domain: " + std::string(e.what()), At(path),
+                      "the machine may be short of memory");
   }
   WriteFileAtomically(path, bytes);
 }
@@ -594,31 +644,8 @@ DiscreteDomain DomainFile::Load(const std::string& path) {
         r.Text("units", units);
         if (units != Units)
           throw FormatError("uses units '" + units + "'; only '" + Units + "' is supported");
-        std::vector<double> clock;
-        r.Doubles("clock", clock);
-        if (clock.size() != 2) throw FormatError("its clock has " + std::to_string(clock.size()) +
-                                                 " values, expected 2");
-        d.time = clock[0];
-        d.timeStep = clock[1];
-        r.Integer("iteration", d.iteration);
-        if (version >= 2) {
-          std::vector<double> energy;
-          r.Doubles("energy", energy);
-          if (energy.size() != 7)
-            throw FormatError("its energy account has " + std::to_string(energy.size()) +
-                              " values, expected 7");
-          EnergyAccount& en = d.energy;
-          en.kineticLinear = energy[0];
-          en.kineticAngular = energy[1];
-          en.tension = energy[2];
-          en.bending = energy[3];
-          en.torsion = energy[4];
-          en.spring = energy[5];
-          en.externalWork = energy[6];
-        }
-        VisitElements(r, d.Elements(), version);
+        VisitState(r, d, version); // v1: energy stays zero
         if (version < 2) d.Elements().material.assign(d.Elements().Size(), 0);
-        VisitBonds(r, d.Bonds(), version);
         std::map<std::string, ElementSet> elementSets;
         r.Sets("element set", elementSets);
         for (auto& [id, set] : elementSets) d.CreateElementSet(id) = std::move(set);

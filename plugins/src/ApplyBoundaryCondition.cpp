@@ -86,7 +86,9 @@ public:
         p.positionAtReaction = p.position;
 
         const Eigen::Vector3d x0 = e.initialPosition.Get(i);
-        const Eigen::Vector3d x = c.rotates ? c.centroid + rotation * (x0 - c.centroid) + d : x0 + d;
+        const Eigen::Vector3d x =
+            c.rotates ? Eigen::Vector3d(c.centroid + rotation * (x0 - c.centroid) + d)
+                      : Eigen::Vector3d(x0 + d);
         e.velocity.Set(i, (x - p.position) * rate);
         e.position.Set(i, x);
         e.acceleration.Set(i, Eigen::Vector3d::Zero());
@@ -94,9 +96,11 @@ public:
 
         if (!c.rotates) continue;
         const Eigen::Vector3d reactionTorque = -e.torque.Get(i);
-        if (c.started)
-          work += 0.5 * (p.reactionTorque + reactionTorque)
-                            .dot(RotationVector(p.orientation * p.orientationAtReaction.conjugate()));
+        if (c.started) {
+          const Eigen::Vector3d turn =
+              RotationVector(p.orientation * p.orientationAtReaction.conjugate());
+          work += 0.5 * (p.reactionTorque + reactionTorque).dot(turn);
+        }
         p.reactionTorque = reactionTorque;
         p.orientationAtReaction = p.orientation;
 

@@ -23,8 +23,9 @@ public:
     Require(!name_.empty() && name_.find_first_of("/\\") == std::string::npos, element, "Name",
             "the file name prefix must be a plain, non-empty name, not '" + name_ + "'",
             "the files go to OutDir; write e.g. Name=\"Tension\"");
-    compression_ = ReadBool(element, attributeSpecs, "Compress") ? DEM::DomainFile::Compression::Gzip
-                                                                 : DEM::DomainFile::Compression::None;
+    compression_ = ReadBool(element, attributeSpecs, "Compress")
+                       ? DEM::DomainFile::Compression::Gzip
+                       : DEM::DomainFile::Compression::None;
   }
 
   void Run(DEM::ComputeProblem& problem) override {

@@ -48,8 +48,8 @@ public:
     if (!usable_) return;
     const DEM::DiscreteDomain& domain = problem.Domain();
     DiscreteShape& shape = DiscreteShapeOf(problem);
-    shape.cylinder =
-        DEM::EquivalentCylinder::Compute(domain, minElements_, maxElements_, radiusElements_, false);
+    shape.cylinder = DEM::EquivalentCylinder::Compute(domain, minElements_, maxElements_,
+                                                      radiusElements_, false);
     shape.iteration = domain.iteration;
     shape.valid = true;
   }

@@ -14,8 +14,9 @@
 // the strain terms need ApplyBondLoad ComputeDeformationEnergy="yes"), BrokenBonds (count in a
 // bond set, default Global), EquivalentLength and EquivalentRadius (m, the cylinder of the last
 // UpdateDiscreteShape, else computed from the sets xMin/xMax/radius when the sample has them,
-// else NaN). Id names the columns (default: the Set, or the Type). The first two columns are
-// always Iteration[-] and Time[s].
+// else NaN). Id prefixes the columns; by default it is the Set ("Global" for BrokenBonds without
+// one), "Energy" for Energy and "Cylinder" for the equivalent cylinder. The first two columns
+// are always Iteration[-] and Time[s].
 //
 // Placement: right after the force plugins (ApplyBondLoad, ApplyLoad) and before
 // ApplyLocalDamping and the integrators. Then the positions (x_n), the forces (f_n, what the
@@ -65,29 +66,32 @@ struct KindInfo {
   const char* name;
   Kind kind;
   SetUse set;
+  const char* defaultId; // nullptr: the Set
   std::vector<std::pair<const char*, const char*>> columns; // quantity, unit
 };
 
 const std::vector<KindInfo>& Kinds() {
   static const std::vector<KindInfo> kinds = {
-      {"MeanDisplacement", Kind::MeanDisplacement, SetUse::Elements,
+      {"MeanDisplacement", Kind::MeanDisplacement, SetUse::Elements, nullptr,
        {{"DisplacementX", "m"}, {"DisplacementY", "m"}, {"DisplacementZ", "m"}}},
-      {"MeanRotation", Kind::MeanRotation, SetUse::Elements,
+      {"MeanRotation", Kind::MeanRotation, SetUse::Elements, nullptr,
        {{"RotationX", "rad"}, {"RotationY", "rad"}, {"RotationZ", "rad"}}},
-      {"TotalForce", Kind::TotalForce, SetUse::Elements,
+      {"TotalForce", Kind::TotalForce, SetUse::Elements, nullptr,
        {{"ForceX", "N"}, {"ForceY", "N"}, {"ForceZ", "N"}}},
-      {"TotalTorque", Kind::TotalTorque, SetUse::Elements,
+      {"TotalTorque", Kind::TotalTorque, SetUse::Elements, nullptr,
        {{"TorqueX", "N.m"}, {"TorqueY", "N.m"}, {"TorqueZ", "N.m"}}},
-      {"Energy", Kind::Energy, SetUse::None,
+      {"Energy", Kind::Energy, SetUse::None, "Energy",
        {{"Kinetic", "J"},
         {"Tension", "J"},
         {"Bending", "J"},
         {"Torsion", "J"},
         {"Spring", "J"},
         {"ExternalWork", "J"}}},
-      {"BrokenBonds", Kind::BrokenBonds, SetUse::Bonds, {{"BrokenBonds", "-"}}},
-      {"EquivalentLength", Kind::EquivalentLength, SetUse::None, {{"EquivalentLength", "m"}}},
-      {"EquivalentRadius", Kind::EquivalentRadius, SetUse::None, {{"EquivalentRadius", "m"}}},
+      {"BrokenBonds", Kind::BrokenBonds, SetUse::Bonds, nullptr, {{"BrokenBonds", "-"}}},
+      {"EquivalentLength", Kind::EquivalentLength, SetUse::None, "Cylinder",
+       {{"EquivalentLength", "m"}}},
+      {"EquivalentRadius", Kind::EquivalentRadius, SetUse::None, "Cylinder",
+       {{"EquivalentRadius", "m"}}},
   };
   return kinds;
 }
@@ -132,7 +136,8 @@ public:
         throw Util::Error("a " + type + " sensor measures the whole sample and takes no Set",
                           child.Where("Set"), "remove Set");
       sensor.setId = child.Get<std::string>("Set", std::string(DEM::DiscreteDomain::GlobalSetId));
-      sensor.id = child.Get<std::string>("Id", child.Has("Set") ? sensor.setId : type);
+      const char* defaultId = sensor.info->defaultId;
+      sensor.id = child.Get<std::string>("Id", defaultId ? std::string(defaultId) : sensor.setId);
       Require(!sensor.id.empty(), child, "Id", "the sensor Id is empty",
               "Id prefixes the column names");
       sensor.where = child.Where();

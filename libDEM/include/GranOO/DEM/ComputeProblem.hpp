@@ -46,6 +46,22 @@ struct BoundaryConditionInput {
 // PreProcessing sequence once, the Processing sequence TotIteration times (each plugin every
 // IterLoop iterations) and the PostProcessing sequence once. Errors in the input stop it before
 // any simulation, with file, line and attribute.
+//
+// Input conventions (decisions where the thesis is silent, SPEC GAP-8):
+//  * The root is <GranOO>; the thesis's misprint <Gran00> is accepted, a DOCTYPE is ignored.
+//  * <ComputeProblem TotIteration OutDir [TimeStep]/>: OutDir is relative to the current
+//    directory. Without TimeStep the sample's stored step is kept unless a PreProcessing plugin
+//    (ComputeOptimalTimeStep) sets domain.timeStep; after PreProcessing it must be finite and
+//    > 0 whenever TotIteration > 0.
+//  * <SampleFile File/> is relative to the directory of the .inp file; without it the domain
+//    starts empty.
+//  * <Load>/<BoundaryCondition> name their set with DiscreteElement3DSetId (the thesis) or its
+//    alias DiscreteElementSet, not both; "Cylinder-xMax" finds the sample's "xMax".
+//  * A -D override naming no parameter of the input is an error (a likely typo).
+//  * Clock: a run starts at iteration 0, time 0. The plugins of iteration n see
+//    domain.iteration == n and domain.time == n·dt; the clock advances after the Processing
+//    sequence, so PostProcessing sees TotIteration and TotIteration·dt.
+//  * Processing plugin p runs at the iterations n with n % IterLoop(p) == 0 (0, n, 2n, ...).
 class ComputeProblem {
 public:
   struct Options {

@@ -4,14 +4,26 @@
 
 namespace DEM {
 
-// Critical time step of SPEC eq 4.13, t_os = min_i sqrt(M_i / K_i), taken per element over
-// both its translational and rotational degrees of freedom: K_i sums, over the element's intact
-// bonds, the stiffest of the axial (ES/L) and clamped transverse (12EI/L^3) stiffnesses, and the
-// rotational K_i the stiffest of bending (4EI/L) and torsion (GIo/L). ComputeOptimalTimeStep
-// multiplies it by its Ratio (the 1/k of eq 4.13, k >= 2 pi). Elements without bonds are
-// ignored; a domain with no stiffness at all gives +infinity.
+// Time-step bounds of a bonded domain.
 struct CriticalTimeStep {
+  // SPEC eq 4.13, t_os = min_i sqrt(M_i / K_i), per element over its translational and
+  // rotational degrees of freedom: K_i sums, over the element's intact bonds, the stiffest of
+  // the axial (ES/L) and clamped transverse (12EI/L^3) stiffnesses, and the rotational K_i the
+  // stiffest of bending (4EI/L) and torsion (GIo/L). ComputeOptimalTimeStep multiplies it by its
+  // Ratio (the 1/k of eq 4.13, k >= 2 pi). Elements without bonds are ignored; a domain with no
+  // stiffness at all gives +infinity.
   static double Compute(DiscreteDomain& domain);
+
+  // The actual stability limit of velocity Verlet, 2 / omega_max, where omega_max is the
+  // highest natural frequency of the bonded domain linearised about its current state,
+  // estimated by power iteration on M^-1/2 K M^-1/2 (each product is one evaluation of the bond
+  // forces on a perturbed copy). The Rayleigh quotient approaches omega_max^2 from below, so the
+  // estimate is an upper bound of the limit, tight to a few percent after ~100 iterations.
+  struct Stability {
+    double maxFrequency = 0.; // rad/s
+    double criticalStep = 0.; // s
+  };
+  static Stability EstimateStabilityLimit(const DiscreteDomain& domain, int iterations = 100);
 };
 
 } // namespace DEM

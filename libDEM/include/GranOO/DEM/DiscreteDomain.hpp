@@ -87,6 +87,9 @@ public:
   std::int64_t iteration = 0;
   double timeStep = 0.;
   EnergyAccount energy;
+  // Whether the stored accelerations are those of the last step (velocity Verlet needs a_{n-1});
+  // false on a new sample, so the first integration keeps the initial velocities as v_0.
+  bool linearAccelerationKnown = false, angularAccelerationKnown = false;
 
   void Clear();
   bool operator==(const DiscreteDomain& other) const;

@@ -21,7 +21,8 @@ namespace DEM {
 struct EquivalentCylinder {
   double length = 0.;         // L [m]
   double radius = 0.;         // R [m]
-  Eigen::Vector3d axisOrigin; // centre of the xMin end disc, (mean_xMin(x) - r, yc, zc) [m]
+  // Centre of the xMin end disc, (mean_xMin(x) - r, yc, zc) [m].
+  Eigen::Vector3d axisOrigin = Eigen::Vector3d::Zero();
   double volume = 0.;         // pi R^2 L [m^3]
 
   // Throws Util::Error when a set is unknown or empty.

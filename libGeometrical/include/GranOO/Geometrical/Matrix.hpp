@@ -27,8 +27,8 @@ public:
   // Change of frame of a tensor: M_target = P M P^T, with P the rotation taking components in
   // the source frame to components in `target`.
   Matrix(const Matrix& m, const Frame& target);
-  template <typename Derived>
-  explicit Matrix(const Eigen::MatrixBase<Derived>& m, const Frame& frame = Frame::Global())
+  // From Eigen components expressed in `frame` (any 3x3 expression converts).
+  explicit Matrix(const Eigen::Matrix3d& m, const Frame& frame = Frame::Global())
       : m_(m), frame_(&frame) {}
 
   static Matrix Identity(const Frame& frame = Frame::Global()) {

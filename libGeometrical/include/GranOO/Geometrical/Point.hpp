@@ -23,9 +23,9 @@ public:
   // Change of frame: the same geometric point, with coordinates expressed in `target`.
   Point(const Point& p, const Frame& target)
       : p_(Frame::ConvertPoint(p.p_, *p.frame_, target)), frame_(&target) {}
-  // From Eigen coordinates (any fixed 3-vector expression) expressed in `frame`.
-  template <typename Derived>
-  explicit Point(const Eigen::MatrixBase<Derived>& p, const Frame& frame = Frame::Global())
+  // From Eigen coordinates expressed in `frame` (any 3-vector expression converts; not a
+  // template, for the reason given in Vector.hpp).
+  explicit Point(const Eigen::Vector3d& p, const Frame& frame = Frame::Global())
       : p_(p), frame_(&frame) {}
 
   double X() const { return p_.x(); }

@@ -31,9 +31,10 @@ public:
   // Change of frame: the same geometric vector, with components expressed in `target`.
   Vector(const Vector& v, const Frame& target)
       : v_(Frame::ConvertVector(v.v_, *v.frame_, target)), frame_(&target) {}
-  // From Eigen components (any fixed 3-vector expression) expressed in `frame`.
-  template <typename Derived>
-  explicit Vector(const Eigen::MatrixBase<Derived>& v, const Frame& frame = Frame::Global())
+  // From Eigen components expressed in `frame` (any 3-vector expression converts). Deliberately
+  // not a template on Eigen::MatrixBase: copying a plain Vector3d keeps loops over arrays of
+  // vectors vectorisable by the compiler, which the generic Eigen construction path defeats.
+  explicit Vector(const Eigen::Vector3d& v, const Frame& frame = Frame::Global())
       : v_(v), frame_(&frame) {}
 
   double X() const { return v_.x(); }

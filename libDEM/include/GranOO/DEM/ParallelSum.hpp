@@ -1,0 +1,41 @@
+#pragma once
+
+#include <vector>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace DEM {
+
+// Sum of term(i) for i in [0, n) over OpenMP threads, each adding a contiguous static block,
+// the partial sums then added in thread order: the result is the same on every run for a fixed
+// thread count (an OpenMP reduction clause does not promise that order).
+template <class Term>
+double ParallelSum(long n, Term&& term) {
+#ifdef _OPENMP
+  const int slots = omp_get_max_threads();
+#else
+  const int slots = 1;
+#endif
+  double partial[256] = {}; // far more slots than cores; no allocation in the step loop
+#pragma omp parallel num_threads(slots < 256 ? slots : 256)
+  {
+    int id = 0, count = 1;
+#ifdef _OPENMP
+    id = omp_get_thread_num();
+    count = omp_get_num_threads();
+#endif
+    const long chunk = (n + count - 1) / count;
+    const long begin = id * chunk < n ? id * chunk : n;
+    const long end = begin + chunk < n ? begin + chunk : n;
+    double sum = 0.;
+    for (long i = begin; i < end; ++i) sum += term(i);
+    partial[id] = sum;
+  }
+  double total = 0.;
+  for (int t = 0; t < (slots < 256 ? slots : 256); ++t) total += partial[t];
+  return total;
+}
+
+} // namespace DEM

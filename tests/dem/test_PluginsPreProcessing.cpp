@@ -1,0 +1,170 @@
+// The PreProcessing plugins: ConvertBondToBeam, ConvertBondToSpring, SetDensity,
+// ComputeOptimalTimeStep, each against a hand computation, and their input errors.
+
+#include "test_PluginsSupport.hpp"
+
+#include "GranOO/DEM/BondKind.hpp"
+#include "GranOO/DEM/PlugIn.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace PluginsTest;
+
+namespace {
+
+bool Contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+// Three spheres on x: radii 0.5, 0.3, 0.5 at x = 0, 1, 2; bonds 0-1 and 1-2; bond set
+// "Second" = {1}; element set "Middle" = {1}.
+DEM::DiscreteDomain Chain() {
+  DEM::DiscreteDomain d;
+  d.AddSphere({0., 0., 0.}, 0.5, 2500.);
+  d.AddSphere({1., 0., 0.}, 0.3, 2500.);
+  d.AddSphere({2., 0., 0.}, 0.5, 2500.);
+  d.AddBond(0, 1);
+  d.AddBond(1, 2);
+  d.CreateBondSet("Second").Add(1);
+  d.CreateElementSet("Middle").Add(1);
+  return d;
+}
+
+std::string Pre(const std::string& plugin) {
+  return General(0, 0.) + Phase("PreProcessing", {plugin});
+}
+
+} // namespace
+
+TEST(PluginsRegistry, EveryStandardPlugInIsRegisteredWithItsThesisAlias) {
+  const DEM::PlugInFactory& factory = DEM::PlugInFactory::Instance();
+  const std::vector<std::string> names = StandardNames();
+  EXPECT_EQ(names.size(), 17u);
+  for (const std::string& name : names) {
+    ASSERT_TRUE(factory.Has(name)) << name;
+    EXPECT_EQ(factory.Get(name + "3D").name, name) << name << "3D is not an alias";
+    EXPECT_FALSE(factory.Get(name).doc.empty()) << name;
+  }
+}
+
+TEST(PluginsConvertBondToBeam, BeamRadiusIsRadiusRatioTimesMeanElementRadius) {
+  Case run(Chain(), Pre("<PlugIn Id=\"ConvertBondToBeam3D\" YoungModulus=\"1e9\" "
+                        "RadiusRatio=\"0.6\" PoissonRatio=\"0.25\" FailureStress=\"3e7\"/>"));
+  const DEM::BondArrays& b = run.Run().Domain().Bonds();
+  // SPEC eq 3.5: r_mu = 0.6 (0.5 + 0.3)/2 = 0.24 for both bonds.
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(b.kind[i], DEM::BondKind::Beam);
+    EXPECT_NEAR(b.beamRadius[i], 0.24, 1e-15);
+    EXPECT_EQ(b.youngModulus[i], 1e9);
+    EXPECT_EQ(b.poissonRatio[i], 0.25);
+    EXPECT_EQ(b.failureStress[i], 3e7);
+    // E S / L with S = pi 0.24^2, L = 1 m.
+    EXPECT_NEAR(b.axial[i], 1e9 * M_PI * 0.24 * 0.24, 1e-6);
+  }
+}
+
+TEST(PluginsConvertBondToBeam, OnlyTheGivenBondSetAndUnbreakableByDefault) {
+  Case run(Chain(), Pre("<PlugIn Id=\"ConvertBondToBeam\" Bond3DSet=\"Second\" "
+                        "YoungModulus=\"2e9\" RadiusRatio=\"1\" PoissonRatio=\"0.5\"/>"));
+  const DEM::BondArrays& b = run.Run().Domain().Bonds();
+  EXPECT_EQ(b.kind[0], DEM::BondKind::Plain);
+  EXPECT_EQ(b.kind[1], DEM::BondKind::Beam);
+  EXPECT_NEAR(b.beamRadius[1], 0.4, 1e-15);
+  EXPECT_EQ(b.failureStress[1], 0.); // 0 = never breaks (BondUpdate skips it)
+}
+
+TEST(PluginsConvertBondToBeam, NonPhysicalValuesAreRejectedAtTheirAttribute) {
+  const struct {
+    const char* attributes;
+    const char* attribute;
+    const char* message;
+  } cases[] = {
+      {"YoungModulus=\"-1e9\" RadiusRatio=\"0.6\" PoissonRatio=\"0.3\"", "YoungModulus",
+       "must be positive"},
+      {"YoungModulus=\"1e9\" RadiusRatio=\"0\" PoissonRatio=\"0.3\"", "RadiusRatio",
+       "must be positive"},
+      {"YoungModulus=\"1e9\" RadiusRatio=\"0.6\" PoissonRatio=\"0.6\"", "PoissonRatio",
+       "(-1, 0.5]"},
+      {"YoungModulus=\"1e9\" RadiusRatio=\"0.6\" PoissonRatio=\"-1\"", "PoissonRatio",
+       "(-1, 0.5]"},
+      {"YoungModulus=\"1e9\" RadiusRatio=\"0.6\" PoissonRatio=\"0.3\" FailureStress=\"-5\"",
+       "FailureStress", "cannot be negative"},
+  };
+  for (const auto& c : cases) {
+    Case run(Chain(), Pre(std::string("<PlugIn Id=\"ConvertBondToBeam\" ") + c.attributes + "/>"));
+    const std::string error = run.Error();
+    EXPECT_TRUE(Contains(error, "case.inp:")) << error;
+    EXPECT_TRUE(Contains(error, std::string("'") + c.attribute + "'") ||
+                Contains(error, c.attribute))
+        << error;
+    EXPECT_TRUE(Contains(error, c.message)) << error;
+    EXPECT_TRUE(Contains(error, "hint:")) << error;
+  }
+}
+
+TEST(PluginsConvertBondToSpring, SetsTheStiffnessOfTheSet) {
+  Case run(Chain(), Pre("<PlugIn Id=\"ConvertBondToSpring\" Stiffness=\"1234.5\"/>"));
+  const DEM::BondArrays& b = run.Run().Domain().Bonds();
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(b.kind[i], DEM::BondKind::Spring);
+    EXPECT_EQ(b.axial[i], 1234.5);
+  }
+  Case bad(Chain(), Pre("<PlugIn Id=\"ConvertBondToSpring\" Stiffness=\"0\"/>"));
+  EXPECT_TRUE(Contains(bad.Error(), "must be positive"));
+}
+
+TEST(PluginsSetDensity, MassAndInertiaOfASphere) {
+  Case run(Chain(), Pre("<PlugIn Id=\"SetDensity3D\" Density=\"1000\" Set=\"Middle\"/>"));
+  const DEM::ElementArrays& e = run.Run().Domain().Elements();
+  const double r = 0.3;
+  const double mass = 1000. * 4. / 3. * M_PI * r * r * r; // 113.097 kg
+  EXPECT_NEAR(e.mass[1], mass, 1e-12 * mass);
+  EXPECT_NEAR(e.inertia[1], 0.4 * mass * r * r, 1e-12 * mass * r * r); // 2/5 m r^2, GAP-14
+  EXPECT_EQ(e.density[1], 1000.);
+  // The other elements keep 2500 kg/m^3.
+  EXPECT_NEAR(e.mass[0], 2500. * 4. / 3. * M_PI * 0.125, 1e-9);
+  Case bad(Chain(), Pre("<PlugIn Id=\"SetDensity\" Density=\"-3\"/>"));
+  EXPECT_TRUE(Contains(bad.Error(), "Density"));
+}
+
+TEST(PluginsComputeOptimalTimeStep, RatioTimesTheCriticalStepOfATwoElementBeam) {
+  DEM::DiscreteDomain d;
+  d.AddSphere({0., 0., 0.}, 0.5, 1000.);
+  d.AddSphere({1., 0., 0.}, 0.5, 1000.);
+  d.AddBond(0, 1);
+  Case run(d, General(0, 1e-3) +
+                  Phase("PreProcessing",
+                        {"<PlugIn Id=\"ConvertBondToBeam\" YoungModulus=\"1e9\" "
+                         "RadiusRatio=\"0.5\" PoissonRatio=\"0.3\"/>",
+                         "<PlugIn Id=\"ComputeOptimalTimeStep3D\" Ratio=\"0.14\"/>"}));
+  const double dt = run.Run().Domain().timeStep;
+
+  // By hand (SPEC §4.2): r_mu = 0.25, L = 1, E = 1e9, nu = 0.3.
+  const double E = 1e9, L = 1., rb = 0.25, nu = 0.3;
+  const double S = M_PI * rb * rb, I = M_PI * std::pow(rb, 4) / 4., Io = 2. * I;
+  const double G = E / (2. * (1. + nu));
+  const double kAxial = E * S / L, kTransverse = 12. * E * I / (L * L * L);
+  const double kBending = 4. * E * I / L, kTorsion = G * Io / L;
+  const double m = 1000. * 4. / 3. * M_PI * 0.125, inertia = 0.4 * m * 0.25;
+  const double tLinear = std::sqrt(m / std::max(kAxial, kTransverse));     // 1.633e-3 s
+  const double tAngular = std::sqrt(inertia / std::max(kBending, kTorsion)); // 2.066e-3 s
+  const double expected = 0.14 * std::min(tLinear, tAngular);
+  EXPECT_NEAR(dt, expected, 1e-12 * expected);
+  EXPECT_NEAR(dt, 0.14 * 1.632993161855452e-3, 1e-12); // sqrt(m/(ES/L)) = sqrt(8/3) 1e-3
+}
+
+TEST(PluginsComputeOptimalTimeStep, NoStiffnessAndBadRatioAreErrors) {
+  Case plain(Chain(), Pre("<PlugIn Id=\"ComputeOptimalTimeStep\"/>"));
+  const std::string error = plain.Error();
+  EXPECT_TRUE(Contains(error, "no bond has a stiffness")) << error;
+  EXPECT_TRUE(Contains(error, "ConvertBondToBeam")) << error;
+  for (const char* ratio : {"0", "-0.1", "2.5"}) {
+    Case bad(Chain(), Pre(std::string("<PlugIn Id=\"ComputeOptimalTimeStep\" Ratio=\"") + ratio +
+                          "\"/>"));
+    const std::string e = bad.Error();
+    EXPECT_TRUE(Contains(e, "Ratio")) << e;
+    EXPECT_TRUE(Contains(e, "(0, 2)")) << e;
+  }
+}

@@ -1,0 +1,356 @@
+// The Processing plugins: ApplyLoad, ApplyBoundaryCondition, ApplyLocalDamping, Check, each
+// against an independent hand computation.
+
+#include "test_PluginsSupport.hpp"
+
+#include "GranOO/DEM/DomainFile.hpp"
+#include "GranOO/DEM/PlugIn.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+
+using namespace PluginsTest;
+
+namespace {
+
+bool Contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+// Test-only: sets the x velocity of element Element to NaN at iteration At.
+class TestPluginsPoison : public DEM::PlugIn {
+public:
+  void ReadXml(const Util::XmlElement& element) override {
+    at_ = element.Get<int>("At");
+    element_ = element.Get<int>("Element");
+  }
+  void Run(DEM::ComputeProblem& problem) override {
+    if (problem.Domain().iteration == at_)
+      problem.Domain().Elements().velocity.x[element_] = std::numeric_limits<double>::quiet_NaN();
+  }
+
+private:
+  int at_ = 0, element_ = 0;
+};
+
+} // namespace
+
+GRANOO_REGISTER_PLUGIN(TestPluginsPoison, "TestPluginsPoison", ({}),
+                       "Puts a NaN in a velocity (test only)",
+                       ({{"At", "int", std::nullopt, "", "iteration"},
+                         {"Element", "int", std::nullopt, "", "element index"}}))
+
+namespace {
+
+// Four unbonded spheres on x (radius 0.25, spacing 1); xMax = {1, 2, 3}, Lone = {0}.
+DEM::DiscreteDomain FourSpheres() {
+  DEM::DiscreteDomain d;
+  for (int i = 0; i < 4; ++i) d.AddSphere({double(i), 0., 0.}, 0.25, 1000.);
+  DEM::ElementSet& face = d.CreateElementSet("xMax");
+  for (std::uint32_t i : {1u, 2u, 3u}) face.Add(i);
+  d.CreateElementSet("Lone").Add(0);
+  return d;
+}
+
+// Two spheres, radius 0.1, at x = 0 and 1, tied by a bond; sets A = {0}, B = {1}.
+DEM::DiscreteDomain Pair() {
+  DEM::DiscreteDomain d;
+  d.AddSphere({0., 0., 0.}, 0.1, 1000.);
+  d.AddSphere({1., 0., 0.}, 0.1, 1000.);
+  d.AddBond(0, 1);
+  d.CreateElementSet("A").Add(0);
+  d.CreateElementSet("B").Add(1);
+  return d;
+}
+
+const char* const fixA = R"(
+ <BoundaryCondition Id="Fix" DiscreteElement3DSetId="A">
+   <Displacement><Vector3D X="0" Y="0" Z="0"/></Displacement>
+ </BoundaryCondition>)";
+
+} // namespace
+
+TEST(PluginsApplyLoad, EachElementOfTheSetGetsTheTotalForceOverN) {
+  Case run(FourSpheres(),
+           General(1, 1e-3) +
+               Phase("Processing", {"<PlugIn Id=\"ResetLoad3D\"/>", "<PlugIn Id=\"ApplyLoad3D\"/>"}) +
+               R"(
+ <Load Id="Pull" DiscreteElement3DSetId="Cylinder-xMax">
+   <TotalForce><Vector3D X="3" Y="-6" Z="9"/></TotalForce>
+ </Load>)");
+  const DEM::ElementArrays& e = run.Run().Domain().Elements();
+  for (std::uint32_t i : {1u, 2u, 3u}) // SPEC eq 3.10: F/n with n = 3
+    EXPECT_EQ(e.force.Get(i), Eigen::Vector3d(1., -2., 3.)) << i;
+  EXPECT_EQ(e.force.Get(0), Eigen::Vector3d::Zero());
+}
+
+TEST(PluginsApplyLoad, ExternalWorkIsTheTrapezoidalRuleOnEachElementsPath) {
+  // Two free spheres of different masses share a ramp F_n = 2 n N along x.
+  DEM::DiscreteDomain d;
+  d.AddSphere({0., 0., 0.}, 0.1, 1000.);
+  d.AddSphere({0., 5., 0.}, 0.2, 1000.);
+  const int n = 40;
+  const double dt = 1e-2;
+  Case run(d, General(n, dt) +
+                  Phase("Processing", {"<PlugIn Id=\"ResetLoad\"/>", "<PlugIn Id=\"ApplyLoad\"/>",
+                                       "<PlugIn Id=\"IntegrateAccelerationLinear\"/>"}) +
+                  R"(
+ <MathFunction Id="Ramp"><Linear Slope="2"/></MathFunction>
+ <Load Id="Push" DiscreteElement3DSetId="Global">
+   <TotalForce><Vector3D X="Ramp" Y="0" Z="0"/></TotalForce>
+ </Load>)");
+  const double work = run.Run().Domain().energy.externalWork;
+
+  // By hand: velocity Verlet per element (SPEC eqs 2.1-2.3) and W = sum 1/2 (f_{k-1} + f_k)
+  // (x_k - x_{k-1}) with f = F/2 on each element.
+  double expected = 0.;
+  for (const double radius : {0.1, 0.2}) {
+    const double m = 1000. * 4. / 3. * M_PI * radius * radius * radius;
+    double x = 0., v = 0., a = 0., previousX = 0., previousF = 0.;
+    for (int k = 0; k < n; ++k) {
+      const double f = 2. * k / 2.;
+      if (k > 0) expected += 0.5 * (previousF + f) * (x - previousX);
+      previousF = f;
+      previousX = x;
+      const double accel = f / m;
+      v += 0.5 * dt * (a + accel);
+      x += dt * v + 0.5 * dt * dt * accel;
+      a = accel;
+    }
+  }
+  EXPECT_GT(expected, 0.);
+  EXPECT_NEAR(work, expected, 1e-12 * expected);
+}
+
+TEST(PluginsApplyBoundaryCondition, DisplacementRampsAreImposedAtTimeTPlusDt) {
+  const int n = 7;
+  const double dt = 0.5e-3;
+  Case run(FourSpheres(),
+           General(n, dt) +
+               Phase("Processing",
+                     {"<PlugIn Id=\"ResetLoad\"/>", "<PlugIn Id=\"IntegrateAccelerationLinear\"/>",
+                      "<PlugIn Id=\"IntegrateAccelerationAngular\"/>",
+                      "<PlugIn Id=\"ApplyBoundaryCondition3D\"/>"}) +
+               R"(
+ <MathFunction Id="Ramp"><Linear Slope="1e-3"/></MathFunction>
+ <MathFunction Id="Down"><Linear Slope="-4" VariableRef="Time"/></MathFunction>
+ <BoundaryCondition Id="Move" DiscreteElement3DSetId="Lone">
+   <Displacement><Vector3D X="Ramp" Y="0" Z="Down"/></Displacement>
+ </BoundaryCondition>)");
+  const DEM::DiscreteDomain& domain = run.Run().Domain();
+  const DEM::ElementArrays& e = domain.Elements();
+  // After n steps the state is that of iteration n: d = (1e-3 n, 0, -4 n dt).
+  const Eigen::Vector3d expected(1e-3 * n, 0., -4. * n * dt);
+  EXPECT_LT((e.position.Get(0) - expected).norm(), 1e-15);
+  // v = (d(n) - d(n-1)) / dt = (1e-3/dt, 0, -4).
+  EXPECT_LT((e.velocity.Get(0) - Eigen::Vector3d(2., 0., -4.)).norm(), 1e-9);
+  EXPECT_EQ(e.acceleration.Get(0), Eigen::Vector3d::Zero());
+  // Elements without a condition stay where they are.
+  EXPECT_EQ(e.position.Get(3), Eigen::Vector3d(3., 0., 0.));
+}
+
+TEST(PluginsApplyBoundaryCondition, RotationTurnsTheFaceRigidlyAboutItsCentroid) {
+  DEM::DiscreteDomain d;
+  const Eigen::Quaterniond q0(std::cos(0.2), 0., std::sin(0.2), 0.); // 0.4 rad about y
+  d.AddSphere({2., 0., 0.}, 0.1, 1000.);
+  d.AddSphere({2., 1., 0.}, 0.1, 1000., q0);
+  d.AddSphere({2., 0., 2.}, 0.1, 1000.);
+  DEM::ElementSet& face = d.CreateElementSet("Face");
+  for (std::uint32_t i : {0u, 1u, 2u}) face.Add(i);
+  const int n = 5;
+  const double dt = 1e-3;
+  Case run(d, General(n, dt) +
+                  Phase("Processing", {"<PlugIn Id=\"IntegrateAccelerationLinear\"/>",
+                                       "<PlugIn Id=\"IntegrateAccelerationAngular\"/>",
+                                       "<PlugIn Id=\"ApplyBoundaryCondition\"/>"}) +
+                  R"(
+ <MathFunction Id="Twist"><Linear Slope="0.01"/></MathFunction>
+ <BoundaryCondition Id="Turn" DiscreteElement3DSetId="Face">
+   <Displacement>
+     <Vector3D X="0.01" Y="0" Z="0"/>
+     <Rotation3D X="Twist" Y="0" Z="0"/>
+   </Displacement>
+ </BoundaryCondition>)");
+  const DEM::ElementArrays& e = run.Run().Domain().Elements();
+
+  // By hand: theta = 0.05 rad about x, centroid c0 = (2, 1/3, 2/3), d = (0.01, 0, 0).
+  const double theta = 0.01 * n, c = std::cos(theta), s = std::sin(theta);
+  const double cy = 1. / 3., cz = 2. / 3.;
+  const double initial[3][3] = {{2., 0., 0.}, {2., 1., 0.}, {2., 0., 2.}};
+  for (int i = 0; i < 3; ++i) {
+    const double y = initial[i][1] - cy, z = initial[i][2] - cz;
+    const Eigen::Vector3d expected(2.01, cy + c * y - s * z, cz + s * y + c * z);
+    EXPECT_LT((e.position.Get(i) - expected).norm(), 1e-14) << i;
+    // Angular velocity: 0.01 rad per step about x.
+    EXPECT_LT((e.angularVelocity.Get(i) - Eigen::Vector3d(0.01 / dt, 0., 0.)).norm(), 1e-8) << i;
+  }
+  // Orientation of element 1: (cos t/2, sin t/2 X) . (cos 0.2, sin 0.2 Y), expanded by hand.
+  const double c1 = std::cos(theta / 2.), s1 = std::sin(theta / 2.);
+  const double c2 = std::cos(0.2), s2 = std::sin(0.2);
+  const Eigen::Quaterniond q = e.orientation.Get(1);
+  EXPECT_NEAR(q.w(), c1 * c2, 1e-14);
+  EXPECT_NEAR(q.x(), c2 * s1, 1e-14);
+  EXPECT_NEAR(q.y(), c1 * s2, 1e-14);
+  EXPECT_NEAR(q.z(), s1 * s2, 1e-14);
+}
+
+TEST(PluginsApplyBoundaryCondition, QuaternionIsNormalised) {
+  DEM::DiscreteDomain d;
+  d.AddSphere({1., 0., 0.}, 0.1, 1000.);
+  d.AddSphere({-1., 0., 0.}, 0.1, 1000.);
+  d.AddSphere({0., 3., 0.}, 0.1, 1000.);
+  Case run(d, General(1, 1e-3) + Phase("Processing", {"<PlugIn Id=\"ApplyBoundaryCondition\"/>"}) +
+                  R"(
+ <BoundaryCondition Id="Quarter" DiscreteElement3DSetId="Global">
+   <Displacement>
+     <Vector3D X="0" Y="0" Z="0"/>
+     <Quaternion3D Qx="0" Qy="0" Qz="2" Qreal="2"/>
+   </Displacement>
+ </BoundaryCondition>)");
+  const DEM::ElementArrays& e = run.Run().Domain().Elements();
+  // 90 degrees about z about the centroid (0, 1, 0): (x, y) -> (-(y - 1), x + 1).
+  const Eigen::Vector3d expected[3] = {{1., 2., 0.}, {1., 0., 0.}, {-2., 1., 0.}};
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_LT((e.position.Get(i) - expected[i]).norm(), 1e-14) << i;
+    EXPECT_NEAR(e.orientation.Get(i).w(), std::sqrt(0.5), 1e-15);
+    EXPECT_NEAR(e.orientation.Get(i).z(), std::sqrt(0.5), 1e-15);
+  }
+}
+
+TEST(PluginsApplyBoundaryCondition, ReactionWorkEqualsTheSpringEnergyStored) {
+  const int n = 50;
+  Case run(Pair(),
+           General(n, 1e-3) +
+               Phase("PreProcessing", {"<PlugIn Id=\"ConvertBondToSpring\" Stiffness=\"1000\"/>"}) +
+               Phase("Processing",
+                     {"<PlugIn Id=\"ResetLoad\"/>",
+                      "<PlugIn Id=\"ApplyBondLoad\" ComputeDeformationEnergy=\"yes\"/>",
+                      "<PlugIn Id=\"IntegrateAccelerationLinear\"/>",
+                      "<PlugIn Id=\"IntegrateAccelerationAngular\"/>",
+                      "<PlugIn Id=\"ApplyBoundaryCondition\"/>"}) +
+               fixA + R"(
+ <MathFunction Id="Ramp"><Linear Slope="1e-4"/></MathFunction>
+ <BoundaryCondition Id="Pull" DiscreteElement3DSetId="B">
+   <Displacement><Vector3D X="Ramp" Y="0" Z="0"/></Displacement>
+ </BoundaryCondition>)");
+  const DEM::DiscreteDomain& domain = run.Run().Domain();
+  // Trapezoid of R = k u over u_0 .. u_{n-1} telescopes: W = 1/2 k u_{n-1}^2 exactly, the
+  // strain energy of the last ApplyBondLoad (at u_{n-1}).
+  const double u = 1e-4 * (n - 1);
+  const double expected = 0.5 * 1000. * u * u;
+  EXPECT_NEAR(domain.energy.externalWork, expected, 1e-9 * expected);
+  EXPECT_NEAR(domain.energy.spring, expected, 1e-9 * expected);
+}
+
+TEST(PluginsApplyLocalDamping, SpringMassUnderConstantLoadConvergesToFOverK) {
+  const auto finalStretch = [](const char* coefficient) {
+    Case run(Pair(),
+             General(3000, 0.) +
+                 Phase("PreProcessing", {"<PlugIn Id=\"ConvertBondToSpring\" Stiffness=\"1e4\"/>",
+                                         "<PlugIn Id=\"ComputeOptimalTimeStep\" Ratio=\"0.1\"/>"}) +
+                 Phase("Processing",
+                       {"<PlugIn Id=\"Check\"/>", "<PlugIn Id=\"ResetLoad\"/>",
+                        "<PlugIn Id=\"ApplyLoad\"/>", "<PlugIn Id=\"ApplyBondLoad\"/>",
+                        std::string("<PlugIn Id=\"ApplyLocalDamping\" Coefficient=\"") +
+                            coefficient + "\"/>",
+                        "<PlugIn Id=\"IntegrateAccelerationLinear\"/>",
+                        "<PlugIn Id=\"IntegrateAccelerationAngular\"/>",
+                        "<PlugIn Id=\"ApplyBoundaryCondition\"/>"}) +
+                 fixA + R"(
+ <Load Id="Pull" DiscreteElement3DSetId="B">
+   <TotalForce><Vector3D X="50" Y="0" Z="0"/></TotalForce>
+ </Load>)");
+    return run.Run().Domain().Elements().position.x[1] - 1.;
+  };
+  const double expected = 50. / 1e4; // x = F/k = 5 mm
+  EXPECT_NEAR(finalStretch("0.7"), expected, 1e-6 * expected);
+  // Without damping the mass still oscillates about F/k with amplitude F/k.
+  EXPECT_GT(std::abs(finalStretch("0") - expected), 1e-2 * expected);
+}
+
+TEST(PluginsApplyLocalDamping, CoefficientMustLieInZeroOne) {
+  Case run(Pair(), General(1, 1e-3) +
+                       Phase("Processing", {"<PlugIn Id=\"ApplyLocalDamping\" Coefficient=\"1\"/>"}));
+  const std::string error = run.Error();
+  EXPECT_TRUE(Contains(error, "Coefficient")) << error;
+  EXPECT_TRUE(Contains(error, "[0, 1)")) << error;
+}
+
+namespace {
+
+// A 4-sphere beam chain (radius 0.5, spacing 1) with xMin = {0}, xMax = {3}.
+DEM::DiscreteDomain BeamChain() {
+  DEM::DiscreteDomain d;
+  for (int i = 0; i < 4; ++i) d.AddSphere({double(i), 0., 0.}, 0.5, 1000.);
+  for (std::uint32_t i = 0; i < 3; ++i) d.AddBond(i, i + 1);
+  d.CreateElementSet("xMin").Add(0);
+  d.CreateElementSet("xMax").Add(3);
+  return d;
+}
+
+const char* const beams = "<PlugIn Id=\"ConvertBondToBeam\" YoungModulus=\"1e9\" "
+                          "RadiusRatio=\"0.5\" PoissonRatio=\"0.3\"/>";
+
+} // namespace
+
+TEST(PluginsCheck, ANaNIsReportedWithElementAndIterationAndTheLastGoodStateIsSaved) {
+  Case run(BeamChain(),
+           General(100, 0.) +
+               Phase("PreProcessing", {beams, "<PlugIn Id=\"ComputeOptimalTimeStep\"/>"}) +
+               Phase("Processing", {"<PlugIn Id=\"Check3D\" SnapshotEvery=\"10\"/>",
+                                    "<PlugIn Id=\"ResetLoad\"/>", "<PlugIn Id=\"ApplyLoad\"/>",
+                                    "<PlugIn Id=\"ApplyBondLoad\"/>",
+                                    "<PlugIn Id=\"IntegrateAccelerationLinear\"/>",
+                                    "<PlugIn Id=\"IntegrateAccelerationAngular\"/>",
+                                    "<PlugIn Id=\"TestPluginsPoison\" At=\"37\" Element=\"2\"/>"}) +
+               R"(
+ <Load Id="Pull" DiscreteElement3DSetId="xMax">
+   <TotalForce><Vector3D X="1e3" Y="0" Z="0"/></TotalForce>
+ </Load>)");
+  const std::string error = run.Error();
+  EXPECT_TRUE(Contains(error, "element 2: velocity is NaN at iteration 38 (t = ")) << error;
+  EXPECT_TRUE(Contains(error, "lower ComputeOptimalTimeStep Ratio, currently dt = ")) << error;
+  const std::string saved = run.OutDir() + "/LastGood_00000030.gdd";
+  EXPECT_TRUE(Contains(error, saved)) << error;
+  ASSERT_TRUE(std::filesystem::exists(saved));
+  const DEM::DiscreteDomain good = DEM::DomainFile::Load(saved);
+  EXPECT_EQ(good.iteration, 30);
+  EXPECT_EQ(good.ElementCount(), 4u);
+  for (double v : good.Elements().velocity.x) EXPECT_TRUE(std::isfinite(v));
+}
+
+TEST(PluginsCheck, ATimeStepFarAboveTheCriticalStepIsCaught) {
+  // sqrt(M/K) is about 1e-3 s here; dt = 0.05 s diverges within a few steps.
+  Case run(BeamChain(),
+           General(1000, 0.05) + Phase("PreProcessing", {beams}) +
+               Phase("Processing", {"<PlugIn Id=\"Check\"/>", "<PlugIn Id=\"ResetLoad\"/>",
+                                    "<PlugIn Id=\"ApplyLoad\"/>", "<PlugIn Id=\"ApplyBondLoad\"/>",
+                                    "<PlugIn Id=\"IntegrateAccelerationLinear\"/>",
+                                    "<PlugIn Id=\"IntegrateAccelerationAngular\"/>"}) +
+               R"(
+ <Load Id="Pull" DiscreteElement3DSetId="xMax">
+   <TotalForce><Vector3D X="1e3" Y="0" Z="0"/></TotalForce>
+ </Load>)");
+  const std::string error = run.Error();
+  EXPECT_TRUE(Contains(error, "plugin 'Check' failed at iteration")) << error;
+  EXPECT_TRUE(Contains(error, "time step is probably above the critical step")) << error;
+  EXPECT_TRUE(Contains(error, "LastGood_00000000.gdd")) << error;
+}
+
+TEST(PluginsCheck, AStableRunPasses) {
+  Case run(BeamChain(),
+           General(300, 0.) +
+               Phase("PreProcessing", {beams, "<PlugIn Id=\"ComputeOptimalTimeStep\"/>"}) +
+               Phase("Processing", {"<PlugIn Id=\"Check\"/>", "<PlugIn Id=\"ResetLoad\"/>",
+                                    "<PlugIn Id=\"ApplyLoad\"/>", "<PlugIn Id=\"ApplyBondLoad\"/>",
+                                    "<PlugIn Id=\"IntegrateAccelerationLinear\"/>",
+                                    "<PlugIn Id=\"IntegrateAccelerationAngular\"/>"}) +
+               R"(
+ <Load Id="Pull" DiscreteElement3DSetId="xMax">
+   <TotalForce><Vector3D X="1e3" Y="0" Z="0"/></TotalForce>
+ </Load>)");
+  EXPECT_EQ(run.Error(), "<no error>");
+}
