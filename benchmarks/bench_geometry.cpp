@@ -2,9 +2,13 @@
 // matrix·vector product, normalisation with and without assignment, dot and cross products,
 // vector addition and scaling, quaternion product and quaternion rotation of a vector.
 //
-// Each benchmark runs one operation over kSize elements held in arrays; the Geom and Eigen
-// versions read identical values. Ours use the global frame. Compare the "Geom" and "Eigen"
-// times of each operation (goal: Geom within 1.2x of Eigen).
+// Each benchmark runs one operation over kSize elements held in arrays; all versions read
+// identical values. Three versions per operation:
+//  * Geom: our types, in the global frame;
+//  * Eigen: raw Eigen types in packed arrays (the reference; goal: Geom within 1.2x);
+//  * EigenFramed: raw Eigen operations on the same memory layout as ours, an Eigen object plus
+//    an 8-byte frame pointer copied to the result. Geom ≈ EigenFramed means the abstraction
+//    itself costs nothing and any remaining gap to Eigen is the price of storing the frame.
 #include "GranOO/Geometrical/Matrix.hpp"
 #include "GranOO/Geometrical/Quaternion.hpp"
 #include "GranOO/Geometrical/Vector.hpp"
@@ -20,7 +24,24 @@ namespace {
 
 constexpr int kSize = 1024;
 
+struct FramedVector {
+  Eigen::Vector3d v;
+  const void* frame;
+};
+struct FramedMatrix {
+  Eigen::Matrix3d m;
+  const void* frame;
+};
+struct FramedQuaternion {
+  Eigen::Quaterniond q;
+  const void* frame;
+};
+
 struct Data {
+  std::vector<FramedVector> fa, fb, fc;
+  std::vector<FramedMatrix> fm;
+  std::vector<FramedQuaternion> fqa, fqb, fqc;
+  std::vector<double> fd;
   std::vector<Eigen::Vector3d> ea, eb, ec;
   std::vector<Eigen::Matrix3d> em;
   std::vector<Eigen::Quaterniond> eqa, eqb, eqc;
@@ -52,7 +73,15 @@ struct Data {
       gm.emplace_back(em.back());
       gqa.emplace_back(eqa.back());
       gqb.emplace_back(eqb.back());
+      fa.push_back({ea.back(), &Geom::Frame::Global()});
+      fb.push_back({eb.back(), &Geom::Frame::Global()});
+      fm.push_back({em.back(), &Geom::Frame::Global()});
+      fqa.push_back({eqa.back(), &Geom::Frame::Global()});
+      fqb.push_back({eqb.back(), &Geom::Frame::Global()});
     }
+    fc.resize(kSize);
+    fqc.resize(kSize);
+    fd.resize(kSize);
     ec.resize(kSize);
     gc.resize(kSize);
     eqc.resize(kSize);
@@ -97,6 +126,13 @@ void MatVec_Eigen(benchmark::State& s) {
   auto* em = d.em.data();
   Run(s, [=](int i) { ec[i] = em[i] * ea[i]; }, ec);
 }
+void MatVec_EigenFramed(benchmark::State& s) {
+  Data& d = D();
+  auto* fa = d.fa.data();
+  auto* fc = d.fc.data();
+  auto* fm = d.fm.data();
+  Run(s, [=](int i) { fc[i] = FramedVector{fm[i].m * fa[i].v, fa[i].frame}; }, fc);
+}
 
 // n°4: normalisation with assignment, w = v.Unit().
 void Unit_Geom(benchmark::State& s) {
@@ -111,6 +147,12 @@ void Unit_Eigen(benchmark::State& s) {
   auto* ec = d.ec.data();
   Run(s, [=](int i) { ec[i] = ea[i].normalized(); }, ec);
 }
+void Unit_EigenFramed(benchmark::State& s) {
+  Data& d = D();
+  auto* fa = d.fa.data();
+  auto* fc = d.fc.data();
+  Run(s, [=](int i) { fc[i] = FramedVector{fa[i].v.normalized(), fa[i].frame}; }, fc);
+}
 
 // n°10: normalisation without assignment, v.Normalize() (in place).
 void Normalize_Geom(benchmark::State& s) {
@@ -122,6 +164,11 @@ void Normalize_Eigen(benchmark::State& s) {
   Data& d = D();
   auto* eb = d.eb.data();
   Run(s, [=](int i) { eb[i].normalize(); }, eb);
+}
+void Normalize_EigenFramed(benchmark::State& s) {
+  Data& d = D();
+  auto* fb = d.fb.data();
+  Run(s, [=](int i) { fb[i].v.normalize(); }, fb);
 }
 
 void Dot_Geom(benchmark::State& s) {
@@ -138,6 +185,13 @@ void Dot_Eigen(benchmark::State& s) {
   auto* ed = d.ed.data();
   Run(s, [=](int i) { ed[i] = ea[i].dot(eb[i]); }, ed);
 }
+void Dot_EigenFramed(benchmark::State& s) {
+  Data& d = D();
+  auto* fa = d.fa.data();
+  auto* fb = d.fb.data();
+  auto* fd = d.fd.data();
+  Run(s, [=](int i) { fd[i] = fa[i].v.dot(fb[i].v); }, fd);
+}
 
 void Cross_Geom(benchmark::State& s) {
   Data& d = D();
@@ -152,6 +206,13 @@ void Cross_Eigen(benchmark::State& s) {
   auto* eb = d.eb.data();
   auto* ec = d.ec.data();
   Run(s, [=](int i) { ec[i] = ea[i].cross(eb[i]); }, ec);
+}
+void Cross_EigenFramed(benchmark::State& s) {
+  Data& d = D();
+  auto* fa = d.fa.data();
+  auto* fb = d.fb.data();
+  auto* fc = d.fc.data();
+  Run(s, [=](int i) { fc[i] = FramedVector{fa[i].v.cross(fb[i].v), fa[i].frame}; }, fc);
 }
 
 void Add_Geom(benchmark::State& s) {
@@ -168,6 +229,13 @@ void Add_Eigen(benchmark::State& s) {
   auto* ec = d.ec.data();
   Run(s, [=](int i) { ec[i] = ea[i] + eb[i]; }, ec);
 }
+void Add_EigenFramed(benchmark::State& s) {
+  Data& d = D();
+  auto* fa = d.fa.data();
+  auto* fb = d.fb.data();
+  auto* fc = d.fc.data();
+  Run(s, [=](int i) { fc[i] = FramedVector{fa[i].v + fb[i].v, fa[i].frame}; }, fc);
+}
 
 void Scale_Geom(benchmark::State& s) {
   Data& d = D();
@@ -180,6 +248,12 @@ void Scale_Eigen(benchmark::State& s) {
   auto* ea = d.ea.data();
   auto* ec = d.ec.data();
   Run(s, [=](int i) { ec[i] = ea[i] * 1.5; }, ec);
+}
+void Scale_EigenFramed(benchmark::State& s) {
+  Data& d = D();
+  auto* fa = d.fa.data();
+  auto* fc = d.fc.data();
+  Run(s, [=](int i) { fc[i] = FramedVector{fa[i].v * 1.5, fa[i].frame}; }, fc);
 }
 
 void QuatProduct_Geom(benchmark::State& s) {
@@ -196,6 +270,13 @@ void QuatProduct_Eigen(benchmark::State& s) {
   auto* eqc = d.eqc.data();
   Run(s, [=](int i) { eqc[i] = eqa[i] * eqb[i]; }, eqc);
 }
+void QuatProduct_EigenFramed(benchmark::State& s) {
+  Data& d = D();
+  auto* fqa = d.fqa.data();
+  auto* fqb = d.fqb.data();
+  auto* fqc = d.fqc.data();
+  Run(s, [=](int i) { fqc[i] = FramedQuaternion{fqa[i].q * fqb[i].q, fqa[i].frame}; }, fqc);
+}
 
 void QuatRotate_Geom(benchmark::State& s) {
   Data& d = D();
@@ -211,26 +292,42 @@ void QuatRotate_Eigen(benchmark::State& s) {
   auto* eqa = d.eqa.data();
   Run(s, [=](int i) { ec[i] = eqa[i] * ea[i]; }, ec);
 }
+void QuatRotate_EigenFramed(benchmark::State& s) {
+  Data& d = D();
+  auto* fa = d.fa.data();
+  auto* fc = d.fc.data();
+  auto* fqa = d.fqa.data();
+  Run(s, [=](int i) { fc[i] = FramedVector{fqa[i].q * fa[i].v, fa[i].frame}; }, fc);
+}
 
 } // namespace
 
 BENCHMARK(MatVec_Geom);
 BENCHMARK(MatVec_Eigen);
+BENCHMARK(MatVec_EigenFramed);
 BENCHMARK(Unit_Geom);
 BENCHMARK(Unit_Eigen);
+BENCHMARK(Unit_EigenFramed);
 BENCHMARK(Normalize_Geom);
 BENCHMARK(Normalize_Eigen);
+BENCHMARK(Normalize_EigenFramed);
 BENCHMARK(Dot_Geom);
 BENCHMARK(Dot_Eigen);
+BENCHMARK(Dot_EigenFramed);
 BENCHMARK(Cross_Geom);
 BENCHMARK(Cross_Eigen);
+BENCHMARK(Cross_EigenFramed);
 BENCHMARK(Add_Geom);
 BENCHMARK(Add_Eigen);
+BENCHMARK(Add_EigenFramed);
 BENCHMARK(Scale_Geom);
 BENCHMARK(Scale_Eigen);
+BENCHMARK(Scale_EigenFramed);
 BENCHMARK(QuatProduct_Geom);
 BENCHMARK(QuatProduct_Eigen);
+BENCHMARK(QuatProduct_EigenFramed);
 BENCHMARK(QuatRotate_Geom);
 BENCHMARK(QuatRotate_Eigen);
+BENCHMARK(QuatRotate_EigenFramed);
 
 BENCHMARK_MAIN();

@@ -1,6 +1,7 @@
 granoo_add_library(granoo_dem DEM
   SOURCES
     src/BondUpdate.cpp
+    src/ContactUpdate.cpp
     src/ComputeProblem.cpp
     src/CriticalTimeStep.cpp
     src/DiscreteDomain.cpp

@@ -1,6 +1,7 @@
 #include "GranOO/DEM/CriticalTimeStep.hpp"
 
 #include "GranOO/DEM/BondUpdate.hpp"
+#include "GranOO/DEM/ContactLaw.hpp"
 #include "GranOO/DEM/RotationMath.hpp"
 
 #include <algorithm>
@@ -14,9 +15,20 @@ double CriticalTimeStep::Compute(DiscreteDomain& domain) {
   const DiscreteDomain::Adjacency& adj = domain.GetAdjacency();
   const ElementArrays& e = domain.Elements();
   const BondArrays& b = domain.Bonds();
+  // Contact stiffness per element: k, or the Hertz tangent 3/2 C sqrt(delta) at the current
+  // overlap (a contact's stiffness grows with its overlap: recompute when it matters).
+  const ContactArrays& c = domain.Contacts();
+  std::vector<double> kContact(e.Size(), 0.);
+  for (std::size_t k = 0; k < c.Size(); ++k) {
+    const double stiffness = c.kind[k] == ContactKind::LinearSpring
+                                 ? c.stiffness[k]
+                                 : ContactLaw::HertzStiffness(c.stiffness[k], c.overlap[k]);
+    kContact[c.first[k]] += stiffness;
+    kContact[c.second[k]] += stiffness;
+  }
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < e.Size(); ++i) {
-    double kLinear = 0., kAngular = 0.;
+    double kLinear = kContact[i], kAngular = 0.;
     for (std::uint32_t k = adj.start[i]; k < adj.start[i + 1]; ++k) {
       const std::uint32_t j = adj.bond[k];
       if (b.broken[j] || b.kind[j] == BondKind::Plain) continue;

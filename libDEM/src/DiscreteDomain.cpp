@@ -276,6 +276,7 @@ void DiscreteDomain::RemoveElements(const std::vector<std::uint32_t>& indices) {
   KeepIf(b.broken, newBond);
   KeepIf(b.brokenIteration, newBond);
 
+  contacts_.Clear(); // indices changed: the next detection rebuilds them
   for (auto& [id, set] : elementSets_)
     set.Renumber(newElement);
   for (auto& [id, set] : bondSets_)
@@ -356,6 +357,10 @@ bool DiscreteDomain::operator==(const DiscreteDomain& o) const {
                          c.brokenPosition == d.brokenPosition;
   return sameElements && sameBonds && elementSets_ == o.elementSets_ && bondSets_ == o.bondSets_ &&
          time == o.time && iteration == o.iteration && timeStep == o.timeStep &&
+         contacts_.first == o.contacts_.first && contacts_.second == o.contacts_.second &&
+         contacts_.kind == o.contacts_.kind && contacts_.overlap == o.contacts_.overlap &&
+         contacts_.stiffness == o.contacts_.stiffness && contacts_.damping == o.contacts_.damping &&
+         contacts_.normalForce == o.contacts_.normalForce && contacts_.normal == o.contacts_.normal &&
          linearAccelerationKnown == o.linearAccelerationKnown &&
          angularAccelerationKnown == o.angularAccelerationKnown;
 }

@@ -40,9 +40,9 @@
 //     format version (repeats line 1)   units ("SI")
 //     clock doubles {time, timeStep}     iteration
 //     [v2] energy doubles {kineticLinear, kineticAngular, tension, bending, torsion, spring,
-//          externalWork}
+//          externalWork}, then the integrator flags (1: linear, 2: angular accelerations known)
 //     element arrays (ElementArrays order; [v2] material between inertia and shape)
-//     bond arrays (BondArrays order)
+//     bond arrays (BondArrays order)   [v2] contact arrays (ContactArrays order)
 //     element sets   [v2] bond sets      end marker "end-of-gdd"
 // Arrays: a count then the values. Doubles are written by the archive with max_digits10
 // significant digits (exact round trip); non-finite values (a text archive cannot read them
@@ -367,6 +367,18 @@ void VisitBonds(IO& io, B& b, unsigned /*version*/) {
   Vec3(io, "brokenPosition", b.brokenPosition);
 }
 
+template <class IO, class C>
+void VisitContacts(IO& io, C& c) {
+  io.Integers("contact.first", c.first);
+  io.Integers("contact.second", c.second);
+  io.Integers("contact.kind", c.kind);
+  io.Doubles("contact.overlap", c.overlap);
+  io.Doubles("contact.stiffness", c.stiffness);
+  io.Doubles("contact.damping", c.damping);
+  io.Doubles("contact.normalForce", c.normalForce);
+  Vec3(io, "contact.normal", c.normal);
+}
+
 // The archive's body between the units and the sets, for a const (Save) or mutable (Load)
 // domain. The sets are written and read separately: loading creates them through the domain.
 template <class IO, class D>
@@ -377,9 +389,19 @@ void VisitState(IO& io, D& d, unsigned version) {
     auto& en = d.energy;
     io.Scalars("energy", en.kineticLinear, en.kineticAngular, en.tension, en.bending, en.torsion,
                en.spring, en.externalWork);
+    std::uint8_t known = (d.linearAccelerationKnown ? 1 : 0) | (d.angularAccelerationKnown ? 2 : 0);
+    io.Integer("accelerations known", known);
+    if constexpr (!std::is_const_v<D>) {
+      d.linearAccelerationKnown = (known & 1) != 0;
+      d.angularAccelerationKnown = (known & 2) != 0;
+    }
+  } else if constexpr (!std::is_const_v<D>) {
+    // v1 did not record it: a sample that has run holds the accelerations of its last step.
+    d.linearAccelerationKnown = d.angularAccelerationKnown = d.iteration > 0;
   }
   VisitElements(io, d.Elements(), version);
   VisitBonds(io, d.Bonds(), version);
+  if (version >= 2) VisitContacts(io, d.Contacts());
 }
 
 // Everything Load must find consistent in memory (whatever the file's version), and Save
@@ -389,7 +411,8 @@ void Validate(const DiscreteDomain& d) {
   const ElementArrays& e = d.Elements();
   const BondArrays& b = d.Bonds();
   const std::size_t n = e.Size(), m = b.Size();
-  if (n > std::numeric_limits<std::uint32_t>::max() || m > std::numeric_limits<std::uint32_t>::max())
+  constexpr std::size_t maxIndex = std::numeric_limits<std::uint32_t>::max();
+  if (n > maxIndex || m > maxIndex)
     throw FormatError("too many elements or bonds for 32-bit indices");
   SizeCheck elementSizes("element", n);
   VisitElements(elementSizes, e, version);
@@ -414,6 +437,17 @@ void Validate(const DiscreteDomain& d) {
     if (b.broken[i] > 1)
       throw FormatError("bond " + std::to_string(i) + " has a broken flag " +
                         std::to_string(b.broken[i]) + " (0 or 1 expected)");
+  }
+  const ContactArrays& c = d.Contacts();
+  SizeCheck contactSizes("contact", c.Size());
+  VisitContacts(contactSizes, c);
+  for (std::size_t i = 0; i < c.Size(); ++i) {
+    if (c.first[i] >= n || c.second[i] >= n || c.first[i] == c.second[i])
+      throw FormatError("contact " + std::to_string(i) + " joins elements " +
+                        std::to_string(c.first[i]) + " and " + std::to_string(c.second[i]) +
+                        " (" + std::to_string(n) + " elements)");
+    if (static_cast<unsigned>(c.kind[i]) > static_cast<unsigned>(ContactKind::Hertz))
+      throw FormatError("contact " + std::to_string(i) + " has an unknown law");
   }
   auto checkSets = [](const auto& sets, std::size_t count, const char* what) {
     for (const auto& [id, set] : sets)
@@ -602,7 +636,7 @@ void DomainFile::Save(const DiscreteDomain& domain, const std::string& path,
       w.Text("units", Units);
       VisitState(w, domain, WriteVersion);
       w.Sets("element set", domain.ElementSets());
-      w.Sets("bond set", domain.BondSets());
+      if (WriteVersion >= 2) w.Sets("bond set", domain.BondSets());
       w.Text("end marker", EndMarker);
     } // the archive writes its final newline when destroyed
     if (!out) throw std::runtime_error("the archive stream failed");

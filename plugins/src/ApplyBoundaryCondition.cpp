@@ -12,6 +12,9 @@
 //
 // Time: the plugin runs after the integrators, which have just produced the placement of step
 // n+1, so d and R are evaluated at iteration n+1 and time domain.time + domain.timeStep.
+// The integrators have also summed the kinetic energy with the velocities they computed for
+// the prescribed elements; it is corrected with the imposed velocities, so that the Energy
+// sensor and Check see the motion that actually happens.
 //
 // Reaction work (SPEC eq D.3): the support holding an element against the force f it received
 // this step (the force array, at the placement x_n imposed by the previous call) exerts
@@ -76,7 +79,7 @@ public:
       const Eigen::Quaterniond rotation = Rotation(input, value, iteration);
       const double elapsed = static_cast<double>(iteration - c.stateIteration) * domain.timeStep;
       const double rate = elapsed > 0. ? 1. / elapsed : 0.;
-      double work = 0.;
+      double work = 0., kineticLinear = 0., kineticAngular = 0.;
       for (Prescribed& p : c.elements) {
         const std::uint32_t i = p.index;
         // Reaction work over the last increment (trapezoid), then the new increment starts.
@@ -89,7 +92,9 @@ public:
         const Eigen::Vector3d x =
             c.rotates ? Eigen::Vector3d(c.centroid + rotation * (x0 - c.centroid) + d)
                       : Eigen::Vector3d(x0 + d);
-        e.velocity.Set(i, (x - p.position) * rate);
+        const Eigen::Vector3d v = (x - p.position) * rate;
+        kineticLinear += 0.5 * e.mass[i] * (v.squaredNorm() - e.velocity.Get(i).squaredNorm());
+        e.velocity.Set(i, v);
         e.position.Set(i, x);
         e.acceleration.Set(i, Eigen::Vector3d::Zero());
         p.position = x;
@@ -105,12 +110,17 @@ public:
         p.orientationAtReaction = p.orientation;
 
         const Eigen::Quaterniond q = (rotation * e.initialOrientation.Get(i)).normalized();
-        e.angularVelocity.Set(i, RotationVector(q * p.orientation.conjugate()) * rate);
+        const Eigen::Vector3d w = RotationVector(q * p.orientation.conjugate()) * rate;
+        kineticAngular +=
+            0.5 * e.inertia[i] * (w.squaredNorm() - e.angularVelocity.Get(i).squaredNorm());
+        e.angularVelocity.Set(i, w);
         e.orientation.Set(i, q);
         e.angularAcceleration.Set(i, Eigen::Vector3d::Zero());
         p.orientation = q;
       }
       domain.energy.externalWork += work;
+      domain.energy.kineticLinear += kineticLinear;
+      domain.energy.kineticAngular += kineticAngular;
       c.started = true;
       c.stateIteration = iteration;
     }

@@ -182,12 +182,21 @@ private:
     DEM::DiscreteDomain& domain = problem.Domain();
     std::string hint;
     if (failure.numerical) {
+      // Well below the critical step (Ratio <= 0.3; a chain's highest mode is stable up to
+      // about 1.4 sqrt(M/K)) the time step is an unlikely culprit: say so.
       const double critical = DEM::CriticalTimeStep::Compute(domain);
-      hint = "the time step is probably above the critical step: lower ComputeOptimalTimeStep "
-             "Ratio, currently dt = " + Text(domain.timeStep) + " s";
-      if (std::isfinite(critical) && critical > 0.)
-        hint += " = " + Text(domain.timeStep / critical) + " x min sqrt(M/K) = " +
-                Text(critical) + " s";
+      const bool known = std::isfinite(critical) && critical > 0.;
+      const std::string ratio =
+          known ? " = " + Text(domain.timeStep / critical) + " x min sqrt(M/K) = " +
+                      Text(critical) + " s"
+                : std::string();
+      if (known && domain.timeStep <= 0.3 * critical)
+        hint = "the time step dt = " + Text(domain.timeStep) + " s" + ratio +
+               " is well below the critical step: look for a non-physical input (huge load or "
+               "displacement, tiny mass, overlapping elements) or a plugin writing NaN";
+      else
+        hint = "the time step is probably above the critical step: lower ComputeOptimalTimeStep "
+               "Ratio, currently dt = " + Text(domain.timeStep) + " s" + ratio;
     }
     if (lastGood_) {
       const std::string path = IterationFile(problem, "LastGood", lastGood_->iteration);

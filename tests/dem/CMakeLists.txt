@@ -84,3 +84,4 @@ granoo_add_test(test_Plugins
   SOURCES test_PluginsPreProcessing.cpp test_PluginsProcessing.cpp test_PluginsPostProcessing.cpp
           test_PluginsSupport.cpp
   DEPENDS GranOO::Plugins)
+granoo_add_test(test_Contact SOURCES test_Contact.cpp DEPENDS GranOO::DEM)

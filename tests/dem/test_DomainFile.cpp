@@ -190,7 +190,8 @@ DiscreteDomain MakeRich() {
   for (auto* a : {&e.velocity, &e.angularVelocity, &e.acceleration, &e.angularAcceleration,
                   &e.force, &e.torque})
     noise.Fill(*a);
-  for (std::size_t i = 0; i < e.Size(); ++i) e.material[i] = static_cast<std::uint16_t>(1000 * i + 7);
+  for (std::size_t i = 0; i < e.Size(); ++i)
+    e.material[i] = static_cast<std::uint16_t>(1000 * i + 7);
   e.shape[3] = ElementShape::Plane;
 
   for (std::uint32_t i = 0; i < 5; ++i) d.AddBond(i, i + 1);
@@ -586,7 +587,8 @@ TEST_F(DomainFileTest, NewerVersionIsRefused) {
   std::string text = ReadBytes(Path("a.gdd"));
   const std::string current = "GranOO-gdd " + std::to_string(DomainFile::CurrentVersion) + "\n";
   ASSERT_EQ(text.rfind(current, 0), 0u);
-  text.replace(0, current.size(), "GranOO-gdd " + std::to_string(DomainFile::CurrentVersion + 1) + "\n");
+  const std::string next = std::to_string(DomainFile::CurrentVersion + 1);
+  text.replace(0, current.size(), "GranOO-gdd " + next + "\n");
   WriteBytes(Path("newer.gdd"), text);
   ExpectLoadError(Path("newer.gdd"), "newer GranOO");
   try {

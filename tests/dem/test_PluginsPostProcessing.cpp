@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <iostream>
 
 using namespace PluginsTest;
 
@@ -270,4 +271,73 @@ TEST(PluginsCalculusInfo, RecordsTheRunInformation) {
   EXPECT_GE(Number(results.at("openmp_threads")), 1.);
   EXPECT_TRUE(Contains(results.at("compiler"), "gcc") || Contains(results.at("compiler"), "clang"));
   EXPECT_TRUE(Contains(results.at("os"), "Linux")) << results.at("os");
+}
+
+TEST(PluginsEndToEnd, QuasiStaticTensionOfABeamChainGivesTheSeriesModulus) {
+  // The reconstructed Tension.inp of SPEC §3.9 on a 5-sphere chain (radius 0.5, spacing 1),
+  // xMin clamped, a total force on xMax, with Cundall damping until static. By hand: each beam
+  // (E = 1e9, r_mu = 0.25, L = 1) stretches by F/(E S_mu), so dL = 4 F/(E S_mu); L0 = 4 + 2(0.5)
+  // = 5, R0 = 0 + 0.5 (every element is on the axis) and
+  //   E_M = F/(pi R0^2) L0/dL = E (S_mu / pi R0^2)(5/4) = 1e9 (1/4)(5/4) = 3.125e8 Pa, nu_M = 0.
+  DEM::DiscreteDomain d;
+  for (int i = 0; i < 5; ++i) d.AddSphere({double(i), 0., 0.}, 0.5, 1000.);
+  for (std::uint32_t i = 0; i < 4; ++i) d.AddBond(i, i + 1);
+  d.CreateElementSet("xMin").Add(0);
+  d.CreateElementSet("xMax").Add(4);
+  DEM::ElementSet& lateral = d.CreateElementSet("radius");
+  for (std::uint32_t i = 0; i < 5; ++i) lateral.Add(i);
+  Case run(d, General(6000, 0.) +
+                  Phase("PreProcessing",
+                        {"<PlugIn Id=\"ConvertBondToBeam3D\" Bond3DSet=\"Global\" "
+                         "YoungModulus=\"1e9\" RadiusRatio=\"0.5\" PoissonRatio=\"0.3\" "
+                         "FailureStress=\"100e9\"/>",
+                         "<PlugIn Id=\"ComputeOptimalTimeStep3D\" Ratio=\"0.14\"/>"}) +
+                  Phase("Processing",
+                        {"<PlugIn Id=\"Check3D\"/>", "<PlugIn Id=\"ResetLoad3D\"/>",
+                         "<PlugIn Id=\"ApplyLoad3D\"/>",
+                         "<PlugIn Id=\"ApplyBondLoad3D\" ComputeDeformationEnergy=\"yes\"/>",
+                         R"(<PlugIn Id="WriteSensors" IterLoop="1000">
+    <Sensor Type="MeanDisplacement" Set="xMax"/><Sensor Type="Energy"/>
+  </PlugIn>)",
+                         "<PlugIn Id=\"ApplyLocalDamping\"/>",
+                         "<PlugIn Id=\"IntegrateAccelerationLinear3D\"/>",
+                         "<PlugIn Id=\"IntegrateAccelerationAngular3D\"/>",
+                         "<PlugIn Id=\"ApplyBoundaryCondition3D\"/>",
+                         "<PlugIn Id=\"UpdateDiscreteShape3D\" IterLoop=\"100\"/>",
+                         "<PlugIn Id=\"SaveDomain3D\" IterLoop=\"3000\"/>"}) +
+                  Phase("PostProcessing", {"<PlugIn Id=\"ComputeElasticProperties\"/>",
+                                           "<PlugIn Id=\"CalculusInfo\"/>"}) +
+                  R"(
+ <MathFunction Id="TensionRamp">
+   <RampAndConstant Limit="1000." Constant="1.e4" VariableRef="Iteration"/>
+ </MathFunction>
+ <Load Id="TensionRampLoading" DiscreteElement3DSetId="Cylinder-xMax">
+   <TotalForce><Vector3D X="TensionRamp" Y="0." Z="0."/></TotalForce>
+ </Load>
+ <BoundaryCondition Id="Fix" DiscreteElement3DSetId="Cylinder-xMin">
+   <Displacement>
+     <Vector3D X="0." Y="0." Z="0."/>
+     <Quaternion3D Qx="0." Qy="0." Qz="0." Qreal="1.0"/>
+   </Displacement>
+ </BoundaryCondition>)");
+  DEM::ComputeProblem& problem = run.Run();
+  const std::map<std::string, std::string>& results = problem.Results();
+  EXPECT_NEAR(Number(results.at("young_modulus")), 3.125e8, 1e-6 * 3.125e8);
+  EXPECT_NEAR(Number(results.at("poisson_ratio")), 0., 1e-12);
+  EXPECT_NEAR(Number(results.at("L0")), 5., 1e-14);
+  EXPECT_NEAR(Number(results.at("R0")), 0.5, 1e-14);
+  EXPECT_EQ(Number(results.at("iterations")), 6000.);
+  // Static: the strain energy is 1/2 F dL; the slow ramp put in about as much work (a little
+  // more, the damping dissipated the rest); the motion has died out, the clamped element
+  // included (ApplyBoundaryCondition corrects the kinetic energy with the imposed velocity).
+  const DEM::EnergyAccount& energy = problem.Domain().energy;
+  const double strain = 0.5 * 1e4 * Number(results.at("dL"));
+  EXPECT_NEAR(energy.tension, strain, 1e-6 * strain);
+  EXPECT_GE(energy.externalWork, energy.tension);
+  EXPECT_LT(energy.externalWork, 1.05 * energy.tension);
+  EXPECT_LT(energy.Kinetic(), 1e-12 * energy.tension);
+  std::cout << "W_ext = " << energy.externalWork << " J, strain = " << energy.tension
+            << " J, kinetic = " << energy.Kinetic() << " J\n";
+  EXPECT_EQ(Lines(ReadText(run.OutDir() + "/Sensors.txt")).size(), 7u); // header + 6 rows
+  EXPECT_TRUE(std::filesystem::exists(run.OutDir() + "/Domain_00003000.gdd"));
 }

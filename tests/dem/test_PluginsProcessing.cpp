@@ -312,7 +312,9 @@ TEST(PluginsCheck, ANaNIsReportedWithElementAndIterationAndTheLastGoodStateIsSav
  </Load>)");
   const std::string error = run.Error();
   EXPECT_TRUE(Contains(error, "element 2: velocity is NaN at iteration 38 (t = ")) << error;
-  EXPECT_TRUE(Contains(error, "lower ComputeOptimalTimeStep Ratio, currently dt = ")) << error;
+  // dt = 0.14 sqrt(M/K): the hint does not blame the time step.
+  EXPECT_TRUE(Contains(error, "x min sqrt(M/K)")) << error;
+  EXPECT_TRUE(Contains(error, "is well below the critical step")) << error;
   const std::string saved = run.OutDir() + "/LastGood_00000030.gdd";
   EXPECT_TRUE(Contains(error, saved)) << error;
   ASSERT_TRUE(std::filesystem::exists(saved));
@@ -336,7 +338,9 @@ TEST(PluginsCheck, ATimeStepFarAboveTheCriticalStepIsCaught) {
  </Load>)");
   const std::string error = run.Error();
   EXPECT_TRUE(Contains(error, "plugin 'Check' failed at iteration")) << error;
-  EXPECT_TRUE(Contains(error, "time step is probably above the critical step")) << error;
+  EXPECT_TRUE(Contains(error, "time step is probably above the critical step: lower "
+                              "ComputeOptimalTimeStep Ratio, currently dt = 0.05 s")) << error;
+  EXPECT_TRUE(Contains(error, "element 3: ")) << error;
   EXPECT_TRUE(Contains(error, "LastGood_00000000.gdd")) << error;
 }
 

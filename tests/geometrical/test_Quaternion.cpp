@@ -87,6 +87,23 @@ TEST(Quaternion, HamiltonProductAgainstEigen) {
   }
 }
 
+TEST(Quaternion, ScalarAndVectorisedProductsAgree) {
+  // Both implementations of eq A.4 (the scalar one and, when compiled, the AVX one) against
+  // Eigen's product, whichever is the active one.
+  GeomTest::Random rnd(12);
+  for (int n = 0; n < 1000; ++n) {
+    const Eigen::Quaterniond a(rnd.Uniform(-2., 2.), rnd.Uniform(-2., 2.), rnd.Uniform(-2., 2.), rnd.Uniform(-2., 2.));
+    const Eigen::Quaterniond b(rnd.Uniform(-2., 2.), rnd.Uniform(-2., 2.), rnd.Uniform(-2., 2.), rnd.Uniform(-2., 2.));
+    const Eigen::Vector4d e = (a * b).coeffs();
+    const Eigen::Vector4d s = Geom::Detail::HamiltonScalar(a, b).coeffs();
+    const Eigen::Vector4d r = Geom::Detail::HamiltonRaw(a, b).coeffs();
+    for (int i = 0; i < 4; ++i) {
+      EXPECT_NEAR(s[i], e[i], 1e-14);
+      EXPECT_NEAR(r[i], e[i], 1e-14);
+    }
+  }
+}
+
 TEST(Quaternion, ConjugateNormInverse) {
   const Quaternion q(1., 2., 3., 4.);
   EXPECT_EQ(q.Conjugate(), Quaternion(1., -2., -3., -4.)); // eq A.5

@@ -9,7 +9,8 @@ struct CriticalTimeStep {
   // SPEC eq 4.13, t_os = min_i sqrt(M_i / K_i), per element over its translational and
   // rotational degrees of freedom: K_i sums, over the element's intact bonds, the stiffest of
   // the axial (ES/L) and clamped transverse (12EI/L^3) stiffnesses, and the rotational K_i the
-  // stiffest of bending (4EI/L) and torsion (GIo/L). ComputeOptimalTimeStep multiplies it by its
+  // stiffest of bending (4EI/L) and torsion (GIo/L); contacts add their normal stiffness
+  // (linear k, or the Hertz tangent at the current overlap). ComputeOptimalTimeStep multiplies it by its
   // Ratio (the 1/k of eq 4.13, k >= 2 pi). Elements without bonds are ignored; a domain with no
   // stiffness at all gives +infinity.
   static double Compute(DiscreteDomain& domain);

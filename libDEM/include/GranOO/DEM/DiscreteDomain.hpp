@@ -1,6 +1,7 @@
 #pragma once
 
 #include "GranOO/DEM/BondArrays.hpp"
+#include "GranOO/DEM/ContactArrays.hpp"
 #include "GranOO/DEM/ElementArrays.hpp"
 #include "GranOO/DEM/SetOf.hpp"
 
@@ -67,6 +68,11 @@ public:
   };
   const Adjacency& GetAdjacency();
 
+  // --- contacts found by the last detection (ContactUpdate)
+  ContactArrays& Contacts() { return contacts_; }
+  const ContactArrays& Contacts() const { return contacts_; }
+  std::size_t ContactCount() const { return contacts_.Size(); }
+
   // --- named sets ("Global" is implicit and always holds everything)
   ElementSet& CreateElementSet(const std::string& id); // error if it exists
   BondSet& CreateBondSet(const std::string& id);
@@ -99,6 +105,7 @@ private:
 
   ElementArrays elements_;
   BondArrays bonds_;
+  ContactArrays contacts_;
   std::map<std::string, ElementSet> elementSets_;
   std::map<std::string, BondSet> bondSets_;
   Adjacency adjacency_;

@@ -5,6 +5,10 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#if defined(__AVX__) && defined(__FMA__)
+#include <immintrin.h>
+#endif
+
 // libGeometrical (SPEC §3.3, thesis §2.4.1): frame-aware points, vectors, quaternions and
 // matrices, and the shapes built on them. Every coordinate object stores its components and a
 // pointer to the Frame they are expressed in. Binary operations require both operands to share
@@ -44,13 +48,50 @@ inline Eigen::Vector3d UnRotateRaw(const Eigen::Quaterniond& q, const Eigen::Vec
   return v + q.w() * t + u.cross(t);
 }
 
-// Hamilton product (SPEC eq A.4): Q1 • Q2 = (q1 q2 - q⃗1 · q⃗2, q1 q⃗2 + q2 q⃗1 + q⃗1 ∧ q⃗2).
-inline Eigen::Quaterniond HamiltonRaw(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
+// Hamilton product (SPEC eq A.4): Q1 • Q2 = (q1 q2 - q⃗1 · q⃗2, q1 q⃗2 + q2 q⃗1 + q⃗1 ∧ q⃗2),
+// written component by component.
+inline Eigen::Quaterniond HamiltonScalar(const Eigen::Quaterniond& a,
+                                         const Eigen::Quaterniond& b) {
   const double w = a.w() * b.w() - (a.x() * b.x() + a.y() * b.y() + a.z() * b.z());
   const double x = a.w() * b.x() + b.w() * a.x() + (a.y() * b.z() - a.z() * b.y());
   const double y = a.w() * b.y() + b.w() * a.y() + (a.z() * b.x() - a.x() * b.z());
   const double z = a.w() * b.z() + b.w() * a.z() + (a.x() * b.y() - a.y() * b.x());
   return Eigen::Quaterniond(w, x, y, z);
+}
+
+#if defined(__AVX__) && defined(__FMA__)
+// The same eq A.4 regrouped by components of Q1, on the coefficient vector (x, y, z, w):
+//   Q1 • Q2 = q0 (x2, y2, z2, w2) + x1 (w2, -z2, y2, -x2) + y1 (z2, w2, -x2, -y2)
+//           + z1 (-y2, x2, w2, -z2),
+// one multiply and three fused multiply-adds on 4-lane vectors. Compilers vectorise the scalar
+// form poorly inside loops over arrays of quaternions (their elements are 64 bytes with the
+// frame pointer), hence this explicit version, as Eigen does for its own product.
+inline Eigen::Quaterniond HamiltonSimd(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
+  const double* pa = a.coeffs().data();
+  const __m256d vb = _mm256_loadu_pd(b.coeffs().data());
+  const __m256d b2 = _mm256_permute2f128_pd(vb, vb, 0x01); // (z2, w2, x2, y2)
+  const __m256d b1 = _mm256_permute_pd(b2, 0x5);            // (w2, z2, y2, x2)
+  const __m256d b3 = _mm256_permute_pd(vb, 0x5);            // (y2, x2, w2, z2)
+  // Sign masks, lanes listed from x to w (_mm256_set_pd takes them from w to x).
+  const __m256d s1 = _mm256_set_pd(-0., 0., -0., 0.); // (+, -, +, -)
+  const __m256d s2 = _mm256_set_pd(-0., -0., 0., 0.); // (+, +, -, -)
+  const __m256d s3 = _mm256_set_pd(-0., 0., 0., -0.); // (-, +, +, -)
+  __m256d r = _mm256_mul_pd(_mm256_broadcast_sd(pa + 3), vb);
+  r = _mm256_fmadd_pd(_mm256_broadcast_sd(pa + 0), _mm256_xor_pd(b1, s1), r);
+  r = _mm256_fmadd_pd(_mm256_broadcast_sd(pa + 1), _mm256_xor_pd(b2, s2), r);
+  r = _mm256_fmadd_pd(_mm256_broadcast_sd(pa + 2), _mm256_xor_pd(b3, s3), r);
+  Eigen::Quaterniond q;
+  _mm256_storeu_pd(q.coeffs().data(), r);
+  return q;
+}
+#endif
+
+inline Eigen::Quaterniond HamiltonRaw(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
+#if defined(__AVX__) && defined(__FMA__)
+  return HamiltonSimd(a, b);
+#else
+  return HamiltonScalar(a, b);
+#endif
 }
 
 } // namespace Detail

@@ -1,0 +1,105 @@
+// Contact detection and the normal laws against closed forms (SPEC §7.4, GAP-1).
+#include "GranOO/DEM/ContactLaw.hpp"
+#include "GranOO/DEM/ContactUpdate.hpp"
+#include "GranOO/DEM/CriticalTimeStep.hpp"
+#include "GranOO/DEM/DiscreteDomain.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <set>
+
+namespace {
+
+using DEM::ContactKind;
+using DEM::ContactUpdate;
+using DEM::DiscreteDomain;
+using Eigen::Vector3d;
+
+TEST(ContactLaw, HertzEffectiveModulusIsTheStandardOne) {
+  // Glass on steel, by hand: 1/E* = 0.9516/70e9 + 0.91/210e9 = 1.7927e-11 /Pa -> E* = 55.78 GPa.
+  const double expected = 1. / ((1. - 0.22 * 0.22) / 70e9 + (1. - 0.3 * 0.3) / 210e9);
+  EXPECT_NEAR(DEM::ContactLaw::EffectiveModulus(70e9, 0.22, 210e9, 0.3), expected, 1e-6 * expected);
+  EXPECT_NEAR(expected, 55.78e9, 0.01e9);
+  EXPECT_DOUBLE_EQ(DEM::ContactLaw::EffectiveRadius(2., 2.), 1.);
+}
+
+DiscreteDomain TwoSpheres(double r1, double r2, double overlap) {
+  DiscreteDomain d;
+  d.AddSphere(Vector3d::Zero(), r1, 2500.);
+  d.AddSphere(Vector3d(r1 + r2 - overlap, 0, 0), r2, 2500.);
+  return d;
+}
+
+TEST(ContactUpdate, HertzForceOfTwoSpheres) {
+  const double r1 = 1e-3, r2 = 2e-3, delta = 1e-6, E = 70e9, nu = 0.2;
+  DiscreteDomain d = TwoSpheres(r1, r2, delta);
+  ContactUpdate update;
+  ContactUpdate::Law law;
+  law.kind = ContactKind::Hertz, law.youngModulus = E, law.poissonRatio = nu;
+  update.Apply(d, law);
+  ASSERT_EQ(d.ContactCount(), 1u);
+  // F = 4/3 E* sqrt(R*) delta^1.5 with E* = E / (2 (1 - nu^2)), R* = r1 r2 / (r1 + r2).
+  const double eStar = E / (2. * (1. - nu * nu)), rStar = r1 * r2 / (r1 + r2);
+  const double expected = 4. / 3. * eStar * std::sqrt(rStar) * std::pow(delta, 1.5);
+  EXPECT_NEAR(d.Contacts().normalForce[0], expected, 1e-9 * expected);
+  EXPECT_NEAR(d.Elements().force.x[0], -expected, 1e-9 * expected); // pushed apart
+  EXPECT_NEAR(d.Elements().force.x[1], expected, 1e-9 * expected);
+  EXPECT_NEAR(d.Contacts().overlap[0], delta, 1e-15);
+}
+
+TEST(ContactUpdate, LinearSpringTouchingSeparatedAndBonded) {
+  ContactUpdate update;
+  ContactUpdate::Law law;
+  law.kind = ContactKind::LinearSpring, law.stiffness = 1e6;
+  DiscreteDomain pressed = TwoSpheres(1e-3, 1e-3, 1e-6);
+  update.Apply(pressed, law);
+  ASSERT_EQ(pressed.ContactCount(), 1u);
+  EXPECT_NEAR(pressed.Contacts().normalForce[0], 1e6 * 1e-6, 1e-12);
+  DiscreteDomain apart = TwoSpheres(1e-3, 1e-3, -1e-9);
+  update.Apply(apart, law);
+  EXPECT_EQ(apart.ContactCount(), 0u); // unilateral: no force at a distance
+  DiscreteDomain tangent = TwoSpheres(1e-3, 1e-3, 0.);
+  update.Apply(tangent, law);
+  EXPECT_EQ(tangent.Elements().force.Get(0).norm(), 0.); // exact touching carries no load
+  DiscreteDomain bonded = TwoSpheres(1e-3, 1e-3, 1e-6);
+  bonded.AddBond(0, 1);
+  update.Apply(bonded, law);
+  EXPECT_EQ(bonded.ContactCount(), 0u); // an intact bond replaces the contact
+  bonded.Break(0);
+  update.Apply(bonded, law);
+  EXPECT_EQ(bonded.ContactCount(), 1u); // crack closure: debonded pairs touch again
+}
+
+TEST(ContactUpdate, GridFindsExactlyTheOverlappingPairsOfARandomCloud) {
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> u(0., 1.), radius(0.01, 0.03);
+  DiscreteDomain d;
+  for (int i = 0; i < 2000; ++i) d.AddSphere(Vector3d(u(rng), u(rng), u(rng)), radius(rng), 1000.);
+  ContactUpdate update;
+  ContactUpdate::Law law;
+  law.kind = ContactKind::LinearSpring, law.stiffness = 1.;
+  update.Apply(d, law);
+  std::set<std::pair<std::uint32_t, std::uint32_t>> found, expected;
+  for (std::size_t k = 0; k < d.ContactCount(); ++k)
+    found.emplace(d.Contacts().first[k], d.Contacts().second[k]);
+  const auto& e = d.Elements();
+  for (std::uint32_t i = 0; i < d.ElementCount(); ++i) // brute force reference, O(N^2)
+    for (std::uint32_t j = i + 1; j < d.ElementCount(); ++j)
+      if ((e.position.Get(i) - e.position.Get(j)).norm() < e.radius[i] + e.radius[j])
+        expected.emplace(i, j);
+  EXPECT_GT(expected.size(), 100u);
+  EXPECT_EQ(found, expected);
+}
+
+TEST(ContactUpdate, ContactStiffnessEntersTheTimeStep) {
+  DiscreteDomain d = TwoSpheres(1e-3, 1e-3, 1e-6);
+  ContactUpdate update;
+  ContactUpdate::Law law;
+  law.kind = ContactKind::LinearSpring, law.stiffness = 1e6;
+  update.Apply(d, law);
+  EXPECT_NEAR(DEM::CriticalTimeStep::Compute(d), std::sqrt(d.Elements().mass[0] / 1e6), 1e-15);
+}
+
+} // namespace
