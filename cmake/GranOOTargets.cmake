@@ -16,7 +16,9 @@ function(granoo_add_library name export_name)
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_compile_features(${name} PUBLIC cxx_std_17)
-  target_compile_options(${name} PRIVATE ${GRANOO_WARNING_FLAGS} ${GRANOO_OPT_FLAGS})
+  # The optimisation flags are public: -march changes Eigen's alignment of fixed-size types
+  # (its ABI), so whatever includes our headers must be compiled with the same target.
+  target_compile_options(${name} PRIVATE ${GRANOO_WARNING_FLAGS} PUBLIC ${GRANOO_OPT_FLAGS})
   if(GRANOO_CONTRACTS)
     target_compile_definitions(${name} PUBLIC GRANOO_CONTRACTS=1)
   endif()
@@ -32,6 +34,7 @@ endfunction()
 function(granoo_add_executable name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
   target_compile_options(${name} PRIVATE ${GRANOO_WARNING_FLAGS} ${GRANOO_OPT_FLAGS})
   target_link_libraries(${name} PRIVATE ${ARG_DEPENDS})
   install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -16,9 +16,10 @@ namespace {
 const char* const InfoUsage =
     "usage: granoo info FILE.gdd [--json]\n"
     "\n"
-    "Summarises a .gdd sample: element, bond, broken-bond and contact counts, the element and\n"
-    "bond sets with their sizes, the bounding box of the element spheres (centre +/- radius),\n"
-    "the radius statistics, the time and the iteration.\n"
+    "Summarises a .gdd sample: element, bond, broken-bond and contact counts (the contacts of\n"
+    "the last detection, as saved), the element and bond sets with their sizes, the bounding\n"
+    "box of the element spheres (centre +/- radius), the radius statistics, the time and the\n"
+    "iteration.\n"
     "\n"
     "  --json   machine-readable output (one JSON object)\n"
     "  --help   prints this help\n";
@@ -37,7 +38,7 @@ Summary Summarise(const DEM::DiscreteDomain& domain) {
   s.elements = domain.ElementCount();
   s.bonds = domain.BondCount();
   s.brokenBonds = domain.BrokenBondCount();
-  s.contacts = 0; // contacts are not stored in .gdd files yet
+  s.contacts = domain.ContactCount(); // those of the last detection, as saved
   s.elementSets[DEM::DiscreteDomain::GlobalSetId] = s.elements;
   for (const auto& [id, set] : domain.ElementSets()) s.elementSets[id] = set.Size();
   s.bondSets[DEM::DiscreteDomain::GlobalSetId] = s.bonds;

@@ -12,9 +12,10 @@
 //
 // Time: the plugin runs after the integrators, which have just produced the placement of step
 // n+1, so d and R are evaluated at iteration n+1 and time domain.time + domain.timeStep.
-// The integrators have also summed the kinetic energy with the velocities they computed for
-// the prescribed elements; it is corrected with the imposed velocities, so that the Energy
-// sensor and Check see the motion that actually happens.
+// The integrators have also summed the kinetic energy (eq D.8) with the velocities they
+// computed for the prescribed elements; it is summed again from the imposed velocities (one
+// pass; a correction by difference would cancel catastrophically once the free motion has died
+// out), so that the Energy sensor and Check see the motion that actually happens.
 //
 // Reaction work (SPEC eq D.3): the support holding an element against the force f it received
 // this step (the force array, at the placement x_n imposed by the previous call) exerts
@@ -40,6 +41,7 @@ public:
     const DEM::DiscreteDomain& domain = problem.Domain();
     const DEM::ElementArrays& e = domain.Elements();
     conditions_.clear();
+    rotates_ = false;
     for (const DEM::BoundaryConditionInput& input : problem.BoundaryConditions()) {
       Condition c;
       c.input = &input;
@@ -60,6 +62,7 @@ public:
         c.elements.push_back(p);
       }
       c.stateIteration = domain.iteration;
+      rotates_ = rotates_ || c.rotates;
       conditions_.push_back(std::move(c));
     }
   }
@@ -79,7 +82,7 @@ public:
       const Eigen::Quaterniond rotation = Rotation(input, value, iteration);
       const double elapsed = static_cast<double>(iteration - c.stateIteration) * domain.timeStep;
       const double rate = elapsed > 0. ? 1. / elapsed : 0.;
-      double work = 0., kineticLinear = 0., kineticAngular = 0.;
+      double work = 0.;
       for (Prescribed& p : c.elements) {
         const std::uint32_t i = p.index;
         // Reaction work over the last increment (trapezoid), then the new increment starts.
@@ -92,9 +95,7 @@ public:
         const Eigen::Vector3d x =
             c.rotates ? Eigen::Vector3d(c.centroid + rotation * (x0 - c.centroid) + d)
                       : Eigen::Vector3d(x0 + d);
-        const Eigen::Vector3d v = (x - p.position) * rate;
-        kineticLinear += 0.5 * e.mass[i] * (v.squaredNorm() - e.velocity.Get(i).squaredNorm());
-        e.velocity.Set(i, v);
+        e.velocity.Set(i, (x - p.position) * rate);
         e.position.Set(i, x);
         e.acceleration.Set(i, Eigen::Vector3d::Zero());
         p.position = x;
@@ -110,23 +111,42 @@ public:
         p.orientationAtReaction = p.orientation;
 
         const Eigen::Quaterniond q = (rotation * e.initialOrientation.Get(i)).normalized();
-        const Eigen::Vector3d w = RotationVector(q * p.orientation.conjugate()) * rate;
-        kineticAngular +=
-            0.5 * e.inertia[i] * (w.squaredNorm() - e.angularVelocity.Get(i).squaredNorm());
-        e.angularVelocity.Set(i, w);
+        e.angularVelocity.Set(i, RotationVector(q * p.orientation.conjugate()) * rate);
         e.orientation.Set(i, q);
         e.angularAcceleration.Set(i, Eigen::Vector3d::Zero());
         p.orientation = q;
       }
       domain.energy.externalWork += work;
-      domain.energy.kineticLinear += kineticLinear;
-      domain.energy.kineticAngular += kineticAngular;
       c.started = true;
       c.stateIteration = iteration;
     }
+    if (!conditions_.empty()) RefreshKineticEnergy(domain);
   }
 
 private:
+  // SPEC eq D.8 over the final velocities; the angular part only changes where a rotation is
+  // imposed.
+  void RefreshKineticEnergy(DEM::DiscreteDomain& domain) const {
+    const DEM::ElementArrays& e = domain.Elements();
+    const long n = static_cast<long>(e.Size());
+    const double *vx = e.velocity.x.data(), *vy = e.velocity.y.data(), *vz = e.velocity.z.data();
+    const double* m = e.mass.data();
+    double linear = 0.;
+#pragma omp parallel for simd schedule(static) reduction(+ : linear) if (n >= 4096)
+    for (long i = 0; i < n; ++i)
+      linear += 0.5 * m[i] * (vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i]);
+    domain.energy.kineticLinear = linear;
+    if (!rotates_) return;
+    const double *wx = e.angularVelocity.x.data(), *wy = e.angularVelocity.y.data(),
+                 *wz = e.angularVelocity.z.data();
+    const double* inertia = e.inertia.data();
+    double angular = 0.;
+#pragma omp parallel for simd schedule(static) reduction(+ : angular) if (n >= 4096)
+    for (long i = 0; i < n; ++i)
+      angular += 0.5 * inertia[i] * (wx[i] * wx[i] + wy[i] * wy[i] + wz[i] * wz[i]);
+    domain.energy.kineticAngular = angular;
+  }
+
   template <class Value>
   static Eigen::Quaterniond Rotation(const DEM::BoundaryConditionInput& input, const Value& value,
                                      std::int64_t iteration) {
@@ -168,6 +188,7 @@ private:
     std::vector<Prescribed> elements;
   };
   std::vector<Condition> conditions_;
+  bool rotates_ = false; // some condition imposes a rotation
 };
 
 } // namespace

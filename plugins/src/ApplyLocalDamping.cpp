@@ -28,16 +28,10 @@ const std::vector<Util::AttributeSpec> attributeSpecs = {
      "damping coefficient alpha in [0, 1): the fraction of the out-of-balance force removed"},
 };
 
-// Damps one component array: f <- f - alpha |f| sign(v).
-void Damp(std::vector<double>& f, const std::vector<double>& v, double alpha) {
-  const long n = static_cast<long>(f.size());
-  double* const force = f.data();
-  const double* const velocity = v.data();
-#pragma omp parallel for simd schedule(static)
-  for (long i = 0; i < n; ++i) {
-    const double sign = (velocity[i] > 0.) - (velocity[i] < 0.);
-    force[i] -= alpha * std::abs(force[i]) * sign;
-  }
+// f <- f - alpha |f| sign(v) for one component.
+inline double Damped(double f, double v, double alpha) {
+  const double sign = (v > 0.) - (v < 0.);
+  return f - alpha * std::abs(f) * sign;
 }
 
 class ApplyLocalDamping final : public DEM::PlugIn {
@@ -51,12 +45,22 @@ public:
 
   void Run(DEM::ComputeProblem& problem) override {
     DEM::ElementArrays& e = problem.Domain().Elements();
-    Damp(e.force.x, e.velocity.x, alpha_);
-    Damp(e.force.y, e.velocity.y, alpha_);
-    Damp(e.force.z, e.velocity.z, alpha_);
-    Damp(e.torque.x, e.angularVelocity.x, alpha_);
-    Damp(e.torque.y, e.angularVelocity.y, alpha_);
-    Damp(e.torque.z, e.angularVelocity.z, alpha_);
+    const long n = static_cast<long>(e.Size());
+    double* const f[6] = {e.force.x.data(),  e.force.y.data(),  e.force.z.data(),
+                          e.torque.x.data(), e.torque.y.data(), e.torque.z.data()};
+    const double* const v[6] = {e.velocity.x.data(),        e.velocity.y.data(),
+                                e.velocity.z.data(),        e.angularVelocity.x.data(),
+                                e.angularVelocity.y.data(), e.angularVelocity.z.data()};
+    const double alpha = alpha_;
+    // One parallel region (none for small domains, where it costs more than the work), one
+    // vectorisable loop per component.
+#pragma omp parallel if (n >= 4096)
+    for (int c = 0; c < 6; ++c) {
+      double* const force = f[c];
+      const double* const velocity = v[c];
+#pragma omp for simd schedule(static) nowait
+      for (long i = 0; i < n; ++i) force[i] = Damped(force[i], velocity[i], alpha);
+    }
   }
 
 private:

@@ -85,3 +85,4 @@ granoo_add_test(test_Plugins
           test_PluginsSupport.cpp
   DEPENDS GranOO::Plugins)
 granoo_add_test(test_Contact SOURCES test_Contact.cpp DEPENDS GranOO::DEM)
+granoo_add_test(test_DiscreteDomain SOURCES test_DiscreteDomain.cpp DEPENDS GranOO::DEM)

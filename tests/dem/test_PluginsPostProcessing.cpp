@@ -12,7 +12,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <iostream>
 
 using namespace PluginsTest;
 
@@ -114,8 +113,8 @@ TEST(PluginsComputeElasticProperties, YoungModulusAndPoissonRatioByHand) {
 }
 
 TEST(PluginsComputeElasticProperties, MissingLoadOrSetIsReportedBeforeTheRun) {
-  Case noLoad(Cylinder(),
-              General(0, 0.) + Phase("PostProcessing", {"<PlugIn Id=\"ComputeElasticProperties\"/>"}));
+  const std::string plugin = "<PlugIn Id=\"ComputeElasticProperties\"/>";
+  Case noLoad(Cylinder(), General(0, 0.) + Phase("PostProcessing", {plugin}));
   EXPECT_TRUE(Contains(noLoad.Error(), "no <Load>"));
   Case noSet(Cylinder(), General(0, 0.) +
                              Phase("PostProcessing", {"<PlugIn Id=\"ComputeElasticProperties\" "
@@ -232,7 +231,8 @@ TEST(PluginsWriteSensors, InputErrorsNameTheSensor) {
   EXPECT_TRUE(Contains(e, "needs the element set")) << e;
   e = errorOf("<Sensor Type=\"Energy\" Set=\"xMax\"/>");
   EXPECT_TRUE(Contains(e, "takes no Set")) << e;
-  e = errorOf("<Sensor Type=\"TotalForce\" Set=\"xMax\"/><Sensor Type=\"TotalForce\" Set=\"xMax\"/>");
+  e = errorOf("<Sensor Type=\"TotalForce\" Set=\"xMax\"/>"
+              "<Sensor Type=\"TotalForce\" Set=\"xMax\"/>");
   EXPECT_TRUE(Contains(e, "a second column 'xMax_ForceX[N]'")) << e;
   e = errorOf("<Sensor Type=\"TotalForce\" Set=\"Nowhere\"/>");
   EXPECT_TRUE(Contains(e, "Nowhere")) << e;
@@ -336,8 +336,6 @@ TEST(PluginsEndToEnd, QuasiStaticTensionOfABeamChainGivesTheSeriesModulus) {
   EXPECT_GE(energy.externalWork, energy.tension);
   EXPECT_LT(energy.externalWork, 1.05 * energy.tension);
   EXPECT_LT(energy.Kinetic(), 1e-12 * energy.tension);
-  std::cout << "W_ext = " << energy.externalWork << " J, strain = " << energy.tension
-            << " J, kinetic = " << energy.Kinetic() << " J\n";
   EXPECT_EQ(Lines(ReadText(run.OutDir() + "/Sensors.txt")).size(), 7u); // header + 6 rows
   EXPECT_TRUE(std::filesystem::exists(run.OutDir() + "/Domain_00003000.gdd"));
 }

@@ -76,7 +76,8 @@ const char* const fixA = R"(
 TEST(PluginsApplyLoad, EachElementOfTheSetGetsTheTotalForceOverN) {
   Case run(FourSpheres(),
            General(1, 1e-3) +
-               Phase("Processing", {"<PlugIn Id=\"ResetLoad3D\"/>", "<PlugIn Id=\"ApplyLoad3D\"/>"}) +
+               Phase("Processing",
+                     {"<PlugIn Id=\"ResetLoad3D\"/>", "<PlugIn Id=\"ApplyLoad3D\"/>"}) +
                R"(
  <Load Id="Pull" DiscreteElement3DSetId="Cylinder-xMax">
    <TotalForce><Vector3D X="3" Y="-6" Z="9"/></TotalForce>
@@ -272,8 +273,8 @@ TEST(PluginsApplyLocalDamping, SpringMassUnderConstantLoadConvergesToFOverK) {
 }
 
 TEST(PluginsApplyLocalDamping, CoefficientMustLieInZeroOne) {
-  Case run(Pair(), General(1, 1e-3) +
-                       Phase("Processing", {"<PlugIn Id=\"ApplyLocalDamping\" Coefficient=\"1\"/>"}));
+  Case run(Pair(), General(1, 1e-3) + Phase("Processing", {"<PlugIn Id=\"ApplyLocalDamping\" "
+                                                          "Coefficient=\"1\"/>"}));
   const std::string error = run.Error();
   EXPECT_TRUE(Contains(error, "Coefficient")) << error;
   EXPECT_TRUE(Contains(error, "[0, 1)")) << error;

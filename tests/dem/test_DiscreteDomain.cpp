@@ -1,0 +1,104 @@
+// Storage, handles and named sets of a DiscreteDomain (SPEC §3.4-3.5).
+#include "GranOO/DEM/BeamBond.hpp"
+#include "GranOO/DEM/DiscreteDomain.hpp"
+#include "GranOO/DEM/DiscreteElement.hpp"
+#include "GranOO/Util/Error.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace {
+
+using DEM::DiscreteDomain;
+using Eigen::Vector3d;
+
+DiscreteDomain Chain(int n, double r = 1e-3) {
+  DiscreteDomain d;
+  for (int i = 0; i < n; ++i) d.AddSphere(Vector3d(2. * r * i, 0, 0), r, 2000.);
+  for (int i = 0; i + 1 < n; ++i) d.AddBond(i, i + 1);
+  return d;
+}
+
+TEST(DiscreteDomain, SphereMassAndInertia) {
+  DiscreteDomain d;
+  const double r = 2e-3, rho = 2201.;
+  DEM::DiscreteElement e = d.Element(d.AddSphere(Vector3d(1, 2, 3), r, rho));
+  const double mass = rho * 4. / 3. * M_PI * r * r * r; // by hand
+  EXPECT_NEAR(e.GetMass(), mass, 1e-15 * mass);
+  EXPECT_NEAR(e.GetInertia(), 0.4 * mass * r * r, 1e-15 * mass * r * r); // 2/5 m r^2
+  e.SetDensity(2. * rho);
+  EXPECT_NEAR(e.GetMass(), 2. * mass, 2e-15 * mass);
+  EXPECT_EQ(e.GetGravityCenter().GetEigen(), Vector3d(1, 2, 3));
+  EXPECT_THROW(d.AddSphere(Vector3d::Zero(), -1., rho), Util::Error);
+  EXPECT_THROW(d.AddSphere(Vector3d::Zero(), r, 0.), Util::Error);
+}
+
+TEST(DiscreteDomain, HandlesAreViewsOverTheArrays) {
+  DiscreteDomain d = Chain(3);
+  DEM::DiscreteElement e = d.Element(1);
+  e.SetVelocity(Geom::Vector(1., 2., 3.));
+  EXPECT_EQ(d.Elements().velocity.Get(1), Vector3d(1, 2, 3));
+  e.AddForce(Geom::Vector(0., 0., 5.));
+  EXPECT_EQ(d.Elements().force.z[1], 5.);
+  EXPECT_EQ(e.GetBondList(), (std::vector<std::uint32_t>{0, 1}));
+  EXPECT_EQ(d.GetBond(1).GetOtherElement(1), 2u);
+  d.MakeBeam(0, 1e9, 0.3, 0.5, 1e7);
+  DEM::BeamBond beam(d, 0);
+  EXPECT_DOUBLE_EQ(beam.GetRadius(), 0.5e-3); // r_mu = ratio (r1 + r2) / 2, eq 3.5
+  EXPECT_DOUBLE_EQ(beam.GetRestLength(), 2e-3);
+}
+
+TEST(DiscreteDomain, SetsAreUniqueFoundByIdAndListedByTheirObjects) {
+  DiscreteDomain d = Chain(5);
+  d.CreateElementSet("xMin").Add(0);
+  d.CreateElementSet("ends").Add(0);
+  d.ElementSetRef("ends").Add(4);
+  EXPECT_THROW(d.CreateElementSet("xMin"), Util::Error);   // ids are unique
+  EXPECT_THROW(d.CreateElementSet("Global"), Util::Error); // reserved
+  EXPECT_EQ(d.GetElementSet("Global").Size(), 5u);         // the global set holds everything
+  EXPECT_EQ(d.GetElementSet("Cylinder-xMin").Items(), std::vector<std::uint32_t>{0}); // thesis id
+  EXPECT_EQ(d.Element(0).GetSets(), (std::vector<std::string>{"Global", "ends", "xMin"}));
+  EXPECT_EQ(d.Element(2).GetSets(), std::vector<std::string>{"Global"});
+  try {
+    d.GetElementSet("xMax");
+    FAIL() << "unknown set accepted";
+  } catch (const Util::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("known sets: Global, ends, xMin"), std::string::npos);
+  }
+}
+
+TEST(DiscreteDomain, DestroyedObjectsLeaveEverySet) {
+  DiscreteDomain d = Chain(5);
+  d.CreateElementSet("ends").Add(0);
+  d.ElementSetRef("ends").Add(4);
+  d.CreateElementSet("middle").Add(2);
+  d.CreateBondSet("last").Add(3);
+  d.RemoveElements({0, 2});
+  ASSERT_EQ(d.ElementCount(), 3u);
+  // Old elements 1, 3, 4 are now 0, 1, 2; bonds touching 0 or 2 are gone (old 0, 1, 2).
+  EXPECT_EQ(d.GetElementSet("ends").Items(), std::vector<std::uint32_t>{2});
+  EXPECT_TRUE(d.GetElementSet("middle").Empty());
+  ASSERT_EQ(d.BondCount(), 1u);
+  EXPECT_EQ(d.Bonds().first[0], 1u);
+  EXPECT_EQ(d.Bonds().second[0], 2u);
+  EXPECT_EQ(d.GetBondSet("last").Items(), std::vector<std::uint32_t>{0});
+  EXPECT_DOUBLE_EQ(d.Elements().position.x[0], 2e-3);
+}
+
+TEST(DiscreteDomain, BondRestGeometryMakesARelaxedBond) {
+  DiscreteDomain d;
+  const Eigen::Quaterniond q1(Eigen::AngleAxisd(0.7, Vector3d(1, 1, 0).normalized()));
+  const Eigen::Quaterniond q2(Eigen::AngleAxisd(-2.1, Vector3d(0, 1, 3).normalized()));
+  d.AddSphere(Vector3d::Zero(), 1e-3, 2000., q1);
+  d.AddSphere(Vector3d(1e-3, 1.5e-3, 0.2e-3), 1e-3, 2000., q2);
+  d.MakeBeam(d.AddBond(0, 1), 1e9, 0.3, 0.6, 1e300);
+  const auto& b = d.Bonds();
+  const Vector3d u = Vector3d(1e-3, 1.5e-3, 0.2e-3).normalized();
+  EXPECT_LT((q1 * b.axis1.Get(0) - u).norm(), 1e-15);  // axis 1 points to element 2
+  EXPECT_LT((q2 * b.axis2.Get(0) + u).norm(), 1e-15);  // axis 2 points to element 1
+  EXPECT_LT(std::abs((q1 * b.reference1.Get(0)).dot(u)), 1e-15);
+  EXPECT_LT((q1 * b.reference1.Get(0) - q2 * b.reference2.Get(0)).norm(), 1e-15);
+}
+
+} // namespace
