@@ -1,6 +1,7 @@
 #include "GranOO/DEM/BondUpdate.hpp"
 
 #include "GranOO/DEM/BeamLaw.hpp"
+#include "GranOO/DEM/ParallelSum.hpp"
 
 #include <cmath>
 #include <vector>
@@ -235,7 +236,7 @@ void EvaluateBonds(DiscreteDomain& domain, const BondUpdate::Options& options) {
   static thread_local std::vector<EnergySum> scratch;
   scratch.assign(ThreadCount() + 1, EnergySum{});
   std::vector<EnergySum>& sums = scratch;
-#pragma omp parallel
+#pragma omp parallel if (n >= ParallelThreshold)
   {
     int threads = 1;
 #ifdef _OPENMP
@@ -273,7 +274,7 @@ void GatherOnElements(DiscreteDomain& domain) {
   ElementArrays& e = domain.Elements();
   const BondArrays& b = domain.Bonds();
   const long n = static_cast<long>(e.Size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= ParallelThreshold)
   for (long i = 0; i < n; ++i) {
     double fx = 0., fy = 0., fz = 0., tx = 0., ty = 0., tz = 0.;
     for (std::uint32_t k = adj.start[i]; k < adj.start[i + 1]; ++k) {

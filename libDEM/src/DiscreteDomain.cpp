@@ -187,6 +187,9 @@ void DiscreteDomain::MakeBeam(std::uint32_t bond, double youngModulus, double po
 void DiscreteDomain::MakeSpring(std::uint32_t bond, double stiffness) {
   BondArrays& b = bonds_;
   b.kind[bond] = BondKind::Spring;
+  b.youngModulus[bond] = b.poissonRatio[bond] = b.beamRadius[bond] = b.failureStress[bond] = 0.;
+  b.torque1.Set(bond, Eigen::Vector3d::Zero()); // a spring applies no torque
+  b.torque2.Set(bond, Eigen::Vector3d::Zero());
   b.axial[bond] = stiffness;
   b.bending[bond] = b.shear[bond] = b.torsion[bond] = 0.;
 }

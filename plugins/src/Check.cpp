@@ -7,7 +7,9 @@
 //   <BoundaryCondition> excepted (their motion is imposed);
 // * a kinetic-energy jump: E_k grew by more than EnergyJump between two checks while the
 //   previous value, or the energy put in (|external work| + strain energy), was above
-//   EnergyFloor. Comparing with the energy put in keeps a genuine release (a crack) from being
+//   EnergyFloor (by default the strain energy of all bonds at a uniform 1e-6 strain, so that
+//   the first steps of a run from rest, whose kinetic energy grows by large factors from
+//   almost nothing, are not mistaken for an instability). Comparing with the energy put in keeps a genuine release (a crack) from being
 //   mistaken for an instability: a physical E_k never exceeds what the loads supplied.
 //
 // Every SnapshotEvery iterations a check that passes keeps an in-memory copy of the domain; on
@@ -22,7 +24,6 @@
 #include "GranOO/DEM/CriticalTimeStep.hpp"
 #include "GranOO/DEM/DomainFile.hpp"
 #include "GranOO/DEM/PlugIn.hpp"
-#include "GranOO/Util/Logger.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -36,13 +37,10 @@ const std::vector<Util::AttributeSpec> attributeSpecs = {
      "largest move in one step, as a fraction of the element radius (> 0)"},
     {"EnergyJump", "double", "1e3", "",
      "largest growth factor of the kinetic energy between two checks (> 1)"},
-    {"EnergyFloor", "double", "1e-30", "J", "energy below which jumps are not tested (>= 0)"},
+    {"EnergyFloor", "double", "0", "J",
+     "energy below which jumps are not tested (>= 0; 0 = the strain energy of every intact "
+     "bond at a strain of 1e-6)"},
     {"SnapshotEvery", "int", "100", "", "iterations between two in-memory good states (>= 1)"},
-};
-
-struct Failure {
-  std::string message;
-  bool numerical = false; // NaN/inf or runaway: the time step is the likely culprit
 };
 
 const char* NotFinite(double value) { return std::isnan(value) ? "NaN" : "infinite"; }
@@ -76,10 +74,22 @@ public:
     previousKinetic_.reset();
   }
 
+  // Sum over intact bonds of 1/2 k (1e-6 L0)^2.
+  static double MicroStrainEnergy(const DEM::DiscreteDomain& domain) {
+    const DEM::BondArrays& b = domain.Bonds();
+    double energy = 0.;
+    for (std::size_t i = 0; i < b.Size(); ++i)
+      if (!b.broken[i]) energy += 0.5 * b.axial[i] * std::pow(1e-6 * b.restLength[i], 2);
+    return energy;
+  }
+
   void Run(DEM::ComputeProblem& problem) override {
     DEM::DiscreteDomain& domain = problem.Domain();
-    std::optional<Failure> failure = Scan(domain);
+    imposed_.resize(domain.ElementCount(), 0); // in case elements were added since Init
+    std::optional<std::string> failure = Scan(domain);
     const double kinetic = domain.energy.Kinetic();
+    if (!previousKinetic_) // first check: the bonds have their laws (PreProcessing is over)
+      floor_ = energyFloor_ > 0. ? energyFloor_ : MicroStrainEnergy(domain);
     if (!failure && previousKinetic_) failure = EnergyJump(domain, kinetic);
     if (failure) Fail(problem, *failure);
     previousKinetic_ = kinetic;
@@ -91,7 +101,7 @@ public:
 private:
   // A fast pass (branch-free, vectorisable) tells whether anything is wrong; only then the
   // detailed pass finds the first culprit and words the message.
-  std::optional<Failure> Scan(const DEM::DiscreteDomain& domain) const {
+  std::optional<std::string> Scan(const DEM::DiscreteDomain& domain) const {
     const DEM::ElementArrays& e = domain.Elements();
     const double dt2 = domain.timeStep > 0. ? domain.timeStep * domain.timeStep : 0.;
     const double f2 = maxStepFraction_ * maxStepFraction_;
@@ -119,7 +129,7 @@ private:
     return bad ? FirstFailure(domain) : std::nullopt;
   }
 
-  std::optional<Failure> FirstFailure(const DEM::DiscreteDomain& domain) const {
+  std::optional<std::string> FirstFailure(const DEM::DiscreteDomain& domain) const {
     const DEM::ElementArrays& e = domain.Elements();
     const double dt = domain.timeStep;
     const double f2 = maxStepFraction_ * maxStepFraction_;
@@ -135,41 +145,35 @@ private:
       for (const auto& [name, array] : vectors)
         for (double c : {array->x[i], array->y[i], array->z[i]})
           if (!std::isfinite(c))
-            return Failure{Element(i) + name + " is " + NotFinite(c) + At(domain), true};
+            return Element(i) + name + " is " + NotFinite(c) + At(domain);
       for (double c : {e.orientation.w[i], e.orientation.x[i], e.orientation.y[i],
                        e.orientation.z[i]})
         if (!std::isfinite(c))
-          return Failure{Element(i) + "orientation is " + NotFinite(c) + At(domain), true};
+          return Element(i) + "orientation is " + NotFinite(c) + At(domain);
       if (imposed_[i] || !(dt > 0.)) continue;
       const double r = e.radius[i];
       const double step = e.velocity.Get(i).norm() * dt;
       if (step * step > f2 * r * r)
-        return Failure{Element(i) + "moved " + Text(step / r) +
-                           " of its radius in one step (|v| dt = " + Text(step) + " m, r = " +
-                           Text(r) + " m, limit MaxStepFraction = " + Text(maxStepFraction_) +
-                           ")" + At(domain),
-                       true};
+        return Element(i) + "moved " + Text(step / r) + " of its radius in one step (|v| dt = " +
+               Text(step) + " m, r = " + Text(r) + " m, limit MaxStepFraction = " +
+               Text(maxStepFraction_) + ")" + At(domain);
       const double turn = e.angularVelocity.Get(i).norm() * dt;
       if (turn * turn > f2)
-        return Failure{Element(i) + "turned " + Text(turn) +
-                           " rad in one step (limit MaxStepFraction = " +
-                           Text(maxStepFraction_) + " rad)" + At(domain),
-                       true};
+        return Element(i) + "turned " + Text(turn) + " rad in one step (limit MaxStepFraction = " +
+               Text(maxStepFraction_) + " rad)" + At(domain);
     }
     return std::nullopt;
   }
 
-  std::optional<Failure> EnergyJump(const DEM::DiscreteDomain& domain, double kinetic) const {
+  std::optional<std::string> EnergyJump(const DEM::DiscreteDomain& domain, double kinetic) const {
     const double supplied = std::abs(domain.energy.externalWork) + domain.energy.Strain();
     const double reference = std::max(*previousKinetic_, supplied);
-    if (!(reference > energyFloor_) || !(kinetic > energyJump_ * reference)) return std::nullopt;
-    return Failure{"kinetic energy jumped from " + Text(*previousKinetic_) + " J to " +
-                       Text(kinetic) + " J (x " + Text(kinetic / reference) +
-                       " of max(previous, energy supplied = " + Text(supplied) +
-                       " J), limit EnergyJump = " + Text(energyJump_) + ") between iterations " +
-                       std::to_string(previousIteration_) + " and " +
-                       std::to_string(domain.iteration) + At(domain, false),
-                   true};
+    if (!(reference > floor_) || !(kinetic > energyJump_ * reference)) return std::nullopt;
+    return "kinetic energy jumped from " + Text(*previousKinetic_) + " J to " + Text(kinetic) +
+           " J (x " + Text(kinetic / reference) + " of max(previous, energy supplied = " +
+           Text(supplied) + " J), limit EnergyJump = " + Text(energyJump_) +
+           ") between iterations " + std::to_string(previousIteration_) + " and " +
+           std::to_string(domain.iteration) + At(domain, false);
   }
 
   static std::string Element(std::size_t i) { return "element " + std::to_string(i) + ": "; }
@@ -178,43 +182,47 @@ private:
            " (t = " + Text(domain.time) + " s)";
   }
 
-  [[noreturn]] void Fail(DEM::ComputeProblem& problem, const Failure& failure) {
+  [[noreturn]] void Fail(DEM::ComputeProblem& problem, const std::string& message) {
     DEM::DiscreteDomain& domain = problem.Domain();
+    // Every failure is numerical (NaN/inf, runaway, energy creation): the time step is the first
+    // suspect unless it is well below the stability limit 2/omega_max (docs/decisions.md),
+    // estimated on the last good state (the failed one may hold NaN).
+    const DEM::DiscreteDomain& reference = lastGood_ ? *lastGood_ : domain;
+    const double dt = domain.timeStep;
+    const double tOs = DEM::CriticalTimeStep::Compute(domain);
+    const double limit = DEM::CriticalTimeStep::EstimateStabilityLimit(reference).criticalStep;
+    std::string measure;
+    if (std::isfinite(tOs) && tOs > 0.)
+      measure += " = " + Text(dt / tOs) + " x min sqrt(M/K) = " + Text(tOs) + " s";
+    const bool limitKnown = std::isfinite(limit) && limit > 0.;
+    if (limitKnown)
+      measure += (measure.empty() ? " = " : " and ") + Text(dt / limit) +
+                 " x the stability limit 2/omega_max = " + Text(limit) + " s";
     std::string hint;
-    if (failure.numerical) {
-      // Well below the critical step (Ratio <= 0.3; a chain's highest mode is stable up to
-      // about 1.4 sqrt(M/K)) the time step is an unlikely culprit: say so.
-      const double critical = DEM::CriticalTimeStep::Compute(domain);
-      const bool known = std::isfinite(critical) && critical > 0.;
-      const std::string ratio =
-          known ? " = " + Text(domain.timeStep / critical) + " x min sqrt(M/K) = " +
-                      Text(critical) + " s"
-                : std::string();
-      if (known && domain.timeStep <= 0.3 * critical)
-        hint = "the time step dt = " + Text(domain.timeStep) + " s" + ratio +
-               " is well below the critical step: look for a non-physical input (huge load or "
-               "displacement, tiny mass, overlapping elements) or a plugin writing NaN";
-      else
-        hint = "the time step is probably above the critical step: lower ComputeOptimalTimeStep "
-               "Ratio, currently dt = " + Text(domain.timeStep) + " s" + ratio;
-    }
+    if (limitKnown && dt < 0.8 * limit)
+      hint = "the time step dt = " + Text(dt) + " s" + measure +
+             " is below the stability limit: look for a non-physical input (huge load or "
+             "displacement, tiny mass, overlapping elements, a free element under a load) or a "
+             "plugin writing NaN";
+    else
+      hint = "the time step is probably above the critical step: lower ComputeOptimalTimeStep "
+             "Ratio, currently dt = " + Text(dt) + " s" + measure;
     if (lastGood_) {
       const std::string path = IterationFile(problem, "LastGood", lastGood_->iteration);
       try {
         DEM::DomainFile::Save(*lastGood_, path);
-        hint += std::string(hint.empty() ? "" : "; ") + "the last good state (iteration " +
-                std::to_string(lastGood_->iteration) + ") is saved in " + path;
+        hint += "; the last good state (iteration " + std::to_string(lastGood_->iteration) +
+                ") is saved in " + path;
       } catch (const std::exception& error) {
-        hint += std::string(hint.empty() ? "" : "; ") + "the last good state could not be saved: " +
-                error.what();
+        hint += std::string("; the last good state could not be saved: ") + error.what();
       }
     } else {
-      hint += std::string(hint.empty() ? "" : "; ") + "no good state was seen, nothing saved";
+      hint += "; no good state was seen, nothing saved";
     }
-    throw Util::Error(failure.message, {}, hint);
+    throw Util::Error(message, {}, hint);
   }
 
-  double maxStepFraction_ = 0.1, energyJump_ = 1e3, energyFloor_ = 0.;
+  double maxStepFraction_ = 0.1, energyJump_ = 1e3, energyFloor_ = 0., floor_ = 0.;
   int snapshotEvery_ = 100;
   std::vector<std::uint8_t> imposed_;
   std::optional<DEM::DiscreteDomain> lastGood_;

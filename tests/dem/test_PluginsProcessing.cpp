@@ -315,7 +315,8 @@ TEST(PluginsCheck, ANaNIsReportedWithElementAndIterationAndTheLastGoodStateIsSav
   EXPECT_TRUE(Contains(error, "element 2: velocity is NaN at iteration 38 (t = ")) << error;
   // dt = 0.14 sqrt(M/K): the hint does not blame the time step.
   EXPECT_TRUE(Contains(error, "x min sqrt(M/K)")) << error;
-  EXPECT_TRUE(Contains(error, "is well below the critical step")) << error;
+  EXPECT_TRUE(Contains(error, "x the stability limit 2/omega_max = ")) << error;
+  EXPECT_TRUE(Contains(error, "is below the stability limit")) << error;
   const std::string saved = run.OutDir() + "/LastGood_00000030.gdd";
   EXPECT_TRUE(Contains(error, saved)) << error;
   ASSERT_TRUE(std::filesystem::exists(saved));

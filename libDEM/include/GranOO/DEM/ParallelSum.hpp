@@ -8,6 +8,10 @@
 
 namespace DEM {
 
+// Loops over fewer items than this run on one thread: below it a parallel region costs more
+// than it saves (and a tiny sample on a loaded machine pays the thread wake-ups every step).
+constexpr long ParallelThreshold = 2048;
+
 // Sum of term(i) for i in [0, n) over OpenMP threads, each adding a contiguous static block,
 // the partial sums then added in thread order: the result is the same on every run for a fixed
 // thread count (an OpenMP reduction clause does not promise that order).
@@ -19,7 +23,7 @@ double ParallelSum(long n, Term&& term) {
   const int slots = 1;
 #endif
   double partial[256] = {}; // far more slots than cores; no allocation in the step loop
-#pragma omp parallel num_threads(slots < 256 ? slots : 256)
+#pragma omp parallel num_threads(slots < 256 ? slots : 256) if (n >= ParallelThreshold)
   {
     int id = 0, count = 1;
 #ifdef _OPENMP
