@@ -171,7 +171,9 @@ void BeamKernel(const BeamKernelData& k, long begin, long end, bool energy, Ener
     const double sigma = (midMoment * r / inertia + normal / area) * live;
     const double tau = std::abs(mt) * r / (2. * inertia) * live;
     const double principal = 0.5 * (sigma + std::sqrt(sigma * sigma + 4. * tau * tau));
-    k.stressRatio[i] = live > 0. ? principal / k.failureStress[i] : 0.;
+    // A threshold <= 0 means unbreakable (ConvertBondToBeam's default).
+    const double threshold = k.failureStress[i];
+    k.stressRatio[i] = (live > 0. && threshold > 0.) ? principal / threshold : 0.;
     if (energy) {
       const double inSeries = outOfSeries ? 0. : 1.; // flagged bonds are added by ExactBeam
       eTension += inSeries * 0.5 * normal * elongation;
@@ -207,7 +209,7 @@ void ExactBeam(DiscreteDomain& domain, std::uint32_t i, bool energy, EnergySum& 
   b.torque1.Set(i, r.torque1);
   b.torque2.Set(i, r.torque2);
   b.axialForce[i] = r.axialForce;
-  b.stressRatio[i] = BeamLaw::PrincipalStress(r, k) / k.failureStress;
+  b.stressRatio[i] = k.failureStress > 0. ? BeamLaw::PrincipalStress(r, k) / k.failureStress : 0.;
 }
 
 void SpringBonds(DiscreteDomain& domain, bool energy, EnergySum& sum) {

@@ -4,6 +4,7 @@ namespace Plugins {
 
 std::vector<std::string> StandardPlugInNames() {
   return {"ApplyBondLoad",          "ApplyBoundaryCondition",
+          "ApplyContactLoad",
           "ApplyLoad",              "ApplyLocalDamping",
           "CalculusInfo",           "Check",
           "ComputeElasticProperties", "ComputeOptimalTimeStep",

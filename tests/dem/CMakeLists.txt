@@ -86,3 +86,7 @@ granoo_add_test(test_Plugins
   DEPENDS GranOO::Plugins)
 granoo_add_test(test_Contact SOURCES test_Contact.cpp DEPENDS GranOO::DEM)
 granoo_add_test(test_DiscreteDomain SOURCES test_DiscreteDomain.cpp DEPENDS GranOO::DEM)
+granoo_add_test(test_Stability SOURCES test_Stability.cpp DEPENDS GranOO::Plugins)
+# Regression against beam theory (cantilever statics, 1D chain periods, helical spring):
+# simulations driven through the core API.
+granoo_add_test(test_BeamTheory SOURCES test_BeamTheory.cpp DEPENDS GranOO::DEM)

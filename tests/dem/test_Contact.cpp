@@ -3,6 +3,7 @@
 #include "GranOO/DEM/ContactUpdate.hpp"
 #include "GranOO/DEM/CriticalTimeStep.hpp"
 #include "GranOO/DEM/DiscreteDomain.hpp"
+#include "GranOO/DEM/VelocityVerlet.hpp"
 
 #include <gtest/gtest.h>
 
@@ -100,6 +101,45 @@ TEST(ContactUpdate, ContactStiffnessEntersTheTimeStep) {
   law.kind = ContactKind::LinearSpring, law.stiffness = 1e6;
   update.Apply(d, law);
   EXPECT_NEAR(DEM::CriticalTimeStep::Compute(d), std::sqrt(d.Elements().mass[0] / 1e6), 1e-15);
+}
+
+} // namespace
+
+namespace {
+
+TEST(ContactUpdate, HertzImpactReboundsElasticallyWithTheHertzContactTime) {
+  // Two identical spheres meet head-on at relative speed v. Hertz theory: elastic rebound
+  // (same speed back) after a contact time t = 2.8683 (m*^2 / (R* E*^2 v))^(1/5), written
+  // with m* = m/2, R* = R/2, E* = E / (2 (1 - nu^2)) (Johnson, Contact Mechanics, §11.4).
+  const double r = 1e-3, rho = 2500., E = 70e9, nu = 0.2, v = 1.;
+  DiscreteDomain d;
+  d.AddSphere(Vector3d(-r - 1e-6, 0, 0), r, rho);
+  d.AddSphere(Vector3d(r + 1e-6, 0, 0), r, rho);
+  d.Elements().velocity.Set(0, Vector3d(0.5 * v, 0, 0));
+  d.Elements().velocity.Set(1, Vector3d(-0.5 * v, 0, 0));
+  const double m = d.Elements().mass[0];
+  const double mStar = m / 2., rStar = r / 2., eStar = E / (2. * (1. - nu * nu));
+  const double contactTime = 2.8683 * std::pow(mStar * mStar / (rStar * eStar * eStar * v), 0.2);
+  d.timeStep = contactTime / 2000.;
+  ContactUpdate update;
+  ContactUpdate::Law law;
+  law.kind = ContactKind::Hertz, law.youngModulus = E, law.poissonRatio = nu;
+  int inContact = 0;
+  bool touched = false;
+  for (int s = 0; s < 100000; ++s) { // until the pair has touched and separated again
+    d.Elements().force.Fill(0.);
+    update.Apply(d, law);
+    const bool touching = d.ContactCount() > 0;
+    inContact += touching ? 1 : 0;
+    if (touched && !touching) break;
+    touched = touched || touching;
+    DEM::VelocityVerlet::IntegrateLinear(d);
+  }
+  // Elastic law, symplectic integrator: the speed comes back to 1e-4 (dt = t_c / 2000).
+  EXPECT_NEAR(d.Elements().velocity.x[0], -0.5 * v, 1e-4 * v);
+  EXPECT_NEAR(d.Elements().velocity.x[1], 0.5 * v, 1e-4 * v);
+  // Contact time to the step resolution plus the 4-digit constant: 0.2%.
+  EXPECT_NEAR(inContact * d.timeStep, contactTime, 2e-3 * contactTime);
 }
 
 } // namespace
