@@ -153,12 +153,13 @@ StaticResult SolveCantilever(const TipLoad& load) {
     CundallDamping(d, 0.7);
     Integrate(d);
     Clamp(d, 0);
-    // Converged: out-of-balance below 1e-10 of the load and the tip moving by less than 1e-12
-    // of its displacement per step.
+    // Converged: out-of-balance below 1e-8 of the load and the tip moving by less than 1e-10 of
+    // its displacement per step. (Tighter is not reachable: the round-off of the positions,
+    // 1e-18 m, times the axial stiffness E S/L is 1e-9 of the smallest load here.)
     const Vector3d u = DisplacementOf(d, 1), theta = RotationOf(d, 1);
     const double motion = d.timeStep * (d.Elements().velocity.Get(1).norm() +
                                         L * d.Elements().angularVelocity.Get(1).norm());
-    if (residual < 1e-10 && motion < 1e-12 * (u.norm() + L * theta.norm())) {
+    if (residual < 1e-8 && motion < 1e-10 * (u.norm() + L * theta.norm())) {
       r.steps = s + 1;
       r.converged = true;
       break;
