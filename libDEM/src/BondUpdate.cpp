@@ -106,23 +106,69 @@ struct BeamKernelData {
 
 // The beam law of BeamLaw::Evaluate (SPEC eq C.31 with the kinematics documented there) for
 // bonds [begin, end), as one vectorisable loop over the structure of arrays.
-void BeamKernel(const BeamKernelData& k, long begin, long end, bool energy, EnergySum& sum) {
+template <bool Energy>
+void BeamKernel(const BeamKernelData& k, long begin, long end, EnergySum& sum) {
+  // Local restrict copies: the stores below could otherwise alias the struct k itself, which
+  // makes the compiler reload every pointer each iteration and keep the scalar loop.
+  const double* __restrict const px_ = k.px;
+  const double* __restrict const py_ = k.py;
+  const double* __restrict const pz_ = k.pz;
+  const double* __restrict const qw_ = k.qw;
+  const double* __restrict const qx_ = k.qx;
+  const double* __restrict const qy_ = k.qy;
+  const double* __restrict const qz_ = k.qz;
+  const std::uint32_t* __restrict const first_ = k.first;
+  const std::uint32_t* __restrict const second_ = k.second;
+  // Read as bytes: the vectoriser has no vector type for the enum itself.
+  const std::uint8_t* __restrict const kind_ = reinterpret_cast<const std::uint8_t*>(k.kind);
+  const std::uint8_t* __restrict const broken_ = k.broken;
+  const double* __restrict const a1x_ = k.a1x;
+  const double* __restrict const a1y_ = k.a1y;
+  const double* __restrict const a1z_ = k.a1z;
+  const double* __restrict const a2x_ = k.a2x;
+  const double* __restrict const a2y_ = k.a2y;
+  const double* __restrict const a2z_ = k.a2z;
+  const double* __restrict const r1x_ = k.r1x;
+  const double* __restrict const r1y_ = k.r1y;
+  const double* __restrict const r1z_ = k.r1z;
+  const double* __restrict const r2x_ = k.r2x;
+  const double* __restrict const r2y_ = k.r2y;
+  const double* __restrict const r2z_ = k.r2z;
+  const double* __restrict const restLength_ = k.restLength;
+  const double* __restrict const axial_ = k.axial;
+  const double* __restrict const bending_ = k.bending;
+  const double* __restrict const torsion_ = k.torsion;
+  const double* __restrict const beamRadius_ = k.beamRadius;
+  const double* __restrict const failureStress_ = k.failureStress;
+  double* __restrict const f1x_ = k.f1x;
+  double* __restrict const f1y_ = k.f1y;
+  double* __restrict const f1z_ = k.f1z;
+  double* __restrict const t1x_ = k.t1x;
+  double* __restrict const t1y_ = k.t1y;
+  double* __restrict const t1z_ = k.t1z;
+  double* __restrict const t2x_ = k.t2x;
+  double* __restrict const t2y_ = k.t2y;
+  double* __restrict const t2z_ = k.t2z;
+  double* __restrict const axialForce_ = k.axialForce;
+  double* __restrict const stressRatio_ = k.stressRatio;
+  std::uint8_t* __restrict const needsExact_ = k.needsExact;
   double eTension = 0., eBending = 0., eTorsion = 0.;
 #pragma omp simd reduction(+ : eTension, eBending, eTorsion)
   for (long i = begin; i < end; ++i) {
-    const double live = (k.kind[i] == BondKind::Beam && !k.broken[i]) ? 1. : 0.;
-    const std::uint32_t i1 = k.first[i], i2 = k.second[i];
-    const double dx = k.px[i2] - k.px[i1], dy = k.py[i2] - k.py[i1], dz = k.pz[i2] - k.pz[i1];
+    const double live =
+        (kind_[i] == static_cast<std::uint8_t>(BondKind::Beam) && !broken_[i]) ? 1. : 0.;
+    const std::uint32_t i1 = first_[i], i2 = second_[i];
+    const double dx = px_[i2] - px_[i1], dy = py_[i2] - py_[i1], dz = pz_[i2] - pz_[i1];
     const double length = std::sqrt(dx * dx + dy * dy + dz * dz);
     const double invLength = 1. / length;
     const double ux = dx * invLength, uy = dy * invLength, uz = dz * invLength;
-    const double w1 = k.qw[i1], x1 = k.qx[i1], y1 = k.qy[i1], z1 = k.qz[i1];
-    const double w2 = k.qw[i2], x2 = k.qx[i2], y2 = k.qy[i2], z2 = k.qz[i2];
+    const double w1 = qw_[i1], x1 = qx_[i1], y1 = qy_[i1], z1 = qz_[i1];
+    const double w2 = qw_[i2], x2 = qx_[i2], y2 = qy_[i2], z2 = qz_[i2];
     double a1x, a1y, a1z, a2x, a2y, a2z, e1x, e1y, e1z, e2x, e2y, e2z;
-    GRANOO_ROTATE(w1, x1, y1, z1, k.a1x[i], k.a1y[i], k.a1z[i], a1x, a1y, a1z);
-    GRANOO_ROTATE(w2, x2, y2, z2, -k.a2x[i], -k.a2y[i], -k.a2z[i], a2x, a2y, a2z);
-    GRANOO_ROTATE(w1, x1, y1, z1, k.r1x[i], k.r1y[i], k.r1z[i], e1x, e1y, e1z);
-    GRANOO_ROTATE(w2, x2, y2, z2, k.r2x[i], k.r2y[i], k.r2z[i], e2x, e2y, e2z);
+    GRANOO_ROTATE(w1, x1, y1, z1, a1x_[i], a1y_[i], a1z_[i], a1x, a1y, a1z);
+    GRANOO_ROTATE(w2, x2, y2, z2, -a2x_[i], -a2y_[i], -a2z_[i], a2x, a2y, a2z);
+    GRANOO_ROTATE(w1, x1, y1, z1, r1x_[i], r1y_[i], r1z_[i], e1x, e1y, e1z);
+    GRANOO_ROTATE(w2, x2, y2, z2, r2x_[i], r2y_[i], r2z_[i], e2x, e2y, e2z);
     // Bending rotations: rotation vectors of the shortest arcs u -> a1 and u -> a2.
     const double c1x = uy * a1z - uz * a1y, c1y = uz * a1x - ux * a1z, c1z = ux * a1y - uy * a1x;
     const double c2x = uy * a2z - uz * a2y, c2y = uz * a2x - ux * a2z, c2z = ux * a2y - uy * a2x;
@@ -134,37 +180,38 @@ void BeamKernel(const BeamKernelData& k, long begin, long end, bool energy, Ener
     // Twist: reference directions carried onto the plane orthogonal to u, signed angle about u.
     const double h1 = (ux * e1x + uy * e1y + uz * e1z) / (1. + cos1);
     const double h2 = (ux * e2x + uy * e2y + uz * e2z) / (1. + cos2);
-    const double f1x_ = e1x - h1 * (a1x + ux), f1y_ = e1y - h1 * (a1y + uy),
-                 f1z_ = e1z - h1 * (a1z + uz);
-    const double f2x_ = e2x - h2 * (a2x + ux), f2y_ = e2y - h2 * (a2y + uy),
-                 f2z_ = e2z - h2 * (a2z + uz);
-    const double sinTwist = ux * (f1y_ * f2z_ - f1z_ * f2y_) + uy * (f1z_ * f2x_ - f1x_ * f2z_) +
-                            uz * (f1x_ * f2y_ - f1y_ * f2x_);
-    const double cosTwist = f1x_ * f2x_ + f1y_ * f2y_ + f1z_ * f2z_;
+    const double g1x = e1x - h1 * (a1x + ux), g1y = e1y - h1 * (a1y + uy),
+                 g1z = e1z - h1 * (a1z + uz);
+    const double g2x = e2x - h2 * (a2x + ux), g2y = e2y - h2 * (a2y + uy),
+                 g2z = e2z - h2 * (a2z + uz);
+    const double sinTwist = ux * (g1y * g2z - g1z * g2y) + uy * (g1z * g2x - g1x * g2z) +
+                            uz * (g1x * g2y - g1y * g2x);
+    const double cosTwist = g1x * g2x + g1y * g2y + g1z * g2z;
     const double twist = sinTwist * AngleOverSineSeries(sinTwist * sinTwist);
-    const bool outOfSeries = s1 >= SeriesLimit * SeriesLimit || s2 >= SeriesLimit * SeriesLimit ||
-                             cos1 <= 0. || cos2 <= 0. ||
-                             sinTwist * sinTwist >= SeriesLimit * SeriesLimit || cosTwist <= 0.;
-    k.needsExact[i] = (outOfSeries && live > 0.) ? 1 : 0;
+    // Largest squared sine and smallest cosine decide (max/min vectorise; a chain of || does not).
+    const double sine2 = std::max(std::max(s1, s2), sinTwist * sinTwist);
+    const double cosine = std::min(std::min(cos1, cos2), cosTwist);
+    const double outOfSeries = (sine2 >= SeriesLimit * SeriesLimit || cosine <= 0.) ? live : 0.;
+    needsExact_[i] = static_cast<std::uint8_t>(outOfSeries);
     // Reactions, SPEC eq C.31 (see BeamLaw::Evaluate).
-    const double elongation = length - k.restLength[i];
-    const double normal = live * k.axial[i] * elongation;
-    const double kb = live * k.bending[i], kt = live * k.torsion[i];
+    const double elongation = length - restLength_[i];
+    const double normal = live * axial_[i] * elongation;
+    const double kb = live * bending_[i], kt = live * torsion_[i];
     const double shear = 3. * kb * invLength;
     const double sx = th1x + th2x, sy = th1y + th2y, sz = th1z + th2z;
-    k.f1x[i] = normal * ux + shear * (uy * sz - uz * sy);
-    k.f1y[i] = normal * uy + shear * (uz * sx - ux * sz);
-    k.f1z[i] = normal * uz + shear * (ux * sy - uy * sx);
+    f1x_[i] = normal * ux + shear * (uy * sz - uz * sy);
+    f1y_[i] = normal * uy + shear * (uz * sx - ux * sz);
+    f1z_[i] = normal * uz + shear * (ux * sy - uy * sx);
     const double mt = kt * twist;
-    k.t1x[i] = mt * ux - kb * (th2x + 2. * th1x);
-    k.t1y[i] = mt * uy - kb * (th2y + 2. * th1y);
-    k.t1z[i] = mt * uz - kb * (th2z + 2. * th1z);
-    k.t2x[i] = -mt * ux - kb * (2. * th2x + th1x);
-    k.t2y[i] = -mt * uy - kb * (2. * th2y + th1y);
-    k.t2z[i] = -mt * uz - kb * (2. * th2z + th1z);
-    k.axialForce[i] = normal;
+    t1x_[i] = mt * ux - kb * (th2x + 2. * th1x);
+    t1y_[i] = mt * uy - kb * (th2y + 2. * th1y);
+    t1z_[i] = mt * uz - kb * (th2z + 2. * th1z);
+    t2x_[i] = -mt * ux - kb * (2. * th2x + th1x);
+    t2y_[i] = -mt * uy - kb * (2. * th2y + th1y);
+    t2z_[i] = -mt * uz - kb * (2. * th2z + th1z);
+    axialForce_[i] = normal;
     // Maximum principal stress at mid-span, SPEC eqs 3.21-3.23 (BeamLaw::PrincipalStress).
-    const double r = k.beamRadius[i];
+    const double r = beamRadius_[i];
     const double area = M_PI * r * r, inertia = 0.25 * area * r * r;
     const double dtx = th2x - th1x, dty = th2y - th1y, dtz = th2z - th1z;
     const double midMoment = 0.5 * kb * std::sqrt(dtx * dtx + dty * dty + dtz * dtz);
@@ -172,10 +219,10 @@ void BeamKernel(const BeamKernelData& k, long begin, long end, bool energy, Ener
     const double tau = std::abs(mt) * r / (2. * inertia) * live;
     const double principal = 0.5 * (sigma + std::sqrt(sigma * sigma + 4. * tau * tau));
     // A threshold <= 0 means unbreakable (ConvertBondToBeam's default).
-    const double threshold = k.failureStress[i];
-    k.stressRatio[i] = (live > 0. && threshold > 0.) ? principal / threshold : 0.;
-    if (energy) {
-      const double inSeries = outOfSeries ? 0. : 1.; // flagged bonds are added by ExactBeam
+    const double threshold = failureStress_[i];
+    stressRatio_[i] = (live > 0. && threshold > 0.) ? principal / threshold : 0.;
+    if constexpr (Energy) {
+      const double inSeries = 1. - outOfSeries; // flagged bonds are added by ExactBeam
       eTension += inSeries * 0.5 * normal * elongation;
       eTorsion += inSeries * 0.5 * mt * twist;
       eBending += inSeries * kb *
@@ -247,7 +294,10 @@ void EvaluateBonds(DiscreteDomain& domain, const BondUpdate::Options& options) {
     const int id = ThreadId();
     const long chunk = (n + threads - 1) / threads;
     const long begin = std::min(n, id * chunk), end = std::min(n, begin + chunk);
-    BeamKernel(data, begin, end, options.computeEnergy, sums[id]);
+    if (options.computeEnergy)
+      BeamKernel<true>(data, begin, end, sums[id]);
+    else
+      BeamKernel<false>(data, begin, end, sums[id]);
   }
   EnergySum& extra = sums.back();
   for (std::uint32_t i = 0; i < b.Size(); ++i)
