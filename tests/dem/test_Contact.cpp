@@ -143,3 +143,25 @@ TEST(ContactUpdate, HertzImpactReboundsElasticallyWithTheHertzContactTime) {
 }
 
 } // namespace
+
+#include "GranOO/DEM/Contact.hpp"
+
+namespace {
+
+TEST(ContactUpdate, ContactHandleViewsTheLastDetection) {
+  DiscreteDomain d = TwoSpheres(1e-3, 1e-3, 2e-6);
+  ContactUpdate update;
+  ContactUpdate::Law law;
+  law.kind = ContactKind::LinearSpring, law.stiffness = 1e6;
+  update.Apply(d, law);
+  const DEM::Contact c(d, 0);
+  EXPECT_EQ(c.GetKind(), ContactKind::LinearSpring);
+  EXPECT_EQ(c.GetFirst(), 0u);
+  EXPECT_EQ(c.GetSecond(), 1u);
+  EXPECT_NEAR(c.GetOverlap(), 2e-6, 1e-15);
+  EXPECT_NEAR(c.GetNormalForce(), 2., 1e-9);                    // k delta = 1e6 * 2e-6
+  EXPECT_NEAR(c.GetForceOnFirst().X(), -2., 1e-9);               // pushed away from the second
+  EXPECT_EQ((c.GetForceOnFirst().GetEigen() - d.Elements().force.Get(0)).norm(), 0.);
+}
+
+} // namespace
