@@ -1,16 +1,29 @@
 #!/usr/bin/env bash
 # README command A: set up, build, cook a small cylinder and run the quasi-static tension
 # demo on it (examples/tension), printing the macroscopic Young's modulus and Poisson ratio.
+# GRANOO_BUILD_DIR=<dir> uses an existing build there instead of setting up and building ./build.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-"$root/scripts/build.sh"
-bin="$root/build/bin"
+if [[ -n "${GRANOO_BUILD_DIR:-}" ]]; then
+  bin="$(cd "$GRANOO_BUILD_DIR" && pwd)/bin"
+else
+  "$root/scripts/build.sh"
+  bin="$root/build/bin"
+fi
 work="$root/Results-demo"
 mkdir -p "$work"
 cd "$work"
+start=$SECONDS
 echo "== cooking a lattice cylinder (length 20 mm, radius 2.5 mm, ~2000 elements)"
 "$bin/cooker" lattice cylinder --length 0.02 --radius 0.0025 --count 2000 --out cylinder.gdd
-echo "== running examples/tension/Tension.inp"
+echo "== running examples/tension/Tension.inp (14000 iterations)"
+# One thread: on 2000 elements a second OpenMP thread gains little, and on a busy machine
+# threads that wait on each other for a core make the run many times slower.
 "$bin/granoo" run "$root/examples/tension/Tension.inp" -D sample="$work/cylinder.gdd" \
-  -D out="$work/tension"
-echo "== results in $work/tension (results.json, Sensors.txt)"
+  -D out="$work/tension" --threads 1
+results="$work/tension/results.json"
+value() { sed -n "s/^ *\"$1\": *\([^,]*\),*$/\1/p" "$results"; }
+echo "== results in $work/tension (results.json, Sensors.txt), $((SECONDS - start)) s"
+awk -v e="$(value young_modulus)" -v nu="$(value poisson_ratio)" 'BEGIN {
+  printf "E_M  = %.2f GPa   (macroscopic Young modulus, SPEC eq 3.11)\n", e / 1e9
+  printf "nu_M = %.4f       (macroscopic Poisson ratio, SPEC eq 3.12)\n", nu }'

@@ -4,4 +4,7 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/build.sh"
 jobs="$(nproc 2>/dev/null || echo 2)"
+# Tests run two at a time, each with OpenMP threads: passive waiting keeps idle threads from
+# spinning against the other test process.
+export OMP_WAIT_POLICY="${OMP_WAIT_POLICY:-PASSIVE}"
 ctest --test-dir "$root/build" --output-on-failure -j "$jobs"

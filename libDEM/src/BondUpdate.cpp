@@ -285,19 +285,27 @@ void EvaluateBonds(DiscreteDomain& domain, const BondUpdate::Options& options) {
   static thread_local std::vector<EnergySum> scratch;
   scratch.assign(ThreadCount() + 1, EnergySum{});
   std::vector<EnergySum>& sums = scratch;
-#pragma omp parallel if (n >= ParallelThreshold)
-  {
-    int threads = 1;
-#ifdef _OPENMP
-    threads = omp_get_num_threads();
-#endif
-    const int id = ThreadId();
-    const long chunk = (n + threads - 1) / threads;
-    const long begin = std::min(n, id * chunk), end = std::min(n, begin + chunk);
+  auto kernel = [&](long begin, long end, EnergySum& sum) {
     if (options.computeEnergy)
-      BeamKernel<true>(data, begin, end, sums[id]);
+      BeamKernel<true>(data, begin, end, sum);
     else
-      BeamKernel<false>(data, begin, end, sums[id]);
+      BeamKernel<false>(data, begin, end, sum);
+  };
+  // A plain branch rather than an OpenMP `if` clause, which still costs a futex call per step.
+  if (n < ParallelThreshold) {
+    kernel(0, n, sums[0]);
+  } else {
+#pragma omp parallel
+    {
+      int threads = 1;
+#ifdef _OPENMP
+      threads = omp_get_num_threads();
+#endif
+      const int id = ThreadId();
+      const long chunk = (n + threads - 1) / threads;
+      const long begin = std::min(n, id * chunk), end = std::min(n, begin + chunk);
+      kernel(begin, end, sums[id]);
+    }
   }
   EnergySum& extra = sums.back();
   for (std::uint32_t i = 0; i < b.Size(); ++i)
@@ -321,28 +329,36 @@ void BreakOverstressedBeams(DiscreteDomain& domain) {
     if (!b.broken[i] && b.kind[i] == BondKind::Beam && b.stressRatio[i] >= 1.) domain.Break(i);
 }
 
+// Adds to element i the responses of its intact incident bonds.
+inline void GatherOne(const DiscreteDomain::Adjacency& adj, const BondArrays& b, ElementArrays& e,
+                      long i) {
+  double fx = 0., fy = 0., fz = 0., tx = 0., ty = 0., tz = 0.;
+  for (std::uint32_t k = adj.start[i]; k < adj.start[i + 1]; ++k) {
+    const std::uint32_t j = adj.bond[k];
+    if (b.broken[j]) continue;
+    if (b.first[j] == static_cast<std::uint32_t>(i)) {
+      fx += b.force1.x[j], fy += b.force1.y[j], fz += b.force1.z[j];
+      tx += b.torque1.x[j], ty += b.torque1.y[j], tz += b.torque1.z[j];
+    } else {
+      fx -= b.force1.x[j], fy -= b.force1.y[j], fz -= b.force1.z[j];
+      tx += b.torque2.x[j], ty += b.torque2.y[j], tz += b.torque2.z[j];
+    }
+  }
+  e.force.x[i] += fx, e.force.y[i] += fy, e.force.z[i] += fz;
+  e.torque.x[i] += tx, e.torque.y[i] += ty, e.torque.z[i] += tz;
+}
+
 void GatherOnElements(DiscreteDomain& domain) {
   const DiscreteDomain::Adjacency& adj = domain.GetAdjacency();
   ElementArrays& e = domain.Elements();
   const BondArrays& b = domain.Bonds();
   const long n = static_cast<long>(e.Size());
-#pragma omp parallel for schedule(static) if (n >= ParallelThreshold)
-  for (long i = 0; i < n; ++i) {
-    double fx = 0., fy = 0., fz = 0., tx = 0., ty = 0., tz = 0.;
-    for (std::uint32_t k = adj.start[i]; k < adj.start[i + 1]; ++k) {
-      const std::uint32_t j = adj.bond[k];
-      if (b.broken[j]) continue;
-      if (b.first[j] == static_cast<std::uint32_t>(i)) {
-        fx += b.force1.x[j], fy += b.force1.y[j], fz += b.force1.z[j];
-        tx += b.torque1.x[j], ty += b.torque1.y[j], tz += b.torque1.z[j];
-      } else {
-        fx -= b.force1.x[j], fy -= b.force1.y[j], fz -= b.force1.z[j];
-        tx += b.torque2.x[j], ty += b.torque2.y[j], tz += b.torque2.z[j];
-      }
-    }
-    e.force.x[i] += fx, e.force.y[i] += fy, e.force.z[i] += fz;
-    e.torque.x[i] += tx, e.torque.y[i] += ty, e.torque.z[i] += tz;
+  if (n < ParallelThreshold) {
+    for (long i = 0; i < n; ++i) GatherOne(adj, b, e, i);
+    return;
   }
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) GatherOne(adj, b, e, i);
 }
 
 } // namespace

@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <complex>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -70,7 +71,8 @@ void Clamp(DiscreteDomain& d, std::uint32_t i) {
   DEM::ElementArrays& e = d.Elements();
   e.position.Set(i, e.initialPosition.Get(i));
   e.orientation.Set(i, e.initialOrientation.Get(i));
-  for (DEM::Vec3Array* a : {&e.velocity, &e.angularVelocity, &e.acceleration, &e.angularAcceleration})
+  for (DEM::Vec3Array* a :
+       {&e.velocity, &e.angularVelocity, &e.acceleration, &e.angularAcceleration})
     a->Set(i, Vector3d::Zero());
 }
 
@@ -87,6 +89,14 @@ Vector3d RotationOf(const DiscreteDomain& d, std::uint32_t i) {
 
 Vector3d DisplacementOf(const DiscreteDomain& d, std::uint32_t i) {
   return d.Elements().position.Get(i) - d.Elements().initialPosition.Get(i);
+}
+
+// Time step of the dynamic cases: half the stability limit of velocity Verlet, 2/omega_max,
+// estimated by power iteration on the free system (clamps only lower omega_max). The estimate is
+// tight to a few percent (docs/decisions.md: 0.9x the limit is stable, 1.1x blows up), so 0.5x
+// has a wide margin; it is 0.87 t_os (chains) to 1.0 t_os (helices) of eq 4.13 (reported).
+double DynamicTimeStep(const DiscreteDomain& d) {
+  return 0.5 * DEM::CriticalTimeStep::EstimateStabilityLimit(d).criticalStep;
 }
 
 double Seconds(std::chrono::steady_clock::time_point start) {
@@ -112,8 +122,7 @@ double ShearModulus(double E, double nu) { return E / (2. * (1. + nu)); } // SPE
 // law (exact rotations, current length) is O(1e-5) relative.
 
 namespace cantilever {
-constexpr double E = 1e9, Nu = 0.3, R1 = 0.004, R2 = 0.006, L = 0.012, Ratio = 0.5,
-                 Density = 1000.;
+constexpr double E = 1e9, Nu = 0.3, R1 = 0.004, R2 = 0.006, L = 0.012, Ratio = 0.5, Density = 1000.;
 const double BeamRadius = Ratio * 0.5 * (R1 + R2); // 2.5 mm
 const Section Sec(BeamRadius);
 const double EI = E * Sec.I, ES = E * Sec.S, GIo = ShearModulus(E, Nu) * Sec.Io;
@@ -122,6 +131,7 @@ const double EI = E * Sec.I, ES = E * Sec.S, GIo = ShearModulus(E, Nu) * Sec.Io;
 struct TipLoad {
   const char* name;
   Vector3d force, torque;
+  double tolerance;
 };
 
 struct StaticResult {
@@ -189,25 +199,28 @@ void CantileverClosedForm(const TipLoad& load, Vector3d& u, Vector3d& theta) {
 TEST(BeamTheory, OneBeamCantileverMatchesTheClosedFormsOnceConverged) {
   using namespace cantilever;
   const auto start = std::chrono::steady_clock::now();
-  const double axialF = 1e-5 * ES;                 // strain 1e-5
+  const double axialF = 1e-5 * ES;                     // strain 1e-5
   const double transverseF = 3. * EI * 1e-5 / (L * L); // tip deflection 1e-5 L
-  const double moment = EI * 1e-5 / L;             // tip rotation 1e-5
-  const double torque = GIo * 1e-5 / L;            // twist 1e-5
+  const double moment = EI * 1e-5 / L;                 // tip rotation 1e-5
+  const double torque = GIo * 1e-5 / L;                // twist 1e-5
+  // Single loads: what remains after convergence is the geometric non-linearity of the law at
+  // 1e-5 deformations (chord stretch, exact rotations): measured below 2e-6, tolerance 1e-5.
+  // All loads at once (tolerance 1e-3, the brief's): the axial tension P stiffens the bending
+  // response (beam-column effect, absent from linear theory), by about (2/5) P L^2/(EI) = 3.7e-4
+  // of the deflection for P = 1e-5 E S here; measured 1.4e-4 on the generalised displacement.
   const TipLoad cases[] = {
-      {"axial force", Vector3d(axialF, 0, 0), Vector3d::Zero()},
-      {"transverse force y", Vector3d(0, transverseF, 0), Vector3d::Zero()},
-      {"transverse force z", Vector3d(0, 0, -transverseF), Vector3d::Zero()},
-      {"bending moment z", Vector3d::Zero(), Vector3d(0, 0, moment)},
-      {"bending moment y", Vector3d::Zero(), Vector3d(0, -moment, 0)},
-      {"torque", Vector3d::Zero(), Vector3d(torque, 0, 0)},
+      {"axial force", Vector3d(axialF, 0, 0), Vector3d::Zero(), 1e-5},
+      {"transverse force y", Vector3d(0, transverseF, 0), Vector3d::Zero(), 1e-5},
+      {"transverse force z", Vector3d(0, 0, -transverseF), Vector3d::Zero(), 1e-5},
+      {"bending moment z", Vector3d::Zero(), Vector3d(0, 0, moment), 1e-5},
+      {"bending moment y", Vector3d::Zero(), Vector3d(0, -moment, 0), 1e-5},
+      {"torque", Vector3d::Zero(), Vector3d(torque, 0, 0), 1e-5},
       {"all at once", Vector3d(axialF, -0.7 * transverseF, 0.4 * transverseF),
-       Vector3d(0.8 * torque, 0.3 * moment, -0.5 * moment)},
+       Vector3d(0.8 * torque, 0.3 * moment, -0.5 * moment), 1e-3},
   };
-  // The tolerance of the brief is 1e-3; what remains after convergence is the O(1e-5) geometric
-  // non-linearity (measured below 2e-5, see the printed table).
-  constexpr double Tol = 1e-3;
   std::printf("%-20s %8s %12s %12s\n", "load case", "steps", "err(u)", "err(theta)");
   for (const TipLoad& load : cases) {
+    const double Tol = load.tolerance;
     Vector3d u, theta;
     CantileverClosedForm(load, u, theta);
     const StaticResult r = SolveCantilever(load);
@@ -221,10 +234,13 @@ TEST(BeamTheory, OneBeamCantileverMatchesTheClosedFormsOnceConverged) {
     EXPECT_LT(errTheta, Tol) << load.name;
     // And each non-zero closed-form component on its own (e.g. F L^3/(3EI) and F L^2/(2EI)).
     for (int c = 0; c < 3; ++c) {
-      if (std::abs(u[c]) > 1e-3 * scale)
+      if (std::abs(u[c]) > 1e-3 * scale) {
         EXPECT_NEAR(r.displacement[c], u[c], Tol * std::abs(u[c])) << load.name << " u" << c;
-      if (std::abs(L * theta[c]) > 1e-3 * scale)
-        EXPECT_NEAR(r.rotation[c], theta[c], Tol * std::abs(theta[c])) << load.name << " theta" << c;
+      }
+      if (std::abs(L * theta[c]) > 1e-3 * scale) {
+        EXPECT_NEAR(r.rotation[c], theta[c], Tol * std::abs(theta[c]))
+            << load.name << " theta" << c;
+      }
     }
     std::printf("%-20s %8ld %12.3g %12.3g\n", load.name, r.steps, errU, errTheta);
   }
@@ -248,17 +264,27 @@ TEST(BeamTheory, OneBeamCantileverMatchesTheClosedFormsOnceConverged) {
 // * Tension: a fixed-free chain of n = N-1 equal masses m and springs k = E S/a has
 //   omega_1 = 2 sqrt(k/m) sin(pi / (2 (2n+1))) (modes u_j = sin(j pi/(2n+1))). With the mass
 //   equality, m = rho_M S L / N, so T_chain / T_3.15 = pi sqrt((N-1)/N) / (4 (N-1) sin(pi/(4N-2))):
-//   1.111 at N = 2, 1.011 at N = 5, 1.0007 at N = 20. The mass lost in the clamped element and
-//   the tip mass (a full m where a lumped rod would put m/2) cancel to first order in 1/N.
+//   1.111 at N = 2, 1.011 at N = 5, 1.0007 at N = 20 (for dt -> 0; the test undoes velocity
+//   Verlet's dispersion before comparing). The mass lost in the clamped element, a factor
+//   (N-1)/N, and the tip's extra half element (a full m where a lumped rod puts m/2) cancel to
+//   first order in 1/N: weighted by the mode shape, the tip half-element adds
+//   (1/(2(N-1))) phi(L)^2/<phi^2> = 1/(N-1) to the modal mass (phi = sin(pi x/(2L))), and
+//   (1 - 1/N)(1 + 1/(N-1)) = 1.
+// * Bending: the same two effects do not cancel, because the cantilever's first mode weighs its
+//   tip more, phi(L)^2/<phi^2> = 4: the modal mass is (1 - 1/N)(1 + 2/(N-1)) ~ 1 + 1/N of the
+//   continuum's and the period ~1 + 1/(2N) of it (measured 2.67% at N = 20, 1.29% at N = 40).
+//   The spheres' rotary inertia weighs little: 2e-4 of the period at N = 20.
 // * Torsion: the same chain with torsional springs G Io/a and sphere inertias (2/5) m R^2, so
-//   T_torsion / T_tension is exactly sqrt((2/5) R^2 (E S)/(G Io)) = sqrt(0.8 E/G) for every N:
+//   T_torsion / T_tension is exactly sqrt((2/5) R^2 (E S)/(G Io)) = sqrt(0.8 E/G) for every N
+//   (for dt -> 0):
 //   with the mass-equivalent density the torsion period tends to sqrt(12/15) = 0.894 of eq 3.17
 //   (Appendix E, GAP-13): a sphere's axial inertia per unit length, (2/5) rho_mu (4/3) pi R^3 R^2
 //   / (2R) = (4/5) (rho_M pi R^4 / 2), is 4/5 of the cylinder's. The inertia-equivalent density
 //   of eq E.7, rho_D = (15/16) rho_M L/(N R), restores it: T_torsion/T_3.17 = T_tension/T_3.15.
-// * Bending: no closed form for the discrete chain; its exact first frequency is the lowest
-//   generalised eigenvalue of the assembled Hermite beam stiffness (the standard 12EI/a^3 ...
-//   element, which is the linearised C.31) with lumped masses m and rotary inertias (2/5) m R^2.
+// * Bending, the oracle: no closed form for the discrete chain; its exact first frequency is the
+//   lowest generalised eigenvalue of the assembled Hermite beam stiffness (the standard
+//   12EI/a^3 ... element, which is the linearised C.31) with lumped masses m and rotary
+//   inertias (2/5) m R^2.
 //   The continuum reference is the clamped-free first mode T = (2 pi / 1.8751^2) L^2
 //   sqrt(rho S/(E I)). The printed eq 3.16, (2 L^2/pi) sqrt(rho S/(E I)), is the pinned-pinned
 //   period, 2.8 times shorter, and is not used (GAP-12).
@@ -293,17 +319,26 @@ ChainSample BuildChain(int n, double densityFactor) {
   return c;
 }
 
-// Period from upward zero crossings of a signal about its static offset: a crossing counts once
-// the signal has been below -threshold since the last one (hysteresis against ripple), its time
-// is interpolated linearly between steps, and the period is the least-squares slope of crossing
-// time against crossing index.
+// Period of the tip's oscillation about its static offset, in two stages.
+// 1. Coarse: upward zero crossings; a crossing counts once the signal has been below -threshold
+//    since the last one (hysteresis against ripple), its time is interpolated linearly between
+//    steps, and the period is the least-squares slope of crossing time against crossing index.
+//    Higher modes make the crossing times jitter (by up to 3e-3 of a period over ten periods in
+//    tension, where the tip signal is nearly a triangle wave).
+// 2. Fine: the frequency that maximises the Hann-windowed Fourier transform of the whole record,
+//    searched within +-0.3 bin of the coarse estimate. The higher modes (from 3 omega_1 in
+//    tension and torsion, 6.3 omega_1 in bending) and the image at -omega_1 lie 2K bins or more
+//    away for K periods, where the window's sidelobes are below 1e-4: the peak is the first
+//    mode's frequency (to 3e-6 of it with K = 5, 1e-6 with K = 10, measured).
 struct PeriodMeter {
   double threshold;
   bool armed = true;
   double previous = 0.;
-  std::vector<double> crossings;
+  std::vector<double> crossings = {};
+  std::vector<double> samples = {}; // s(t_k), t_k = (k + 1) dt
 
   void Sample(double t, double dt, double s) {
+    samples.push_back(s);
     if (s < -threshold) armed = true;
     if (armed && previous < 0. && s >= 0.) {
       crossings.push_back(t - dt * s / (s - previous));
@@ -311,7 +346,7 @@ struct PeriodMeter {
     }
     previous = s;
   }
-  double Period() const {
+  double CoarsePeriod() const {
     const std::size_t k = crossings.size();
     double mi = 0., mt = 0.;
     for (std::size_t i = 0; i < k; ++i) mi += i, mt += crossings[i];
@@ -323,10 +358,41 @@ struct PeriodMeter {
     }
     return num / den;
   }
+  // |sum_k w_k s_k exp(-i omega t_k)|^2 with the Hann window w over the record.
+  double Power(double omega, double dt) const {
+    const std::size_t n = samples.size();
+    const std::complex<double> step = std::polar(1., -omega * dt);
+    const std::complex<double> windowStep = std::polar(1., 2. * M_PI / (n - 1.));
+    std::complex<double> phase = 1., window = 1., sum = 0.;
+    for (std::size_t k = 0; k < n; ++k) {
+      sum += (0.5 - 0.5 * window.real()) * samples[k] * phase;
+      phase *= step;
+      window *= windowStep;
+    }
+    return std::norm(sum);
+  }
+  double Period(double dt) const {
+    const double coarse = 2. * M_PI / CoarsePeriod();
+    const double bin = 2. * M_PI / (samples.size() * dt);
+    double a = coarse - 0.3 * bin, b = coarse + 0.3 * bin; // golden-section search for the max
+    const double g = 0.5 * (std::sqrt(5.) - 1.);
+    double c = b - g * (b - a), d = a + g * (b - a);
+    double pc = Power(c, dt), pd = Power(d, dt);
+    for (int it = 0; it < 60 && b - a > 1e-12 * coarse; ++it) {
+      if (pc > pd) {
+        b = d, d = c, pd = pc;
+        c = b - g * (b - a), pc = Power(c, dt);
+      } else {
+        a = c, c = d, pc = pd;
+        d = a + g * (b - a), pd = Power(d, dt);
+      }
+    }
+    return 4. * M_PI / (a + b);
+  }
 };
 
 struct ChainRun {
-  double period = 0., dtRatio = 0.;
+  double period = 0., coarsePeriod = 0., dtRatio = 0.;
   long steps = 0;
 };
 
@@ -354,10 +420,9 @@ ChainRun MeasureChain(ChainSample& c, Mode mode, int periods) {
     offset = torque.x() * L / (G * Sec.Io);
     break;
   }
-  // dt = 0.3 t_os (eq 4.13); the power-iteration limit is reported next to it.
-  d.timeStep = 0.3 * DEM::CriticalTimeStep::Compute(d);
+  d.timeStep = DynamicTimeStep(d);
   ChainRun run;
-  run.dtRatio = d.timeStep / DEM::CriticalTimeStep::EstimateStabilityLimit(d).criticalStep;
+  run.dtRatio = d.timeStep / DEM::CriticalTimeStep::Compute(d);
   PeriodMeter meter{0.3 * offset};
   const long maxSteps = 50000000;
   while (static_cast<int>(meter.crossings.size()) <= periods && run.steps < maxSteps) {
@@ -377,13 +442,56 @@ ChainRun MeasureChain(ChainSample& c, Mode mode, int periods) {
     meter.Sample(d.time, d.timeStep, s - offset);
   }
   EXPECT_GT(static_cast<int>(meter.crossings.size()), periods) << "no oscillation measured";
-  run.period = meter.Period();
+  run.coarsePeriod = meter.CoarsePeriod();
+  run.period = meter.Period(d.timeStep);
   return run;
 }
 
 // Exact first-mode period of the discrete chain (independent of the DEM code: closed form for
-// tension and torsion, textbook Hermite matrices and a dense eigensolver for bending).
-double DiscreteChainPeriod(const ChainSample& c, Mode mode) {
+// tension and torsion, textbook Hermite matrices and a dense eigensolver for bending), as
+// velocity Verlet with step dt renders it: a linear mode of frequency omega is integrated
+// exactly at Omega with sin(Omega dt / 2) = omega dt / 2 (1.5e-3 shorter at N = 2, 4e-6 at
+// N = 20 in tension; our dt is 0.2 of the stability limit).
+// Eigenvalues of a small symmetric matrix by cyclic Jacobi rotations (the textbook method, e.g.
+// Golub & Van Loan §8.5): absolute accuracy ~1e-16 of the largest eigenvalue, i.e. better than
+// 1e-8 relative on the lowest bending mode here.
+std::vector<double> SymmetricEigenvalues(std::vector<std::vector<double>> a) {
+  const std::size_t n = a.size();
+  double norm = 0.;
+  for (const auto& row : a)
+    for (double v : row) norm += v * v;
+  for (int sweep = 0; sweep < 100; ++sweep) {
+    double off = 0.;
+    for (std::size_t p = 0; p < n; ++p)
+      for (std::size_t q = p + 1; q < n; ++q) off += a[p][q] * a[p][q];
+    if (off < 1e-32 * norm) break;
+    for (std::size_t p = 0; p < n; ++p)
+      for (std::size_t q = p + 1; q < n; ++q) {
+        if (a[p][q] == 0.) continue;
+        // Rotation by angle phi in the (p, q) plane that zeroes a[p][q]; t = tan(phi).
+        const double theta = (a[q][q] - a[p][p]) / (2. * a[p][q]);
+        const double t =
+            (theta >= 0. ? 1. : -1.) / (std::abs(theta) + std::sqrt(theta * theta + 1.));
+        const double c = 1. / std::sqrt(t * t + 1.), s = t * c;
+        for (std::size_t k = 0; k < n; ++k) { // columns p, q
+          const double kp = a[k][p], kq = a[k][q];
+          a[k][p] = c * kp - s * kq;
+          a[k][q] = s * kp + c * kq;
+        }
+        for (std::size_t k = 0; k < n; ++k) { // rows p, q
+          const double pk = a[p][k], qk = a[q][k];
+          a[p][k] = c * pk - s * qk;
+          a[q][k] = s * pk + c * qk;
+        }
+      }
+  }
+  std::vector<double> lambda(n);
+  for (std::size_t i = 0; i < n; ++i) lambda[i] = a[i][i];
+  return lambda;
+}
+
+double DiscreteChainPeriod(const ChainSample& c, Mode mode, double dt) {
+  auto verlet = [dt](double omega) { return 2. * M_PI / (2. / dt * std::asin(0.5 * omega * dt)); };
   using namespace chain;
   const int n = static_cast<int>(c.domain.ElementCount()) - 1; // free elements
   const double a = 2. * R;
@@ -393,7 +501,7 @@ double DiscreteChainPeriod(const ChainSample& c, Mode mode) {
     const double k = mode == Mode::Tension ? E * Sec.S / a : G * Sec.Io / a;
     const double inertia = mode == Mode::Tension ? m : j;
     const double omega = 2. * std::sqrt(k / inertia) * std::sin(M_PI / (2. * (2. * n + 1.)));
-    return 2. * M_PI / omega;
+    return verlet(omega);
   }
   // Degrees of freedom (v_i, theta_i) of elements 1..n; element 0 clamped.
   const double EI = E * Sec.I;
@@ -401,19 +509,20 @@ double DiscreteChainPeriod(const ChainSample& c, Mode mode) {
   ke << 12., 6. * a, -12., 6. * a, 6. * a, 4. * a * a, -6. * a, 2. * a * a, -12., -6. * a, 12.,
       -6. * a, 6. * a, 2. * a * a, -6. * a, 4. * a * a;
   ke *= EI / (a * a * a);
-  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(2 * n, 2 * n), M = Eigen::MatrixXd::Zero(2 * n, 2 * n);
+  std::vector<std::vector<double>> K(2 * n, std::vector<double>(2 * n, 0.));
   for (int e = 0; e < n; ++e) // element e joins nodes e and e+1; node 0 is the clamp
     for (int p = 0; p < 4; ++p)
       for (int q = 0; q < 4; ++q) {
         const int gp = 2 * (e - 1) + p, gq = 2 * (e - 1) + q;
-        if (gp >= 0 && gq >= 0) K(gp, gq) += ke(p, q);
+        if (gp >= 0 && gq >= 0) K[gp][gq] += ke(p, q);
       }
-  for (int i = 0; i < n; ++i) {
-    M(2 * i, 2 * i) = m;
-    M(2 * i + 1, 2 * i + 1) = j;
-  }
-  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> solver(K, M);
-  return 2. * M_PI / std::sqrt(solver.eigenvalues().minCoeff());
+  // Lumped (diagonal) mass: K phi = omega^2 M phi becomes the symmetric M^-1/2 K M^-1/2.
+  std::vector<double> mass(2 * n);
+  for (int i = 0; i < n; ++i) mass[2 * i] = m, mass[2 * i + 1] = j;
+  for (int p = 0; p < 2 * n; ++p)
+    for (int q = 0; q < 2 * n; ++q) K[p][q] /= std::sqrt(mass[p] * mass[q]);
+  const std::vector<double> lambda = SymmetricEigenvalues(K);
+  return verlet(std::sqrt(*std::min_element(lambda.begin(), lambda.end())));
 }
 
 // Continuum clamped-free first-mode periods: eqs 3.15 and 3.17, and the textbook bending
@@ -421,8 +530,8 @@ double DiscreteChainPeriod(const ChainSample& c, Mode mode) {
 double ContinuumPeriod(double L, Mode mode) {
   using namespace chain;
   switch (mode) {
-  case Mode::Tension: return 4. * L * std::sqrt(RhoM / E);  // eq 3.15
-  case Mode::Torsion: return 4. * L * std::sqrt(RhoM / G);  // eq 3.17
+  case Mode::Tension: return 4. * L * std::sqrt(RhoM / E); // eq 3.15
+  case Mode::Torsion: return 4. * L * std::sqrt(RhoM / G); // eq 3.17
   case Mode::Bending:
     return 2. * M_PI / (Beta1 * Beta1) * L * L * std::sqrt(RhoM * Sec.S / (E * Sec.I));
   }
@@ -431,8 +540,10 @@ double ContinuumPeriod(double L, Mode mode) {
 
 struct ChainRow {
   int n;
-  double ratio;    // T_DEM / T_continuum
-  double discrete; // T_DEM / T_discrete chain
+  double ratio;       // T_DEM / T_continuum
+  double discrete;    // T_DEM / T_discrete chain (fine estimate)
+  double coarse;      // the same with the zero-crossing estimate
+  double undispersed; // T_DEM with velocity Verlet's dispersion undone, / T_continuum
 };
 
 std::vector<ChainRow> ChainStudy(Mode mode, double densityFactor, const char* label) {
@@ -440,37 +551,48 @@ std::vector<ChainRow> ChainStudy(Mode mode, double densityFactor, const char* la
   std::vector<ChainRow> rows;
   long steps = 0;
   double dtRatio = 0.;
-  std::printf("%s, %s density: N, T_DEM/T_theory, T_DEM/T_discrete-1\n", Name(mode), label);
+  std::printf("%s, %s density: N, T_DEM/T_theory, T_DEM/T_discrete - 1 (fine, crossings)\n",
+              Name(mode), label);
   for (int n = 2; n <= 20; ++n) {
     ChainSample c = BuildChain(n, densityFactor);
-    const ChainRun run = MeasureChain(c, mode, 10);
+    const ChainRun run = MeasureChain(c, mode, mode == Mode::Bending ? 5 : 10);
     steps += run.steps;
     dtRatio = std::max(dtRatio, run.dtRatio);
-    rows.push_back({n, run.period / ContinuumPeriod(c.length, mode),
-                    run.period / DiscreteChainPeriod(c, mode)});
-    std::printf("  %2d  %.5f  %+.2e\n", n, rows.back().ratio, rows.back().discrete - 1.);
+    const double discrete = DiscreteChainPeriod(c, mode, c.domain.timeStep);
+    // Undo the integrator's dispersion on the measured mode: omega = (2/dt) sin(Omega dt/2).
+    const double dt = c.domain.timeStep;
+    const double omega = 2. / dt * std::sin(M_PI / run.period * dt);
+    const double continuum = ContinuumPeriod(c.length, mode);
+    rows.push_back({n, run.period / continuum, run.period / discrete, run.coarsePeriod / discrete,
+                    2. * M_PI / omega / continuum});
+    std::printf("  %2d  %8.5f  %+.2e  %+.2e\n", n, rows.back().ratio, rows.back().discrete - 1.,
+                rows.back().coarse - 1.);
   }
-  std::printf("  %ld steps, dt <= %.2f x stability limit, %.2f s\n", steps, dtRatio,
-              Seconds(start));
+  std::printf("  %ld steps, dt <= %.2f t_os, %.2f s\n", steps, dtRatio, Seconds(start));
   return rows;
 }
 
 double Error(const ChainRow& r) { return std::abs(r.ratio - 1.); }
 const ChainRow& Row(const std::vector<ChainRow>& rows, int n) { return rows[n - 2]; }
 
-// The DEM period equals the discrete chain's exact one: what is left is the crossing-time
-// jitter of the higher modes over ten periods and the velocity Verlet phase error
-// ((omega dt)^2/24 < 1e-5); measured below 4e-4, see the tables.
-constexpr double DiscreteTol = 1e-3;
+// The DEM period equals the discrete chain's exact one as velocity Verlet renders it, to the
+// precision of the windowed-Fourier estimate: measured below 3e-6 (the zero-crossing estimate
+// alone is off by up to 3e-3), see the tables.
+constexpr double DiscreteTol = 1e-5;
 
 TEST(BeamTheory, ChainInTensionConvergesToEq315) {
   const auto rows = ChainStudy(Mode::Tension, chain::MassEquivalent, "mass-equivalent");
   for (const ChainRow& r : rows) EXPECT_NEAR(r.discrete, 1., DiscreteTol) << "N = " << r.n;
   EXPECT_LT(Error(Row(rows, 20)), Error(Row(rows, 5)));
   EXPECT_LT(Error(Row(rows, 5)), Error(Row(rows, 2)));
-  // Closed form of the discrete chain (see above): 1.111, 1.011, 1.0007 at N = 2, 5, 20.
-  EXPECT_NEAR(Row(rows, 2).ratio, 1.1107, 2e-3);
-  EXPECT_LT(Error(Row(rows, 20)), 2e-3); // 0.07% closed form, measured 0.1%
+  // Closed form of the discrete chain once the integrator's dispersion is undone (see above):
+  // pi sqrt((N-1)/N) / (4 (N-1) sin(pi/(4N-2))).
+  for (int n : {2, 5, 20}) {
+    const double closedForm =
+        M_PI * std::sqrt((n - 1.) / n) / (4. * (n - 1.) * std::sin(M_PI / (4. * n - 2.)));
+    EXPECT_NEAR(Row(rows, n).undispersed, closedForm, DiscreteTol) << "N = " << n;
+  }
+  EXPECT_LT(Error(Row(rows, 20)), 2e-3); // 0.065% closed form, measured 0.056%
 }
 
 TEST(BeamTheory, ChainInBendingConvergesToTheClampedFreePeriod) {
@@ -478,7 +600,7 @@ TEST(BeamTheory, ChainInBendingConvergesToTheClampedFreePeriod) {
   for (const ChainRow& r : rows) EXPECT_NEAR(r.discrete, 1., DiscreteTol) << "N = " << r.n;
   EXPECT_LT(Error(Row(rows, 20)), Error(Row(rows, 5)));
   EXPECT_LT(Error(Row(rows, 5)), Error(Row(rows, 2)));
-  EXPECT_LT(Error(Row(rows, 20)), 0.02); // measured 1.1%, see the table
+  EXPECT_LT(Error(Row(rows, 20)), 0.03); // measured 2.67%, see the table
   // Against the printed eq 3.16 (the pinned-pinned period) the chain would sit at 2.8 x.
   const double printed316 = 2. / M_PI, clampedFree = 2. * M_PI / (chain::Beta1 * chain::Beta1);
   EXPECT_GT(Row(rows, 20).ratio * clampedFree / printed316, 2.7);
@@ -495,11 +617,14 @@ TEST(BeamTheory, ChainInTorsionTendsToSqrtTwelveFifteenthsWithMassEquivalentDens
   EXPECT_NEAR(Row(mass, 20).ratio, limit, 0.02 * limit);
   // ... removed by the inertia-equivalent density (E.7).
   EXPECT_NEAR(Row(inertia, 20).ratio, 1., 0.02);
-  // Sharper: both torsion chains are the tension chain with other constants, so at every N
-  // the torsion ratio is sqrt(12/15) (mass) or 1 (inertia) times the tension ratio.
+  // Sharper: both torsion chains are the tension chain with other constants, so at every N the
+  // torsion ratio is sqrt(12/15) (mass) or 1 (inertia) times the tension ratio, once velocity
+  // Verlet's dispersion (different for the two, as omega dt differs) is undone.
   for (int n = 2; n <= 20; ++n) {
-    EXPECT_NEAR(Row(mass, n).ratio / Row(tension, n).ratio, limit, 2. * DiscreteTol) << n;
-    EXPECT_NEAR(Row(inertia, n).ratio / Row(tension, n).ratio, 1., 2. * DiscreteTol) << n;
+    EXPECT_NEAR(Row(mass, n).undispersed / Row(tension, n).undispersed, limit, 2. * DiscreteTol)
+        << n;
+    EXPECT_NEAR(Row(inertia, n).undispersed / Row(tension, n).undispersed, 1., 2. * DiscreteTol)
+        << n;
   }
 }
 
@@ -528,14 +653,15 @@ TEST(BeamTheory, ChainInTorsionTendsToSqrtTwelveFifteenthsWithMassEquivalentDens
 // Euler-Bernoulli beam of the DEM has exactly this compliance. The guided mass sees k = [C^-1]_zz.
 // The spring mass adds to M_2 its Rayleigh share, close to M_R/3.
 //
-// What the oracle says about GAP-28: a polygon inscribed in the winding circle holds the wire at
-// lever arms R_e cos(pi/n) < R_e from the axis, and chords are shorter than arcs, so its torsional
-// compliance is cos^2(pi/n) sinc(pi/n) of the helix's (plus a little bending): k(4) = 255,
+// What the oracle says about GAP-28: a polygon of p beams per coil inscribed in the winding
+// circle holds the wire at lever arms R_e cos(pi/p) < R_e from the axis, and chords are shorter
+// than arcs, so its torsional compliance is cos^2(pi/p) sinc(pi/p) of the helix's (plus a little
+// bending of the chords, whose ends lie off the load's lever): k(4) = 255,
 // k(8) = 166, k(10) = 158.2, k(16) = 149.8, k(32) = 145.9 N/m against C.33's 144.5. Table C.1's
 // M_R = 0.0345575 kg is exactly 66 spheres of radius R_p and density 1000, i.e. 65 beams on 6.5
 // coils: 10 per coil, whose polygon gives the thesis's 158.2 N/m. The thesis's k is right for its
-// discretisation; C.33 is the limit of many elements per coil (within 0.1% here, the residue of
-// the 4.5 deg helix angle and of holding M_2's rotation).
+// discretisation; C.33 is the limit of many elements per coil (+0.10% here, the residue of the
+// 4.5 deg helix angle, of holding M_2's rotation and of the arm).
 
 namespace spring {
 constexpr double E = 1e9, Nu = 0.3, WireRadius = 0.005, WindingRadius = 0.04, Coils = 6.5,
@@ -604,12 +730,14 @@ double PolygonHelixStiffness(const Helix& h) {
         double c = axial[i] * axial[j] * l / (E * sec.S);
         c += m0[i].dot(t) * m0[j].dot(t) * l / (G * sec.Io); // dm . t = 0: constant twist moment
         const Vector3d a1 = bend(m0[i]), b1 = bend(dm[i]), a2 = bend(m0[j]), b2 = bend(dm[j]);
-        c += (a1.dot(a2) * l + 0.5 * (a1.dot(b2) + b1.dot(a2)) * l * l + b1.dot(b2) * l * l * l / 3.) /
+        c += (a1.dot(a2) * l + 0.5 * (a1.dot(b2) + b1.dot(a2)) * l * l +
+              b1.dot(b2) * l * l * l / 3.) /
              (E * sec.I);
         C(i, j) += c;
       }
   }
-  return C.inverse()(2, 2);
+  // [C^-1]_zz: the z component of the solution of C x = e_z (C is symmetric positive definite).
+  return C.llt().solve(Eigen::Matrix<double, 6, 1>::Unit(2))(2);
 }
 
 struct SpringRun {
@@ -617,6 +745,7 @@ struct SpringRun {
   double period = 0.;
   long steps = 0;
   int elements = 0;
+  double dtRatio = 0.; // dt / t_os
 };
 
 // Impulse on the end mass (velocity v0 along the axis at t = 0, amplitude ~1e-4 m), then the
@@ -630,19 +759,20 @@ SpringRun MeasureSpring(int perCoil, int n, bool fullPeriod) {
   for (const Vector3d& p : h.vertices) d.AddSphere(p, h.vertexRadius, vertexDensity);
   const double endRadius = WindingRadius - h.vertexRadius; // touches the last vertex
   const double endMass = UnitEndMass * n;
-  const auto end = d.AddSphere(h.end, endRadius,
-                               endMass / (4. / 3. * M_PI * std::pow(endRadius, 3)));
+  const auto end =
+      d.AddSphere(h.end, endRadius, endMass / (4. / 3. * M_PI * std::pow(endRadius, 3)));
   for (std::uint32_t i = 0; i + 2 < d.ElementCount(); ++i)
     d.MakeBeam(d.AddBond(i, i + 1), E, Nu, WireRadius / h.vertexRadius, NoFailure);
   d.MakeBeam(d.AddBond(end - 1, end), E, Nu, ArmRadius / (0.5 * (h.vertexRadius + endRadius)),
              NoFailure);
   EXPECT_NEAR(d.Elements().mass[end], endMass, 1e-12 * endMass);
-  d.timeStep = 0.3 * DEM::CriticalTimeStep::Compute(d); // 0.3 t_os (eq 4.13)
+  d.timeStep = DynamicTimeStep(d);
   const double omegaGuess = std::sqrt(TheoryStiffness / endMass);
   const double v0 = 1e-4 * omegaGuess;
   d.Elements().velocity.Set(end, Vector3d(0., 0., v0));
   SpringRun run;
   run.elements = static_cast<int>(d.ElementCount());
+  run.dtRatio = d.timeStep / DEM::CriticalTimeStep::Compute(d);
   double previous = 0., halfPeriod = 0.;
   const long maxSteps = 100000000;
   for (long s = 0; s < maxSteps; ++s) {
@@ -679,14 +809,25 @@ SpringRun MeasureSpring(int perCoil, int n, bool fullPeriod) {
   return run;
 }
 
+// The helix runs take 2.6 million steps, ~35 s of CPU in Release; an unoptimised build (Debug,
+// contracts on) is ~10x slower (measured on the chains), so it skips them.
+bool SkipUnoptimised() {
+#ifdef NDEBUG
+  return false;
+#else
+  return true;
+#endif
+}
+
 TEST(BeamTheory, HelicalSpringStiffnessIsIndependentOfTheEndMass) {
+  if (SkipUnoptimised()) GTEST_SKIP() << "millions of steps: run it in an optimised build";
   using namespace spring;
   const auto start = std::chrono::steady_clock::now();
   const int perCoil = 10; // the thesis's discretisation (65 beams, see above)
   const Helix h = HelixGeometry(perCoil);
   const double oracle = PolygonHelixStiffness(h);
-  std::printf("helix, %d beams per coil: oracle k = %.3f N/m, eq C.33 %.3f N/m\n", perCoil,
-              oracle, TheoryStiffness);
+  std::printf("helix, %d beams per coil: oracle k = %.3f N/m, eq C.33 %.3f N/m\n", perCoil, oracle,
+              TheoryStiffness);
   std::printf("  n   M_2 (kg)   T (s)     k (N/m)   k (1 + M_R/(3 M_2)) / oracle - 1\n");
   double kMin = 1e300, kMax = 0.;
   long steps = 0;
@@ -712,6 +853,7 @@ TEST(BeamTheory, HelicalSpringStiffnessIsIndependentOfTheEndMass) {
 }
 
 TEST(BeamTheory, HelicalSpringConvergesToEqC33WithElementsPerCoil) {
+  if (SkipUnoptimised()) GTEST_SKIP() << "millions of steps: run it in an optimised build";
   using namespace spring;
   const auto start = std::chrono::steady_clock::now();
   std::printf("helix, n = 1: beams/coil, elements, k_DEM, k_oracle, k_DEM/k_C33 - 1\n");
@@ -722,12 +864,13 @@ TEST(BeamTheory, HelicalSpringConvergesToEqC33WithElementsPerCoil) {
     const double oracle = PolygonHelixStiffness(HelixGeometry(nc));
     const double corrected = run.stiffness * (1. + SpringMass / (3. * UnitEndMass));
     errors.push_back(run.stiffness / TheoryStiffness - 1.);
-    std::printf("  %3d  %4d  %8.3f  %8.3f  %+.4f   (%ld steps)\n", nc, run.elements,
-                run.stiffness, oracle, errors.back(), run.steps);
+    std::printf("  %3d  %4d  %8.3f  %8.3f  %+.4f   (%ld steps, dt = %.2f t_os)\n", nc, run.elements,
+                run.stiffness, oracle, errors.back(), run.steps, run.dtRatio);
     EXPECT_NEAR(corrected, oracle, 5e-4 * oracle) << nc << " beams per coil";
   }
-  for (std::size_t i = 1; i < errors.size(); ++i) EXPECT_LT(std::abs(errors[i]), std::abs(errors[i - 1]));
-  EXPECT_LT(std::abs(errors.back()), 0.015); // measured +0.7% at 32 beams per coil
+  for (std::size_t i = 1; i < errors.size(); ++i)
+    EXPECT_LT(std::abs(errors[i]), std::abs(errors[i - 1]));
+  EXPECT_LT(std::abs(errors.back()), 0.01); // measured +0.70% at 32 beams per coil
   // The limit of the polygon (oracle with 1024 beams per coil) is C.33 to within 0.2%: what
   // remains is the helix angle and the held rotation of the end mass.
   const double limit = PolygonHelixStiffness(HelixGeometry(1024));

@@ -17,13 +17,20 @@ constexpr long ParallelThreshold = 2048;
 // thread count (an OpenMP reduction clause does not promise that order).
 template <class Term>
 double ParallelSum(long n, Term&& term) {
+  // A plain branch, not an `if` clause: libgomp still makes a futex call for a region whose
+  // clause is false, which dominates the cost of a step on a tiny sample.
+  if (n < ParallelThreshold) {
+    double sum = 0.;
+    for (long i = 0; i < n; ++i) sum += term(i);
+    return sum;
+  }
 #ifdef _OPENMP
-  const int slots = omp_get_max_threads();
+  const int slots = omp_get_max_threads() < 256 ? omp_get_max_threads() : 256;
 #else
   const int slots = 1;
 #endif
   double partial[256] = {}; // far more slots than cores; no allocation in the step loop
-#pragma omp parallel num_threads(slots < 256 ? slots : 256) if (n >= ParallelThreshold)
+#pragma omp parallel num_threads(slots)
   {
     int id = 0, count = 1;
 #ifdef _OPENMP
@@ -38,7 +45,7 @@ double ParallelSum(long n, Term&& term) {
     partial[id] = sum;
   }
   double total = 0.;
-  for (int t = 0; t < (slots < 256 ? slots : 256); ++t) total += partial[t];
+  for (int t = 0; t < slots; ++t) total += partial[t];
   return total;
 }
 

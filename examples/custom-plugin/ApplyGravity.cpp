@@ -1,0 +1,101 @@
+// ApplyGravity: a user plugin. At every run it adds its weight m g to each element of a set:
+//
+//   f_i += m_i g d          (g = Acceleration in m/s^2, d = the unit vector of Direction)
+//
+// Its work is added to the external work of the energy account (SPEC eq D.3), which the Energy
+// sensor and the Check plugin read: the weight is constant, so the work between two runs is
+// exactly g d . sum_i m_i (x_i,n - x_i,n-1).
+//
+// Place it in <Processing> after ResetLoad (which zeroes the forces) and before the integrators,
+// like ApplyLoad:
+//
+//   <PlugIn Id="ApplyGravity" Acceleration="9.81" Direction="-Z" Set="Global"/>
+//
+// The plugin is written against the public headers only (GranOO/DEM/...), as any user plugin.
+
+#include "GranOO/DEM/ComputeProblem.hpp"
+#include "GranOO/DEM/DiscreteDomain.hpp"
+#include "GranOO/DEM/PlugIn.hpp"
+#include "GranOO/Util/Error.hpp"
+#include "GranOO/Util/XmlElement.hpp"
+
+#include <Eigen/Core>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace {
+
+// The attribute declarations: name, type ("double", "int", "long", "bool" or "string"), default
+// as written in an input (std::nullopt: required), SI unit, one-line description. GranOO checks
+// every <PlugIn Id="ApplyGravity" .../> against them before ReadXml is called (an unknown or
+// misspelt attribute is an error with its line), and `my-granoo`'s inputs document them.
+const std::vector<Util::AttributeSpec> attributes = {
+    {"Acceleration", "double", "9.81", "m/s^2", "gravitational acceleration g (>= 0)"},
+    {"Direction", "string", "-Z", "", "direction of the weight: X, Y, Z, -X, -Y or -Z"},
+    {"Set", "string", "Global", "", "Id of the element set that has weight"},
+};
+
+class ApplyGravity final : public DEM::PlugIn {
+public:
+  // Reads and checks the attributes. A non-physical value is reported with the file, line and
+  // attribute by throwing Util::Error(message, element.Where(attribute), hint).
+  void ReadXml(const Util::XmlElement& element) override {
+    // Get(name, default): the value written in the input, else the declared default.
+    acceleration_ = element.Get<double>("Acceleration", 9.81);
+    if (!(acceleration_ >= 0.) || !std::isfinite(acceleration_))
+      throw Util::Error("the acceleration must be a finite number >= 0, not " +
+                            element.Get<std::string>("Acceleration"),
+                        element.Where("Acceleration"),
+                        "Acceleration is in m/s^2 (9.81 on Earth); Direction gives the sign");
+    const std::string direction = element.Get<std::string>("Direction", std::string("-Z"));
+    const bool negative = !direction.empty() && direction[0] == '-';
+    const std::string axis = negative ? direction.substr(1) : direction;
+    const int index = axis == "X" ? 0 : axis == "Y" ? 1 : axis == "Z" ? 2 : -1;
+    if (index < 0)
+      throw Util::Error("unknown direction '" + direction + "'", element.Where("Direction"),
+                        "write X, Y, Z, -X, -Y or -Z");
+    direction_ = Eigen::Vector3d::Zero();
+    direction_[index] = negative ? -1. : 1.;
+    setId_ = element.Get<std::string>("Set", std::string(DEM::DiscreteDomain::GlobalSetId));
+  }
+
+  // Called once the sample is loaded: look the set up now, so that a wrong Id fails before the
+  // first iteration (GetElementSet throws a Util::Error listing the known sets).
+  void Init(DEM::ComputeProblem& problem) override {
+    elements_ = problem.Domain().GetElementSet(setId_).Items();
+    started_ = false;
+  }
+
+  // Called at every iteration (or every IterLoop iterations) of <Processing>.
+  void Run(DEM::ComputeProblem& problem) override {
+    DEM::DiscreteDomain& domain = problem.Domain();
+    DEM::ElementArrays& e = domain.Elements();
+    const Eigen::Vector3d g = acceleration_ * direction_;
+    Eigen::Vector3d firstMoment = Eigen::Vector3d::Zero(); // sum_i m_i x_i
+    for (std::uint32_t i : elements_) {
+      e.force.Add(i, e.mass[i] * g);
+      firstMoment += e.mass[i] * e.position.Get(i);
+    }
+    if (started_) domain.energy.externalWork += g.dot(firstMoment - previousFirstMoment_);
+    previousFirstMoment_ = firstMoment;
+    started_ = true;
+  }
+
+private:
+  double acceleration_ = 9.81;
+  Eigen::Vector3d direction_ = -Eigen::Vector3d::UnitZ();
+  std::string setId_;
+  std::vector<std::uint32_t> elements_;
+  bool started_ = false;
+  Eigen::Vector3d previousFirstMoment_ = Eigen::Vector3d::Zero();
+};
+
+} // namespace
+
+// Registers the plugin under its Id with aliases, a one-line description and its attributes.
+// The registration runs when the program starts: no list of plugins to edit anywhere.
+GRANOO_REGISTER_PLUGIN(ApplyGravity, "ApplyGravity", ({"ApplyGravity3D"}),
+                       "Adds the weight m g (Acceleration along Direction) to every element of "
+                       "a set", (attributes))
