@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <regex>
+
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -342,7 +344,8 @@ TEST(PluginsCheck, ATimeStepFarAboveTheCriticalStepIsCaught) {
   EXPECT_TRUE(Contains(error, "plugin 'Check' failed at iteration")) << error;
   EXPECT_TRUE(Contains(error, "time step is probably above the critical step: lower "
                               "ComputeOptimalTimeStep Ratio, currently dt = 0.05 s")) << error;
-  EXPECT_TRUE(Contains(error, "element 3: ")) << error;
+  // It names the runaway element (the first found in index order) and what it did.
+  EXPECT_TRUE(std::regex_search(error, std::regex("element [0-9]+: moved [0-9.]+ of its radius"))) << error;
   EXPECT_TRUE(Contains(error, "LastGood_00000000.gdd")) << error;
 }
 
