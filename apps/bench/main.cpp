@@ -125,18 +125,23 @@ int main(int argc, char* argv[]) {
     std::ofstream(dir / "bench.inp") << Input;
     std::printf("sample: %zu elements, %zu beams, %d steps\n", sample.ElementCount(),
                 sample.BondCount(), steps);
-    double single = 0.;
-    for (int t : threads) {
+    // Time of Execute() for `steps` iterations minus that of a run with none (reading the
+    // sample, pre- and post-processing): what remains is the processing loop alone.
+    auto run = [&](int threadCount, int iterations) {
       DEM::ComputeProblem::Options options;
-      options.threads = t;
+      options.threads = threadCount;
       options.quiet = true;
-      options.parameters = {{"steps", std::to_string(steps)},
+      options.parameters = {{"steps", std::to_string(iterations)},
                             {"out", (dir / "out").string()},
                             {"sample", (dir / "cylinder.gdd").string()}};
       DEM::ComputeProblem problem((dir / "bench.inp").string(), options);
       const auto start = std::chrono::steady_clock::now();
       problem.Execute();
-      const double ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - start).count();
+      return std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - start).count();
+    };
+    double single = 0.;
+    for (int t : threads) {
+      const double ns = run(t, steps) - run(t, 0);
       const double perElement = ns / (static_cast<double>(steps) * sample.ElementCount());
       const double perBond = ns / (static_cast<double>(steps) * sample.BondCount());
       if (t == threads.front()) single = ns;

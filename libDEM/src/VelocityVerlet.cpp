@@ -3,6 +3,8 @@
 #include "GranOO/DEM/ParallelSum.hpp"
 #include "GranOO/DEM/RotationMath.hpp"
 
+#include <cmath>
+
 namespace DEM {
 
 void VelocityVerlet::IntegrateLinear(DiscreteDomain& domain) {
@@ -35,16 +37,39 @@ void VelocityVerlet::IntegrateAngular(DiscreteDomain& domain) {
   ElementArrays& e = domain.Elements();
   const double dt = domain.timeStep;
   const double kick = domain.angularAccelerationKnown ? 0.5 * dt : 0.;
+  double* const w[3] = {e.angularVelocity.x.data(), e.angularVelocity.y.data(),
+                        e.angularVelocity.z.data()};
+  double* const al[3] = {e.angularAcceleration.x.data(), e.angularAcceleration.y.data(),
+                         e.angularAcceleration.z.data()};
+  const double* const tq[3] = {e.torque.x.data(), e.torque.y.data(), e.torque.z.data()};
+  double* const qw = e.orientation.w.data();
+  double* const qx = e.orientation.x.data();
+  double* const qy = e.orientation.y.data();
+  double* const qz = e.orientation.z.data();
+  const double* const inertia = e.inertia.data();
   domain.energy.kineticAngular = ParallelSum(static_cast<long>(e.Size()), [&](long i) {
-    const Eigen::Vector3d alpha = e.torque.Get(i) / e.inertia[i];
-    const Eigen::Vector3d omega =
-        e.angularVelocity.Get(i) + kick * (e.angularAcceleration.Get(i) + alpha);
-    const Eigen::Vector3d omegaHalf = omega + 0.5 * dt * alpha;
-    const Eigen::Quaterniond turn = RotationMath::FromRotationVector(dt * omegaHalf);
-    e.orientation.Set(i, (turn * e.orientation.Get(i)).normalized());
-    e.angularVelocity.Set(i, omega);
-    e.angularAcceleration.Set(i, alpha);
-    return 0.5 * e.inertia[i] * omega.squaredNorm(); // eq D.8, rotation
+    double omega[3], half[3];
+    for (int c = 0; c < 3; ++c) {
+      const double alpha = tq[c][i] / inertia[i];
+      omega[c] = w[c][i] + kick * (al[c][i] + alpha);
+      half[c] = omega[c] + 0.5 * dt * alpha; // omega_{n+1/2}
+      w[c][i] = omega[c];
+      al[c][i] = alpha;
+    }
+    // q_{n+1} = exp(dt omega_{n+1/2} / 2) q_n (RotationMath::FromRotationVector, inlined so
+    // the loop stays branch-light).
+    const Eigen::Quaterniond turn =
+        RotationMath::FromRotationVector(dt * Eigen::Vector3d(half[0], half[1], half[2]));
+    const double tw = turn.w(), tx = turn.x(), ty = turn.y(), tz = turn.z();
+    const double w0 = qw[i], x0 = qx[i], y0 = qy[i], z0 = qz[i];
+    double nw = tw * w0 - tx * x0 - ty * y0 - tz * z0; // Hamilton product, SPEC eq A.4
+    double nx = tw * x0 + tx * w0 + ty * z0 - tz * y0;
+    double ny = tw * y0 - tx * z0 + ty * w0 + tz * x0;
+    double nz = tw * z0 + tx * y0 - ty * x0 + tz * w0;
+    const double inverseNorm = 1. / std::sqrt(nw * nw + nx * nx + ny * ny + nz * nz);
+    qw[i] = nw * inverseNorm, qx[i] = nx * inverseNorm, qy[i] = ny * inverseNorm;
+    qz[i] = nz * inverseNorm;
+    return 0.5 * inertia[i] * (omega[0] * omega[0] + omega[1] * omega[1] + omega[2] * omega[2]);
   });
   domain.angularAccelerationKnown = true;
 }
