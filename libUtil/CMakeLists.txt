@@ -4,6 +4,7 @@ granoo_add_library(granoo_util Util
     src/ConstantFunction.cpp
     src/Contract.cpp
     src/Error.cpp
+    src/Json.cpp
     src/LinearFunction.cpp
     src/Logger.cpp
     src/MathFunction.cpp

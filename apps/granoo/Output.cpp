@@ -1,45 +1,19 @@
 #include "Output.hpp"
 
+#include "GranOO/Util/Json.hpp"
+#include "GranOO/Util/StringConversion.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
 namespace App {
 
-std::string NumberText(double value) {
-  char buffer[40];
-  for (int digits = 15; digits <= 17; ++digits) {
-    std::snprintf(buffer, sizeof buffer, "%.*g", digits, value);
-    if (std::strtod(buffer, nullptr) == value) break;
-  }
-  return buffer;
-}
+std::string NumberText(double value) { return Util::StringConversion::ToText(value); }
 
-std::string JsonNumber(double value) {
-  return std::isfinite(value) ? NumberText(value) : std::string("null");
-}
+std::string JsonNumber(double value) { return Util::Json::Number(value); }
 
-std::string JsonString(const std::string& text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    switch (c) {
-    case '"': out += "\\\""; break;
-    case '\\': out += "\\\\"; break;
-    case '\n': out += "\\n"; break;
-    case '\r': out += "\\r"; break;
-    case '\t': out += "\\t"; break;
-    default:
-      if (static_cast<unsigned char>(c) < 0x20) {
-        char escaped[8];
-        std::snprintf(escaped, sizeof escaped, "\\u%04x", static_cast<unsigned>(c));
-        out += escaped;
-      } else {
-        out += c;
-      }
-    }
-  }
-  return out + '"';
-}
+std::string JsonString(const std::string& text) { return Util::Json::String(text); }
 
 std::string CsvField(const std::string& text) {
   if (text.find_first_of(",\"\r\n") == std::string::npos) return text;

@@ -1,5 +1,8 @@
 #include "GranOO/DEM/ComputeProblem.hpp"
 
+#include "GranOO/Util/Json.hpp"
+#include "GranOO/Util/StringConversion.hpp"
+
 #include "GranOO/DEM/DomainFile.hpp"
 #include "GranOO/Util/Logger.hpp"
 #include "GranOO/Util/ProgressBar.hpp"
@@ -60,39 +63,8 @@ std::string Suggest(const std::string& word, const std::vector<std::string>& can
   return StringDistance::DidYouMean(StringDistance::ClosestNames(word, candidates));
 }
 
-// The shortest "%.Ng" text that reads back as the same double (up to 17 digits).
-std::string NumberText(double value) {
-  char buffer[40];
-  for (int digits = 15; digits <= 17; ++digits) {
-    std::snprintf(buffer, sizeof buffer, "%.*g", digits, value);
-    if (std::strtod(buffer, nullptr) == value) break;
-  }
-  return buffer;
-}
-
-std::string JsonString(const std::string& text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    switch (c) {
-    case '"': out += "\\\""; break;
-    case '\\': out += "\\\\"; break;
-    case '\b': out += "\\b"; break;
-    case '\f': out += "\\f"; break;
-    case '\n': out += "\\n"; break;
-    case '\r': out += "\\r"; break;
-    case '\t': out += "\\t"; break;
-    default:
-      if (static_cast<unsigned char>(c) < 0x20) {
-        char escaped[8];
-        std::snprintf(escaped, sizeof escaped, "\\u%04x", static_cast<unsigned>(c));
-        out += escaped;
-      } else {
-        out += c;
-      }
-    }
-  }
-  return out + '"';
-}
+std::string NumberText(double value) { return Util::StringConversion::ToText(value); }
+std::string JsonString(const std::string& text) { return Util::Json::String(text); }
 
 // The only child called name, or nothing; a second one is an error at its line.
 std::optional<XmlElement> UniqueChild(const XmlElement& parent, const std::string& name,

@@ -5,6 +5,8 @@
 #include "GranOO/DEM/DiscreteDomain.hpp"
 #include "GranOO/DEM/VelocityVerlet.hpp"
 
+#include "CubicSample.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -26,32 +28,10 @@ void Step(DiscreteDomain& d) {
   ++d.iteration;
 }
 
-// 10 x 10 x 10 cubic lattice of spheres (slightly disordered) tied by beams to their six
-// neighbours, with random linear and angular velocities.
+// The 10 x 10 x 10 disordered cubic sample with beams and random velocities.
 DiscreteDomain RandomlyMovingSample(unsigned seed) {
-  const double r = 1e-3;
-  const int n = 10;
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-1., 1.);
-  DiscreteDomain d;
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j)
-      for (int k = 0; k < n; ++k)
-        d.AddSphere(2. * r * Vector3d(i, j, k) + 0.05 * r * Vector3d(u(rng), u(rng), u(rng)), r,
-                    2500. * (1. + 0.2 * u(rng)));
-  auto at = [n](int i, int j, int k) { return static_cast<std::uint32_t>((i * n + j) * n + k); };
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j)
-      for (int k = 0; k < n; ++k) {
-        if (i + 1 < n) d.AddBond(at(i, j, k), at(i + 1, j, k));
-        if (j + 1 < n) d.AddBond(at(i, j, k), at(i, j + 1, k));
-        if (k + 1 < n) d.AddBond(at(i, j, k), at(i, j, k + 1));
-      }
+  DiscreteDomain d = DisorderedCubicSample(10, seed);
   for (std::uint32_t b = 0; b < d.BondCount(); ++b) d.MakeBeam(b, 7e10, 0.3, 0.6, 1e300);
-  for (std::uint32_t i = 0; i < d.ElementCount(); ++i) {
-    d.Elements().velocity.Set(i, 1e-2 * Vector3d(u(rng), u(rng), u(rng)));
-    d.Elements().angularVelocity.Set(i, 10. * Vector3d(u(rng), u(rng), u(rng)));
-  }
   return d;
 }
 

@@ -6,6 +6,8 @@
 #include "GranOO/Plugins/StandardPlugIns.hpp"
 #include "GranOO/Util/Error.hpp"
 
+#include "CubicSample.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -17,30 +19,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using Eigen::Vector3d;
-
-// A 10 x 10 x 10 disordered cubic sample with beams (as in test_Dynamics) and random velocities.
-DEM::DiscreteDomain Sample() {
-  const double r = 1e-3;
-  const int n = 10;
-  std::mt19937 rng(9);
-  std::uniform_real_distribution<double> u(-1., 1.);
-  DEM::DiscreteDomain d;
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j)
-      for (int k = 0; k < n; ++k)
-        d.AddSphere(2. * r * Vector3d(i, j, k) + 0.05 * r * Vector3d(u(rng), u(rng), u(rng)), r, 2500.);
-  auto at = [n](int i, int j, int k) { return static_cast<std::uint32_t>((i * n + j) * n + k); };
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j)
-      for (int k = 0; k < n; ++k) {
-        if (i + 1 < n) d.AddBond(at(i, j, k), at(i + 1, j, k));
-        if (j + 1 < n) d.AddBond(at(i, j, k), at(i, j + 1, k));
-        if (k + 1 < n) d.AddBond(at(i, j, k), at(i, j, k + 1));
-      }
-  for (std::uint32_t i = 0; i < d.ElementCount(); ++i)
-    d.Elements().velocity.Set(i, 1e-2 * Vector3d(u(rng), u(rng), u(rng)));
-  return d;
-}
 
 std::string Text(double value) {
   char text[32];
@@ -73,7 +51,7 @@ TEST(Stability, AboveTheCriticalStepCheckStopsWithADiagnosisAndTheLastGoodState)
   fs::create_directories(dir);
   const fs::path previous = fs::current_path();
   fs::current_path(dir);
-  DEM::DiscreteDomain sample = Sample();
+  DEM::DiscreteDomain sample = DisorderedCubicSample(10, 9);
   DEM::DomainFile::Save(sample, "sample.gdd");
   // The critical step of the beam sample (the same micro parameters as the .inp).
   for (std::uint32_t b = 0; b < sample.BondCount(); ++b) sample.MakeBeam(b, 7e10, 0.3, 0.6, 0.);
