@@ -7,8 +7,10 @@
 //  * Geom: our types, in the global frame;
 //  * Eigen: raw Eigen types in packed arrays (the reference; goal: Geom within 1.2x);
 //  * EigenFramed: raw Eigen operations on the same memory layout as ours, an Eigen object plus
-//    an 8-byte frame pointer copied to the result. Geom ≈ EigenFramed means the abstraction
-//    itself costs nothing and any remaining gap to Eigen is the price of storing the frame.
+//    an 8-byte frame pointer copied to the result (for vectors, the 32-byte-aligned record
+//    {x, y, z, frame} of Geom::Vector), written the plain way: what the compiler makes of the
+//    layout by itself. Geom below EigenFramed is the gain of our record-wise SIMD code (one
+//    256-bit load and store per vector); any remaining gap to Eigen is the price of the frame.
 #include "GranOO/Geometrical/Matrix.hpp"
 #include "GranOO/Geometrical/Quaternion.hpp"
 #include "GranOO/Geometrical/Vector.hpp"
@@ -24,7 +26,7 @@ namespace {
 
 constexpr int kSize = 1024;
 
-struct FramedVector {
+struct alignas(32) FramedVector {
   Eigen::Vector3d v;
   const void* frame;
 };

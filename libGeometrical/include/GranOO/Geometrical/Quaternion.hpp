@@ -100,13 +100,28 @@ public:
   Vector Rotate(const Vector& v) const {
     Detail::RequireSameFrame(frame_, &v.GetFrame());
     RequireUnit();
+#if defined(GRANOO_GEOM_RECORD_AVX512)
+    Vector r{Detail::UninitializedTag{}};
+    Detail::StoreRecord(&r, Detail::RecordRotate(Detail::LoadRecord(q_.coeffs().data()),
+                                                 Detail::LoadRecord(&v), frame_));
+    return r;
+#else
     return Vector(Detail::RotateRaw(q_, v.GetEigen()), *frame_);
+#endif
   }
   // v' = Q̄ • v • Q, the inverse rotation, for a unit quaternion.
   Vector UnRotate(const Vector& v) const {
     Detail::RequireSameFrame(frame_, &v.GetFrame());
     RequireUnit();
+#if defined(GRANOO_GEOM_RECORD_AVX512)
+    // The rotation by the conjugate (-x, -y, -z, w): a sign flip of lanes 0..2.
+    const __m256d conjugate = Detail::RecordNeg(Detail::LoadRecord(q_.coeffs().data()));
+    Vector r{Detail::UninitializedTag{}};
+    Detail::StoreRecord(&r, Detail::RecordRotate(conjugate, Detail::LoadRecord(&v), frame_));
+    return r;
+#else
     return Vector(Detail::UnRotateRaw(q_, v.GetEigen()), *frame_);
+#endif
   }
   // Matrix of v -> Q • v • Q̄, SPEC eq A.21 with the corrected (1,1) entry (GAP-15); for a
   // unit quaternion, the rotation matrix. Expressed in the quaternion's frame.
