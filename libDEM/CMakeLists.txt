@@ -7,8 +7,11 @@ granoo_add_library(granoo_dem DEM
     src/DiscreteDomain.cpp
     src/DomainFile.cpp
     src/EquivalentCylinder.cpp
+    src/FabricAnisotropy.cpp
+    src/GeodesicSphere.cpp
     src/Handles.cpp
     src/NeighbourGrid.cpp
+    src/SampleMetrics.cpp
     src/VelocityVerlet.cpp
   PUBLIC_DEPENDS
     GranOO::Geometrical GranOO::Util Boost::serialization Boost::iostreams

@@ -14,13 +14,15 @@ work="$root/Results-demo"
 mkdir -p "$work"
 cd "$work"
 start=$SECONDS
-echo "== cooking a lattice cylinder (length 20 mm, radius 2.5 mm, ~2000 elements)"
-"$bin/cooker" lattice cylinder --length 0.02 --radius 0.0025 --count 2000 --out cylinder.gdd
-echo "== running examples/tension/Tension.inp (14000 iterations)"
+echo "== cooking a compacted cylinder (length 20 mm, radius 2.5 mm, 2000 elements, SPEC §5)"
+"$bin/cooker" cylinder --length 0.02 --radius 0.0025 --count 2000 --out cylinder.gdd
+# A random packing's slowest mode (bending of the whole cylinder) needs more iterations than
+# the default's 14000 to settle: 30000 put E_M within 1e-3 of its converged value.
+echo "== running examples/tension/Tension.inp (30000 iterations)"
 # One thread: on 2000 elements a second OpenMP thread gains little, and on a busy machine
 # threads that wait on each other for a core make the run many times slower.
 "$bin/granoo" run "$root/examples/tension/Tension.inp" -D sample="$work/cylinder.gdd" \
-  -D out="$work/tension" --threads 1
+  -D out="$work/tension" -D iterations=30000 --threads 1
 results="$work/tension/results.json"
 value() { sed -n "s/^ *\"$1\": *\([^,]*\),*$/\1/p" "$results"; }
 echo "== results in $work/tension (results.json, Sensors.txt), $((SECONDS - start)) s"

@@ -1,36 +1,78 @@
 // cooker: builds bonded samples (.gdd). Subcommands:
+//   cooker cylinder --length L --radius R --count N [options] --out F.gdd     (compacted)
+//   cooker box --size LX LY LZ --count N [options] --out F.gdd                (compacted)
 //   cooker chain --count N --radius R [--density RHO] --out F.gdd
-//   cooker lattice cylinder --length L --radius R --count N [--density RHO] --out F.gdd
-//   cooker lattice box --size LX LY LZ --count N [--density RHO] --out F.gdd
+//   cooker lattice cylinder|box ...                                           (FCC, no compaction)
+//   cooker bench-detection [--counts N1,N2,...] [--steps S] [--threads T]    (hidden)
+#include "CompactionCooker.hpp"
+#include "DetectionBenchmark.hpp"
 #include "LatticeCooker.hpp"
 
 #include "GranOO/DEM/DomainFile.hpp"
+#include "GranOO/DEM/SampleMetrics.hpp"
 #include "GranOO/Util/Error.hpp"
 #include "GranOO/Util/StringConversion.hpp"
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <map>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
+
+#include <unistd.h>
 
 namespace {
 
 const char* Usage =
     "usage:\n"
+    "  cooker cylinder --length L --radius R --count N [options] --out FILE.gdd\n"
+    "  cooker box --size LX LY LZ --count N [options] --out FILE.gdd\n"
     "  cooker chain --count N --radius R [--density RHO] --out FILE.gdd [--json]\n"
     "  cooker lattice cylinder --length L --radius R --count N [--density RHO] --out FILE.gdd [--json]\n"
     "  cooker lattice box --size LX LY LZ --count N [--density RHO] --out FILE.gdd [--json]\n"
     "\n"
-    "Builds a bonded sample: every pair of touching elements is tied by a plain bond (give it a\n"
-    "law with the ConvertBondToBeam plugin). Lengths in m, density in kg/m^3 (default 2201).\n"
+    "cylinder, box: a compacted random sample of N elements (SPEC §5) filling the shape: a\n"
+    "cylinder of axis x centred on the origin (length L along x, radius R), or a box centred on\n"
+    "the origin. Radii follow a uniform law of dispersion chi = (Rmax - Rmin) / mean R (eq 3.6).\n"
+    "Every contact (gap below the contact tolerance) gets a plain bond (give it a law with the\n"
+    "ConvertBondToBeam plugin). Face sets: xMin, xMax and radius (cylinder) or xMin, xMax, yMin,\n"
+    "yMax, zMin, zMax (box), the outer layer of elements at each face.\n"
+    "Options:\n"
+    "  --dispersion CHI        radius dispersion, in [0, 1] (default 0.25)\n"
+    "  --method dynamic|growth dynamic (default): the thesis's compaction, a pressure wall and a\n"
+    "                          sinusoidal shear wall on a grid of elements between repulsive\n"
+    "                          walls; growth: radius inflation inside fixed walls\n"
+    "  --surface cut|walls     cut (default): compacted in walls 1.5 mean radii larger, then the\n"
+    "                          shape is cut out (the layer that flat walls order is dropped);\n"
+    "                          walls: the walls are the shape's faces (flat faces)\n"
+    "  --seed S                random seed, an integer >= 0 (default 1): the same seed and\n"
+    "                          options give the same file, whatever the thread count\n"
+    "  --density RHO           kg/m^3 (default 2201)\n"
+    "  --threads T             OpenMP threads (default: all cores)\n"
+    "  --contact-tolerance T   bond the pairs whose gap is below T mean radii (default 0.01)\n"
+    "  --json                  print the metrics as one JSON object on stdout\n"
+    "  --verbose               print the compaction's progress on stderr\n"
+    "Printed at the end: element and bond counts, coordination 2 bonds / elements, volume\n"
+    "fraction over the equivalent shape (eqs 3.8-3.9) and in its interior (two mean diameters\n"
+    "from every face), radius statistics, anisotropy e (eq 3.7, 320-facet geodesic sphere)\n"
+    "against e_noise (its value for as many random directions), steps and seconds.\n"
+    "apps/cooker/README.md gives the method and its parameters.\n"
+    "\n"
     "chain: N spheres along x, centres 2R apart from the origin; sets xMin, xMax.\n"
-    "lattice: a face-centred cubic packing cut to a cylinder (axis x, centred on the origin;\n"
-    "sets xMin, xMax, radius) or a box (centred; sets xMin, xMax, yMin, yMax, zMin, zMax), with\n"
-    "the sphere radius chosen so that the shape holds about N elements.\n";
+    "lattice: a face-centred cubic packing cut to the shape (no compaction; an ordered packing).\n"
+    "Lengths in m, density in kg/m^3.\n";
 
-// Flags with their values: "--size" takes 3, "--json" none, others 1.
+// Flags with their values: "--size" takes 3, "--json", "--verbose", "--help" none, others 1.
 struct Arguments {
   std::vector<std::string> positional;
   std::map<std::string, std::vector<std::string>> flags;
@@ -43,22 +85,32 @@ struct Arguments {
         a.positional.push_back(word);
         continue;
       }
-      const int values = word == "--size" ? 3 : (word == "--json" || word == "--help") ? 0 : 1;
+      const bool bare = word == "--json" || word == "--help" || word == "--verbose";
+      const int values = word == "--size" ? 3 : bare ? 0 : 1;
       if (i + values >= argc)
         throw Util::Error("option " + word + " needs " + std::to_string(values) + " value(s)", {},
                           "run 'cooker --help'");
       std::vector<std::string>& v = a.flags[word];
-      for (int k = 0; k < values; ++k) v.push_back(argv[++i]);
+      v.clear();
+      for (int k = 0; k < values; ++k) {
+        const std::string value = argv[++i];
+        if (value.rfind("--", 0) == 0)
+          throw Util::Error("option " + word + " needs " + std::to_string(values) + " value(s)",
+                            {}, "run 'cooker --help'");
+        v.push_back(value);
+      }
     }
     return a;
   }
 
   bool Has(const std::string& flag) const { return flags.count(flag) > 0; }
 
-  std::string Text(const std::string& flag) const {
+  std::string Text(const std::string& flag, std::optional<std::string> fallback = {}) const {
     auto it = flags.find(flag);
-    if (it == flags.end())
+    if (it == flags.end()) {
+      if (fallback) return *fallback;
       throw Util::Error("missing option " + flag, {}, "run 'cooker --help'");
+    }
     return it->second.at(0);
   }
 
@@ -73,9 +125,17 @@ struct Arguments {
     return *value;
   }
 
+  long Integer(const std::string& flag, std::optional<long> fallback = {}) const {
+    if (!Has(flag) && fallback) return *fallback;
+    const double n = Number(flag);
+    if (!std::isfinite(n) || n != std::floor(n) || std::abs(n) > 9e15)
+      throw Util::Error(flag + " must be an integer, got '" + Text(flag) + "'");
+    return static_cast<long>(n);
+  }
+
   int Count() const {
-    const double n = Number("--count");
-    if (n != static_cast<int>(n)) throw Util::Error("--count must be an integer");
+    const long n = Integer("--count");
+    if (n > 2'000'000'000L || n < -2'000'000'000L) throw Util::Error("--count is out of range");
     return static_cast<int>(n);
   }
 
@@ -86,14 +146,189 @@ struct Arguments {
   }
 };
 
-DEM::DiscreteDomain Cook(const std::string& command, const Arguments& a) {
+std::string Json(double v) {
+  if (!std::isfinite(v)) return "null";
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, "%.10g", v);
+  return buffer;
+}
+
+std::string JsonText(const std::string& s) {
+  std::string out = "\"";
+  for (char ch : s) {
+    if (ch == '"' || ch == '\\') out += '\\';
+    out += ch;
+  }
+  return out + "\"";
+}
+
+// Without --threads, OpenMP's default (all cores); --threads T asks for exactly T.
+void SetThreads(const Arguments& a) {
+  if (!a.Has("--threads")) return;
+  const long t = a.Integer("--threads");
+  if (t < 1 || t > 1024) throw Util::Error("--threads must be in [1, 1024], got " + std::to_string(t));
+#ifdef _OPENMP
+  omp_set_num_threads(static_cast<int>(t));
+#endif
+}
+
+int Threads() {
+#ifdef _OPENMP
+  int n = 1;
+#pragma omp parallel
+  {
+#pragma omp single
+    n = omp_get_num_threads();
+  }
+  return n;
+#else
+  return 1;
+#endif
+}
+
+// --- compacted samples
+
+CookOptions ParseCook(const std::string& shape, const Arguments& a) {
+  CookOptions o;
+  const std::vector<std::string> common = {"--count", "--dispersion", "--seed", "--density",
+                                           "--threads", "--method", "--out", "--json",
+                                           "--verbose", "--contact-tolerance", "--help", "--set",
+                                           "--surface"};
+  std::vector<std::string> allowed = common;
+  if (shape == "cylinder") {
+    o.shape = Container::Kind::Cylinder;
+    allowed.insert(allowed.end(), {"--length", "--radius"});
+    a.Allow(allowed);
+    o.length = a.Number("--length");
+    o.radius = a.Number("--radius");
+  } else {
+    o.shape = Container::Kind::Box;
+    allowed.push_back("--size");
+    a.Allow(allowed);
+    o.size = Eigen::Vector3d(a.Number("--size", {}, 0), a.Number("--size", {}, 1), a.Number("--size", {}, 2));
+  }
+  if (!a.positional.empty())
+    throw Util::Error("unexpected argument '" + a.positional[0] + "'", {}, "run 'cooker --help'");
+  o.count = a.Count();
+  o.dispersion = a.Number("--dispersion", 0.25);
+  const long seed = a.Integer("--seed", 1);
+  if (seed < 0) throw Util::Error("--seed must be an integer >= 0, got " + std::to_string(seed));
+  o.seed = static_cast<std::uint64_t>(seed);
+  o.density = a.Number("--density", 2201.);
+  o.contactTolerance = a.Number("--contact-tolerance", o.contactTolerance);
+  const std::string method = a.Text("--method", std::string("dynamic"));
+  if (method == "dynamic") o.method = CookOptions::Method::Dynamic;
+  else if (method == "growth") o.method = CookOptions::Method::Growth;
+  else throw Util::Error("unknown --method '" + method + "'", {}, "methods: dynamic, growth");
+  const std::string surface = a.Text("--surface", std::string("cut"));
+  if (surface == "cut") o.surface = CookOptions::Surface::Cut;
+  else if (surface == "walls") o.surface = CookOptions::Surface::Walls;
+  else throw Util::Error("unknown --surface '" + surface + "'", {}, "surfaces: cut, walls");
+  o.verbose = a.Has("--verbose");
+  // hidden: --set name=value,name=value (CompactionParameters, for studies)
+  if (a.Has("--set")) {
+    std::stringstream list(a.Text("--set"));
+    for (std::string item; std::getline(list, item, ',');) {
+      const auto eq = item.find('=');
+      const auto value = eq == std::string::npos ? std::nullopt
+                                                 : Util::StringConversion::ToDouble(item.substr(eq + 1));
+      if (!value) throw Util::Error("--set: expected name=value, got '" + item + "'");
+      o.parameters.Set(item.substr(0, eq), *value);
+    }
+  }
+  return o;
+}
+
+void ReportMetrics(const DEM::SampleMetrics& m, const std::string& out) {
+  std::printf("  elements %zu, bonds %zu, coordination %.3f\n", m.elements, m.bonds, m.coordination);
+  std::printf("  radius: mean %.6g m, min %.6g, max %.6g, dispersion %.4f\n", m.radiusMean,
+              m.radiusMin, m.radiusMax, m.dispersion);
+  if (m.shape == DEM::SampleMetrics::Shape::Cylinder)
+    std::printf("  equivalent cylinder (eqs 3.8-3.9): length %.6g m, radius %.6g m\n", m.length, m.radius);
+  else if (m.shape == DEM::SampleMetrics::Shape::Box)
+    std::printf("  equivalent box: %.6g x %.6g x %.6g m\n", m.size.x(), m.size.y(), m.size.z());
+  std::printf("  volume fraction %.4f, interior %.4f (2 mean diameters from the faces)\n",
+              m.volumeFraction, m.interiorVolumeFraction);
+  std::printf("  anisotropy e %.4g, e_noise %.4g, e/e_noise %.3f (%zu contact directions)\n",
+              m.anisotropy, m.anisotropyNoise,
+              m.anisotropyNoise > 0. ? m.anisotropy / m.anisotropyNoise : 0., m.anisotropyContacts);
+  std::printf("  -> %s\n", out.c_str());
+}
+
+int CookCommand(const std::string& shape, const Arguments& a) {
+  const CookOptions o = ParseCook(shape, a);
+  const std::string out = a.Text("--out");
+  SetThreads(a);
+  const auto start = std::chrono::steady_clock::now();
+  const CompactionCooker::Result r = CompactionCooker::Cook(o);
+  DEM::DomainFile::Save(r.domain, out);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const DEM::SampleMetrics m = DEM::SampleMetrics::Compute(r.domain);
+  const CompactionOutcome& c = r.outcome;
+  const char* method = o.method == CookOptions::Method::Dynamic ? "dynamic" : "growth";
+  const double ratio = m.anisotropyNoise > 0. ? m.anisotropy / m.anisotropyNoise : 0.;
+  if (a.Has("--json")) {
+    std::ostringstream j;
+    j << "{\"file\": " << JsonText(out) << ", \"shape\": \"" << shape << "\", \"method\": \""
+      << method << "\", \"surface\": \"" << (o.surface == CookOptions::Surface::Cut ? "cut" : "walls")
+      << "\", \"seed\": " << o.seed << ", \"threads\": " << Threads()
+      << ", \"requested_count\": " << o.count << ", \"requested_dispersion\": " << Json(o.dispersion)
+      << ",\n \"elements\": " << m.elements << ", \"bonds\": " << m.bonds
+      << ", \"coordination\": " << Json(m.coordination)
+      << ", \"volume_fraction\": " << Json(m.volumeFraction)
+      << ", \"interior_volume_fraction\": " << Json(m.interiorVolumeFraction)
+      << ", \"anisotropy\": " << Json(m.anisotropy)
+      << ", \"anisotropy_noise\": " << Json(m.anisotropyNoise)
+      << ", \"anisotropy_ratio\": " << Json(ratio)
+      << ",\n \"radius\": {\"mean\": " << Json(m.radiusMean) << ", \"min\": " << Json(m.radiusMin)
+      << ", \"max\": " << Json(m.radiusMax) << ", \"dispersion\": " << Json(m.dispersion) << "}";
+    if (m.shape == DEM::SampleMetrics::Shape::Cylinder)
+      j << ", \"equivalent\": {\"length\": " << Json(m.length) << ", \"radius\": " << Json(m.radius)
+        << ", \"volume\": " << Json(m.volume) << "}";
+    else
+      j << ", \"equivalent\": {\"size\": [" << Json(m.size.x()) << ", " << Json(m.size.y()) << ", "
+        << Json(m.size.z()) << "], \"volume\": " << Json(m.volume) << "}";
+    j << ", \"target_volume\": "
+      << Json(o.shape == Container::Kind::Cylinder ? M_PI * o.radius * o.radius * o.length : o.size.prod())
+      << ", \"contact_tolerance\": " << Json(o.contactTolerance)
+      << ",\n \"sets\": {";
+    bool first = true;
+    for (const auto& [id, set] : r.domain.ElementSets()) {
+      j << (first ? "" : ", ") << JsonText(id) << ": " << set.Size();
+      first = false;
+    }
+    j << "}, \"steps\": " << c.steps << ", \"seconds\": " << Json(seconds)
+      << ", \"compaction_seconds\": " << Json(r.seconds) << ", \"stable\": " << (c.stable ? "true" : "false")
+      << ", \"time_step\": " << Json(c.timeStep) << ", \"kinetic_ratio\": " << Json(c.kineticRatio)
+      << ", \"mean_overlap\": " << Json(c.meanOverlap) << ", \"neighbour_builds\": " << c.neighbourBuilds
+      << ", \"detection_seconds\": " << Json(c.detectionSeconds) << ", \"force_seconds\": " << Json(c.forceSeconds)
+      << ", \"radius_scale\": " << Json(c.radiusScale) << ", \"cut_scale\": " << Json(r.cutScale)
+      << ", \"compacted_elements\": " << (r.domain.ElementCount() + r.dropped) << ",\n \"phases\": [";
+    for (std::size_t k = 0; k < c.phases.size(); ++k)
+      j << (k ? ", " : "") << "{\"name\": \"" << c.phases[k].name << "\", \"steps\": " << c.phases[k].steps
+        << ", \"time\": " << Json(c.phases[k].time) << "}";
+    j << "]}\n";
+    std::cout << j.str();
+  } else {
+    std::printf("cooker: %s %s, %ld steps in %.2f s (%d thread%s)%s\n", method, shape.c_str(), c.steps,
+                seconds, Threads(), Threads() > 1 ? "s" : "", c.stable ? "" : ", NOT STABLE (time limit)");
+    ReportMetrics(m, out);
+    for (const auto& [id, set] : r.domain.ElementSets()) std::printf("  set %-8s %zu elements\n", id.c_str(), set.Size());
+  }
+  if (!c.stable)
+    std::fprintf(stderr, "cooker: warning: the compaction stopped at its time limit before the "
+                         "sample was stable (kinetic/potential %.3g)\n", c.kineticRatio);
+  return 0;
+}
+
+// --- chain and lattice (unchanged behaviour)
+
+DEM::DiscreteDomain CookLattice(const std::string& command, const Arguments& a) {
   const double density = a.Number("--density", 2201.);
   if (command == "chain") {
     a.Allow({"--count", "--radius", "--density", "--out", "--json"});
     return LatticeCooker::Chain(a.Count(), a.Number("--radius"), density);
   }
-  if (command != "lattice")
-    throw Util::Error("unknown command '" + command + "'", {}, "commands: chain, lattice");
   if (a.positional.size() != 1)
     throw Util::Error("lattice needs a shape: cylinder or box", {}, "run 'cooker --help'");
   const std::string& shape = a.positional[0];
@@ -110,7 +345,7 @@ DEM::DiscreteDomain Cook(const std::string& command, const Arguments& a) {
   throw Util::Error("unknown shape '" + shape + "'", {}, "shapes: cylinder, box");
 }
 
-void Report(const DEM::DiscreteDomain& d, const std::string& out, bool json) {
+void ReportLattice(const DEM::DiscreteDomain& d, const std::string& out, bool json) {
   const double n = static_cast<double>(d.ElementCount());
   const double coordination = 2. * static_cast<double>(d.BondCount()) / n;
   if (json) {
@@ -123,9 +358,55 @@ void Report(const DEM::DiscreteDomain& d, const std::string& out, bool json) {
   for (const auto& [id, set] : d.ElementSets()) std::printf("  set %-8s %zu elements\n", id.c_str(), set.Size());
 }
 
+// --- bench-detection
+
+int BenchCommand(const Arguments& a) {
+  a.Allow({"--counts", "--steps", "--repeats", "--threads", "--json"});
+  SetThreads(a);
+  std::vector<long> counts;
+  std::stringstream list(a.Text("--counts", std::string("10000,30000,100000")));
+  for (std::string item; std::getline(list, item, ',');) {
+    const auto v = Util::StringConversion::ToDouble(item);
+    if (!v || *v < 10 || *v != std::floor(*v)) throw Util::Error("--counts: bad count '" + item + "'");
+    counts.push_back(static_cast<long>(*v));
+  }
+  const long steps = a.Integer("--steps", 200), repeats = a.Integer("--repeats", 3);
+  if (steps < 1 || repeats < 1) throw Util::Error("--steps and --repeats must be >= 1");
+  const auto rows = DetectionBenchmark::Run(counts, static_cast<int>(steps), static_cast<int>(repeats));
+  if (a.Has("--json")) {
+    std::printf("[");
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      const auto& r = rows[k];
+      std::printf("%s{\"elements\": %ld, \"threads\": %d, \"build_seconds\": %s, \"step_seconds\": %s, "
+                  "\"detection_per_step_seconds\": %s, \"builds\": %ld, \"steps\": %ld, \"pairs_per_element\": %s}",
+                  k ? ", " : "", r.elements, Threads(), Json(r.buildSeconds).c_str(),
+                  Json(r.stepSeconds).c_str(), Json(r.detectionPerStep).c_str(), r.builds, r.steps,
+                  Json(r.pairs).c_str());
+    }
+    std::printf("]\n");
+    return 0;
+  }
+  std::printf("contact detection, %d thread(s), best of %ld repeats of %ld steps\n", Threads(), repeats, steps);
+  std::printf("%9s %12s %14s %12s %14s %16s %8s %8s\n", "elements", "build [ms]", "build/elem [ns]",
+              "step [ms]", "step/elem [ns]", "detect/step [ms]", "builds", "pairs/el");
+  for (const auto& r : rows)
+    std::printf("%9ld %12.3f %14.1f %12.3f %14.1f %16.4f %8ld %8.2f\n", r.elements, 1e3 * r.buildSeconds,
+                1e9 * r.buildSeconds / r.elements, 1e3 * r.stepSeconds, 1e9 * r.stepSeconds / r.elements,
+                1e3 * r.detectionPerStep, r.builds, r.pairs);
+  return 0;
+}
+
 } // namespace
 
 int main(int argc, char* argv[]) {
+  // A step takes about a millisecond and ends with OpenMP barriers. With the default (active)
+  // wait policy, a thread that reaches a barrier spins; on a shared machine its partner, off
+  // its core, waits for the spinner's time slice: 2 threads ran 30x slower than 1 on a loaded
+  // 2-core machine, and 1.7x faster than 1 with the passive policy. libgomp reads the policy
+  // when it loads, before main, so the cooker restarts itself once with it set (unless the
+  // user chose one).
+  if (!std::getenv("OMP_WAIT_POLICY") && setenv("OMP_WAIT_POLICY", "PASSIVE", 1) == 0)
+    execv("/proc/self/exe", argv); // returns only on failure: then go on as we are
   try {
     if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
       std::cout << Usage;
@@ -137,10 +418,15 @@ int main(int argc, char* argv[]) {
       std::cout << Usage;
       return 0;
     }
+    if (command == "cylinder" || command == "box") return CookCommand(command, a);
+    if (command == "bench-detection") return BenchCommand(a);
+    if (command != "chain" && command != "lattice")
+      throw Util::Error("unknown shape or command '" + command + "'", {},
+                        "shapes: cylinder, box; other commands: chain, lattice (run 'cooker --help')");
     const std::string out = a.Text("--out");
-    const DEM::DiscreteDomain domain = Cook(command, a);
+    const DEM::DiscreteDomain domain = CookLattice(command, a);
     DEM::DomainFile::Save(domain, out);
-    Report(domain, out, a.Has("--json"));
+    ReportLattice(domain, out, a.Has("--json"));
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "cooker: error: " << e.what() << '\n';

@@ -2,9 +2,11 @@
 #include "Output.hpp"
 
 #include "GranOO/DEM/DomainFile.hpp"
+#include "GranOO/DEM/SampleMetrics.hpp"
 #include "GranOO/Util/Error.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <iostream>
 #include <limits>
 #include <map>
@@ -19,7 +21,12 @@ const char* const InfoUsage =
     "Summarises a .gdd sample: element, bond, broken-bond and contact counts (the contacts of\n"
     "the last detection, as saved), the element and bond sets with their sizes, the bounding\n"
     "box of the element spheres (centre +/- radius), the radius statistics, the time and the\n"
-    "iteration.\n"
+    "iteration, and the sample's quality figures (SPEC §5.2-5.3, as `cooker` prints them):\n"
+    "coordination 2 x intact bonds / spheres; the equivalent cylinder (sets xMin, xMax, radius;\n"
+    "eqs 3.8-3.9) or box (sets xMin ... zMax) with the volume fraction over it and in its\n"
+    "interior (two mean diameters from every face); the radius dispersion (eq 3.6); the\n"
+    "anisotropy e of the bond directions on a 320-facet geodesic sphere (eq 3.7) and e_noise,\n"
+    "its value for as many random directions.\n"
     "\n"
     "  --json   machine-readable output (one JSON object)\n"
     "  --help   prints this help\n";
@@ -31,6 +38,7 @@ struct Summary {
   double radiusMean = 0., radiusMin = 0., radiusMax = 0.;
   double time = 0.;
   long long iteration = 0;
+  DEM::SampleMetrics metrics;
 };
 
 Summary Summarise(const DEM::DiscreteDomain& domain) {
@@ -65,6 +73,7 @@ Summary Summarise(const DEM::DiscreteDomain& domain) {
   if (s.spheres > 0) s.radiusMean = radiusSum / static_cast<double>(s.spheres);
   s.time = domain.time;
   s.iteration = static_cast<long long>(domain.iteration);
+  s.metrics = DEM::SampleMetrics::Compute(domain);
   return s;
 }
 
@@ -101,9 +110,38 @@ void PrintJson(const std::string& file, const Summary& s) {
   } else {
     out << "  \"bounding_box\": null,\n  \"radius\": null,\n";
   }
+  const DEM::SampleMetrics& m = s.metrics;
+  out << "  \"coordination\": " << JsonNumber(m.coordination) << ",\n"
+      << "  \"dispersion\": " << JsonNumber(m.dispersion) << ",\n"
+      << "  \"shape\": " << JsonString(DEM::SampleMetrics::ShapeName(m.shape)) << ",\n";
+  if (m.shape == DEM::SampleMetrics::Shape::Cylinder)
+    out << "  \"equivalent\": {\"length\": " << JsonNumber(m.length) << ", \"radius\": "
+        << JsonNumber(m.radius) << ", \"volume\": " << JsonNumber(m.volume) << "},\n";
+  else if (m.shape == DEM::SampleMetrics::Shape::Box)
+    out << "  \"equivalent\": {\"size\": " << JsonVector(m.size) << ", \"volume\": "
+        << JsonNumber(m.volume) << "},\n";
+  else
+    out << "  \"equivalent\": null,\n";
+  const bool shaped = m.shape != DEM::SampleMetrics::Shape::None;
+  const bool interior = shaped && m.interiorVolume > 0.;
+  const bool fabric = m.anisotropyContacts > 0;
+  out << "  \"volume_fraction\": " << (shaped ? JsonNumber(m.volumeFraction) : "null") << ",\n"
+      << "  \"interior_volume_fraction\": " << (interior ? JsonNumber(m.interiorVolumeFraction) : "null")
+      << ",\n"
+      << "  \"anisotropy\": " << (fabric ? JsonNumber(m.anisotropy) : "null") << ",\n"
+      << "  \"anisotropy_noise\": " << (fabric ? JsonNumber(m.anisotropyNoise) : "null") << ",\n"
+      << "  \"anisotropy_ratio\": "
+      << (fabric ? JsonNumber(m.anisotropy / m.anisotropyNoise) : "null") << ",\n";
   out << "  \"time\": " << JsonNumber(s.time) << ",\n"
       << "  \"iteration\": " << s.iteration << "\n}\n";
   std::cout << out.str();
+}
+
+// Six significant digits: the quality figures are statistics, not state.
+std::string Short(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.6g", v);
+  return buffer;
 }
 
 std::string TextVector(const Eigen::Vector3d& v) {
@@ -125,6 +163,26 @@ void PrintText(const std::string& file, const Summary& s) {
   } else {
     out << "bounding box: none (no sphere)\n";
   }
+  const DEM::SampleMetrics& m = s.metrics;
+  out << "coordination: " << Short(m.coordination) << " (2 x intact bonds / spheres)\n";
+  if (s.spheres > 0) out << "dispersion:   " << Short(m.dispersion) << " ((max - min) / mean radius)\n";
+  if (m.shape == DEM::SampleMetrics::Shape::Cylinder)
+    out << "equivalent:   cylinder, length " << Short(m.length) << " m, radius "
+        << Short(m.radius) << " m (eqs 3.8-3.9)\n";
+  else if (m.shape == DEM::SampleMetrics::Shape::Box)
+    out << "equivalent:   box " << "(" + Short(m.size.x()) + ", " + Short(m.size.y()) + ", " + Short(m.size.z()) + ")" << " m\n";
+  else
+    out << "equivalent:   none (no xMin/xMax/radius or xMin...zMax sets)\n";
+  if (m.shape != DEM::SampleMetrics::Shape::None) {
+    out << "volume fraction: " << Short(m.volumeFraction) << ", interior "
+        << (m.interiorVolume > 0. ? Short(m.interiorVolumeFraction) : std::string("n/a"))
+        << " (two mean diameters from the faces)\n";
+  }
+  if (m.anisotropyContacts > 0)
+    out << "anisotropy:   e " << Short(m.anisotropy) << ", e_noise "
+        << Short(m.anisotropyNoise) << ", e/e_noise "
+        << Short(m.anisotropy / m.anisotropyNoise) << " (" << m.anisotropyContacts
+        << " bond directions, 320-facet geodesic sphere)\n";
   std::size_t width = 0;
   for (const auto* sets : {&s.elementSets, &s.bondSets})
     for (const auto& [id, size] : *sets) width = std::max(width, id.size());

@@ -1,0 +1,33 @@
+#pragma once
+
+#include "CompactionOutcome.hpp"
+#include "CookOptions.hpp"
+
+#include "GranOO/DEM/DiscreteDomain.hpp"
+
+// Cooks a compacted, bonded sample (SPEC §5): checks the request, chooses the length unit (the
+// mean radius at which `count` elements would fill the target at the expected volume
+// fraction), runs the chosen compaction in reduced units, cuts the target out of it (default
+// surface; SampleCutter) and builds the bonded sample (SampleBuilder).
+struct CompactionCooker {
+  struct Result {
+    DEM::DiscreteDomain domain;
+    CompactionOutcome outcome; // its packing is left empty
+    double lengthUnit = 0.;    // [m] per reduced length
+    double expectedFraction = 0.;
+    double seconds = 0.;       // compaction and bonding wall time
+    double cutScale = 1.;      // the cut's similarity factor (cut samples)
+    std::size_t dropped = 0;   // elements compacted but cut away
+  };
+
+  // Throws Util::Error (with a hint) on a bad request: non-positive or non-finite sizes,
+  // count < 2 or too small for the shape, dispersion outside [0, 1], bad density.
+  static void Check(const CookOptions& options);
+  static Result Cook(const CookOptions& options);
+
+  // The global volume fraction expected over the equivalent shape: the bulk random close
+  // packing fraction less a wall layer of depleted density (calibrated on cooked samples).
+  static double ExpectedFraction(const CookOptions& options);
+  // The mean radius [m] at which count elements fill the target at ExpectedFraction().
+  static double MeanRadius(const CookOptions& options);
+};

@@ -1,0 +1,112 @@
+// Cooked samples meet the acceptance criteria of SPEC §5.2 (the targets of the cooker's issue)
+// at a size suited to CI: N = 3000 elements in a cube (10 mm) and in a cylinder of length twice
+// its diameter (L = 10 mm, R = 2.5 mm), both methods, chi = 0.25:
+//   coordination 5.9 - 6.5, interior volume fraction 0.62 - 0.66, e / e_noise < 5,
+//   the equivalent shape within 2% of the target;
+// and chi = 0 gives a far higher anisotropy with the default (dynamic) method.
+#include "CompactionCooker.hpp"
+
+#include "GranOO/DEM/SampleMetrics.hpp"
+
+#include <gtest/gtest.h>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include <cmath>
+#include <map>
+#include <string>
+#include <tuple>
+
+namespace {
+
+constexpr long CiCount = 3000;
+
+CookOptions Options(Container::Kind shape, CookOptions::Method method, double chi) {
+  CookOptions o;
+  o.shape = shape;
+  if (shape == Container::Kind::Cylinder) o.length = 0.01, o.radius = 0.0025;
+  else o.size = Eigen::Vector3d(0.01, 0.01, 0.01);
+  o.count = CiCount;
+  o.dispersion = chi;
+  o.method = method;
+  o.seed = 1;
+  return o;
+}
+
+// Cooked once per configuration and shared by the tests.
+const DEM::SampleMetrics& Cooked(Container::Kind shape, CookOptions::Method method, double chi,
+                                 bool* stable = nullptr) {
+  static std::map<std::tuple<int, int, double>, std::pair<DEM::SampleMetrics, bool>> cache;
+  const auto key = std::make_tuple(static_cast<int>(shape), static_cast<int>(method), chi);
+  auto it = cache.find(key);
+  if (it == cache.end()) {
+#ifdef _OPENMP
+    omp_set_dynamic(1); // as the cooker does: no more threads than idle cores
+#endif
+    const CompactionCooker::Result r = CompactionCooker::Cook(Options(shape, method, chi));
+    it = cache.emplace(key, std::make_pair(DEM::SampleMetrics::Compute(r.domain), r.outcome.stable)).first;
+  }
+  if (stable) *stable = it->second.second;
+  return it->second.first;
+}
+
+struct Case {
+  Container::Kind shape;
+  CookOptions::Method method;
+  const char* name;
+};
+
+class CookedSample : public ::testing::TestWithParam<Case> {};
+
+} // namespace
+
+TEST_P(CookedSample, MeetsTheAcceptanceCriteria) {
+  const Case c = GetParam();
+  bool stable = false;
+  const DEM::SampleMetrics& m = Cooked(c.shape, c.method, 0.25, &stable);
+  EXPECT_TRUE(stable);
+  EXPECT_EQ(m.elements, static_cast<std::size_t>(CiCount));
+  EXPECT_GE(m.coordination, 5.9);
+  EXPECT_LE(m.coordination, 6.5);
+  EXPECT_GE(m.interiorVolumeFraction, 0.62);
+  EXPECT_LE(m.interiorVolumeFraction, 0.66);
+  EXPECT_LT(m.anisotropy / m.anisotropyNoise, 5.);
+  EXPECT_NEAR(m.dispersion, 0.25, 0.01);
+  // fills the target shape
+  if (c.shape == Container::Kind::Cylinder) {
+    ASSERT_EQ(m.shape, DEM::SampleMetrics::Shape::Cylinder);
+    EXPECT_NEAR(m.length / 0.01, 1., 0.02);
+    EXPECT_NEAR(m.radius / 0.0025, 1., 0.02);
+  } else {
+    ASSERT_EQ(m.shape, DEM::SampleMetrics::Shape::Box);
+    for (int a = 0; a < 3; ++a) EXPECT_NEAR(m.size[a] / 0.01, 1., 0.02) << "axis " << a;
+  }
+  std::printf("[ metrics  ] %s: coordination %.3f, volume fraction %.4f (interior %.4f), "
+              "e/e_noise %.2f\n",
+              c.name, m.coordination, m.volumeFraction, m.interiorVolumeFraction,
+              m.anisotropy / m.anisotropyNoise);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cooker, CookedSample,
+    ::testing::Values(Case{Container::Kind::Cylinder, CookOptions::Method::Dynamic, "cylinder_dynamic"},
+                      Case{Container::Kind::Box, CookOptions::Method::Dynamic, "box_dynamic"},
+                      Case{Container::Kind::Cylinder, CookOptions::Method::Growth, "cylinder_growth"},
+                      Case{Container::Kind::Box, CookOptions::Method::Growth, "box_growth"}),
+    [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.name); });
+
+TEST(CookedSample, MonodisperseSamplesAreClearlyMoreAnisotropic) {
+  // The ordering the thesis saw with chi = 0 (SPEC §5.2, Fig 3.8), with the default method: far
+  // above the bound e / e_noise < 5 that MeetsTheAcceptanceCriteria holds chi = 0.25 samples to
+  // (measured: ~200 and ~250 against ~2).
+  for (Container::Kind shape : {Container::Kind::Cylinder, Container::Kind::Box}) {
+    const DEM::SampleMetrics& ordered = Cooked(shape, CookOptions::Method::Dynamic, 0.);
+    const double ratio = ordered.anisotropy / ordered.anisotropyNoise;
+    std::printf("[ metrics  ] %s: e/e_noise %.2f at chi = 0\n",
+                shape == Container::Kind::Cylinder ? "cylinder" : "box", ratio);
+    EXPECT_GT(ratio, 4. * 5.);
+    EXPECT_DOUBLE_EQ(ordered.dispersion, 0.);
+  }
+}

@@ -1,0 +1,152 @@
+// The cooker executable: arguments, errors, JSON output, byte-identical files for a seed, and
+// `granoo info` agreeing with the cooker on the metrics.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <regex>
+#include <string>
+
+namespace {
+
+struct Outcome {
+  int rc = -1;
+  std::string out; // stdout and stderr
+};
+
+Outcome Execute(const std::string& arguments, const std::string& program = COOKER_PATH) {
+  Outcome r;
+  const std::string command = "'" + program + "' " + arguments + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 4096> buffer{};
+  while (std::fgets(buffer.data(), buffer.size(), pipe)) r.out += buffer.data();
+  const int status = pclose(pipe);
+  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string Bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+double JsonValue(const std::string& json, const std::string& key) {
+  std::smatch m;
+  if (!std::regex_search(json, m, std::regex("\"" + key + "\": ([-0-9.eE+]+)"))) return std::nan("");
+  return std::stod(m[1]);
+}
+
+const std::string SmallBox = "box --size 0.01 0.01 0.01 --count 800 ";
+// Large enough for the parallel loops (compacted elements above DEM::ParallelThreshold = 2048).
+const std::string ParallelBox = "box --size 0.01 0.01 0.01 --count 2000 ";
+
+} // namespace
+
+TEST(CookerCommand, HelpListsTheShapesAndOptions) {
+  const Outcome r = Execute("--help");
+  EXPECT_EQ(r.rc, 0);
+  for (const char* word : {"cooker cylinder", "cooker box", "--dispersion", "--method dynamic|growth",
+                           "--seed", "--threads", "--json", "lattice", "chain"})
+    EXPECT_NE(r.out.find(word), std::string::npos) << word;
+  EXPECT_EQ(Execute("cylinder --help").rc, 0);
+  EXPECT_EQ(Execute("").rc, 1); // no command: usage and failure
+}
+
+TEST(CookerCommand, BadArgumentsGiveClearErrors) {
+  struct Bad {
+    std::string arguments, message;
+  };
+  const Bad cases[] = {
+      {"cylinder --length -0.02 --radius 0.0025 --count 1000 --out x.gdd", "--length must be positive"},
+      {"cylinder --length 0.02 --radius 0 --count 1000 --out x.gdd", "--radius must be positive"},
+      {"box --size 0.01 -1 0.01 --count 1000 --out x.gdd", "--size must be positive"},
+      {"box --size 0.01 0.01 0.01 --count 20 --out x.gdd", "--count 20 is too small for this box"},
+      {"cylinder --length 0.02 --radius 0.0001 --count 100 --out x.gdd", "too small for this cylinder"},
+      {"box --size 0.01 0.01 0.01 --count 1 --out x.gdd", "--count must be at least 2"},
+      {"box --size 0.01 0.01 0.01 --count 12.5 --out x.gdd", "--count must be an integer"},
+      {"sphere --radius 0.01 --count 1000 --out x.gdd", "unknown shape or command 'sphere'"},
+      {"lattice sphere --count 1000 --out x.gdd", "unknown shape 'sphere'"},
+      {"box --size 0.01 0.01 0.01 --count 1000 --dispersion 1.5 --out x.gdd", "--dispersion must be in \\[0, 1\\]"},
+      {"box --size 0.01 0.01 0.01 --count 1000 --method magic --out x.gdd", "unknown --method 'magic'"},
+      {"box --size 0.01 0.01 0.01 --count 1000 --seed -3 --out x.gdd", "--seed must be an integer >= 0"},
+      {"box --size 0.01 0.01 0.01 --count 1000 --threads 0 --out x.gdd", "--threads must be in"},
+      {"box --size 0.01 0.01 0.01 --count 1000 --colour red --out x.gdd", "unknown option --colour"},
+      {"box --size 0.01 0.01 0.01 --count 1000", "missing option --out"},
+      {"box --size 0.01 0.01 --count 1000 --out x.gdd", "option --size needs 3 value"},
+      {"cylinder --length abc --radius 0.0025 --count 1000 --out x.gdd", "'abc' is not a number"},
+  };
+  for (const Bad& b : cases) {
+    const Outcome r = Execute(b.arguments);
+    EXPECT_EQ(r.rc, 1) << b.arguments << "\n" << r.out;
+    EXPECT_TRUE(std::regex_search(r.out, std::regex("cooker: error: .*" + b.message)))
+        << b.arguments << "\n" << r.out;
+  }
+}
+
+TEST(CookerCommand, SameSeedGivesTheSameFileWhateverTheThreads) {
+  const Outcome a = Execute(ParallelBox + "--seed 3 --threads 1 --out same_a.gdd");
+  const Outcome b = Execute(ParallelBox + "--seed 3 --threads 1 --out same_b.gdd");
+  const Outcome c = Execute(ParallelBox + "--seed 3 --threads 2 --out same_c.gdd");
+  const Outcome d = Execute(ParallelBox + "--seed 4 --threads 1 --out same_d.gdd");
+  ASSERT_EQ(a.rc, 0) << a.out;
+  ASSERT_EQ(b.rc, 0) << b.out;
+  ASSERT_EQ(c.rc, 0) << c.out;
+  ASSERT_EQ(d.rc, 0) << d.out;
+  const std::string bytes = Bytes("same_a.gdd");
+  EXPECT_GT(bytes.size(), 10000u);
+  EXPECT_TRUE(bytes == Bytes("same_b.gdd")) << "same seed, same threads: different files";
+  EXPECT_TRUE(bytes == Bytes("same_c.gdd")) << "same seed, 1 and 2 threads: different files";
+  EXPECT_FALSE(bytes == Bytes("same_d.gdd")) << "another seed gave the same file";
+}
+
+TEST(CookerCommand, GrowthMethodIsReproducibleToo) {
+  const std::string args = "cylinder --length 0.01 --radius 0.0025 --count 2000 --method growth --seed 9 ";
+  ASSERT_EQ(Execute(args + "--threads 1 --out growth_a.gdd").rc, 0);
+  ASSERT_EQ(Execute(args + "--threads 2 --out growth_b.gdd").rc, 0);
+  EXPECT_TRUE(Bytes("growth_a.gdd") == Bytes("growth_b.gdd"));
+}
+
+TEST(CookerCommand, JsonHasTheMetricsAndGranooInfoAgrees) {
+  const Outcome r = Execute(SmallBox + "--seed 5 --json --out json_box.gdd");
+  ASSERT_EQ(r.rc, 0) << r.out;
+  for (const char* key : {"elements", "bonds", "coordination", "volume_fraction",
+                          "interior_volume_fraction", "anisotropy", "anisotropy_noise", "steps",
+                          "seconds"})
+    EXPECT_FALSE(std::isnan(JsonValue(r.out, key))) << key << "\n" << r.out;
+  EXPECT_EQ(JsonValue(r.out, "elements"), 800.);
+  EXPECT_NE(r.out.find("\"xMin\": "), std::string::npos);
+  EXPECT_NE(r.out.find("\"zMax\": "), std::string::npos);
+  EXPECT_NEAR(JsonValue(r.out, "coordination"), 2. * JsonValue(r.out, "bonds") / 800., 1e-9);
+#ifdef GRANOO_PATH
+  const Outcome info = Execute("info json_box.gdd --json", GRANOO_PATH);
+  ASSERT_EQ(info.rc, 0) << info.out;
+  for (const char* key : {"coordination", "volume_fraction", "interior_volume_fraction",
+                          "anisotropy", "anisotropy_noise"})
+    EXPECT_NEAR(JsonValue(info.out, key), JsonValue(r.out, key),
+                1e-9 * std::abs(JsonValue(r.out, key)))
+        << key;
+  EXPECT_NE(info.out.find("\"shape\": \"box\""), std::string::npos) << info.out;
+#endif
+}
+
+TEST(CookerCommand, CylinderHasItsFaceSets) {
+  const Outcome r = Execute("cylinder --length 0.01 --radius 0.0025 --count 800 --json --out sets_cyl.gdd");
+  ASSERT_EQ(r.rc, 0) << r.out;
+  for (const char* set : {"\"xMin\": ", "\"xMax\": ", "\"radius\": {"})
+    EXPECT_NE(r.out.find(set), std::string::npos) << set << "\n" << r.out;
+  EXPECT_TRUE(std::regex_search(r.out, std::regex("\"sets\": \\{\"radius\": [1-9]")));
+}
+
+TEST(CookerCommand, ChainAndLatticeStillWork) {
+  Outcome r = Execute("chain --count 4 --radius 0.001 --out chain.gdd --json");
+  EXPECT_EQ(r.rc, 0) << r.out;
+  EXPECT_NE(r.out.find("\"bonds\": 3"), std::string::npos) << r.out;
+  r = Execute("lattice cylinder --length 0.02 --radius 0.0025 --count 500 --out lattice_cyl.gdd");
+  EXPECT_EQ(r.rc, 0) << r.out;
+  r = Execute("lattice box --size 0.01 0.01 0.01 --count 500 --out lattice_box.gdd --json");
+  EXPECT_EQ(r.rc, 0) << r.out;
+}
