@@ -259,74 +259,48 @@ void ExactBeam(DiscreteDomain& domain, std::uint32_t i, bool energy, EnergySum& 
   b.stressRatio[i] = k.failureStress > 0. ? BeamLaw::PrincipalStress(r, k) / k.failureStress : 0.;
 }
 
-void SpringBonds(DiscreteDomain& domain, bool energy, EnergySum& sum) {
+// Linear spring bond i (eq 3.1 with k_n only).
+void SpringBond(DiscreteDomain& domain, std::uint32_t i, bool energy, EnergySum& sum) {
   const ElementArrays& e = domain.Elements();
   BondArrays& b = domain.Bonds();
-  for (std::uint32_t i = 0; i < b.Size(); ++i) {
-    if (b.kind[i] != BondKind::Spring || b.broken[i]) continue;
-    const Eigen::Vector3d d = e.position.Get(b.second[i]) - e.position.Get(b.first[i]);
-    const double length = d.norm();
-    const double stretch = length - b.restLength[i];
-    const double force = b.axial[i] * stretch;
-    b.axialForce[i] = force;
-    b.force1.Set(i, (force / length) * d);
-    if (energy) sum.spring += 0.5 * b.axial[i] * stretch * stretch;
+  const Eigen::Vector3d d = e.position.Get(b.second[i]) - e.position.Get(b.first[i]);
+  const double length = d.norm();
+  const double stretch = length - b.restLength[i];
+  const double force = b.axial[i] * stretch;
+  b.axialForce[i] = force;
+  b.force1.Set(i, (force / length) * d);
+  if (energy) sum.spring += 0.5 * b.axial[i] * stretch * stretch;
+}
+
+// Bonds [begin, end): the vectorised beam kernel, then, in the same block, what it left out
+// (beams outside its series range, springs) and the failures. Every write is to the bond's own
+// slots (DiscreteDomain::Break included), so blocks run in parallel without races.
+void EvaluateBlock(DiscreteDomain& domain, const BeamKernelData& data, const std::uint8_t* flags,
+                   const BondUpdate::Options& options, long begin, long end, EnergySum& sum) {
+  if (options.computeEnergy)
+    BeamKernel<true>(data, begin, end, sum);
+  else
+    BeamKernel<false>(data, begin, end, sum);
+  BondArrays& b = domain.Bonds();
+  for (long l = begin; l < end; ++l) {
+    const auto i = static_cast<std::uint32_t>(l);
+    if (b.broken[i]) continue;
+    if (flags[i]) ExactBeam(domain, i, options.computeEnergy, sum);
+    if (b.kind[i] == BondKind::Spring) SpringBond(domain, i, options.computeEnergy, sum);
+    // SPEC eqs 3.21-3.23: a beam breaks when its maximum principal stress reaches sigma_f.
+    if (options.allowFailure && b.kind[i] == BondKind::Beam && b.stressRatio[i] >= 1.) domain.Break(i);
   }
 }
 
-void EvaluateBonds(DiscreteDomain& domain, const BondUpdate::Options& options) {
-  BondArrays& b = domain.Bonds();
-  const long n = static_cast<long>(b.Size());
-  static thread_local std::vector<std::uint8_t> flags; // grows once: no allocation per step
-  flags.resize(b.Size());
-  const BeamKernelData data(domain.Elements(), b, flags);
-  // Scratch of the calling thread (one slot per OpenMP thread + one for the serial passes),
-  // reached from the parallel region through this reference, never through the thread_local.
-  static thread_local std::vector<EnergySum> scratch;
-  scratch.assign(ThreadCount() + 1, EnergySum{});
-  std::vector<EnergySum>& sums = scratch;
-  auto kernel = [&](long begin, long end, EnergySum& sum) {
-    if (options.computeEnergy)
-      BeamKernel<true>(data, begin, end, sum);
-    else
-      BeamKernel<false>(data, begin, end, sum);
-  };
-  // A plain branch rather than an OpenMP `if` clause, which still costs a futex call per step.
-  if (n < ParallelThreshold) {
-    kernel(0, n, sums[0]);
-  } else {
-#pragma omp parallel
-    {
-      int threads = 1;
-#ifdef _OPENMP
-      threads = omp_get_num_threads();
-#endif
-      const int id = ThreadId();
-      const long chunk = (n + threads - 1) / threads;
-      const long begin = std::min(n, id * chunk), end = std::min(n, begin + chunk);
-      kernel(begin, end, sums[id]);
-    }
+void StoreEnergy(DiscreteDomain& domain, const std::vector<EnergySum>& sums) {
+  EnergyAccount& acc = domain.energy;
+  acc.tension = acc.bending = acc.torsion = acc.spring = 0.;
+  for (const EnergySum& s : sums) { // fixed order: deterministic for a fixed thread count
+    acc.spring += s.spring;
+    acc.tension += s.tension;
+    acc.bending += s.bending;
+    acc.torsion += s.torsion;
   }
-  EnergySum& extra = sums.back();
-  for (std::uint32_t i = 0; i < b.Size(); ++i)
-    if (flags[i]) ExactBeam(domain, i, options.computeEnergy, extra);
-  SpringBonds(domain, options.computeEnergy, extra);
-  if (options.computeEnergy) {
-    EnergyAccount& acc = domain.energy;
-    acc.tension = acc.bending = acc.torsion = acc.spring = 0.;
-    for (const EnergySum& s : sums) { // fixed order: deterministic for a fixed thread count
-      acc.spring += s.spring;
-      acc.tension += s.tension;
-      acc.bending += s.bending;
-      acc.torsion += s.torsion;
-    }
-  }
-}
-
-void BreakOverstressedBeams(DiscreteDomain& domain) {
-  BondArrays& b = domain.Bonds();
-  for (std::uint32_t i = 0; i < b.Size(); ++i)
-    if (!b.broken[i] && b.kind[i] == BondKind::Beam && b.stressRatio[i] >= 1.) domain.Break(i);
 }
 
 // Adds to element i the responses of its intact incident bonds.
@@ -348,25 +322,45 @@ inline void GatherOne(const DiscreteDomain::Adjacency& adj, const BondArrays& b,
   e.torque.x[i] += tx, e.torque.y[i] += ty, e.torque.z[i] += tz;
 }
 
-void GatherOnElements(DiscreteDomain& domain) {
-  const DiscreteDomain::Adjacency& adj = domain.GetAdjacency();
-  ElementArrays& e = domain.Elements();
-  const BondArrays& b = domain.Bonds();
-  const long n = static_cast<long>(e.Size());
-  if (n < ParallelThreshold) {
-    for (long i = 0; i < n; ++i) GatherOne(adj, b, e, i);
-    return;
-  }
-#pragma omp parallel for schedule(static)
-  for (long i = 0; i < n; ++i) GatherOne(adj, b, e, i);
-}
-
 } // namespace
 
 void BondUpdate::Apply(DiscreteDomain& domain, const Options& options) {
-  EvaluateBonds(domain, options);
-  if (options.allowFailure) BreakOverstressedBeams(domain);
-  GatherOnElements(domain);
+  const DiscreteDomain::Adjacency& adj = domain.GetAdjacency();
+  ElementArrays& e = domain.Elements();
+  BondArrays& b = domain.Bonds();
+  const long bonds = static_cast<long>(b.Size()), elements = static_cast<long>(e.Size());
+  static thread_local std::vector<std::uint8_t> flags; // grows once: no allocation per step
+  flags.resize(b.Size());
+  const BeamKernelData data(e, b, flags);
+  const std::uint8_t* const exact = flags.data();
+  // One energy slot per OpenMP thread. The parallel region reaches the calling thread's
+  // scratch through `exact` and `sums`, never through the thread_locals (each thread has its own).
+  static thread_local std::vector<EnergySum> scratch;
+  scratch.assign(ThreadCount(), EnergySum{});
+  std::vector<EnergySum>& sums = scratch;
+  // A plain branch rather than an OpenMP `if` clause, which still costs a futex call per step.
+  if (bonds < ParallelThreshold && elements < ParallelThreshold) {
+    EvaluateBlock(domain, data, exact, options, 0, bonds, sums[0]);
+    for (long i = 0; i < elements; ++i) GatherOne(adj, b, e, i);
+  } else {
+    // One parallel region for the whole update: bonds in static blocks, then (after the
+    // barrier every response is written) elements.
+#pragma omp parallel
+    {
+      int threads = 1;
+#ifdef _OPENMP
+      threads = omp_get_num_threads();
+#endif
+      const int id = ThreadId();
+      const long chunk = (bonds + threads - 1) / threads;
+      const long begin = std::min(bonds, id * chunk), end = std::min(bonds, begin + chunk);
+      EvaluateBlock(domain, data, exact, options, begin, end, sums[id]);
+#pragma omp barrier
+#pragma omp for schedule(static)
+      for (long i = 0; i < elements; ++i) GatherOne(adj, b, e, i);
+    }
+  }
+  if (options.computeEnergy) StoreEnergy(domain, sums);
 }
 
 } // namespace DEM

@@ -23,6 +23,7 @@
 #include "GranOO/DEM/ComputeProblem.hpp"
 #include "GranOO/DEM/CriticalTimeStep.hpp"
 #include "GranOO/DEM/DomainFile.hpp"
+#include "GranOO/DEM/ParallelSum.hpp"
 #include "GranOO/DEM/PlugIn.hpp"
 
 #include <algorithm>
@@ -114,19 +115,19 @@ private:
         e.torque.x.data(),          e.torque.y.data(),          e.torque.z.data(),
         e.orientation.w.data(),     e.orientation.x.data(),     e.orientation.y.data(),
         e.orientation.z.data()};
-    int bad = 0;
-    for (const double* a : arrays)
-      for (long i = 0; i < n; ++i) bad |= !std::isfinite(a[i]);
     const double *vx = arrays[3], *vy = arrays[4], *vz = arrays[5];
     const double *wx = arrays[6], *wy = arrays[7], *wz = arrays[8];
     const double* r = e.radius.data();
     const std::uint8_t* imposed = imposed_.data();
-    for (long i = 0; i < n; ++i) {
+    const double bad = DEM::ParallelSum(n, [&](long i) {
+      int notFinite = 0;
+      for (const double* a : arrays) notFinite |= !std::isfinite(a[i]);
       const double v2 = vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i];
       const double w2 = wx[i] * wx[i] + wy[i] * wy[i] + wz[i] * wz[i];
-      bad |= (imposed[i] == 0) & ((v2 * dt2 > f2 * r[i] * r[i]) | (w2 * dt2 > f2));
-    }
-    return bad ? FirstFailure(domain) : std::nullopt;
+      const int runaway = (imposed[i] == 0) & ((v2 * dt2 > f2 * r[i] * r[i]) | (w2 * dt2 > f2));
+      return static_cast<double>(notFinite | runaway);
+    });
+    return bad > 0. ? FirstFailure(domain) : std::nullopt;
   }
 
   std::optional<std::string> FirstFailure(const DEM::DiscreteDomain& domain) const {

@@ -1,6 +1,7 @@
 // ResetLoad (ResetLoad3D): zeroes the force and torque accumulators of every element.
 
 #include "GranOO/DEM/ComputeProblem.hpp"
+#include "GranOO/DEM/ParallelFor.hpp"
 #include "GranOO/DEM/PlugIn.hpp"
 
 namespace Plugins {
@@ -10,8 +11,11 @@ class ResetLoad final : public DEM::PlugIn {
 public:
   void Run(DEM::ComputeProblem& problem) override {
     DEM::ElementArrays& e = problem.Domain().Elements();
-    e.force.Fill(0.);
-    e.torque.Fill(0.);
+    double* const arrays[] = {e.force.x.data(),  e.force.y.data(),  e.force.z.data(),
+                              e.torque.x.data(), e.torque.y.data(), e.torque.z.data()};
+    DEM::ParallelFor(static_cast<long>(e.Size()), [&](long i) {
+      for (double* a : arrays) a[i] = 0.;
+    });
   }
 };
 
