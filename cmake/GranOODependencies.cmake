@@ -4,6 +4,11 @@ find_package(tinyxml2 REQUIRED)
 find_package(Boost 1.71 REQUIRED COMPONENTS serialization iostreams)
 find_package(OpenMP COMPONENTS CXX)
 find_package(Threads REQUIRED)
+# The SaveHDF5 plugin (serial HDF5, C API; a private dependency of the plugins library).
+enable_language(C) # FindHDF5 probes its C component with a C compiler
+find_package(HDF5 REQUIRED COMPONENTS C)
+# granoo render writes PNG pictures.
+find_package(PNG REQUIRED)
 if(GRANOO_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()

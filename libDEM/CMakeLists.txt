@@ -13,6 +13,8 @@ granoo_add_library(granoo_dem DEM
     src/NeighbourGrid.cpp
     src/SampleMetrics.cpp
     src/VelocityVerlet.cpp
+    src/VtkCollection.cpp
+    src/VtkFile.cpp
   PUBLIC_DEPENDS
     GranOO::Geometrical GranOO::Util Boost::serialization Boost::iostreams
     $<$<BOOL:${OpenMP_CXX_FOUND}>:OpenMP::OpenMP_CXX>)

@@ -18,9 +18,15 @@ granoo_add_library(granoo_plugins Plugins
     src/PlugInSupport.cpp
     src/ResetLoad.cpp
     src/SaveDomain.cpp
+    src/SaveHDF5.cpp
+    src/SaveVTK.cpp
     src/SetDensity.cpp
     src/StandardPlugIns.cpp
     src/UpdateDiscreteShape.cpp
     src/WriteSensors.cpp
   PUBLIC_DEPENDS
-    GranOO::DEM)
+    GranOO::DEM
+  PRIVATE_DEPENDS
+    ${HDF5_C_LIBRARIES})
+target_include_directories(granoo_plugins SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS})
+target_compile_definitions(granoo_plugins PRIVATE ${HDF5_C_DEFINITIONS})

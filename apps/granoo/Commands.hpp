@@ -11,6 +11,8 @@ namespace App {
 int InfoCommand(const std::vector<std::string>& arguments);
 int DumpCommand(const std::vector<std::string>& arguments);
 int PluginsCommand(const std::vector<std::string>& arguments);
+int ExportCommand(const std::vector<std::string>& arguments);
+int RenderCommand(const std::vector<std::string>& arguments);
 
 // Throws the Util::Error for an argument the subcommand does not take, with a suggestion.
 [[noreturn]] void UnknownArgument(const std::string& command, const std::string& argument,

@@ -3,6 +3,8 @@
 //   granoo info FILE.gdd [--json]
 //   granoo dump FILE.gdd [--bonds] [--csv|--json]
 //   granoo plugins [--markdown]
+//   granoo export FILE.gdd... --vtk OUT [--no-bonds]
+//   granoo render FILE.gdd --out PICTURE.png [--color-by FIELD] [--view x|y|z|iso] ...
 #include "Commands.hpp"
 
 #include "GranOO/DEM/ComputeProblem.hpp"
@@ -32,11 +34,16 @@ const char* const Usage =
     "                 one row per element (or per bond) of a sample\n"
     "  plugins [--markdown]\n"
     "                 the registered plugins and their attributes\n"
+    "  export FILE.gdd... --vtk OUT [--no-bonds]\n"
+    "                 converts samples or frames to VTK (.vtu, .pvd) for ParaView\n"
+    "  render FILE.gdd --out PICTURE.png [--color-by FIELD] [--view x|y|z|iso]\n"
+    "                 [--size WxH] [--broken-bonds]\n"
+    "                 a PNG picture of a sample: shaded spheres coloured by a field\n"
     "\n"
     "  --help         prints this help\n"
     "  --version      prints the version\n";
 
-const std::vector<std::string> Commands{"run", "info", "dump", "plugins"};
+const std::vector<std::string> Commands{"run", "info", "dump", "plugins", "export", "render"};
 
 int Fail(const std::string& message) {
   std::cerr << "granoo: error: " << message << std::endl;
@@ -91,6 +98,8 @@ int main(int argc, char* argv[]) {
     if (command == "info") return App::InfoCommand(rest);
     if (command == "dump") return App::DumpCommand(rest);
     if (command == "plugins") return App::PluginsCommand(rest);
+    if (command == "export") return App::ExportCommand(rest);
+    if (command == "render") return App::RenderCommand(rest);
     const std::string hint =
         Util::StringDistance::DidYouMean(Util::StringDistance::ClosestNames(command, Commands));
     throw Util::Error("unknown command '" + command + "'", {},

@@ -68,10 +68,19 @@ std::string Text(double value) {
 }
 
 std::string IterationFile(const DEM::ComputeProblem& problem, const std::string& name,
-                          std::int64_t iteration) {
+                          std::int64_t iteration, const std::string& extension) {
   char number[24];
   std::snprintf(number, sizeof number, "%08lld", static_cast<long long>(iteration));
-  return problem.OutputPath(name + "_" + number + ".gdd");
+  return problem.OutputPath(name + "_" + number + extension);
+}
+
+std::string ReadFilePrefix(const Util::XmlElement& element,
+                           const std::vector<Util::AttributeSpec>& specs, const std::string& name) {
+  const std::string prefix = ReadString(element, specs, name);
+  Require(!prefix.empty() && prefix.find_first_of("/\\") == std::string::npos, element, name,
+          "the file name prefix must be a plain, non-empty name, not '" + prefix + "'",
+          "the files go to OutDir; write e.g. " + name + "=\"Tension\"");
+  return prefix;
 }
 
 std::vector<std::uint32_t> ElementIndices(const DEM::DiscreteDomain& domain,

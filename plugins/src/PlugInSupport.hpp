@@ -39,9 +39,13 @@ void Require(bool ok, const Util::XmlElement& element, const std::string& attrib
 // A number for messages ("1.2e-06"), six significant digits.
 std::string Text(double value);
 
-// "OutDir/<name>_<iteration zero-padded to 8 digits>.gdd", so that the names sort.
+// "OutDir/<name>_<iteration zero-padded to 8 digits><extension>", so that the names sort.
 std::string IterationFile(const DEM::ComputeProblem& problem, const std::string& name,
-                          std::int64_t iteration);
+                          std::int64_t iteration, const std::string& extension = ".gdd");
+
+// A declared attribute naming a file prefix in OutDir: plain and non-empty (else Util::Error).
+std::string ReadFilePrefix(const Util::XmlElement& element,
+                           const std::vector<Util::AttributeSpec>& specs, const std::string& name);
 
 // The indices of an element set of the domain (Util::Error listing the known sets otherwise).
 std::vector<std::uint32_t> ElementIndices(const DEM::DiscreteDomain& domain, const std::string& id);

@@ -19,10 +19,7 @@ const std::vector<Util::AttributeSpec> attributeSpecs = {
 class SaveDomain final : public DEM::PlugIn {
 public:
   void ReadXml(const Util::XmlElement& element) override {
-    name_ = ReadString(element, attributeSpecs, "Name");
-    Require(!name_.empty() && name_.find_first_of("/\\") == std::string::npos, element, "Name",
-            "the file name prefix must be a plain, non-empty name, not '" + name_ + "'",
-            "the files go to OutDir; write e.g. Name=\"Tension\"");
+    name_ = ReadFilePrefix(element, attributeSpecs, "Name");
     compression_ = ReadBool(element, attributeSpecs, "Compress")
                        ? DEM::DomainFile::Compression::Gzip
                        : DEM::DomainFile::Compression::None;

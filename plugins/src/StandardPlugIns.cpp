@@ -11,6 +11,7 @@ std::vector<std::string> StandardPlugInNames() {
           "ConvertBondToBeam",      "ConvertBondToSpring",
           "IntegrateAccelerationAngular", "IntegrateAccelerationLinear",
           "ResetLoad",              "SaveDomain",
+          "SaveHDF5",               "SaveVTK",
           "SetDensity",             "UpdateDiscreteShape",
           "WriteSensors"};
 }

@@ -1,0 +1,303 @@
+// SaveHDF5: one HDF5 file per run, OutDir/<File>, with a time series of the element and bond
+// state (docs/output-formats.md lists every dataset). Each run of the plugin appends a frame to
+// chunked, deflate-compressed datasets extendible along their first (frame) axis:
+//   /time (T) s, /iteration (T)
+//   /elements/position, velocity, angular_velocity (T x N x 3), orientation (T x N x 4: w x y z)
+//   /bonds/broken (T x M, 0/1), /bonds/axial_force (T x M) N
+// plus the static /elements/radius (N), /bonds/first and /bonds/second (M). Every dataset has
+// the attributes "units" and "description".
+// While the run goes the file is OutDir/<File>.part and is flushed after each frame, so a crash
+// leaves a readable file holding the frames written so far; when the plugin is destroyed at the
+// end of the run, the file is closed and renamed to OutDir/<File> (atomic). Then, when a
+// WriteSensors plugin of this run wrote OutDir/<Sensors> (default Sensors.txt), its columns are
+// added as /sensors/<column> (one value per sensor row) with the column's unit.
+
+#include "PlugInSupport.hpp"
+
+#include "GranOO/DEM/ComputeProblem.hpp"
+#include "GranOO/DEM/PlugIn.hpp"
+
+#include <hdf5.h>
+
+#include <sys/stat.h>
+
+#include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <sstream>
+
+namespace Plugins {
+namespace {
+
+const std::vector<Util::AttributeSpec> attributeSpecs = {
+    {"File", "string", "Results.h5", "", "output file name, in OutDir"},
+    {"Sensors", "string", "Sensors.txt", "",
+     "the WriteSensors file of the run (in OutDir) whose columns are copied to /sensors"},
+    {"Compression", "int", "4", "0..9", "deflate level of the datasets (0: none)"},
+};
+
+// Throws when an HDF5 call failed (negative id or status).
+hid_t Check(hid_t result, const std::string& what) {
+  if (result < 0)
+    throw Util::Error("HDF5: cannot " + what, {}, "check OutDir, its permissions and free space");
+  return result;
+}
+
+void StringAttribute(hid_t object, const char* name, const std::string& value) {
+  const hid_t type = Check(H5Tcopy(H5T_C_S1), "create a string type");
+  H5Tset_size(type, value.size() + 1);
+  const hid_t space = Check(H5Screate(H5S_SCALAR), "create a scalar space");
+  const hid_t attribute =
+      Check(H5Acreate2(object, name, type, space, H5P_DEFAULT, H5P_DEFAULT), "add an attribute");
+  Check(H5Awrite(attribute, type, value.c_str()), "write an attribute");
+  H5Aclose(attribute);
+  H5Sclose(space);
+  H5Tclose(type);
+}
+
+void Describe(hid_t object, const std::string& units, const std::string& description) {
+  StringAttribute(object, "units", units);
+  StringAttribute(object, "description", description);
+}
+
+// A dataset of shape (frames, n, components) growing by one frame per Append; components 0
+// means (frames, n), and n 0 means (frames).
+class Series {
+public:
+  Series(hid_t parent, const char* name, hid_t type, hsize_t n, hsize_t components, int level,
+         const std::string& units, const std::string& description)
+      : type_(type) {
+    if (n > 0) dims_.push_back(n);
+    if (components > 0) dims_.push_back(components);
+    std::vector<hsize_t> initial{0}, maximum{H5S_UNLIMITED}, chunk{1};
+    for (hsize_t d : dims_) {
+      initial.push_back(d);
+      maximum.push_back(d);
+      chunk.push_back(d);
+    }
+    if (dims_.empty()) chunk[0] = 1024; // scalars per frame: chunks of many frames
+    const hid_t space = Check(H5Screate_simple(static_cast<int>(initial.size()), initial.data(),
+                                               maximum.data()),
+                              "create a data space");
+    const hid_t properties = Check(H5Pcreate(H5P_DATASET_CREATE), "create properties");
+    Check(H5Pset_chunk(properties, static_cast<int>(chunk.size()), chunk.data()), "chunk");
+    if (level > 0 && n > 0) {
+      H5Pset_shuffle(properties);
+      Check(H5Pset_deflate(properties, static_cast<unsigned>(level)), "set deflate");
+    }
+    id_ = Check(H5Dcreate2(parent, name, type, space, H5P_DEFAULT, properties, H5P_DEFAULT),
+                std::string("create the dataset ") + name);
+    H5Pclose(properties);
+    H5Sclose(space);
+    Describe(id_, units, description);
+  }
+  ~Series() { H5Dclose(id_); }
+  Series(const Series&) = delete;
+  Series& operator=(const Series&) = delete;
+
+  void Append(const void* data) {
+    std::vector<hsize_t> size{frames_ + 1}, start{frames_}, count{1};
+    for (hsize_t d : dims_) {
+      size.push_back(d);
+      start.push_back(0);
+      count.push_back(d);
+    }
+    Check(H5Dset_extent(id_, size.data()), "extend a dataset");
+    const hid_t file = Check(H5Dget_space(id_), "get a data space");
+    Check(H5Sselect_hyperslab(file, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr),
+          "select a frame");
+    const hid_t memory = Check(H5Screate_simple(static_cast<int>(count.size()), count.data(),
+                                                nullptr),
+                               "create a memory space");
+    Check(H5Dwrite(id_, type_, memory, file, H5P_DEFAULT, data), "write a frame");
+    H5Sclose(memory);
+    H5Sclose(file);
+    ++frames_;
+  }
+
+private:
+  hid_t id_ = -1, type_;
+  std::vector<hsize_t> dims_;
+  hsize_t frames_ = 0;
+};
+
+// A one-dimensional dataset written at once.
+void WriteArray(hid_t parent, const char* name, hid_t type, hsize_t n, const void* data,
+                const std::string& units, const std::string& description) {
+  const hid_t space = Check(H5Screate_simple(1, &n, nullptr), "create a data space");
+  const hid_t dataset = Check(
+      H5Dcreate2(parent, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+      std::string("create the dataset ") + name);
+  if (n > 0) Check(H5Dwrite(dataset, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "write data");
+  Describe(dataset, units, description);
+  H5Dclose(dataset);
+  H5Sclose(space);
+}
+
+class SaveHDF5 final : public DEM::PlugIn {
+public:
+  ~SaveHDF5() override {
+    if (file_ < 0) return;
+    try {
+      Close();
+    } catch (const std::exception& error) {
+      std::fprintf(stderr, "SaveHDF5: %s\n", error.what());
+    }
+  }
+
+  void ReadXml(const Util::XmlElement& element) override {
+    fileName_ = ReadFilePrefix(element, attributeSpecs, "File");
+    sensorsName_ = ReadString(element, attributeSpecs, "Sensors");
+    level_ = ReadInt(element, attributeSpecs, "Compression");
+    Require(level_ >= 0 && level_ <= 9, element, "Compression",
+            "the deflate level must be in 0..9, not " + std::to_string(level_),
+            "4 is a good compromise; 0 disables compression");
+  }
+
+  void Init(DEM::ComputeProblem& problem) override {
+    const DEM::DiscreteDomain& domain = problem.Domain();
+    path_ = problem.OutputPath(fileName_);
+    sensorsPath_ = problem.OutputPath(sensorsName_);
+    start_ = std::time(nullptr);
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); // errors become Util::Error, not stderr noise
+    file_ = Check(H5Fcreate((path_ + ".part").c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
+                  "create '" + path_ + ".part'");
+    StringAttribute(file_, "format", "GranOO HDF5 results 1 (docs/output-formats.md)");
+    StringAttribute(file_, "input", problem.InputFile());
+    StringAttribute(file_, "sample", problem.SampleFile());
+
+    const hsize_t n = domain.ElementCount(), m = domain.BondCount();
+    const hid_t elements = Group("elements"), bonds = Group("bonds");
+    const DEM::ElementArrays& e = domain.Elements();
+    const DEM::BondArrays& b = domain.Bonds();
+    WriteArray(elements, "radius", H5T_NATIVE_DOUBLE, n, e.radius.data(), "m", "element radius");
+    WriteArray(bonds, "first", H5T_NATIVE_UINT32, m, b.first.data(), "-",
+               "index of the bond's first element");
+    WriteArray(bonds, "second", H5T_NATIVE_UINT32, m, b.second.data(), "-",
+               "index of the bond's second element");
+    const hid_t d = H5T_NATIVE_DOUBLE;
+    time_ = std::make_unique<Series>(file_, "time", d, 0, 0, 0, "s", "time of each frame");
+    iteration_ = std::make_unique<Series>(file_, "iteration", H5T_NATIVE_INT64, 0, 0, 0, "-",
+                                          "iteration of each frame");
+    position_ = std::make_unique<Series>(elements, "position", d, n, 3, level_, "m",
+                                         "element centre (frame, element, xyz), global frame");
+    orientation_ = std::make_unique<Series>(
+        elements, "orientation", d, n, 4, level_, "-",
+        "element orientation, unit quaternion (frame, element, w x y z), body to global frame");
+    velocity_ = std::make_unique<Series>(elements, "velocity", d, n, 3, level_, "m/s",
+                                         "element velocity (frame, element, xyz)");
+    angularVelocity_ =
+        std::make_unique<Series>(elements, "angular_velocity", d, n, 3, level_, "rad/s",
+                                 "element angular velocity (frame, element, xyz), global frame");
+    broken_ = std::make_unique<Series>(bonds, "broken", H5T_NATIVE_UINT8, m, 0, level_, "-",
+                                       "1 once the bond has broken, else 0 (frame, bond)");
+    axialForce_ = std::make_unique<Series>(
+        bonds, "axial_force", d, m, 0, level_, "N",
+        "axial force of the bond's last response, tension positive (frame, bond)");
+    H5Gclose(elements);
+    H5Gclose(bonds);
+    buffer_.resize(4 * n);
+  }
+
+  void Run(DEM::ComputeProblem& problem) override {
+    const DEM::DiscreteDomain& domain = problem.Domain();
+    const DEM::ElementArrays& e = domain.Elements();
+    const DEM::BondArrays& b = domain.Bonds();
+    time_->Append(&domain.time);
+    iteration_->Append(&domain.iteration);
+    position_->Append(Interleaved({&e.position.x, &e.position.y, &e.position.z}));
+    orientation_->Append(Interleaved(
+        {&e.orientation.w, &e.orientation.x, &e.orientation.y, &e.orientation.z}));
+    velocity_->Append(Interleaved({&e.velocity.x, &e.velocity.y, &e.velocity.z}));
+    angularVelocity_->Append(
+        Interleaved({&e.angularVelocity.x, &e.angularVelocity.y, &e.angularVelocity.z}));
+    broken_->Append(b.broken.data());
+    axialForce_->Append(b.axialForce.data());
+    Check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "flush the file");
+  }
+
+private:
+  hid_t Group(const char* name) {
+    return Check(H5Gcreate2(file_, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                 std::string("create the group ") + name);
+  }
+
+  const double* Interleaved(std::initializer_list<const std::vector<double>*> components) {
+    const std::size_t k = components.size();
+    std::size_t c = 0;
+    for (const std::vector<double>* component : components) {
+      const std::size_t n = component->size();
+      const double* v = component->data();
+      for (std::size_t i = 0; i < n; ++i) buffer_[k * i + c] = v[i];
+      ++c;
+    }
+    return buffer_.data();
+  }
+
+  // The columns of this run's sensor file as /sensors/<name> with their units.
+  void AddSensors() {
+    struct stat info {};
+    if (::stat(sensorsPath_.c_str(), &info) != 0 || info.st_mtime + 2 < start_) return;
+    std::ifstream in(sensorsPath_);
+    std::string line;
+    if (!std::getline(in, line)) return;
+    std::vector<std::string> names, units;
+    std::istringstream header(line);
+    for (std::string column; std::getline(header, column, '\t');) {
+      const auto bracket = column.find('[');
+      names.push_back(column.substr(0, bracket));
+      units.push_back(bracket == std::string::npos
+                          ? "-"
+                          : column.substr(bracket + 1, column.size() - bracket - 2));
+    }
+    std::vector<std::vector<double>> values(names.size());
+    while (std::getline(in, line)) {
+      std::istringstream row(line);
+      std::size_t c = 0;
+      for (std::string cell; std::getline(row, cell, '\t') && c < values.size(); ++c)
+        values[c].push_back(std::strtod(cell.c_str(), nullptr));
+      if (c != values.size()) break; // a partly written last row
+    }
+    const hid_t sensors = Group("sensors");
+    StringAttribute(sensors, "source", sensorsName_);
+    for (std::size_t c = 0; c < names.size(); ++c)
+      WriteArray(sensors, names[c].c_str(), H5T_NATIVE_DOUBLE, values[c].size(),
+                 values[c].data(), units[c], "WriteSensors column " + names[c] + " (one row per "
+                 "sensor output)");
+    H5Gclose(sensors);
+  }
+
+  void Close() {
+    time_.reset();
+    iteration_.reset();
+    position_.reset();
+    orientation_.reset();
+    velocity_.reset();
+    angularVelocity_.reset();
+    broken_.reset();
+    axialForce_.reset();
+    AddSensors();
+    const hid_t file = file_;
+    file_ = -1;
+    Check(H5Fclose(file), "close the file");
+    if (std::rename((path_ + ".part").c_str(), path_.c_str()) != 0)
+      throw Util::Error("cannot rename '" + path_ + ".part' to '" + path_ + "'");
+  }
+
+  std::string fileName_, sensorsName_, path_, sensorsPath_;
+  int level_ = 4;
+  std::time_t start_ = 0;
+  hid_t file_ = -1;
+  std::unique_ptr<Series> time_, iteration_, position_, orientation_, velocity_, angularVelocity_,
+      broken_, axialForce_;
+  std::vector<double> buffer_;
+};
+
+} // namespace
+
+GRANOO_REGISTER_PLUGIN(SaveHDF5, "SaveHDF5", ({}),
+                       "Appends a frame of the element and bond state to OutDir/<File> (HDF5, "
+                       "with the run's sensors at the end)",
+                       (attributeSpecs))
+
+} // namespace Plugins
