@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev libboost-serialization-dev libboost-iostreams-dev
   libtinyxml2-dev libhdf5-dev libgtest-dev libbenchmark-dev
   python3-matplotlib python3-numpy
+  libpng-dev python3-h5py python3-vtk9
 )
 
 missing=()

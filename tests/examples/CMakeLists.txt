@@ -20,6 +20,15 @@ set_tests_properties(examples.tension.elastic PROPERTIES
 set_tests_properties(examples.tension.linearity examples.tension.convergence PROPERTIES
   FIXTURES_REQUIRED "examples_tension_sample;examples_tension_base")
 
+# examples/tension/plot.sh makes its three figures from the elastic step's Sensors.txt
+# (granoo-plot exits non-zero on a missing column or a failed PNG; tests/output checks the PNGs).
+add_test(NAME examples.tension.plots
+  COMMAND sh ${_examples}/tension/plot.sh ${CMAKE_CURRENT_BINARY_DIR}/tension/base)
+set_tests_properties(examples.tension.plots PROPERTIES
+  ENVIRONMENT GRANOO_PLOT=${PROJECT_BINARY_DIR}/bin/granoo-plot
+  FIXTURES_REQUIRED "examples_tension_sample;examples_tension_base"
+  LABELS examples TIMEOUT 60)
+
 # examples/tension/thesis/Tension.inp (the thesis's B.8 file): with a physical load it runs to
 # the end; with the printed 1.e9 N it is read and started, then Check3D stops it.
 set(_work ${CMAKE_CURRENT_BINARY_DIR}/thesis_tension)
