@@ -60,11 +60,16 @@ void ColourBy(const DEM::DiscreteDomain& domain, const std::string& field,
     if (field == "radius") scene.values.push_back(e.radius[i]);
     else if (field == "displacement")
       scene.values.push_back((e.position.Get(i) - e.initialPosition.Get(i)).norm());
-    else if (field == "velocity") scene.values.push_back(e.velocity.Get(i).norm());
-    else
-      throw Util::Error("unknown field '" + field + "'", {},
-                        "--color-by takes radius, displacement, velocity or set:NAME");
+    else scene.values.push_back(e.velocity.Get(i).norm());
   }
+}
+
+const std::string& CheckField(const std::string& field) {
+  if (field != "radius" && field != "displacement" && field != "velocity" &&
+      (field.rfind("set:", 0) != 0 || field.size() == 4))
+    throw Util::Error("unknown field '" + field + "'", {},
+                      "--color-by takes radius, displacement, velocity or set:NAME");
+  return field;
 }
 
 } // namespace
@@ -86,7 +91,7 @@ int RenderCommand(const std::vector<std::string>& arguments) {
       return 0;
     }
     if (argument == "--out") out = value();
-    else if (argument == "--color-by") field = value();
+    else if (argument == "--color-by") field = CheckField(value());
     else if (argument == "--view") view = ParseView(value());
     else if (argument == "--size") ParseSize(value(), width, height);
     else if (argument == "--broken-bonds") brokenBonds = true;

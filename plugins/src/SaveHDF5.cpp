@@ -21,6 +21,7 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <ctime>
 #include <fstream>
@@ -60,28 +61,27 @@ void Describe(hid_t object, const std::string& units, const std::string& descrip
   StringAttribute(object, "description", description);
 }
 
-// A dataset of shape (frames, n, components) growing by one frame per Append; components 0
-// means (frames, n), and n 0 means (frames).
+// A dataset of shape (frames, frameShape...) growing by one frame per Append: frameShape {} for
+// one value per frame, {n} or {n, components} for arrays.
 class Series {
 public:
-  Series(hid_t parent, const char* name, hid_t type, hsize_t n, hsize_t components, int level,
+  Series(hid_t parent, const char* name, hid_t type, std::vector<hsize_t> frameShape, int level,
          const std::string& units, const std::string& description)
-      : type_(type) {
-    if (n > 0) dims_.push_back(n);
-    if (components > 0) dims_.push_back(components);
+      : type_(type), dims_(std::move(frameShape)) {
     std::vector<hsize_t> initial{0}, maximum{H5S_UNLIMITED}, chunk{1};
     for (hsize_t d : dims_) {
       initial.push_back(d);
       maximum.push_back(d);
-      chunk.push_back(d);
+      chunk.push_back(std::max<hsize_t>(d, 1));
+      empty_ = empty_ || d == 0;
     }
-    if (dims_.empty()) chunk[0] = 1024; // scalars per frame: chunks of many frames
+    if (dims_.empty()) chunk[0] = 1024; // one value per frame: chunks of many frames
     const hid_t space = Check(H5Screate_simple(static_cast<int>(initial.size()), initial.data(),
                                                maximum.data()),
                               "create a data space");
     const hid_t properties = Check(H5Pcreate(H5P_DATASET_CREATE), "create properties");
     Check(H5Pset_chunk(properties, static_cast<int>(chunk.size()), chunk.data()), "chunk");
-    if (level > 0 && n > 0) {
+    if (level > 0 && !dims_.empty()) {
       H5Pset_shuffle(properties);
       Check(H5Pset_deflate(properties, static_cast<unsigned>(level)), "set deflate");
     }
@@ -103,6 +103,8 @@ public:
       count.push_back(d);
     }
     Check(H5Dset_extent(id_, size.data()), "extend a dataset");
+    ++frames_;
+    if (empty_) return; // no bonds: the frame has no values
     const hid_t file = Check(H5Dget_space(id_), "get a data space");
     Check(H5Sselect_hyperslab(file, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr),
           "select a frame");
@@ -112,12 +114,12 @@ public:
     Check(H5Dwrite(id_, type_, memory, file, H5P_DEFAULT, data), "write a frame");
     H5Sclose(memory);
     H5Sclose(file);
-    ++frames_;
   }
 
 private:
   hid_t id_ = -1, type_;
   std::vector<hsize_t> dims_;
+  bool empty_ = false;
   hsize_t frames_ = 0;
 };
 
@@ -176,23 +178,24 @@ public:
     WriteArray(bonds, "second", H5T_NATIVE_UINT32, m, b.second.data(), "-",
                "index of the bond's second element");
     const hid_t d = H5T_NATIVE_DOUBLE;
-    time_ = std::make_unique<Series>(file_, "time", d, 0, 0, 0, "s", "time of each frame");
-    iteration_ = std::make_unique<Series>(file_, "iteration", H5T_NATIVE_INT64, 0, 0, 0, "-",
+    using Shape = std::vector<hsize_t>;
+    time_ = std::make_unique<Series>(file_, "time", d, Shape{}, 0, "s", "time of each frame");
+    iteration_ = std::make_unique<Series>(file_, "iteration", H5T_NATIVE_INT64, Shape{}, 0, "-",
                                           "iteration of each frame");
-    position_ = std::make_unique<Series>(elements, "position", d, n, 3, level_, "m",
+    position_ = std::make_unique<Series>(elements, "position", d, Shape{n, 3}, level_, "m",
                                          "element centre (frame, element, xyz), global frame");
     orientation_ = std::make_unique<Series>(
-        elements, "orientation", d, n, 4, level_, "-",
+        elements, "orientation", d, Shape{n, 4}, level_, "-",
         "element orientation, unit quaternion (frame, element, w x y z), body to global frame");
-    velocity_ = std::make_unique<Series>(elements, "velocity", d, n, 3, level_, "m/s",
+    velocity_ = std::make_unique<Series>(elements, "velocity", d, Shape{n, 3}, level_, "m/s",
                                          "element velocity (frame, element, xyz)");
     angularVelocity_ =
-        std::make_unique<Series>(elements, "angular_velocity", d, n, 3, level_, "rad/s",
+        std::make_unique<Series>(elements, "angular_velocity", d, Shape{n, 3}, level_, "rad/s",
                                  "element angular velocity (frame, element, xyz), global frame");
-    broken_ = std::make_unique<Series>(bonds, "broken", H5T_NATIVE_UINT8, m, 0, level_, "-",
+    broken_ = std::make_unique<Series>(bonds, "broken", H5T_NATIVE_UINT8, Shape{m}, level_, "-",
                                        "1 once the bond has broken, else 0 (frame, bond)");
     axialForce_ = std::make_unique<Series>(
-        bonds, "axial_force", d, m, 0, level_, "N",
+        bonds, "axial_force", d, Shape{m}, level_, "N",
         "axial force of the bond's last response, tension positive (frame, bond)");
     H5Gclose(elements);
     H5Gclose(bonds);

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace PluginsTest;
@@ -41,10 +42,14 @@ std::string Pre(const std::string& plugin) {
 TEST(PluginsRegistry, EveryStandardPlugInIsRegisteredWithItsThesisAlias) {
   const DEM::PlugInFactory& factory = DEM::PlugInFactory::Instance();
   const std::vector<std::string> names = StandardNames();
-  EXPECT_EQ(names.size(), 18u);
+  // The output plugins new in GranOO have no thesis counterpart, hence no "3D" alias.
+  const std::vector<std::string> withoutThesisAlias{"SaveHDF5", "SaveVTK"};
+  EXPECT_EQ(names.size(), 18u + withoutThesisAlias.size());
   for (const std::string& name : names) {
     ASSERT_TRUE(factory.Has(name)) << name;
-    EXPECT_EQ(factory.Get(name + "3D").name, name) << name << "3D is not an alias";
+    if (std::find(withoutThesisAlias.begin(), withoutThesisAlias.end(), name) ==
+        withoutThesisAlias.end())
+      EXPECT_EQ(factory.Get(name + "3D").name, name) << name << "3D is not an alias";
     EXPECT_FALSE(factory.Get(name).doc.empty()) << name;
   }
 }
