@@ -34,7 +34,8 @@ const std::vector<Util::AttributeSpec> attributeSpecs = {
     {"File", "string", "Results.h5", "", "output file name, in OutDir"},
     {"Sensors", "string", "Sensors.txt", "",
      "the WriteSensors file of the run (in OutDir) whose columns are copied to /sensors"},
-    {"Compression", "int", "4", "0..9", "deflate level of the datasets (0: none)"},
+    {"Compression", "int", "1", "0..9",
+     "deflate level of the frame datasets (0: none, much faster on large samples)"},
 };
 
 // Throws when an HDF5 call failed (negative id or status).
@@ -153,7 +154,7 @@ public:
     level_ = ReadInt(element, attributeSpecs, "Compression");
     Require(level_ >= 0 && level_ <= 9, element, "Compression",
             "the deflate level must be in 0..9, not " + std::to_string(level_),
-            "4 is a good compromise; 0 disables compression");
+            "1 compresses nearly as well as 9 on positions; 0 disables compression");
   }
 
   void Init(DEM::ComputeProblem& problem) override {
@@ -288,7 +289,7 @@ private:
   }
 
   std::string fileName_, sensorsName_, path_, sensorsPath_;
-  int level_ = 4;
+  int level_ = 1;
   std::time_t start_ = 0;
   hid_t file_ = -1;
   std::unique_ptr<Series> time_, iteration_, position_, orientation_, velocity_, angularVelocity_,

@@ -48,8 +48,9 @@ TEST(PluginsRegistry, EveryStandardPlugInIsRegisteredWithItsThesisAlias) {
   for (const std::string& name : names) {
     ASSERT_TRUE(factory.Has(name)) << name;
     if (std::find(withoutThesisAlias.begin(), withoutThesisAlias.end(), name) ==
-        withoutThesisAlias.end())
+        withoutThesisAlias.end()) {
       EXPECT_EQ(factory.Get(name + "3D").name, name) << name << "3D is not an alias";
+    }
     EXPECT_FALSE(factory.Get(name).doc.empty()) << name;
   }
 }

@@ -10,7 +10,7 @@ if(NOT GRANOO_SYSTEM_PYTHON)
 endif()
 set(_work ${CMAKE_CURRENT_BINARY_DIR}/work)
 set(_tests)
-foreach(_step run vtk export hdf5 plot render)
+foreach(_step run vtk export hdf5 crash plot render)
   add_test(NAME output.${_step}
     COMMAND ${GRANOO_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_output.py ${_step}
             --granoo $<TARGET_FILE:granoo> --cooker $<TARGET_FILE:cooker>
@@ -19,6 +19,7 @@ foreach(_step run vtk export hdf5 plot render)
   list(APPEND _tests output.${_step})
 endforeach()
 set_tests_properties(output.run PROPERTIES FIXTURES_SETUP output_run)
-set_tests_properties(output.vtk output.export output.hdf5 output.plot output.render PROPERTIES
+set_tests_properties(output.vtk output.export output.hdf5 output.crash output.plot output.render
+  PROPERTIES
   FIXTURES_REQUIRED output_run)
 set_tests_properties(${_tests} PROPERTIES LABELS output TIMEOUT 120 SKIP_RETURN_CODE 77)

@@ -12,6 +12,9 @@
           several a .pvd of them
   hdf5    the HDF5 file read with h5py matches the .gdd frames (positions to 1e-12 relative) and
           its /sensors the columns of Sensors.txt; every dataset has units and a description
+  crash   a run killed (SIGKILL) after a few SaveHDF5 frames leaves a .part file that h5py
+          reads, every series holding the same whole number of frames, each frame the state of
+          its iteration (time = iteration x dt)
   plot    granoo-plot makes PNGs from Sensors.txt and from the HDF5 file: valid, not one colour
   render  granoo render gives the requested size; the silhouette of the spheres covers the
           pixels that the union of their projected discs covers (computed here), within 3 %
@@ -21,6 +24,7 @@ import argparse
 import csv
 import io
 import os
+import shutil
 import struct
 import subprocess
 import sys
@@ -78,7 +82,8 @@ def info(args, gdd):
 
 
 def step_run(args):
-    os.makedirs(args.work, exist_ok=True)
+    shutil.rmtree(args.work, ignore_errors=True)
+    os.makedirs(args.work)
     sample = os.path.join(args.work, "cylinder.gdd")
     run([args.cooker, "lattice", "cylinder", "--length", "0.01", "--radius", "0.0025", "--count",
          "400", "--out", sample])
@@ -242,6 +247,50 @@ def step_hdf5(args):
           (path, position.shape[1], broken.shape[1]))
 
 
+def step_crash(args):
+    h5py = need("h5py")
+    import time
+    out = os.path.join(args.work, "Crash")
+    part = os.path.join(out, "Frames.h5.part")
+    shutil.rmtree(out, ignore_errors=True)
+    sample = os.path.join(args.work, "cylinder.gdd")
+    process = subprocess.Popen([args.granoo, "run", args.input, "-D", "sample=" + sample, "-D",
+                                "out=" + out, "-D", "iterations=1000000", "-D", "every=20",
+                                "--threads", "1", "--quiet"],
+                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        # Wait until a few frames are on disk (Frame_<iteration>.gdd are saved next to them).
+        deadline = time.time() + 60
+        while time.time() < deadline and process.poll() is None:
+            names = os.listdir(out) if os.path.isdir(out) else []
+            if len([n for n in names if n.endswith(".gdd")]) >= 4:
+                break
+            time.sleep(0.05)
+        if process.poll() is not None:
+            fail("the run ended by itself (exit %d) before it could be killed" % process.returncode)
+    finally:
+        process.kill()
+        process.wait()
+    if not os.path.exists(part) or os.path.exists(part[:-5]):
+        fail("after a kill the run should leave %s and no final file" % part)
+    with h5py.File(part, "r") as f:
+        frames = f["time"].shape[0]
+        shapes = {name: f[name].shape[0] for name in ("iteration", "elements/position",
+                                                      "elements/velocity", "bonds/broken")}
+        if frames < 1 or any(n != frames for n in shapes.values()):
+            fail("%s: %d times but frames %s" % (part, frames, shapes))
+        iterations, times = f["iteration"][()], f["time"][()]
+        dt = info(args, os.path.join(out, "Frame_00000020.gdd"))["time"] / 20
+        for k in range(frames):
+            if iterations[k] != 20 * k:
+                fail("frame %d is iteration %d, expected %d" % (k, iterations[k], 20 * k))
+            close(times[k], iterations[k] * dt, 1e-12, "time of frame %d" % k, 1e-300)
+        position = f["elements/position"][frames - 1]
+        if not (abs(position).max() > 1e-3):
+            fail("the last frame's positions are not the sample's: max |x| %g" % abs(position).max())
+    print("%s: readable after SIGKILL, %d frames" % (part, frames))
+
+
 def png_size(path):
     with open(path, "rb") as f:
         head = f.read(24)
@@ -327,7 +376,7 @@ def step_render(args):
 
 def main():
     parser = argparse.ArgumentParser()
-    parser.add_argument("step", choices=["run", "vtk", "export", "hdf5", "plot", "render"])
+    parser.add_argument("step", choices=["run", "vtk", "export", "hdf5", "crash", "plot", "render"])
     for option in ("--granoo", "--cooker", "--plot", "--input", "--work"):
         parser.add_argument(option, required=True)
     args = parser.parse_args()
