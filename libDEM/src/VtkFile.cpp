@@ -40,14 +40,27 @@ Array Vectors(std::string name, const Vec3Array& v) {
   return {"Float64", std::move(name), 3, v.Size(), 8, [&v](char* out) { Interleave(out, v); }};
 }
 
+// An attribute value of XML: the set names are the user's.
+std::string XmlEscaped(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '&') out += "&amp;";
+    else if (c == '<') out += "&lt;";
+    else if (c == '"') out += "&quot;";
+    else out += c;
+  }
+  return out;
+}
+
 void AppendArrayTag(std::string& xml, const Array& a, std::uint64_t offset) {
-  char text[256];
+  char text[192];
   std::snprintf(text, sizeof text,
-                "        <DataArray type=\"%s\" Name=\"%s\" NumberOfComponents=\"%d\" "
-                "NumberOfTuples=\"%zu\" format=\"appended\" offset=\"%llu\"/>\n",
-                a.type, a.name.c_str(), a.components, a.tuples,
-                static_cast<unsigned long long>(offset));
-  xml += text;
+                "\" NumberOfComponents=\"%d\" NumberOfTuples=\"%zu\" format=\"appended\" "
+                "offset=\"%llu\"/>\n",
+                a.components, a.tuples, static_cast<unsigned long long>(offset));
+  xml += "        <DataArray type=\"";
+  xml += a.type;
+  xml += "\" Name=\"" + XmlEscaped(a.name) + text;
 }
 
 } // namespace

@@ -255,12 +255,14 @@ private:
                           : column.substr(bracket + 1, column.size() - bracket - 2));
     }
     std::vector<std::vector<double>> values(names.size());
+    std::vector<double> row;
     while (std::getline(in, line)) {
-      std::istringstream row(line);
-      std::size_t c = 0;
-      for (std::string cell; std::getline(row, cell, '\t') && c < values.size(); ++c)
-        values[c].push_back(std::strtod(cell.c_str(), nullptr));
-      if (c != values.size()) break; // a partly written last row
+      std::istringstream cells(line);
+      row.clear();
+      for (std::string cell; std::getline(cells, cell, '\t');)
+        row.push_back(std::strtod(cell.c_str(), nullptr));
+      if (row.size() != values.size()) break; // a partly written last row
+      for (std::size_t c = 0; c < row.size(); ++c) values[c].push_back(row[c]);
     }
     const hid_t sensors = Group("sensors");
     StringAttribute(sensors, "source", sensorsName_);
