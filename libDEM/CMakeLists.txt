@@ -12,6 +12,9 @@ granoo_add_library(granoo_dem DEM
     src/Handles.cpp
     src/NeighbourGrid.cpp
     src/SampleMetrics.cpp
+    src/StaticFailure.cpp
+    src/StaticSolver.cpp
+    src/TensionElasticity.cpp
     src/VelocityVerlet.cpp
   PUBLIC_DEPENDS
     GranOO::Geometrical GranOO::Util Boost::serialization Boost::iostreams

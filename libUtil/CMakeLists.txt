@@ -1,5 +1,6 @@
 granoo_add_library(granoo_util Util
   SOURCES
+    src/AtomicFile.cpp
     src/AttributeSpec.cpp
     src/ConstantFunction.cpp
     src/Contract.cpp

@@ -42,20 +42,6 @@ inline double AngleOverSineSeries(double s2) {
   return 1. + s2 * (1. / 6. + s2 * (3. / 40. + s2 * (5. / 112. + s2 * (35. / 1152.))));
 }
 
-BeamStiffness StiffnessOf(const BondArrays& b, std::size_t i) {
-  BeamStiffness k;
-  k.axial = b.axial[i];
-  k.bending = b.bending[i];
-  k.shear = b.shear[i];
-  k.torsion = b.torsion[i];
-  k.radius = b.beamRadius[i];
-  k.area = M_PI * k.radius * k.radius;
-  k.inertia = 0.25 * k.area * k.radius * k.radius;
-  k.polar = 2. * k.inertia;
-  k.failureStress = b.failureStress[i];
-  return k;
-}
-
 // Pointers to the arrays used by the beam kernel, restrict-qualified for vectorisation.
 struct BeamKernelData {
   const double* __restrict px, * __restrict py, * __restrict pz;
@@ -241,9 +227,8 @@ void ExactBeam(DiscreteDomain& domain, std::uint32_t i, bool energy, EnergySum& 
   const ElementArrays& e = domain.Elements();
   BondArrays& b = domain.Bonds();
   const std::uint32_t i1 = b.first[i], i2 = b.second[i];
-  const BeamRest rest{b.axis1.Get(i), b.axis2.Get(i), b.reference1.Get(i), b.reference2.Get(i),
-                      b.restLength[i]};
-  const BeamStiffness k = StiffnessOf(b, i);
+  const BeamRest rest = BondUpdate::RestOf(b, i);
+  const BeamStiffness k = BondUpdate::StiffnessOf(b, i);
   const BeamResponse r = BeamLaw::Evaluate(e.position.Get(i1), e.orientation.Get(i1),
                                            e.position.Get(i2), e.orientation.Get(i2), rest, k);
   if (energy) { // the kernel left this bond's energy out
@@ -362,6 +347,25 @@ void GatherOnElements(DiscreteDomain& domain) {
 }
 
 } // namespace
+
+BeamStiffness BondUpdate::StiffnessOf(const BondArrays& b, std::size_t i) {
+  BeamStiffness k;
+  k.axial = b.axial[i];
+  k.bending = b.bending[i];
+  k.shear = b.shear[i];
+  k.torsion = b.torsion[i];
+  k.radius = b.beamRadius[i];
+  k.area = M_PI * k.radius * k.radius;
+  k.inertia = 0.25 * k.area * k.radius * k.radius;
+  k.polar = 2. * k.inertia;
+  k.failureStress = b.failureStress[i];
+  return k;
+}
+
+BeamRest BondUpdate::RestOf(const BondArrays& b, std::size_t i) {
+  return {b.axis1.Get(i), b.axis2.Get(i), b.reference1.Get(i), b.reference2.Get(i),
+          b.restLength[i]};
+}
 
 void BondUpdate::Apply(DiscreteDomain& domain, const Options& options) {
   EvaluateBonds(domain, options);

@@ -1,5 +1,6 @@
 #include "GranOO/DEM/DomainFile.hpp"
 
+#include "GranOO/Util/AtomicFile.hpp"
 #include "GranOO/Util/Error.hpp"
 
 #include <boost/archive/archive_exception.hpp>
@@ -545,46 +546,6 @@ std::string ReadFile(const std::string& path) {
   return bytes;
 }
 
-// Writes `bytes` to "<path>.tmp.<pid>", syncs it and renames it over `path`: the target is
-// either its old content or the complete new one, never half-written.
-void WriteFileAtomically(const std::string& path, const std::string& bytes) {
-  const std::string temp = path + ".tmp." + std::to_string(::getpid());
-  const char* hint = "check that the directory exists, is writable and has free space";
-  auto fail = [&](const std::string& what, int err, bool removeTemp) {
-    if (removeTemp) ::unlink(temp.c_str());
-    throw Util::Error(what + ": " + std::strerror(err), At(path), hint);
-  };
-  const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
-  if (fd < 0) fail("cannot create the temporary file '" + temp + "'", errno, false);
-  std::size_t done = 0;
-  while (done < bytes.size()) {
-    const ssize_t put = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (put < 0) {
-      if (errno == EINTR) continue;
-      const int err = errno;
-      ::close(fd);
-      fail("cannot write", err, true);
-    }
-    done += static_cast<std::size_t>(put);
-  }
-  if (::fsync(fd) != 0) {
-    const int err = errno;
-    ::close(fd);
-    fail("cannot flush to disk", err, true);
-  }
-  if (::close(fd) != 0) fail("cannot close", errno, true);
-  if (std::rename(temp.c_str(), path.c_str()) != 0)
-    fail("cannot replace the file", errno, true);
-  // Make the rename itself durable (best effort: some file systems refuse to sync a folder).
-  const auto slash = path.find_last_of('/');
-  const std::string folder = slash == std::string::npos ? "." : path.substr(0, slash + 1);
-  const int dir = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dir >= 0) {
-    ::fsync(dir);
-    ::close(dir);
-  }
-}
-
 // "GranOO-gdd <version>\n" -> version, and the offset of the archive.
 unsigned ReadMagicLine(const std::string& plain, std::size_t& archiveStart) {
   const std::string prefix = std::string(Magic) + ' ';
@@ -646,7 +607,7 @@ void DomainFile::Save(const DiscreteDomain& domain, const std::string& path,
     throw Util::Error("cannot encode the domain: " + std::string(e.what()), At(path),
                       "the machine may be short of memory");
   }
-  WriteFileAtomically(path, bytes);
+  Util::WriteFileAtomically(path, bytes);
 }
 
 DiscreteDomain DomainFile::Load(const std::string& path) {

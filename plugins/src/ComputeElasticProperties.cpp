@@ -16,10 +16,9 @@
 #include "GranOO/DEM/ComputeProblem.hpp"
 #include "GranOO/DEM/EquivalentCylinder.hpp"
 #include "GranOO/DEM/PlugIn.hpp"
+#include "GranOO/DEM/TensionElasticity.hpp"
 #include "GranOO/Util/Logger.hpp"
 
-#include <cmath>
-#include <limits>
 
 namespace Plugins {
 namespace {
@@ -68,27 +67,21 @@ public:
         DEM::EquivalentCylinder::Compute(domain, minSet_, maxSet_, radiusSet_, true);
     const DEM::EquivalentCylinder current =
         DEM::EquivalentCylinder::Compute(domain, minSet_, maxSet_, radiusSet_, false);
-    const double l0 = initial.length, r0 = initial.radius;
-    const double dl = current.length - l0, dr = current.radius - r0;
-
     // Outward direction of the loaded face, from its reference centroid.
     double faceX = 0.;
     for (std::uint32_t i : loaded_) faceX += domain.Elements().initialPosition.x[i];
     faceX /= static_cast<double>(loaded_.Size());
-    const double middle = initial.axisOrigin.x() + 0.5 * l0;
+    const double middle = initial.axisOrigin.x() + 0.5 * initial.length;
     const double outward = faceX >= middle ? 1. : -1.;
     const double force = outward * problem.Evaluate(load_->totalForce).x();
 
-    double youngModulus = std::numeric_limits<double>::quiet_NaN();
-    double poissonRatio = youngModulus;
-    if (dl != 0.) {
-      youngModulus = force / (M_PI * r0 * r0) * (l0 / dl); // SPEC eq 3.11
-      poissonRatio = -(dr / r0) * (l0 / dl);              // SPEC eq 3.12
-    } else {
+    const DEM::TensionElasticity t = DEM::TensionElasticity::Measure(initial, current, force);
+    const double youngModulus = t.youngModulus, poissonRatio = t.poissonRatio;
+    const double l0 = t.l0, r0 = t.r0, dl = t.dl, dr = t.dr;
+    if (dl == 0.)
       Util::Log(Util::Logger::Level::Warning)
           << "ComputeElasticProperties: the sample did not lengthen (dL = 0): E and nu are "
              "undefined; did the Processing sequence run and the load act?";
-    }
     problem.SetResult("young_modulus", youngModulus);
     problem.SetResult("poisson_ratio", poissonRatio);
     problem.SetResult("L0", l0);

@@ -90,3 +90,5 @@ granoo_add_test(test_Stability SOURCES test_Stability.cpp DEPENDS GranOO::Plugin
 # Regression against beam theory (cantilever statics, 1D chain periods, helical spring):
 # simulations driven through the core API.
 granoo_add_test(test_BeamTheory SOURCES test_BeamTheory.cpp DEPENDS GranOO::DEM)
+# Static equilibrium (Newton on the exact beam law) and displacement-driven rupture.
+granoo_add_test(test_StaticSolver SOURCES test_StaticSolver.cpp DEPENDS GranOO::DEM)

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "GranOO/DEM/BeamLaw.hpp"
 #include "GranOO/DEM/DiscreteDomain.hpp"
 
 namespace DEM {
@@ -17,6 +18,9 @@ struct BondUpdate {
     bool allowFailure = true;   // break beams that reach their failure stress
   };
   static void Apply(DiscreteDomain& domain, const Options& options);
+  // The stiffness and rest geometry of beam i as the law sees them (also used by StaticSolver).
+  static BeamStiffness StiffnessOf(const BondArrays& bonds, std::size_t i);
+  static BeamRest RestOf(const BondArrays& bonds, std::size_t i);
 };
 
 } // namespace DEM

@@ -1,0 +1,48 @@
+#pragma once
+
+#include "GranOO/DEM/StaticSolver.hpp"
+
+#include <cstddef>
+#include <functional>
+#include <vector>
+
+namespace DEM {
+
+// Displacement-controlled loading to fracture by successive static solutions (the quasi-static
+// rupture tests of SPEC §6.7-6.8 without dynamics, docs/decisions.md "Static solver").
+//
+// The imposed placements are a one-parameter family prescribe(lambda). At each increment the
+// static equilibrium is solved; every beam whose maximum principal stress reaches its
+// threshold (stress ratio >= 1, SPEC eqs 3.21-3.23 as BondUpdate computes it) is broken and the
+// equilibrium re-solved at the same lambda, until none breaks. The response being linear
+// before damage, the next lambda is the one that brings the most stressed intact beam just past
+// its threshold (lambda / maxRatio, times 1 + overshoot), capped by maxIncrement, so the first
+// breaks, and the peak, are hit to within `overshoot`. The run stops once the measured load
+// (measure(), e.g. the reaction on a face) has dropped below (1 - drop) times its peak.
+class StaticFailure {
+public:
+  struct Options {
+    double maxIncrement = 0.05; // largest lambda step
+    double overshoot = 1e-3;    // relative step past the predicted next break
+    double drop = 0.5;          // stop when |measure| < (1 - drop) peak after the peak
+    double maxFactor = 1e3;     // stop (not failed) beyond this lambda
+    int maxSteps = 5000;        // increments + re-solves, a safeguard
+    StaticSolver::Options solver;
+  };
+  struct Point {
+    double factor = 0.;      // lambda
+    double measure = 0.;     // measure() at equilibrium
+    std::size_t broken = 0;  // broken bonds in the domain at that point
+  };
+  struct Result {
+    std::vector<Point> curve; // before and after the breaks of each increment
+    std::size_t peak = 0;     // index of the largest |measure| in curve
+    bool failed = false;      // the load dropped by `drop` after the peak
+  };
+
+  static Result Run(StaticSolver& solver, DiscreteDomain& domain,
+                    const std::function<void(double)>& prescribe,
+                    const std::function<double()>& measure, const Options& options);
+};
+
+} // namespace DEM

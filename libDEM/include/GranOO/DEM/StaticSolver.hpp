@@ -1,0 +1,101 @@
+#pragma once
+
+#include "GranOO/DEM/BeamLaw.hpp"
+#include "GranOO/DEM/DiscreteDomain.hpp"
+
+#include <Eigen/Geometry>
+
+#include <cstdint>
+#include <vector>
+
+namespace DEM {
+
+// Static equilibrium of a bonded sample (our alternative to dynamic relaxation for the
+// quasi-static tests of SPEC §6.1, see docs/decisions.md "Static solver"): finds the placement
+// where the exact beam reactions (BondUpdate, i.e. BeamLaw / SPEC eq C.31) balance the external
+// forces, with some elements' placements imposed.
+//
+// Newton iterations, 6 DOF per element (displacement, small rotation vector applied on the
+// left: q <- exp(dtheta) q). The tangent of each beam is its 12x12 block obtained by central
+// finite differences of BeamLaw::Evaluate with respect to the two ends' DOFs, assembled into
+// an Eigen sparse matrix over the free DOFs (prescribed DOFs are eliminated) and symmetrised;
+// the rotational DOFs are scaled by the mean element radius so that the matrix is well
+// conditioned. The linear systems are solved by SimplicialLDLT (AMD ordering). The residual is
+// always the exact one, so the symmetrisation only affects the convergence rate, not the
+// solution. Elements of a cluster that holds no prescribed element and carries no force
+// (fragments after fracture, isolated elements) keep their placement.
+//
+// Only beam bonds carry load here (plain bonds are ignored; spring bonds are rejected), and
+// contacts are not computed, as in the thesis's calibration tests (SPEC §5.4).
+class StaticSolver {
+public:
+  struct Options {
+    double tolerance = 1e-7; // on max |net force| / F_typ and max |net torque| / (F_typ r)
+    int maxIterations = 40;
+    double translationStep = 1e-6; // finite-difference step, fraction of the mean radius r
+    double rotationStep = 1e-6;    // finite-difference step, rad
+  };
+  struct Result {
+    int iterations = 0;   // Newton iterations done
+    double residual = 0.; // final scaled residual
+    bool converged = false;
+  };
+
+  explicit StaticSolver(DiscreteDomain& domain);
+
+  // Imposed placement of element i: position only (orientation free), or both.
+  void Prescribe(std::uint32_t i, const Eigen::Vector3d& position);
+  void Prescribe(std::uint32_t i, const Eigen::Vector3d& position,
+                 const Eigen::Quaterniond& orientation);
+  void ReleaseAll(); // forget every prescription
+  // External force and torque on element i (replace the previous ones).
+  void SetForce(std::uint32_t i, const Eigen::Vector3d& force);
+  void SetTorque(std::uint32_t i, const Eigen::Vector3d& torque);
+  void ClearForces(); // forces and torques
+
+  // Places the prescribed elements, then iterates to equilibrium. Afterwards the domain's force
+  // and torque arrays hold the bond reactions plus the external forces (about zero on free DOFs;
+  // minus the support reaction on prescribed ones, as after ApplyBoundaryCondition), and the
+  // bonds' last responses (axial force, stress ratio) are those of the equilibrium. Throws
+  // Util::Error when the system is singular (a free cluster under load, a mechanism).
+  Result Solve(const Options& options);
+
+  // Sum of the bond reactions on a set of elements at the last evaluation: the force the
+  // supports exert on them is minus this.
+  Eigen::Vector3d BondForceOn(const std::vector<std::uint32_t>& elements) const;
+  // Moment of the bond reactions on a set about point o (torques plus (x - o) x f).
+  Eigen::Vector3d BondMomentOn(const std::vector<std::uint32_t>& elements,
+                               const Eigen::Vector3d& o) const;
+  double MeanRadius() const { return meanRadius_; }
+
+  // Tangent stiffness K = -dR/dx of one beam, R = (force 1, torque 1, force 2, torque 2) and
+  // x = (displacement 1, rotation 1, displacement 2, rotation 2), rotations applied on the
+  // left, by central differences of BeamLaw::Evaluate with steps hTranslation [m] and
+  // hRotation [rad].
+  using Matrix12 = Eigen::Matrix<double, 12, 12>;
+  static Matrix12 BeamTangent(const Eigen::Vector3d& p1, const Eigen::Quaterniond& q1,
+                              const Eigen::Vector3d& p2, const Eigen::Quaterniond& q2,
+                              const BeamRest& rest, const BeamStiffness& k, double hTranslation,
+                              double hRotation);
+
+private:
+  void EvaluateResidual(std::vector<double>& residual);
+  double ResidualNorm(const std::vector<double>& residual) const;
+  void EstimateNoiseForce();
+  void NumberFreeDofs();
+  void ApplyPrescribed();
+  void Advance(const Eigen::VectorXd& step, double fraction);
+
+  DiscreteDomain& domain_;
+  double meanRadius_ = 0.;
+  std::vector<std::uint8_t> fixedPosition_, fixedOrientation_;
+  std::vector<Eigen::Vector3d> targetPosition_;
+  std::vector<Eigen::Quaterniond> targetOrientation_;
+  std::vector<Eigen::Vector3d> force_, torque_;
+  std::vector<long> dof_; // 6 per element: index among the free DOFs, or -1
+  long freeCount_ = 0;
+  double forceScale_ = 1.; // F_typ: mean bond force, or the largest external force
+  double noiseForce_ = 0.; // F_noise: round-off floor of a net force
+};
+
+} // namespace DEM

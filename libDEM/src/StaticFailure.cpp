@@ -1,0 +1,85 @@
+#include "GranOO/DEM/StaticFailure.hpp"
+
+#include "GranOO/Util/Error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace DEM {
+
+namespace {
+
+bool IsLiveBeam(const BondArrays& b, std::size_t i) {
+  return b.kind[i] == BondKind::Beam && !b.broken[i];
+}
+
+// Breaks every intact beam at or past its threshold; returns how many.
+std::size_t BreakOverstressed(DiscreteDomain& domain) {
+  BondArrays& b = domain.Bonds();
+  std::size_t count = 0;
+  for (std::uint32_t i = 0; i < b.Size(); ++i)
+    if (IsLiveBeam(b, i) && b.stressRatio[i] >= 1.) domain.Break(i), ++count;
+  return count;
+}
+
+double LargestStressRatio(const BondArrays& b) {
+  double worst = 0.;
+  for (std::size_t i = 0; i < b.Size(); ++i)
+    if (IsLiveBeam(b, i)) worst = std::max(worst, b.stressRatio[i]);
+  return worst;
+}
+
+void SolveOrThrow(StaticSolver& solver, const StaticSolver::Options& options, double factor) {
+  const StaticSolver::Result r = solver.Solve(options);
+  if (!r.converged)
+    throw Util::Error("StaticFailure: no static equilibrium at load factor " +
+                          std::to_string(factor) + " (residual " + std::to_string(r.residual) +
+                          " after " + std::to_string(r.iterations) + " iterations)",
+                      {}, "raise MaxIterations or Tolerance of SolveStatic");
+}
+
+} // namespace
+
+StaticFailure::Result StaticFailure::Run(StaticSolver& solver, DiscreteDomain& domain,
+                                         const std::function<void(double)>& prescribe,
+                                         const std::function<double()>& measure,
+                                         const Options& options) {
+  Result result;
+  double factor = options.maxIncrement;
+  double peak = 0.;
+  int steps = 0;
+  auto record = [&]() {
+    const Point p{factor, measure(), domain.BrokenBondCount()};
+    result.curve.push_back(p);
+    if (std::abs(p.measure) > peak) {
+      peak = std::abs(p.measure);
+      result.peak = result.curve.size() - 1;
+    }
+    return std::abs(p.measure);
+  };
+  while (factor <= options.maxFactor && steps < options.maxSteps) {
+    prescribe(factor);
+    SolveOrThrow(solver, options.solver, factor);
+    ++steps;
+    record();
+    // Break and re-solve at the same factor until no beam is past its threshold.
+    while (BreakOverstressed(domain) > 0 && steps < options.maxSteps) {
+      SolveOrThrow(solver, options.solver, factor);
+      ++steps;
+      if (record() < (1. - options.drop) * peak) {
+        result.failed = true;
+        return result;
+      }
+    }
+    const double ratio = LargestStressRatio(domain.Bonds());
+    if (!(ratio > 0.)) break; // nothing left to load
+    // Linear prediction of the next break (SPEC eqs 3.21-3.23 scale with the load).
+    const double next = factor / ratio * (1. + options.overshoot);
+    factor = std::min(factor + options.maxIncrement,
+                      std::max(next, factor * (1. + options.overshoot)));
+  }
+  return result;
+}
+
+} // namespace DEM

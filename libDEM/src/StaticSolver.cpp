@@ -1,0 +1,330 @@
+#include "GranOO/DEM/StaticSolver.hpp"
+
+#include "GranOO/DEM/BeamLaw.hpp"
+#include "GranOO/DEM/BondUpdate.hpp"
+#include "GranOO/DEM/RotationMath.hpp"
+#include "GranOO/Util/Error.hpp"
+
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <string>
+
+namespace DEM {
+
+namespace {
+
+using Vector12 = Eigen::Matrix<double, 12, 1>;
+
+// The generalised reactions of a beam on its two ends: force and torque on element 1, then on
+// element 2 (BeamLaw: element 2 gets -force1).
+Vector12 Reactions(const BeamResponse& r) {
+  Vector12 v;
+  v << r.force1, r.torque1, -r.force1, r.torque2;
+  return v;
+}
+
+} // namespace
+
+StaticSolver::Matrix12 StaticSolver::BeamTangent(const Eigen::Vector3d& p1,
+                                                 const Eigen::Quaterniond& q1,
+                                                 const Eigen::Vector3d& p2,
+                                                 const Eigen::Quaterniond& q2,
+                                                 const BeamRest& rest, const BeamStiffness& k,
+                                                 double hTranslation, double hRotation) {
+  Matrix12 tangent;
+  for (int j = 0; j < 12; ++j) {
+    const int end = j / 6, component = j % 3;
+    const bool rotation = (j % 6) >= 3;
+    const double h = rotation ? hRotation : hTranslation;
+    Vector12 sides[2];
+    for (int s = 0; s < 2; ++s) {
+      const double sign = s == 0 ? 1. : -1.;
+      Eigen::Vector3d a1 = p1, a2 = p2;
+      Eigen::Quaterniond b1 = q1, b2 = q2;
+      Eigen::Vector3d delta = Eigen::Vector3d::Zero();
+      delta[component] = sign * h;
+      if (!rotation)
+        (end == 0 ? a1 : a2) += delta;
+      else if (end == 0)
+        b1 = RotationMath::FromRotationVector(delta) * q1;
+      else
+        b2 = RotationMath::FromRotationVector(delta) * q2;
+      sides[s] = Reactions(BeamLaw::Evaluate(a1, b1, a2, b2, rest, k));
+    }
+    tangent.col(j) = -(sides[0] - sides[1]) / (2. * h);
+  }
+  return tangent;
+}
+
+namespace {
+
+bool IsLiveBeam(const BondArrays& b, std::size_t i) {
+  return b.kind[i] == BondKind::Beam && !b.broken[i];
+}
+
+// Union-find root with path halving.
+std::uint32_t Root(std::vector<std::uint32_t>& parent, std::uint32_t i) {
+  while (parent[i] != i) i = parent[i] = parent[parent[i]];
+  return i;
+}
+
+} // namespace
+
+StaticSolver::StaticSolver(DiscreteDomain& domain) : domain_(domain) {
+  const ElementArrays& e = domain_.Elements();
+  const std::size_t n = e.Size();
+  for (std::size_t i = 0; i < domain_.BondCount(); ++i)
+    if (domain_.Bonds().kind[i] == BondKind::Spring)
+      throw Util::Error("StaticSolver: bond " + std::to_string(i) + " is a spring", {},
+                        "the static solver handles beam bonds only (ConvertBondToBeam)");
+  meanRadius_ = n ? std::accumulate(e.radius.begin(), e.radius.end(), 0.) / double(n) : 1.;
+  fixedPosition_.assign(n, 0);
+  fixedOrientation_.assign(n, 0);
+  targetPosition_.assign(n, Eigen::Vector3d::Zero());
+  targetOrientation_.assign(n, Eigen::Quaterniond::Identity());
+  force_.assign(n, Eigen::Vector3d::Zero());
+  torque_.assign(n, Eigen::Vector3d::Zero());
+}
+
+void StaticSolver::Prescribe(std::uint32_t i, const Eigen::Vector3d& position) {
+  fixedPosition_[i] = 1;
+  targetPosition_[i] = position;
+}
+
+void StaticSolver::Prescribe(std::uint32_t i, const Eigen::Vector3d& position,
+                             const Eigen::Quaterniond& orientation) {
+  Prescribe(i, position);
+  fixedOrientation_[i] = 1;
+  targetOrientation_[i] = orientation.normalized();
+}
+
+void StaticSolver::ReleaseAll() {
+  std::fill(fixedPosition_.begin(), fixedPosition_.end(), 0);
+  std::fill(fixedOrientation_.begin(), fixedOrientation_.end(), 0);
+}
+
+void StaticSolver::SetForce(std::uint32_t i, const Eigen::Vector3d& force) { force_[i] = force; }
+
+void StaticSolver::SetTorque(std::uint32_t i, const Eigen::Vector3d& torque) {
+  torque_[i] = torque;
+}
+
+void StaticSolver::ClearForces() {
+  std::fill(force_.begin(), force_.end(), Eigen::Vector3d::Zero());
+  std::fill(torque_.begin(), torque_.end(), Eigen::Vector3d::Zero());
+}
+
+void StaticSolver::ApplyPrescribed() {
+  ElementArrays& e = domain_.Elements();
+  for (std::size_t i = 0; i < e.Size(); ++i) {
+    if (fixedPosition_[i]) e.position.Set(i, targetPosition_[i]);
+    if (fixedOrientation_[i]) e.orientation.Set(i, targetOrientation_[i]);
+  }
+}
+
+// Free DOFs: those not prescribed, in the clusters (connected by intact beams) that hold a
+// prescribed element. A cluster with none must carry no force, and is left in place.
+void StaticSolver::NumberFreeDofs() {
+  const std::size_t n = domain_.ElementCount();
+  const BondArrays& b = domain_.Bonds();
+  std::vector<std::uint32_t> parent(n);
+  std::iota(parent.begin(), parent.end(), 0u);
+  for (std::size_t i = 0; i < b.Size(); ++i)
+    if (IsLiveBeam(b, i)) parent[Root(parent, b.first[i])] = Root(parent, b.second[i]);
+  std::vector<std::uint8_t> anchored(n, 0), loaded(n, 0);
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const std::uint32_t r = Root(parent, i);
+    anchored[r] = anchored[r] || fixedPosition_[i];
+    loaded[r] = loaded[r] || force_[i].squaredNorm() > 0. || torque_[i].squaredNorm() > 0.;
+  }
+  dof_.assign(6 * n, -1);
+  freeCount_ = 0;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    const std::uint32_t r = Root(parent, i);
+    if (!anchored[r]) {
+      if (loaded[r])
+        throw Util::Error("StaticSolver: element " + std::to_string(i) +
+                              " is loaded but its cluster of bonded elements has no support",
+                          {}, "a static solution needs every loaded cluster held by a "
+                              "<BoundaryCondition> (e.g. a clamped face)");
+      continue;
+    }
+    for (int c = 0; c < 3; ++c) {
+      if (!fixedPosition_[i]) dof_[6 * i + c] = freeCount_++;
+      if (!fixedOrientation_[i]) dof_[6 * i + 3 + c] = freeCount_++;
+    }
+  }
+}
+
+// Net generalised force on every DOF (bond reactions + external forces), 6 per element; also
+// refreshes the typical bond force F_typ used to scale the residual.
+void StaticSolver::EvaluateResidual(std::vector<double>& residual) {
+  ElementArrays& e = domain_.Elements();
+  e.force.Fill(0.);
+  e.torque.Fill(0.);
+  BondUpdate::Apply(domain_, {false, false});
+  const std::size_t n = e.Size();
+  residual.assign(6 * n, 0.);
+  double external = 0.;
+  for (std::size_t i = 0; i < n; ++i) {
+    e.force.Add(i, force_[i]);
+    e.torque.Add(i, torque_[i]);
+    external = std::max({external, force_[i].norm(), torque_[i].norm() / meanRadius_});
+    const Eigen::Vector3d f = e.force.Get(i), t = e.torque.Get(i);
+    for (int c = 0; c < 3; ++c) {
+      residual[6 * i + c] = f[c];
+      residual[6 * i + 3 + c] = t[c];
+    }
+  }
+  const BondArrays& b = domain_.Bonds();
+  double sum = 0.;
+  std::size_t live = 0;
+  for (std::size_t i = 0; i < b.Size(); ++i)
+    if (IsLiveBeam(b, i)) sum += b.force1.Get(i).norm(), ++live;
+  forceScale_ = std::max(live ? sum / double(live) : 0., external);
+}
+
+// max |net force| / F_typ and max |net torque| / (F_typ r) over the free DOFs. A net force
+// below the round-off floor of the bond forces (F_noise, see Solve) counts as zero.
+double StaticSolver::ResidualNorm(const std::vector<double>& residual) const {
+  if (!(forceScale_ > 0.)) return 0.; // nothing loaded: the placement is the equilibrium
+  double worst = 0.;
+  for (std::size_t k = 0; k < residual.size(); ++k) {
+    if (dof_[k] < 0) continue;
+    const double lever = (k % 6) >= 3 ? meanRadius_ : 1.;
+    const double excess = std::max(0., std::abs(residual[k]) - noiseForce_ * lever);
+    worst = std::max(worst, excess / (forceScale_ * lever));
+  }
+  return worst;
+}
+
+// Round-off floor of a net force: a few hundred ulps of the largest coordinate times the mean
+// axial stiffness E S / L0 (a bond force is a stiffness times a difference of coordinates).
+void StaticSolver::EstimateNoiseForce() {
+  const ElementArrays& e = domain_.Elements();
+  const BondArrays& b = domain_.Bonds();
+  double extent = 0., stiffness = 0.;
+  std::size_t live = 0;
+  for (std::size_t i = 0; i < e.Size(); ++i) extent = std::max(extent, e.position.Get(i).norm());
+  for (std::size_t i = 0; i < b.Size(); ++i)
+    if (IsLiveBeam(b, i)) stiffness += b.axial[i], ++live;
+  noiseForce_ = live ? 256. * std::numeric_limits<double>::epsilon() * extent * stiffness /
+                           double(live)
+                     : 0.;
+}
+
+// x <- x + fraction * step (step in the scaled DOFs: rotations times the mean radius).
+void StaticSolver::Advance(const Eigen::VectorXd& step, double fraction) {
+  ElementArrays& e = domain_.Elements();
+  for (std::size_t i = 0; i < e.Size(); ++i) {
+    Eigen::Vector3d u = Eigen::Vector3d::Zero(), theta = Eigen::Vector3d::Zero();
+    bool moves = false, turns = false;
+    for (int c = 0; c < 3; ++c) {
+      if (const long d = dof_[6 * i + c]; d >= 0) u[c] = fraction * step[d], moves = true;
+      if (const long d = dof_[6 * i + 3 + c]; d >= 0)
+        theta[c] = fraction * step[d] / meanRadius_, turns = true;
+    }
+    if (moves) e.position.Add(i, u);
+    if (turns) // exact rotation update: q <- exp(theta) q
+      e.orientation.Set(i, (RotationMath::FromRotationVector(theta) * e.orientation.Get(i))
+                               .normalized());
+  }
+}
+
+StaticSolver::Result StaticSolver::Solve(const Options& options) {
+  ApplyPrescribed();
+  NumberFreeDofs();
+  EstimateNoiseForce();
+  Result result;
+  std::vector<double> residual;
+  EvaluateResidual(residual);
+  result.residual = ResidualNorm(residual);
+  const ElementArrays& e = domain_.Elements();
+  const BondArrays& b = domain_.Bonds();
+  const double hTranslation = options.translationStep * meanRadius_;
+  std::vector<Eigen::Triplet<double>> triplets;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
+  while (result.residual > options.tolerance && result.iterations < options.maxIterations &&
+         freeCount_ > 0) {
+    // Tangent, in the scaled DOFs (rotation DOFs are r theta).
+    triplets.clear();
+    for (std::size_t i = 0; i < b.Size(); ++i) {
+      if (!IsLiveBeam(b, i)) continue;
+      const std::uint32_t i1 = b.first[i], i2 = b.second[i];
+      std::array<long, 12> index;
+      bool any = false;
+      for (int j = 0; j < 12; ++j) {
+        index[j] = dof_[6 * (j < 6 ? i1 : i2) + j % 6];
+        any = any || index[j] >= 0;
+      }
+      if (!any) continue;
+      const Matrix12 k = BeamTangent(e.position.Get(i1), e.orientation.Get(i1),
+                                     e.position.Get(i2), e.orientation.Get(i2),
+                                     BondUpdate::RestOf(b, i), BondUpdate::StiffnessOf(b, i),
+                                     hTranslation, options.rotationStep);
+      for (int r = 0; r < 12; ++r) {
+        if (index[r] < 0) continue;
+        const double sr = (r % 6) >= 3 ? 1. / meanRadius_ : 1.;
+        for (int c = 0; c < 12; ++c) {
+          if (index[c] < 0) continue;
+          const double sc = (c % 6) >= 3 ? 1. / meanRadius_ : 1.;
+          // Symmetrised: (K + K^T)/2.
+          triplets.emplace_back(index[r], index[c], 0.5 * (k(r, c) + k(c, r)) * sr * sc);
+        }
+      }
+    }
+    Eigen::SparseMatrix<double> stiffness(freeCount_, freeCount_);
+    stiffness.setFromTriplets(triplets.begin(), triplets.end());
+    solver.compute(stiffness);
+    if (solver.info() != Eigen::Success)
+      throw Util::Error("StaticSolver: the stiffness matrix is singular", {},
+                        "the supports must hold every bonded cluster against rigid motion "
+                        "(clamp a face: positions and orientations)");
+    Eigen::VectorXd rhs(freeCount_);
+    for (std::size_t k = 0; k < residual.size(); ++k)
+      if (dof_[k] >= 0) rhs[dof_[k]] = residual[k] * ((k % 6) >= 3 ? 1. / meanRadius_ : 1.);
+    const Eigen::VectorXd step = solver.solve(rhs);
+    if (!step.allFinite())
+      throw Util::Error("StaticSolver: the Newton step is not finite", {},
+                        "the supports must hold every bonded cluster against rigid motion");
+    // Backtracking: halve the step while the residual grows.
+    const double previous = result.residual;
+    double fraction = 1.;
+    Advance(step, fraction);
+    EvaluateResidual(residual);
+    result.residual = ResidualNorm(residual);
+    for (int halving = 0; halving < 6 && result.residual > previous; ++halving) {
+      Advance(step, -0.5 * fraction);
+      fraction *= 0.5;
+      EvaluateResidual(residual);
+      result.residual = ResidualNorm(residual);
+    }
+    ++result.iterations;
+  }
+  result.converged = result.residual <= options.tolerance;
+  return result;
+}
+
+Eigen::Vector3d StaticSolver::BondForceOn(const std::vector<std::uint32_t>& elements) const {
+  const ElementArrays& e = domain_.Elements();
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (std::uint32_t i : elements) sum += e.force.Get(i) - force_[i];
+  return sum;
+}
+
+Eigen::Vector3d StaticSolver::BondMomentOn(const std::vector<std::uint32_t>& elements,
+                                           const Eigen::Vector3d& o) const {
+  const ElementArrays& e = domain_.Elements();
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (std::uint32_t i : elements)
+    sum += (e.torque.Get(i) - torque_[i]) + (e.position.Get(i) - o).cross(e.force.Get(i) - force_[i]);
+  return sum;
+}
+
+} // namespace DEM

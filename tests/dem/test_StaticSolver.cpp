@@ -1,0 +1,193 @@
+// DEM::StaticSolver and DEM::StaticFailure against independent references:
+//  * the finite-difference beam tangent at rest against the closed-form 12x12 Euler-Bernoulli
+//    stiffness matrix;
+//  * a one-beam cantilever and a 10-beam chain against beam theory: tension F L/(E S), tip
+//    deflection F L^3/(3 E I) and rotation F L^2/(2 E I), torsion T L/(G Io) (the cubic beam
+//    element is exact at the nodes for end loads, so the chain must match too);
+//  * a disordered bonded lattice: the support reaction equals the load, and the strain energy
+//    equals half the work of the load (Clapeyron), both being consequences of equilibrium and
+//    linearity that the solver does not impose;
+//  * the displacement-controlled rupture of one beam: the peak force equals sigma_f S, at the
+//    imposed elongation sigma_f L / E.
+#include "GranOO/DEM/BondUpdate.hpp"
+#include "GranOO/DEM/DiscreteDomain.hpp"
+#include "GranOO/DEM/StaticFailure.hpp"
+#include "GranOO/DEM/StaticSolver.hpp"
+#include "GranOO/Util/Error.hpp"
+
+#include "CubicSample.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+namespace {
+
+using DEM::DiscreteDomain;
+using DEM::StaticSolver;
+using Eigen::Quaterniond;
+using Eigen::Vector3d;
+
+constexpr double E = 2e9, Nu = 0.25, Radius = 1e-3, Ratio = 0.6;
+const double BeamR = Ratio * Radius;
+const double S = M_PI * BeamR * BeamR, I = M_PI * std::pow(BeamR, 4) / 4., Io = 2. * I;
+const double G = E / (2. * (1. + Nu));
+
+// n + 1 spheres along X, 2 r apart, tied by n beams; element 0 clamped.
+DiscreteDomain Chain(int n, double failureStress = 0.) {
+  DiscreteDomain d;
+  for (int i = 0; i <= n; ++i) d.AddSphere(Vector3d(2. * Radius * i, 0., 0.), Radius, 1000.);
+  for (int i = 0; i < n; ++i) d.MakeBeam(d.AddBond(i, i + 1), E, Nu, Ratio, failureStress);
+  return d;
+}
+
+void Clamp(StaticSolver& s, const DiscreteDomain& d, std::uint32_t i) {
+  s.Prescribe(i, d.Elements().initialPosition.Get(i), d.Elements().initialOrientation.Get(i));
+}
+
+TEST(StaticSolver, BeamTangentAtRestIsTheEulerBernoulliStiffnessMatrix) {
+  DiscreteDomain d = Chain(1);
+  const double L = 2. * Radius;
+  const DEM::BondArrays& b = d.Bonds();
+  const StaticSolver::Matrix12 k = StaticSolver::BeamTangent(
+      Vector3d::Zero(), Quaterniond::Identity(), Vector3d(L, 0., 0.), Quaterniond::Identity(),
+      DEM::BondUpdate::RestOf(b, 0), DEM::BondUpdate::StiffnessOf(b, 0), 1e-9, 1e-6);
+  // Closed form, DOFs (u1, theta1, u2, theta2), x along the beam.
+  StaticSolver::Matrix12 ref = StaticSolver::Matrix12::Zero();
+  auto sym = [&](int i, int j, double v) { ref(i, j) = ref(j, i) = v; };
+  const double a = E * S / L, t = G * Io / L;
+  const double k12 = 12. * E * I / std::pow(L, 3), k6 = 6. * E * I / (L * L);
+  const double k4 = 4. * E * I / L, k2 = 2. * E * I / L;
+  sym(0, 0, a), sym(6, 6, a), sym(0, 6, -a);
+  sym(3, 3, t), sym(9, 9, t), sym(3, 9, -t);
+  // bending in (x, y): v = 1, 7; theta_z = 5, 11
+  sym(1, 1, k12), sym(7, 7, k12), sym(1, 7, -k12);
+  sym(1, 5, k6), sym(1, 11, k6), sym(5, 7, -k6), sym(7, 11, -k6);
+  sym(5, 5, k4), sym(11, 11, k4), sym(5, 11, k2);
+  // bending in (x, z): w = 2, 8; theta_y = 4, 10 (opposite couplings)
+  sym(2, 2, k12), sym(8, 8, k12), sym(2, 8, -k12);
+  sym(2, 4, -k6), sym(2, 10, -k6), sym(4, 8, k6), sym(8, 10, k6);
+  sym(4, 4, k4), sym(10, 10, k4), sym(4, 10, k2);
+  const double scale = ref.cwiseAbs().maxCoeff();
+  for (int i = 0; i < 12; ++i)
+    for (int j = 0; j < 12; ++j) {
+      // Rotational entries compared at the scale of a rotation DOF times the length L.
+      const double w = ((i % 6) >= 3 ? 1. / L : 1.) * ((j % 6) >= 3 ? 1. / L : 1.);
+      EXPECT_NEAR(k(i, j) * w, ref(i, j) * w, 1e-6 * scale) << "entry " << i << "," << j;
+    }
+}
+
+struct TipCase {
+  const char* name;
+  Vector3d force, torque;
+};
+
+// Tip response of a clamped chain of n beams (length L = 2 r n) against beam theory.
+void CheckCantilever(int n) {
+  const double L = 2. * Radius * n;
+  // Strains and rotations ~1e-5: the geometric non-linearity is below 1e-9.
+  const double F = 1e-5 * E * S;
+  const double Fb = 1e-5 * 3. * E * I / (L * L); // tip deflection 1e-5 L
+  const double T = 1e-5 * G * Io / L;
+  const TipCase cases[] = {{"tension", {F, 0., 0.}, Vector3d::Zero()},
+                           {"bending y", {0., Fb, 0.}, Vector3d::Zero()},
+                           {"bending z", {0., 0., Fb}, Vector3d::Zero()},
+                           {"torsion", Vector3d::Zero(), {T, 0., 0.}}};
+  for (const TipCase& c : cases) {
+    SCOPED_TRACE(std::string(c.name) + ", " + std::to_string(n) + " beam(s)");
+    DiscreteDomain d = Chain(n);
+    StaticSolver s(d);
+    Clamp(s, d, 0);
+    s.SetForce(n, c.force);
+    s.SetTorque(n, c.torque);
+    const StaticSolver::Result r = s.Solve({});
+    ASSERT_TRUE(r.converged) << r.residual;
+    const Vector3d u = d.Elements().position.Get(n) - d.Elements().initialPosition.Get(n);
+    const Quaterniond q = d.Elements().orientation.Get(n);
+    const Eigen::AngleAxisd turn(q);
+    const Vector3d theta = turn.angle() * turn.axis();
+    const double bendDeflection = Fb * std::pow(L, 3) / (3. * E * I);
+    const double bendRotation = Fb * L * L / (2. * E * I);
+    if (c.force.x() != 0.) {
+      EXPECT_NEAR(u.x(), F * L / (E * S), 1e-6 * F * L / (E * S));
+    } else if (c.force.y() != 0.) {
+      EXPECT_NEAR(u.y(), bendDeflection, 1e-5 * bendDeflection);
+      EXPECT_NEAR(theta.z(), bendRotation, 1e-5 * bendRotation); // y' = +theta_z
+    } else if (c.force.z() != 0.) {
+      EXPECT_NEAR(u.z(), bendDeflection, 1e-5 * bendDeflection);
+      EXPECT_NEAR(theta.y(), -bendRotation, 1e-5 * bendRotation); // z' = -theta_y
+    } else {
+      const double phi = T * L / (G * Io);
+      EXPECT_NEAR(theta.x(), phi, 1e-6 * phi);
+      EXPECT_NEAR(u.norm(), 0., 1e-9 * phi * L);
+    }
+    // Reaction = load: the clamp carries minus the applied force.
+    const Vector3d reaction = -s.BondForceOn({0});
+    EXPECT_NEAR((reaction + c.force).norm(), 0., 1e-8 * F);
+  }
+}
+
+TEST(StaticSolver, OneBeamCantileverMatchesBeamTheory) { CheckCantilever(1); }
+TEST(StaticSolver, TenBeamChainMatchesBeamTheory) { CheckCantilever(10); }
+
+TEST(StaticSolver, BondedLatticeReactionEqualsLoadAndEnergyIsHalfTheWork) {
+  DiscreteDomain d = DisorderedCubicSample(6, 7);
+  for (std::uint32_t b = 0; b < d.BondCount(); ++b) d.MakeBeam(b, E, Nu, Ratio, 0.);
+  const int n = 6;
+  std::vector<std::uint32_t> minFace, maxFace;
+  for (std::uint32_t i = 0; i < d.ElementCount(); ++i) {
+    const int layer = static_cast<int>(i) / (n * n);
+    if (layer == 0) minFace.push_back(i);
+    if (layer == n - 1) maxFace.push_back(i);
+  }
+  StaticSolver s(d);
+  for (std::uint32_t i : minFace) Clamp(s, d, i);
+  const Vector3d total(1e-5 * E * S, 3e-6 * E * S, -2e-6 * E * S);
+  for (std::uint32_t i : maxFace) s.SetForce(i, total / double(maxFace.size()));
+  const StaticSolver::Result r = s.Solve({});
+  ASSERT_TRUE(r.converged) << r.residual;
+  EXPECT_LE(r.iterations, 6);
+  EXPECT_NEAR((s.BondForceOn(minFace) - total).norm(), 0., 1e-7 * total.norm());
+  // Work of the load (equal forces: total . mean displacement of the face) and strain energy.
+  Vector3d meanDisplacement = Vector3d::Zero();
+  for (std::uint32_t i : maxFace)
+    meanDisplacement += d.Elements().position.Get(i) - d.Elements().initialPosition.Get(i);
+  meanDisplacement /= double(maxFace.size());
+  const double work = total.dot(meanDisplacement);
+  d.Elements().force.Fill(0.);
+  d.Elements().torque.Fill(0.);
+  DEM::BondUpdate::Apply(d, {true, false});
+  EXPECT_NEAR(d.energy.Strain(), 0.5 * work, 1e-4 * work); // Clapeyron, SPEC §6.3
+}
+
+TEST(StaticSolver, AnUnsupportedLoadedClusterIsAnError) {
+  DiscreteDomain d = Chain(2);
+  StaticSolver s(d);
+  s.SetForce(2, Vector3d(1., 0., 0.));
+  EXPECT_THROW(s.Solve({}), Util::Error);
+}
+
+TEST(StaticFailure, OneBeamBreaksAtSigmaFTimesItsSection) {
+  const double sigmaF = 1e7;
+  DiscreteDomain d = Chain(1, sigmaF);
+  const double L = 2. * Radius;
+  StaticSolver s(d);
+  Clamp(s, d, 0);
+  const double unit = 0.1 * sigmaF * L / E; // the breaking elongation is 10 units
+  auto prescribe = [&](double factor) {
+    s.Prescribe(1, Vector3d(L + factor * unit, 0., 0.), Quaterniond::Identity());
+  };
+  auto measure = [&]() { return -s.BondForceOn({1}).x(); };
+  DEM::StaticFailure::Options options;
+  options.maxIncrement = 3.;
+  const DEM::StaticFailure::Result r = DEM::StaticFailure::Run(s, d, prescribe, measure, options);
+  ASSERT_TRUE(r.failed);
+  const double peak = r.curve[r.peak].measure;
+  EXPECT_NEAR(peak, sigmaF * S, 2. * options.overshoot * sigmaF * S); // eq 3.21-3.23: N/S
+  EXPECT_NEAR(r.curve[r.peak].factor, 10., 2. * options.overshoot * 10.);
+  EXPECT_EQ(r.curve.back().broken, 1u);
+  EXPECT_NEAR(r.curve.back().measure, 0., 1e-12 * peak);
+}
+
+} // namespace
