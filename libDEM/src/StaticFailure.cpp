@@ -2,6 +2,8 @@
 
 #include "GranOO/Util/Error.hpp"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -39,6 +41,21 @@ void SolveOrThrow(StaticSolver& solver, const StaticSolver::Options& options, do
                       {}, "raise MaxIterations or Tolerance of SolveStatic");
 }
 
+// Predictor for a new load factor: the response before a break being linear, the displacement
+// and rotation of every element scale with the factor (x = x0 + s (x - x0), q = exp(s log(q
+// q0^-1)) q0), which leaves Newton only the non-linear and post-break corrections.
+void ScaleDisplacements(DiscreteDomain& domain, double s) {
+  ElementArrays& e = domain.Elements();
+  for (std::size_t i = 0; i < e.Size(); ++i) {
+    const Eigen::Vector3d x0 = e.initialPosition.Get(i);
+    e.position.Set(i, x0 + s * (e.position.Get(i) - x0));
+    const Eigen::Quaterniond q0 = e.initialOrientation.Get(i);
+    const Eigen::AngleAxisd turn(e.orientation.Get(i) * q0.conjugate());
+    e.orientation.Set(i, (Eigen::Quaterniond(Eigen::AngleAxisd(s * turn.angle(), turn.axis())) * q0)
+                             .normalized());
+  }
+}
+
 } // namespace
 
 StaticFailure::Result StaticFailure::Run(StaticSolver& solver, DiscreteDomain& domain,
@@ -46,7 +63,7 @@ StaticFailure::Result StaticFailure::Run(StaticSolver& solver, DiscreteDomain& d
                                          const std::function<double()>& measure,
                                          const Options& options) {
   Result result;
-  double factor = options.maxIncrement;
+  double factor = options.initialFactor;
   double peak = 0.;
   int steps = 0;
   auto record = [&]() {
@@ -75,9 +92,11 @@ StaticFailure::Result StaticFailure::Run(StaticSolver& solver, DiscreteDomain& d
     const double ratio = LargestStressRatio(domain.Bonds());
     if (!(ratio > 0.)) break; // nothing left to load
     // Linear prediction of the next break (SPEC eqs 3.21-3.23 scale with the load).
-    const double next = factor / ratio * (1. + options.overshoot);
-    factor = std::min(factor + options.maxIncrement,
-                      std::max(next, factor * (1. + options.overshoot)));
+    const double next = std::min(factor + options.maxIncrement,
+                                 std::max(factor / ratio * (1. + options.overshoot),
+                                          factor * (1. + options.overshoot)));
+    ScaleDisplacements(domain, next / factor);
+    factor = next;
   }
   return result;
 }

@@ -6,6 +6,7 @@
 #include "GranOO/Util/Error.hpp"
 
 #include <Eigen/Sparse>
+#include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
 
 #include <algorithm>
@@ -76,7 +77,8 @@ std::uint32_t Root(std::vector<std::uint32_t>& parent, std::uint32_t i) {
 
 } // namespace
 
-StaticSolver::StaticSolver(DiscreteDomain& domain) : domain_(domain) {
+StaticSolver::StaticSolver(DiscreteDomain& domain)
+    : domain_(domain), linear_(std::make_unique<Linear>()) {
   const ElementArrays& e = domain_.Elements();
   const std::size_t n = e.Size();
   for (std::size_t i = 0; i < domain_.BondCount(); ++i)
@@ -137,7 +139,9 @@ void StaticSolver::NumberFreeDofs() {
   std::iota(parent.begin(), parent.end(), 0u);
   for (std::size_t i = 0; i < b.Size(); ++i)
     if (IsLiveBeam(b, i)) parent[Root(parent, b.first[i])] = Root(parent, b.second[i]);
-  std::vector<std::uint8_t> anchored(n, 0), loaded(n, 0);
+  std::vector<std::uint8_t> anchored(n, 0), loaded(n, 0), bonded(n, 0);
+  for (std::size_t i = 0; i < b.Size(); ++i)
+    if (IsLiveBeam(b, i)) bonded[b.first[i]] = bonded[b.second[i]] = 1;
   for (std::uint32_t i = 0; i < n; ++i) {
     const std::uint32_t r = Root(parent, i);
     anchored[r] = anchored[r] || fixedPosition_[i];
@@ -155,6 +159,7 @@ void StaticSolver::NumberFreeDofs() {
                               "<BoundaryCondition> (e.g. a clamped face)");
       continue;
     }
+    if (!bonded[i]) continue; // a prescribed element whose beams all broke: nothing holds it
     for (int c = 0; c < 3; ++c) {
       if (!fixedPosition_[i]) dof_[6 * i + c] = freeCount_++;
       if (!fixedOrientation_[i]) dof_[6 * i + 3 + c] = freeCount_++;
@@ -237,6 +242,121 @@ void StaticSolver::Advance(const Eigen::VectorXd& step, double fraction) {
   }
 }
 
+// The linear algebra of the Newton steps: the assembled tangent over the free DOFs and its
+// solvers. The incomplete Cholesky factor preconditions CG; it is kept from solve to solve
+// while the DOF numbering stays the same (a few broken beams barely change the matrix).
+struct StaticSolver::Linear {
+  using Matrix = Eigen::SparseMatrix<double>;
+  Matrix stiffness;
+  Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::AMDOrdering<int>> preconditioner;
+  std::vector<long> preconditionedDofs; // the numbering the preconditioner was built for
+  bool preconditionerValid = false;
+
+  void Precondition(const std::vector<long>& dofs) {
+    preconditioner.compute(stiffness);
+    preconditionerValid = preconditioner.info() == Eigen::Success;
+    preconditionedDofs = dofs;
+  }
+
+  // Preconditioned conjugate gradients, from x = 0, to ||r|| <= eta ||b||. False when it did
+  // not converge in maxIterations or met a non-positive curvature.
+  bool ConjugateGradient(const Eigen::VectorXd& b, double eta, int maxIterations,
+                         Eigen::VectorXd& x) const {
+    x.setZero(b.size());
+    Eigen::VectorXd r = b, z = preconditioner.solve(r), p = z, q(b.size());
+    double rz = r.dot(z);
+    const double target = eta * b.norm();
+    for (int k = 0; k < maxIterations; ++k) {
+      if (r.norm() <= target) return true;
+      q.noalias() = stiffness * p;
+      const double curvature = p.dot(q);
+      if (!(curvature > 0.)) return false;
+      const double alpha = rz / curvature;
+      x += alpha * p;
+      r -= alpha * q;
+      z = preconditioner.solve(r);
+      const double rzNext = r.dot(z);
+      p = z + (rzNext / rz) * p;
+      rz = rzNext;
+    }
+    return r.norm() <= target;
+  }
+
+  Eigen::VectorXd Direct(const Eigen::VectorXd& b) const {
+    Eigen::SimplicialLDLT<Matrix> ldlt(stiffness);
+    if (ldlt.info() != Eigen::Success)
+      throw Util::Error("StaticSolver: the stiffness matrix is singular", {},
+                        "the supports must hold every bonded cluster against rigid motion "
+                        "(clamp a face: positions and orientations)");
+    return ldlt.solve(b);
+  }
+};
+
+StaticSolver::~StaticSolver() = default;
+
+// The tangent of every intact beam touching a free DOF, in the scaled DOFs (rotation DOFs are
+// r theta), symmetrised, into linear_->stiffness.
+void StaticSolver::AssembleTangent(const Options& options) {
+  const ElementArrays& e = domain_.Elements();
+  const BondArrays& b = domain_.Bonds();
+  const double hTranslation = options.translationStep * meanRadius_;
+  std::vector<Eigen::Triplet<double>> triplets;
+  triplets.reserve(144 * b.Size());
+  for (std::size_t i = 0; i < b.Size(); ++i) {
+    if (!IsLiveBeam(b, i)) continue;
+    const std::uint32_t i1 = b.first[i], i2 = b.second[i];
+    std::array<long, 12> index;
+    bool any = false;
+    for (int j = 0; j < 12; ++j) {
+      index[j] = dof_[6 * (j < 6 ? i1 : i2) + j % 6];
+      any = any || index[j] >= 0;
+    }
+    if (!any) continue;
+    const Matrix12 k = BeamTangent(e.position.Get(i1), e.orientation.Get(i1), e.position.Get(i2),
+                                   e.orientation.Get(i2), BondUpdate::RestOf(b, i),
+                                   BondUpdate::StiffnessOf(b, i), hTranslation,
+                                   options.rotationStep);
+    for (int r = 0; r < 12; ++r) {
+      if (index[r] < 0) continue;
+      const double sr = (r % 6) >= 3 ? 1. / meanRadius_ : 1.;
+      for (int c = 0; c < 12; ++c) {
+        if (index[c] < 0) continue;
+        const double sc = (c % 6) >= 3 ? 1. / meanRadius_ : 1.;
+        triplets.emplace_back(index[r], index[c], 0.5 * (k(r, c) + k(c, r)) * sr * sc);
+      }
+    }
+  }
+  // A diagonal shift of 1e-10 of the mean diagonal keeps a residual mechanism (a fragment
+  // hanging from one element whose orientation is free) solvable; the residual being exact, it
+  // changes the convergence rate only.
+  double trace = 0.;
+  for (const Eigen::Triplet<double>& t : triplets)
+    if (t.row() == t.col()) trace += t.value();
+  const double shift = 1e-10 * trace / double(std::max(1L, freeCount_));
+  for (long d = 0; d < freeCount_; ++d) triplets.emplace_back(d, d, shift);
+  linear_->stiffness.resize(freeCount_, freeCount_);
+  linear_->stiffness.setFromTriplets(triplets.begin(), triplets.end());
+}
+
+// Solves K step = rhs to a relative accuracy eta: preconditioned CG (the preconditioner
+// rebuilt when stale or when CG fails with it), or the direct LDLT.
+Eigen::VectorXd StaticSolver::SolveLinear(const Eigen::VectorXd& rhs, double eta,
+                                          const Options& options) {
+  Linear& l = *linear_;
+  if (options.linearSolver == LinearSolver::Direct) return l.Direct(rhs);
+  Eigen::VectorXd step;
+  const bool fresh = !l.preconditionerValid || l.preconditionedDofs != dof_;
+  if (fresh) l.Precondition(dof_);
+  if (l.preconditionerValid && l.ConjugateGradient(rhs, eta, options.maxLinearIterations, step))
+    return step;
+  if (!fresh) { // a stale preconditioner: rebuild it once
+    l.Precondition(dof_);
+    if (l.preconditionerValid && l.ConjugateGradient(rhs, eta, options.maxLinearIterations, step))
+      return step;
+  }
+  return l.Direct(rhs); // CG cannot: the direct solver decides (or reports a singular matrix)
+}
+
 StaticSolver::Result StaticSolver::Solve(const Options& options) {
   ApplyPrescribed();
   NumberFreeDofs();
@@ -245,51 +365,18 @@ StaticSolver::Result StaticSolver::Solve(const Options& options) {
   std::vector<double> residual;
   EvaluateResidual(residual);
   result.residual = ResidualNorm(residual);
-  const ElementArrays& e = domain_.Elements();
-  const BondArrays& b = domain_.Bonds();
-  const double hTranslation = options.translationStep * meanRadius_;
-  std::vector<Eigen::Triplet<double>> triplets;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
+  bool tangentCurrent = false;
   while (result.residual > options.tolerance && result.iterations < options.maxIterations &&
          freeCount_ > 0) {
-    // Tangent, in the scaled DOFs (rotation DOFs are r theta).
-    triplets.clear();
-    for (std::size_t i = 0; i < b.Size(); ++i) {
-      if (!IsLiveBeam(b, i)) continue;
-      const std::uint32_t i1 = b.first[i], i2 = b.second[i];
-      std::array<long, 12> index;
-      bool any = false;
-      for (int j = 0; j < 12; ++j) {
-        index[j] = dof_[6 * (j < 6 ? i1 : i2) + j % 6];
-        any = any || index[j] >= 0;
-      }
-      if (!any) continue;
-      const Matrix12 k = BeamTangent(e.position.Get(i1), e.orientation.Get(i1),
-                                     e.position.Get(i2), e.orientation.Get(i2),
-                                     BondUpdate::RestOf(b, i), BondUpdate::StiffnessOf(b, i),
-                                     hTranslation, options.rotationStep);
-      for (int r = 0; r < 12; ++r) {
-        if (index[r] < 0) continue;
-        const double sr = (r % 6) >= 3 ? 1. / meanRadius_ : 1.;
-        for (int c = 0; c < 12; ++c) {
-          if (index[c] < 0) continue;
-          const double sc = (c % 6) >= 3 ? 1. / meanRadius_ : 1.;
-          // Symmetrised: (K + K^T)/2.
-          triplets.emplace_back(index[r], index[c], 0.5 * (k(r, c) + k(c, r)) * sr * sc);
-        }
-      }
-    }
-    Eigen::SparseMatrix<double> stiffness(freeCount_, freeCount_);
-    stiffness.setFromTriplets(triplets.begin(), triplets.end());
-    solver.compute(stiffness);
-    if (solver.info() != Eigen::Success)
-      throw Util::Error("StaticSolver: the stiffness matrix is singular", {},
-                        "the supports must hold every bonded cluster against rigid motion "
-                        "(clamp a face: positions and orientations)");
+    // Modified Newton: the tangent of the first iteration is kept while it reduces the
+    // residual tenfold per iteration (the tests are nearly linear).
+    if (!tangentCurrent) AssembleTangent(options);
     Eigen::VectorXd rhs(freeCount_);
     for (std::size_t k = 0; k < residual.size(); ++k)
       if (dof_[k] >= 0) rhs[dof_[k]] = residual[k] * ((k % 6) >= 3 ? 1. / meanRadius_ : 1.);
-    const Eigen::VectorXd step = solver.solve(rhs);
+    // Inexact Newton: solve only as accurately as the tolerance needs.
+    const double eta = std::clamp(1e-2 * options.tolerance / result.residual, 1e-12, 1e-2);
+    const Eigen::VectorXd step = SolveLinear(rhs, eta, options);
     if (!step.allFinite())
       throw Util::Error("StaticSolver: the Newton step is not finite", {},
                         "the supports must hold every bonded cluster against rigid motion");
@@ -305,6 +392,7 @@ StaticSolver::Result StaticSolver::Solve(const Options& options) {
       EvaluateResidual(residual);
       result.residual = ResidualNorm(residual);
     }
+    tangentCurrent = result.residual < 0.1 * previous;
     ++result.iterations;
   }
   result.converged = result.residual <= options.tolerance;

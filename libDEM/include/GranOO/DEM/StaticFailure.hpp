@@ -17,12 +17,14 @@ namespace DEM {
 // equilibrium re-solved at the same lambda, until none breaks. The response being linear
 // before damage, the next lambda is the one that brings the most stressed intact beam just past
 // its threshold (lambda / maxRatio, times 1 + overshoot), capped by maxIncrement, so the first
-// breaks, and the peak, are hit to within `overshoot`. The run stops once the measured load
+// breaks, and the peak, are hit to within `overshoot`; the displacements of the last
+// equilibrium, scaled to the new lambda, are the starting guess. The run stops once the measured load
 // (measure(), e.g. the reaction on a face) has dropped below (1 - drop) times its peak.
 class StaticFailure {
 public:
   struct Options {
-    double maxIncrement = 0.05; // largest lambda step
+    double initialFactor = 1e-3; // first lambda
+    double maxIncrement = 0.05;  // largest lambda step
     double overshoot = 1e-3;    // relative step past the predicted next break
     double drop = 0.5;          // stop when |measure| < (1 - drop) peak after the peak
     double maxFactor = 1e3;     // stop (not failed) beyond this lambda

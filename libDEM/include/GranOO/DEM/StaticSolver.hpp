@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace DEM {
@@ -20,7 +21,7 @@ namespace DEM {
 // finite differences of BeamLaw::Evaluate with respect to the two ends' DOFs, assembled into
 // an Eigen sparse matrix over the free DOFs (prescribed DOFs are eliminated) and symmetrised;
 // the rotational DOFs are scaled by the mean element radius so that the matrix is well
-// conditioned. The linear systems are solved by SimplicialLDLT (AMD ordering). The residual is
+// conditioned. The linear systems are solved by preconditioned CG (or SimplicialLDLT). The residual is
 // always the exact one, so the symmetrisation only affects the convergence rate, not the
 // solution. Elements of a cluster that holds no prescribed element and carries no force
 // (fragments after fracture, isolated elements) keep their placement.
@@ -29,7 +30,12 @@ namespace DEM {
 // contacts are not computed, as in the thesis's calibration tests (SPEC §5.4).
 class StaticSolver {
 public:
+  enum class LinearSolver { ConjugateGradient, Direct };
   struct Options {
+    // Newton steps by CG preconditioned with an incomplete Cholesky factor (to the accuracy
+    // the tolerance needs), or by the SimplicialLDLT factorisation.
+    LinearSolver linearSolver = LinearSolver::ConjugateGradient;
+    int maxLinearIterations = 3000;
     double tolerance = 1e-7; // on max |net force| / F_typ and max |net torque| / (F_typ r)
     int maxIterations = 40;
     double translationStep = 1e-6; // finite-difference step, fraction of the mean radius r
@@ -42,6 +48,9 @@ public:
   };
 
   explicit StaticSolver(DiscreteDomain& domain);
+  ~StaticSolver();
+  StaticSolver(const StaticSolver&) = delete;
+  StaticSolver& operator=(const StaticSolver&) = delete;
 
   // Imposed placement of element i: position only (orientation free), or both.
   void Prescribe(std::uint32_t i, const Eigen::Vector3d& position);
@@ -85,6 +94,9 @@ private:
   void NumberFreeDofs();
   void ApplyPrescribed();
   void Advance(const Eigen::VectorXd& step, double fraction);
+  void AssembleTangent(const Options& options);
+  Eigen::VectorXd SolveLinear(const Eigen::VectorXd& rhs, double eta, const Options& options);
+  struct Linear;
 
   DiscreteDomain& domain_;
   double meanRadius_ = 0.;
@@ -96,6 +108,7 @@ private:
   long freeCount_ = 0;
   double forceScale_ = 1.; // F_typ: mean bond force, or the largest external force
   double noiseForce_ = 0.; // F_noise: round-off floor of a net force
+  std::unique_ptr<Linear> linear_;
 };
 
 } // namespace DEM
