@@ -13,4 +13,5 @@ target_compile_definitions(granoo PRIVATE GRANOO_VERSION="${PROJECT_VERSION}")
 # symbol of their library: keep it linked even where the linker defaults to --as-needed.
 target_link_options(granoo PRIVATE "LINKER:--no-as-needed")
 add_subdirectory(cooker)
+add_subdirectory(calibrate)
 add_subdirectory(bench)

@@ -294,38 +294,48 @@ struct StaticSolver::Linear {
 
 StaticSolver::~StaticSolver() = default;
 
-// The tangent of every intact beam touching a free DOF, in the scaled DOFs (rotation DOFs are
-// r theta), symmetrised, into linear_->stiffness.
-void StaticSolver::AssembleTangent(const Options& options) {
+// Calls add(row, column, value) for the entries of beam i's tangent block among the free DOFs,
+// in the scaled DOFs (rotation DOFs are r theta), symmetrised; false if it touches none.
+template <class Add>
+bool StaticSolver::ForEachTangentEntry(std::size_t i, const Options& options,
+                                       const Add& add) const {
   const ElementArrays& e = domain_.Elements();
   const BondArrays& b = domain_.Bonds();
-  const double hTranslation = options.translationStep * meanRadius_;
-  std::vector<Eigen::Triplet<double>> triplets;
-  triplets.reserve(144 * b.Size());
-  for (std::size_t i = 0; i < b.Size(); ++i) {
-    if (!IsLiveBeam(b, i)) continue;
-    const std::uint32_t i1 = b.first[i], i2 = b.second[i];
-    std::array<long, 12> index;
-    bool any = false;
-    for (int j = 0; j < 12; ++j) {
-      index[j] = dof_[6 * (j < 6 ? i1 : i2) + j % 6];
-      any = any || index[j] >= 0;
-    }
-    if (!any) continue;
-    const Matrix12 k = BeamTangent(e.position.Get(i1), e.orientation.Get(i1), e.position.Get(i2),
-                                   e.orientation.Get(i2), BondUpdate::RestOf(b, i),
-                                   BondUpdate::StiffnessOf(b, i), hTranslation,
-                                   options.rotationStep);
-    for (int r = 0; r < 12; ++r) {
-      if (index[r] < 0) continue;
-      const double sr = (r % 6) >= 3 ? 1. / meanRadius_ : 1.;
-      for (int c = 0; c < 12; ++c) {
-        if (index[c] < 0) continue;
-        const double sc = (c % 6) >= 3 ? 1. / meanRadius_ : 1.;
-        triplets.emplace_back(index[r], index[c], 0.5 * (k(r, c) + k(c, r)) * sr * sc);
-      }
+  const std::uint32_t i1 = b.first[i], i2 = b.second[i];
+  std::array<long, 12> index;
+  bool any = false;
+  for (int j = 0; j < 12; ++j) {
+    index[j] = dof_[6 * (j < 6 ? i1 : i2) + j % 6];
+    any = any || index[j] >= 0;
+  }
+  if (!any) return false;
+  const Matrix12 k = BeamTangent(e.position.Get(i1), e.orientation.Get(i1), e.position.Get(i2),
+                                 e.orientation.Get(i2), BondUpdate::RestOf(b, i),
+                                 BondUpdate::StiffnessOf(b, i),
+                                 options.translationStep * meanRadius_, options.rotationStep);
+  for (int r = 0; r < 12; ++r) {
+    if (index[r] < 0) continue;
+    const double sr = (r % 6) >= 3 ? 1. / meanRadius_ : 1.;
+    for (int c = 0; c < 12; ++c) {
+      if (index[c] < 0) continue;
+      const double sc = (c % 6) >= 3 ? 1. / meanRadius_ : 1.;
+      add(index[r], index[c], 0.5 * (k(r, c) + k(c, r)) * sr * sc);
     }
   }
+  return true;
+}
+
+// The tangent of every intact beam touching a free DOF into linear_->stiffness.
+void StaticSolver::AssembleTangent(const Options& options) {
+  const BondArrays& b = domain_.Bonds();
+  std::vector<Eigen::Triplet<double>> triplets;
+  triplets.reserve(144 * b.Size());
+  inTangent_.assign(b.Size(), 0);
+  for (std::size_t i = 0; i < b.Size(); ++i)
+    if (IsLiveBeam(b, i))
+      inTangent_[i] = ForEachTangentEntry(i, options, [&](long r, long c, double v) {
+        triplets.emplace_back(r, c, v);
+      });
   // A diagonal shift of 1e-10 of the mean diagonal keeps a residual mechanism (a fragment
   // hanging from one element whose orientation is free) solvable; the residual being exact, it
   // changes the convergence rate only.
@@ -336,6 +346,22 @@ void StaticSolver::AssembleTangent(const Options& options) {
   for (long d = 0; d < freeCount_; ++d) triplets.emplace_back(d, d, shift);
   linear_->stiffness.resize(freeCount_, freeCount_);
   linear_->stiffness.setFromTriplets(triplets.begin(), triplets.end());
+  tangentDofs_ = dof_;
+}
+
+// Whether the tangent of the last solve can serve again: same DOF numbering; the beams broken
+// since are taken out of it (their blocks at the current placement subtracted), so the solves
+// of a rupture run assemble the matrix once.
+bool StaticSolver::UpdateTangentForBreaks(const Options& options) {
+  if (tangentDofs_ != dof_ || inTangent_.size() != domain_.BondCount()) return false;
+  const BondArrays& b = domain_.Bonds();
+  Linear::Matrix& k = linear_->stiffness;
+  for (std::size_t i = 0; i < b.Size(); ++i) {
+    if (!inTangent_[i] || !b.broken[i]) continue;
+    ForEachTangentEntry(i, options, [&](long r, long c, double v) { k.coeffRef(r, c) -= v; });
+    inTangent_[i] = 0;
+  }
+  return true;
 }
 
 // Solves K step = rhs to a relative accuracy eta: preconditioned CG (the preconditioner
@@ -365,7 +391,7 @@ StaticSolver::Result StaticSolver::Solve(const Options& options) {
   std::vector<double> residual;
   EvaluateResidual(residual);
   result.residual = ResidualNorm(residual);
-  bool tangentCurrent = false;
+  bool tangentCurrent = freeCount_ > 0 && UpdateTangentForBreaks(options);
   while (result.residual > options.tolerance && result.iterations < options.maxIterations &&
          freeCount_ > 0) {
     // Modified Newton: the tangent of the first iteration is kept while it reduces the

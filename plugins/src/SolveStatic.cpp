@@ -40,8 +40,9 @@ const std::vector<Util::AttributeSpec> attributeSpecs = {
      "Equilibrium (one solve) or Failure (displacement-controlled loading to rupture)"},
     {"Iteration", "int", "-1", "",
      "iteration at which the Load/BoundaryCondition functions are evaluated (-1 = TotIteration)"},
-    {"Tolerance", "double", "1e-7", "",
-     "Newton tolerance on max |net force| / typical bond force (torques over force x radius)"},
+    {"Tolerance", "double", "0", "",
+     "Newton tolerance on max |net force| / typical bond force (torques over force x radius); "
+     "0 = 1e-7 for Equilibrium, 1e-5 for Failure"},
     {"MaxIterations", "int", "40", "", "Newton iterations per solve (>= 1)"},
     {"MeasureId", "string", "", "",
      "Failure: Id of the <BoundaryCondition> whose reaction is measured (default: the last)"},
@@ -63,7 +64,9 @@ public:
             "unknown mode '" + mode + "'", "Mode is Equilibrium or Failure");
     failure_ = mode == "Failure";
     iteration_ = ReadInt(element, attributeSpecs, "Iteration");
-    options_.solver.tolerance = ReadDouble(element, attributeSpecs, "Tolerance");
+    const double tolerance = ReadDouble(element, attributeSpecs, "Tolerance");
+    if (tolerance != 0.) options_.solver.tolerance = tolerance;
+    else if (!failure_) options_.solver.tolerance = DEM::StaticSolver::Options{}.tolerance;
     options_.solver.maxIterations = ReadInt(element, attributeSpecs, "MaxIterations");
     measureId_ = ReadString(element, attributeSpecs, "MeasureId");
     const std::string measure = ReadString(element, attributeSpecs, "Measure");
@@ -75,7 +78,7 @@ public:
     options_.maxIncrement = ReadDouble(element, attributeSpecs, "MaxIncrement");
     options_.drop = ReadDouble(element, attributeSpecs, "Drop");
     options_.maxFactor = ReadDouble(element, attributeSpecs, "MaxFactor");
-    Require(options_.solver.tolerance > 0., element, "Tolerance", "must be positive",
+    Require(tolerance >= 0., element, "Tolerance", "must be positive (or 0: the default)",
             "the round-off floor is about 1e-8 on a compacted sample");
     Require(options_.solver.maxIterations >= 1, element, "MaxIterations", "must be >= 1",
             "an elastic test converges in 2-4 iterations");

@@ -29,8 +29,15 @@ public:
     double drop = 0.5;          // stop when |measure| < (1 - drop) peak after the peak
     double maxFactor = 1e3;     // stop (not failed) beyond this lambda
     int maxSteps = 5000;        // increments + re-solves, a safeguard
-    StaticSolver::Options solver;
+    // Looser than an elastic test's: the stress ratios are needed to ~1e-4, and each solve
+    // then costs about one Newton iteration.
+    StaticSolver::Options solver = LooseSolver();
   };
+  static StaticSolver::Options LooseSolver() {
+    StaticSolver::Options o;
+    o.tolerance = 1e-5;
+    return o;
+  }
   struct Point {
     double factor = 0.;      // lambda
     double measure = 0.;     // measure() at equilibrium

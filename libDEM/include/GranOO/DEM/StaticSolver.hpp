@@ -95,6 +95,9 @@ private:
   void ApplyPrescribed();
   void Advance(const Eigen::VectorXd& step, double fraction);
   void AssembleTangent(const Options& options);
+  bool UpdateTangentForBreaks(const Options& options);
+  template <class Add>
+  bool ForEachTangentEntry(std::size_t bond, const Options& options, const Add& add) const;
   Eigen::VectorXd SolveLinear(const Eigen::VectorXd& rhs, double eta, const Options& options);
   struct Linear;
 
@@ -109,6 +112,8 @@ private:
   double forceScale_ = 1.; // F_typ: mean bond force, or the largest external force
   double noiseForce_ = 0.; // F_noise: round-off floor of a net force
   std::unique_ptr<Linear> linear_;
+  std::vector<std::uint8_t> inTangent_; // per bond: its block is in the stored tangent
+  std::vector<long> tangentDofs_;       // the DOF numbering of the stored tangent
 };
 
 } // namespace DEM

@@ -1,0 +1,249 @@
+#include "Calibration.hpp"
+
+#include "GranOO/Util/Error.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <sstream>
+
+namespace Calibrate {
+
+namespace {
+
+double Seconds(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+// out[i] = run(i) for i < n on `threads` threads (dynamic schedule: runs differ in cost); the
+// first error is rethrown. Each run is independent, so the results do not depend on threads.
+template <class Result, class Function>
+std::vector<Result> ParallelMap(std::size_t n, int threads, std::vector<double>& seconds,
+                                const Function& run) {
+  std::vector<Result> out(n);
+  std::vector<std::exception_ptr> errors(n);
+  seconds.assign(n, 0.);
+  const long count = static_cast<long>(n);
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+  for (long i = 0; i < count; ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    try {
+      out[i] = run(static_cast<std::size_t>(i));
+    } catch (...) {
+      errors[i] = std::current_exception();
+    }
+    seconds[i] = Seconds(start);
+  }
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
+  return out;
+}
+
+std::string Text(double v) {
+  std::ostringstream s;
+  s.precision(6);
+  s << v;
+  return s.str();
+}
+
+// r at which nu(r) = target by Lagrange interpolation of r(nu) through the (up to) three
+// points nearest the target, kept inside the bracket [lo, hi] (linear interpolation there
+// otherwise).
+double InverseInterpolation(const std::vector<std::pair<double, double>>& points, double target,
+                            std::pair<double, double> lo, std::pair<double, double> hi) {
+  std::vector<std::pair<double, double>> near = points;
+  std::sort(near.begin(), near.end(), [&](const auto& a, const auto& b) {
+    return std::abs(a.second - target) < std::abs(b.second - target);
+  });
+  near.resize(std::min<std::size_t>(3, near.size()));
+  double r = 0.;
+  bool distinct = true;
+  for (std::size_t i = 0; i < near.size(); ++i) {
+    double term = near[i].first;
+    for (std::size_t j = 0; j < near.size(); ++j) {
+      if (j == i) continue;
+      const double gap = near[i].second - near[j].second;
+      distinct = distinct && gap != 0.;
+      term *= (target - near[j].second) / gap;
+    }
+    r += term;
+  }
+  const double a = std::min(lo.first, hi.first), b = std::max(lo.first, hi.first);
+  if (distinct && near.size() == 3 && r > a && r < b) return r;
+  return lo.first + (target - lo.second) * (hi.first - lo.first) / (hi.second - lo.second);
+}
+
+} // namespace
+
+Calibration::Calibration(const SampleTests& tests, Targets targets, Settings settings,
+                         std::function<void(const std::string&)> progress)
+    : tests_(tests), targets_(targets), settings_(settings), progress_(std::move(progress)) {}
+
+MicroParameters Calibration::Elastic(double radiusRatio, double youngModulus) const {
+  MicroParameters m;
+  m.youngModulus = youngModulus;
+  m.poissonRatio = settings_.microPoissonRatio;
+  m.radiusRatio = radiusRatio;
+  return m;
+}
+
+std::vector<ElasticResponse> Calibration::ElasticRuns(const std::string& step,
+                                                      const std::vector<MicroParameters>& micro) {
+  std::vector<double> seconds;
+  const std::vector<ElasticResponse> out = ParallelMap<ElasticResponse>(
+      micro.size(), settings_.threads, seconds,
+      [&](std::size_t i) {
+        // Load scale: E_M expected ~ E_mu r~^2 / 2 (axial beam stiffness E_mu pi r_mu^2 / L
+        // per bond), for a strain of about 1e-4 whatever the parameters.
+        const double expected = 0.5 * micro[i].youngModulus * micro[i].radiusRatio * micro[i].radiusRatio;
+        return tests_.Elastic(micro[i], expected);
+      });
+  for (std::size_t i = 0; i < micro.size(); ++i) {
+    Run run;
+    run.step = step;
+    run.micro = micro[i];
+    run.elastic = out[i];
+    run.seconds = seconds[i];
+    outcome_.runs.push_back(run);
+    progress_(step + ": E_mu = " + Text(micro[i].youngModulus) + " Pa, r~_mu = " +
+              Text(micro[i].radiusRatio) + " -> E_M = " + Text(out[i].youngModulus) +
+              " Pa, nu_M = " + Text(out[i].poissonRatio) + " (" + Text(seconds[i]) + " s)");
+  }
+  return out;
+}
+
+std::vector<StrengthResponse> Calibration::StrengthRuns(const std::vector<MicroParameters>& micro) {
+  std::vector<double> seconds;
+  const std::vector<StrengthResponse> out = ParallelMap<StrengthResponse>(
+      micro.size(), settings_.threads, seconds,
+      [&](std::size_t i) { return tests_.Strength(micro[i]); });
+  for (std::size_t i = 0; i < micro.size(); ++i) {
+    Run run;
+    run.step = "strength";
+    run.micro = micro[i];
+    run.strength = out[i];
+    run.seconds = seconds[i];
+    outcome_.runs.push_back(run);
+    progress_("strength: sigma_mu_f = " + Text(micro[i].failureStress) + " Pa -> sigma_Mf = " +
+              Text(out[i].failureStress) + " Pa (" + std::to_string(out[i].brokenAtPeak) +
+              " broken at the peak, " + std::to_string(out[i].solutions) + " solutions, " +
+              Text(seconds[i]) + " s)");
+  }
+  return out;
+}
+
+// Step 1: nu_M(r~_mu) = target. The sweep runs at E_mu = E_target; each refinement run at
+// the E_mu that gives about E_target by the log-linear interpolation of E_M / E_mu between
+// the nearest runs, so that it is loaded at the same strain (1e-4) as the final runs (nu_M
+// moves by about 1e-4 per 1e-4 of strain, a geometric non-linearity). Returns the run
+// closest to the target.
+Run Calibration::CalibrateRadiusRatio() {
+  const int count = settings_.quick ? 4 : 6;
+  const double tolerance = settings_.quick ? 5e-4 : 1e-4;
+  const double target = targets_.poissonRatio;
+  std::vector<MicroParameters> sweep;
+  for (int i = 0; i < count; ++i)
+    sweep.push_back(Elastic(settings_.radiusRatioMin + (settings_.radiusRatioMax -
+                                                        settings_.radiusRatioMin) *
+                                                           i / (count - 1),
+                            targets_.youngModulus));
+  const std::vector<ElasticResponse> swept = ElasticRuns("poisson", sweep);
+  std::vector<Run> done; // sorted by r~
+  for (int i = 0; i < count; ++i) {
+    Run r;
+    r.micro = sweep[i];
+    r.elastic = swept[i];
+    done.push_back(r);
+  }
+  auto error = [&](const Run& r) { return std::abs(r.elastic.poissonRatio - target); };
+  auto bracket = [&]() -> std::size_t { // index i with target between runs i and i + 1
+    for (std::size_t i = 0; i + 1 < done.size(); ++i)
+      if ((done[i].elastic.poissonRatio - target) * (done[i + 1].elastic.poissonRatio - target) <= 0.)
+        return i;
+    return done.size();
+  };
+  std::size_t i = bracket();
+  if (i == done.size()) {
+    double nuMin = done[0].elastic.poissonRatio, nuMax = nuMin;
+    for (const Run& r : done)
+      nuMin = std::min(nuMin, r.elastic.poissonRatio), nuMax = std::max(nuMax, r.elastic.poissonRatio);
+    throw Util::Error("the target Poisson's ratio " + Text(target) + " is outside the range [" +
+                          Text(nuMin) + ", " + Text(nuMax) + "] that r~_mu in [" +
+                          Text(settings_.radiusRatioMin) + ", " + Text(settings_.radiusRatioMax) +
+                          "] gives on this sample",
+                      {}, "a beam lattice gives nu_M between about 0 and 0.35 (SPEC §6.2); "
+                          "widen --radius-range");
+  }
+  Run best = error(done[i]) < error(done[i + 1]) ? done[i] : done[i + 1];
+  for (int iteration = 0; iteration < 8 && error(best) > tolerance; ++iteration) {
+    std::vector<std::pair<double, double>> points; // (r~, nu_M)
+    for (const Run& r : done) points.emplace_back(r.micro.radiusRatio, r.elastic.poissonRatio);
+    const Run& lo = done[i];
+    const Run& hi = done[i + 1];
+    const double r = InverseInterpolation(points, target, points[i], points[i + 1]);
+    const double w = (r - lo.micro.radiusRatio) / (hi.micro.radiusRatio - lo.micro.radiusRatio);
+    const double stiffness = std::exp(
+        (1. - w) * std::log(lo.elastic.youngModulus / lo.micro.youngModulus) +
+        w * std::log(hi.elastic.youngModulus / hi.micro.youngModulus)); // E_M / E_mu at r
+    Run run;
+    run.micro = Elastic(r, targets_.youngModulus / stiffness);
+    run.elastic = ElasticRuns("poisson", {run.micro})[0];
+    if (error(run) < error(best)) best = run;
+    done.insert(std::upper_bound(done.begin(), done.end(), run,
+                                 [](const Run& a, const Run& b) {
+                                   return a.micro.radiusRatio < b.micro.radiusRatio;
+                                 }),
+                run);
+    i = bracket();
+  }
+  return best;
+}
+
+Outcome Calibration::Execute() {
+  const auto start = std::chrono::steady_clock::now();
+  outcome_ = Outcome{};
+  // Step 1.
+  const Run poisson = CalibrateRadiusRatio();
+  const double radiusRatio = poisson.micro.radiusRatio;
+  // Step 2: E_M linear in E_mu; the trial is the best run of step 1.
+  double youngModulus =
+      targets_.youngModulus * poisson.micro.youngModulus / poisson.elastic.youngModulus;
+  std::vector<ElasticResponse> young =
+      ElasticRuns("young", {Elastic(radiusRatio, youngModulus), Elastic(radiusRatio, 0.5 * youngModulus)});
+  outcome_.linearityError = std::abs(2. * young[1].youngModulus / young[0].youngModulus - 1.);
+  if (std::abs(young[0].youngModulus / targets_.youngModulus - 1.) > 2e-4) {
+    youngModulus *= targets_.youngModulus / young[0].youngModulus; // secant correction
+    young[0] = ElasticRuns("young", {Elastic(radiusRatio, youngModulus)})[0];
+  }
+  outcome_.micro = Elastic(radiusRatio, youngModulus);
+  outcome_.elastic = young[0];
+  // Step 3: density (eq 3.14).
+  outcome_.volumeFraction = tests_.VolumeFraction();
+  outcome_.density = targets_.density / outcome_.volumeFraction;
+  progress_("density: f = " + Text(outcome_.volumeFraction) + " -> rho_mu = " +
+            Text(outcome_.density) + " kg/m^3");
+  // Step 4: sigma_Mf proportional to sigma_mu_f. Trial at the stress scaled like the moduli.
+  MicroParameters trial = outcome_.micro;
+  trial.failureStress = targets_.failureStress * youngModulus / targets_.youngModulus;
+  const StrengthResponse trialStrength = StrengthRuns({trial})[0];
+  MicroParameters chosen = outcome_.micro, lower = outcome_.micro;
+  chosen.failureStress = targets_.failureStress * trial.failureStress / trialStrength.failureStress;
+  lower.failureStress = 0.7 * chosen.failureStress;
+  std::vector<StrengthResponse> checks =
+      StrengthRuns(settings_.quick ? std::vector<MicroParameters>{chosen}
+                                   : std::vector<MicroParameters>{chosen, lower});
+  if (!settings_.quick)
+    outcome_.proportionalityError =
+        std::abs(checks[1].failureStress / (0.7 * checks[0].failureStress) - 1.);
+  if (std::abs(checks[0].failureStress / targets_.failureStress - 1.) > 2e-3) {
+    chosen.failureStress *= targets_.failureStress / checks[0].failureStress; // secant
+    checks[0] = StrengthRuns({chosen})[0];
+  }
+  outcome_.micro.failureStress = chosen.failureStress;
+  outcome_.strength = checks[0];
+  outcome_.seconds = Seconds(start);
+  return outcome_;
+}
+
+} // namespace Calibrate

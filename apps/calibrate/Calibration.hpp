@@ -1,0 +1,80 @@
+#pragma once
+
+#include "SampleTests.hpp"
+
+#include <cmath>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace Calibrate {
+
+// Target macroscopic properties (SPEC Table 1.3 for silica).
+struct Targets {
+  double youngModulus = 0., poissonRatio = 0., density = 0., failureStress = 0.;
+};
+
+struct Settings {
+  int threads = 1;
+  bool quick = false;
+  double microPoissonRatio = 0.3; // fixed, SPEC §6.2 (it barely matters: Table 3.1)
+  // Generic search bounds of the dimensionless radius (SPEC eq 3.5).
+  double radiusRatioMin = 0.3, radiusRatioMax = 1.0; // the thesis's parametric study
+};
+
+// One run of the calibration, for the report.
+struct Run {
+  std::string step; // "poisson", "young", "strength"
+  MicroParameters micro;
+  ElasticResponse elastic;   // elastic runs
+  StrengthResponse strength; // strength runs
+  double seconds = 0.;
+};
+
+struct Outcome {
+  MicroParameters micro;
+  double density = 0.;        // rho_mu = rho_M / f (eq 3.14)
+  double volumeFraction = 0.; // f
+  ElasticResponse elastic;    // E_M, nu_M with the final parameters
+  StrengthResponse strength;  // sigma_Mf with the final parameters
+  double linearityError = 0.;     // |E_M(E_mu/2) * 2 / E_M(E_mu) - 1|
+  double proportionalityError = NAN; // same for sigma_Mf(sigma_mu_f); NaN if not checked
+  std::vector<Run> runs;
+  double seconds = 0.;
+};
+
+// The thesis's three-step calibration (SPEC §6.2, §6.5, §6.7), with static tests:
+//  1. nu_M depends on r~_mu only (Table 3.2): a sweep of r~_mu over generic bounds, run in
+//     parallel, brackets the target; inverse interpolation through the nearest points then
+//     refines it (|nu_M - target| < 1e-4, 5e-4 with quick), each refinement run at the E_mu
+//     expected to give E_target, so at the final strain.
+//  2. E_M is linear in E_mu: E_mu = E_target E_mu,trial / E_M(trial), checked by a run at E_mu
+//     and one at E_mu / 2.
+//  3. rho_mu = rho_M / f (eq 3.14).
+//  4. sigma_Mf is proportional to sigma_mu_f for a fixed sample and elastic parameters (the
+//     stress field scales with the load, and so does every break): one trial, scaling, then a
+//     check at the result (and at 0.7 of it unless quick); one secant correction if the check
+//     misses by more than 0.2%.
+// The runs of a step that do not depend on each other run in parallel on `threads` threads
+// (each run single-threaded); results do not depend on the thread count.
+class Calibration {
+public:
+  Calibration(const SampleTests& tests, Targets targets, Settings settings,
+              std::function<void(const std::string&)> progress);
+  Outcome Execute();
+
+private:
+  std::vector<ElasticResponse> ElasticRuns(const std::string& step,
+                                           const std::vector<MicroParameters>& micro);
+  std::vector<StrengthResponse> StrengthRuns(const std::vector<MicroParameters>& micro);
+  Run CalibrateRadiusRatio();
+  MicroParameters Elastic(double radiusRatio, double youngModulus) const;
+
+  const SampleTests& tests_;
+  Targets targets_;
+  Settings settings_;
+  std::function<void(const std::string&)> progress_;
+  Outcome outcome_;
+};
+
+} // namespace Calibrate

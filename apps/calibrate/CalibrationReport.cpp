@@ -1,0 +1,175 @@
+#include "CalibrationReport.hpp"
+
+#include "PlotScript.hpp"
+
+#include "GranOO/Util/AtomicFile.hpp"
+#include "GranOO/Util/Error.hpp"
+#include "GranOO/Util/Json.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+namespace Calibrate {
+
+namespace {
+
+using Util::Json;
+
+std::string N(double v) { return Json::Number(v); }
+
+std::string Percent(double measured, double target) {
+  std::ostringstream s;
+  s.precision(3);
+  s << std::fixed << 100. * (measured / target - 1.) << " %";
+  return s.str();
+}
+
+std::string CalibrationJson(const ReportInput& in) {
+  const Outcome& o = *in.outcome;
+  std::ostringstream j;
+  j << "{\n"
+    << "  \"young_modulus\": " << N(o.micro.youngModulus) << ",\n"
+    << "  \"poisson_ratio\": " << N(o.micro.poissonRatio) << ",\n"
+    << "  \"radius_ratio\": " << N(o.micro.radiusRatio) << ",\n"
+    << "  \"density\": " << N(o.density) << ",\n"
+    << "  \"failure_stress\": " << N(o.micro.failureStress) << ",\n"
+    << "  \"measured\": {\"young_modulus\": " << N(o.elastic.youngModulus)
+    << ", \"poisson_ratio\": " << N(o.elastic.poissonRatio)
+    << ", \"failure_stress\": " << N(o.strength.failureStress)
+    << ", \"density\": " << N(o.density * o.volumeFraction) << "},\n"
+    << "  \"targets\": {\"young_modulus\": " << N(in.targets.youngModulus)
+    << ", \"poisson_ratio\": " << N(in.targets.poissonRatio)
+    << ", \"density\": " << N(in.targets.density)
+    << ", \"failure_stress\": " << N(in.targets.failureStress) << "},\n"
+    << "  \"volume_fraction\": " << N(o.volumeFraction) << ",\n"
+    << "  \"linearity_error\": " << N(o.linearityError) << ",\n"
+    << "  \"proportionality_error\": " << N(o.proportionalityError) << ",\n"
+    << "  \"sample\": " << Json::String(in.samplePath) << ",\n"
+    << "  \"elements\": " << in.tests->ElementCount() << ",\n"
+    << "  \"bonds\": " << in.tests->BondCount() << ",\n"
+    << "  \"runs\": " << o.runs.size() << ",\n"
+    << "  \"quick\": " << (in.settings.quick ? "true" : "false") << ",\n"
+    << "  \"threads\": " << in.settings.threads << ",\n"
+    << "  \"wall_time_s\": " << N(o.seconds) << "\n"
+    << "}\n";
+  return j.str();
+}
+
+std::string BeamsXml(const Outcome& o) {
+  std::ostringstream x;
+  x << "<!-- granoo-calibrate: paste into <PreProcessing> (SPEC §4.2, eq 3.14) -->\n"
+    << "<PlugIn Id=\"ConvertBondToBeam\" Bond3DSet=\"Global\" YoungModulus=\""
+    << N(o.micro.youngModulus) << "\" RadiusRatio=\"" << N(o.micro.radiusRatio)
+    << "\" PoissonRatio=\"" << N(o.micro.poissonRatio) << "\" FailureStress=\""
+    << N(o.micro.failureStress) << "\"/>\n"
+    << "<PlugIn Id=\"SetDensity\" Density=\"" << N(o.density) << "\"/>\n";
+  return x.str();
+}
+
+// The -D options of an input that names its parameters young, ratio, poisson, strength and
+// density (examples/tension/*.inp use the first ones).
+std::string Parameters(const Outcome& o) {
+  std::ostringstream p;
+  p << "-D young=" << N(o.micro.youngModulus) << " -D ratio=" << N(o.micro.radiusRatio)
+    << " -D poisson=" << N(o.micro.poissonRatio) << " -D strength=" << N(o.micro.failureStress)
+    << " -D density=" << N(o.density) << "\n";
+  return p.str();
+}
+
+std::string RunsCsv(const Outcome& o) {
+  std::ostringstream c;
+  c << "step,young_modulus_mu,poisson_ratio_mu,radius_ratio,failure_stress_mu,young_modulus_M,"
+       "poisson_ratio_M,failure_stress_M,peak_strain,broken_at_peak,seconds\n";
+  for (const Run& r : o.runs)
+    c << r.step << ',' << N(r.micro.youngModulus) << ',' << N(r.micro.poissonRatio) << ','
+      << N(r.micro.radiusRatio) << ',' << N(r.micro.failureStress) << ','
+      << N(r.step == "strength" ? NAN : r.elastic.youngModulus) << ','
+      << N(r.step == "strength" ? NAN : r.elastic.poissonRatio) << ','
+      << N(r.step == "strength" ? r.strength.failureStress : NAN) << ','
+      << N(r.step == "strength" ? r.strength.peakStrain : NAN) << ',' << r.strength.brokenAtPeak
+      << ',' << N(r.seconds) << '\n';
+  return c.str();
+}
+
+std::string ReportMarkdown(const ReportInput& in, bool plotted) {
+  const Outcome& o = *in.outcome;
+  std::ostringstream m;
+  m << "# Calibration report (granoo-calibrate)\n\n"
+    << "Sample: `" << in.samplePath << "`: " << in.tests->ElementCount() << " elements, "
+    << in.tests->BondCount() << " bonds, equivalent cylinder L0 = " << N(in.tests->Length())
+    << " m, R0 = " << N(in.tests->Radius()) << " m (eqs 3.8-3.9), volume fraction f = "
+    << N(o.volumeFraction) << ".\n"
+    << "Mode: " << (in.settings.quick ? "quick" : "full") << ", " << in.settings.threads
+    << " thread(s), " << o.runs.size() << " runs, " << N(o.seconds) << " s.\n\n"
+    << "Static tests (DEM::StaticSolver, docs/decisions.md \"Static solver\"): elastic tension "
+       "with xMin clamped and a total force on xMax (eqs 3.10-3.12); rupture tension with both "
+       "faces displaced (eqs 3.24-3.27).\n\n"
+    << "## Micro parameters\n\n"
+    << "| Parameter | Value |\n|---|---|\n"
+    << "| E_mu (YoungModulus) | " << N(o.micro.youngModulus) << " Pa |\n"
+    << "| nu_mu (PoissonRatio, fixed) | " << N(o.micro.poissonRatio) << " |\n"
+    << "| r~_mu (RadiusRatio) | " << N(o.micro.radiusRatio) << " |\n"
+    << "| rho_mu (Density) = rho / f | " << N(o.density) << " kg/m^3 |\n"
+    << "| sigma_mu_f (FailureStress) | " << N(o.micro.failureStress) << " Pa |\n\n"
+    << "## Macroscopic values measured with them\n\n"
+    << "| Property | Target | Measured | Difference |\n|---|---|---|---|\n"
+    << "| E_M | " << N(in.targets.youngModulus) << " Pa | " << N(o.elastic.youngModulus)
+    << " Pa | " << Percent(o.elastic.youngModulus, in.targets.youngModulus) << " |\n"
+    << "| nu_M | " << N(in.targets.poissonRatio) << " | " << N(o.elastic.poissonRatio) << " | "
+    << N(o.elastic.poissonRatio - in.targets.poissonRatio) << " (absolute) |\n"
+    << "| sigma_Mf | " << N(in.targets.failureStress) << " Pa | " << N(o.strength.failureStress)
+    << " Pa | " << Percent(o.strength.failureStress, in.targets.failureStress) << " |\n"
+    << "| rho_M = rho_mu f | " << N(in.targets.density) << " kg/m^3 | "
+    << N(o.density * o.volumeFraction) << " kg/m^3 | exact by construction |\n\n"
+    << "Linearity of E_M in E_mu: E_M(E_mu/2) differs from E_M(E_mu)/2 by "
+    << N(100. * o.linearityError) << " %. Proportionality of sigma_Mf to sigma_mu_f: "
+    << (in.settings.quick ? std::string("not checked (quick)")
+                          : N(100. * o.proportionalityError) + " % at 0.7 sigma_mu_f")
+    << ".\n\n"
+    << "## Use\n\n"
+    << "`beams.xml` holds the two PreProcessing lines (ConvertBondToBeam, SetDensity); "
+       "`parameters.txt` the same values as `granoo run` options, e.g.\n\n"
+    << "    granoo run examples/tension/TensionStatic.inp -D sample=SAMPLE.gdd " << Parameters(o)
+    << "\n## Runs\n\n"
+    << "| Step | E_mu [Pa] | r~_mu | sigma_mu_f [Pa] | E_M [Pa] | nu_M | sigma_Mf [Pa] | s |\n"
+    << "|---|---|---|---|---|---|---|---|\n";
+  for (const Run& r : o.runs) {
+    const bool strength = r.step == "strength";
+    m << "| " << r.step << " | " << N(r.micro.youngModulus) << " | " << N(r.micro.radiusRatio)
+      << " | " << (strength ? N(r.micro.failureStress) : "-") << " | "
+      << (strength ? "-" : N(r.elastic.youngModulus)) << " | "
+      << (strength ? "-" : N(r.elastic.poissonRatio)) << " | "
+      << (strength ? N(r.strength.failureStress) : "-") << " | " << N(r.seconds) << " |\n";
+  }
+  if (plotted)
+    m << "\n## Plots\n\n![nu_M(r~_mu)](poisson.png)\n![E_M(E_mu)](young.png)\n"
+      << "![sigma_Mf(sigma_mu_f)](strength.png)\n";
+  else
+    m << "\nNo plots: /usr/bin/python3 with matplotlib was not available.\n";
+  return m.str();
+}
+
+} // namespace
+
+void WriteReport(const std::string& out, const ReportInput& in) {
+  std::error_code status;
+  std::filesystem::create_directories(out, status);
+  if (status)
+    throw Util::Error("cannot create the output directory '" + out + "': " + status.message());
+  const Outcome& o = *in.outcome;
+  Util::WriteFileAtomically(out + "/runs.csv", RunsCsv(o));
+  Util::WriteFileAtomically(out + "/beams.xml", BeamsXml(o));
+  Util::WriteFileAtomically(out + "/parameters.txt", Parameters(o));
+  Util::WriteFileAtomically(out + "/calibration.json", CalibrationJson(in));
+  Util::WriteFileAtomically(out + "/plot_calibration.py", PlotScript);
+  const std::string command = "/usr/bin/python3 '" + out + "/plot_calibration.py' '" + out + "'";
+  const bool plotted = std::system(command.c_str()) == 0;
+  if (!plotted)
+    std::cerr << "granoo-calibrate: warning: the plots were not made (" << command << " failed)\n";
+  Util::WriteFileAtomically(out + "/report.md", ReportMarkdown(in, plotted));
+}
+
+} // namespace Calibrate

@@ -1,0 +1,113 @@
+#include "SampleTests.hpp"
+
+#include "GranOO/DEM/DomainFile.hpp"
+#include "GranOO/DEM/EquivalentCylinder.hpp"
+#include "GranOO/DEM/StaticFailure.hpp"
+#include "GranOO/DEM/StaticSolver.hpp"
+#include "GranOO/DEM/TensionElasticity.hpp"
+#include "GranOO/Util/Error.hpp"
+
+#include <cmath>
+
+namespace Calibrate {
+
+namespace {
+
+const char* const MinSet = "xMin";
+const char* const MaxSet = "xMax";
+const char* const RadiusSet = "radius";
+
+std::vector<std::uint32_t> Indices(const DEM::ElementSet& set) {
+  return std::vector<std::uint32_t>(set.begin(), set.end());
+}
+
+} // namespace
+
+SampleTests::SampleTests(const std::string& path) : sample_(DEM::DomainFile::Load(path)) {
+  for (const char* set : {MinSet, MaxSet, RadiusSet})
+    if (!sample_.HasElementSet(set) || sample_.GetElementSet(set).Empty())
+      throw Util::Error("the sample '" + path + "' has no element set '" + set + "'", {},
+                        "the calibration tests need a cylinder along X with the sets xMin, xMax "
+                        "and radius: cook it with 'cooker cylinder'");
+  if (sample_.BondCount() == 0)
+    throw Util::Error("the sample '" + path + "' has no bonds", {},
+                      "cook it with 'cooker cylinder' (every contact gets a bond)");
+  xMin_ = Indices(sample_.GetElementSet(MinSet));
+  xMax_ = Indices(sample_.GetElementSet(MaxSet));
+  const DEM::EquivalentCylinder c =
+      DEM::EquivalentCylinder::Compute(sample_, MinSet, MaxSet, RadiusSet, true);
+  length_ = c.length;
+  radius_ = c.radius;
+}
+
+DEM::DiscreteDomain SampleTests::Prepared(const MicroParameters& micro) const {
+  DEM::DiscreteDomain d = sample_;
+  for (std::uint32_t b = 0; b < d.BondCount(); ++b)
+    if (!d.Bonds().broken[b])
+      d.MakeBeam(b, micro.youngModulus, micro.poissonRatio, micro.radiusRatio,
+                 micro.failureStress);
+  return d;
+}
+
+ElasticResponse SampleTests::Elastic(const MicroParameters& micro, double scale) const {
+  MicroParameters elastic = micro;
+  elastic.failureStress = 0.;
+  DEM::DiscreteDomain d = Prepared(elastic);
+  const DEM::ElementArrays& e = d.Elements();
+  DEM::StaticSolver solver(d);
+  for (std::uint32_t i : xMin_)
+    solver.Prescribe(i, e.initialPosition.Get(i), e.initialOrientation.Get(i));
+  const double force = 1e-4 * scale * M_PI * radius_ * radius_; // strain ~1e-4
+  const Eigen::Vector3d share(force / double(xMax_.size()), 0., 0.); // eq 3.10
+  for (std::uint32_t i : xMax_) solver.SetForce(i, share);
+  const DEM::StaticSolver::Result r = solver.Solve({});
+  if (!r.converged)
+    throw Util::Error("the elastic test did not converge (residual " + std::to_string(r.residual) +
+                      ")");
+  const DEM::TensionElasticity t = DEM::TensionElasticity::Measure(
+      DEM::EquivalentCylinder::Compute(d, MinSet, MaxSet, RadiusSet, true),
+      DEM::EquivalentCylinder::Compute(d, MinSet, MaxSet, RadiusSet, false), force);
+  return {t.youngModulus, t.poissonRatio, r.iterations};
+}
+
+StrengthResponse SampleTests::Strength(const MicroParameters& micro) const {
+  DEM::DiscreteDomain d = Prepared(micro);
+  const DEM::ElementArrays& e = d.Elements();
+  DEM::StaticSolver solver(d);
+  // Load factor 1: each face moved by u, a strain 2u/L0 of 1e-4 (the peak is found by the
+  // linear prediction of StaticFailure whatever the unit).
+  const double u = 0.5e-4 * length_;
+  auto prescribe = [&](double factor) {
+    for (std::uint32_t i : xMin_)
+      solver.Prescribe(i, e.initialPosition.Get(i) - Eigen::Vector3d(factor * u, 0., 0.));
+    for (std::uint32_t i : xMax_)
+      solver.Prescribe(i, e.initialPosition.Get(i) + Eigen::Vector3d(factor * u, 0., 0.));
+  };
+  // Reactions of the supports on the faces, minus the bond forces (eq 3.26).
+  auto measure = [&]() {
+    return 0.5 * (std::abs(solver.BondForceOn(xMax_).x()) + std::abs(solver.BondForceOn(xMin_).x()));
+  };
+  DEM::StaticFailure::Options options;
+  options.maxIncrement = 100.; // a strain of 1e-2
+  const DEM::StaticFailure::Result r = DEM::StaticFailure::Run(solver, d, prescribe, measure, options);
+  if (!r.failed)
+    throw Util::Error("the strength test did not break the sample (load factor " +
+                      std::to_string(r.curve.empty() ? 0. : r.curve.back().factor) + ")");
+  const DEM::StaticFailure::Point& peak = r.curve[r.peak];
+  StrengthResponse s;
+  s.failureStress = peak.measure / (M_PI * radius_ * radius_); // eqs 3.26-3.27
+  s.peakStrain = 2. * peak.factor * u / length_;
+  s.brokenAtPeak = peak.broken;
+  s.solutions = r.curve.size();
+  return s;
+}
+
+double SampleTests::VolumeFraction() const {
+  const DEM::EquivalentCylinder c =
+      DEM::EquivalentCylinder::Compute(sample_, MinSet, MaxSet, RadiusSet, true);
+  double volume = 0.;
+  for (double r : sample_.Elements().radius) volume += 4. / 3. * M_PI * r * r * r;
+  return volume / c.volume; // eq 3.14: rho_mu = rho_M / f
+}
+
+} // namespace Calibrate

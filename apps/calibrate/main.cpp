@@ -1,0 +1,175 @@
+// granoo-calibrate: the micro parameters of the beam bonds that give a cooked sample target
+// macroscopic properties, by the thesis's three-step procedure (SPEC §6.2, §6.5, §6.7) on
+// static tests. See Calibration.hpp and docs/calibration.md.
+#include "Calibration.hpp"
+#include "CalibrationReport.hpp"
+#include "SampleTests.hpp"
+
+#include "GranOO/Util/Error.hpp"
+#include "GranOO/Util/StringConversion.hpp"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include <unistd.h>
+
+namespace {
+
+const char* Usage =
+    "usage: granoo-calibrate --sample FILE.gdd --young E --poisson NU --density RHO\n"
+    "                        --strength SIGMA --out DIR [--threads T] [--quick]\n"
+    "\n"
+    "Finds the beam parameters (E_mu, r~_mu, sigma_mu_f; nu_mu fixed) and the element density\n"
+    "rho_mu that give the cooked cylinder FILE.gdd (along X, sets xMin, xMax, radius: 'cooker\n"
+    "cylinder') the macroscopic Young's modulus E [Pa], Poisson's ratio NU, density RHO\n"
+    "[kg/m^3] and tensile strength SIGMA [Pa], by the three steps of SPEC §6: nu_M depends on\n"
+    "r~_mu only (sweep then inverse interpolation), E_M is linear in E_mu (scaling),\n"
+    "rho_mu = RHO / f (eq 3.14), sigma_Mf is proportional to sigma_mu_f (scaling), each checked\n"
+    "by a run. The tests are solved statically (SolveStatic's solver).\n"
+    "\n"
+    "Options:\n"
+    "  --threads T          independent runs in parallel (default: all cores); the result does\n"
+    "                       not depend on T\n"
+    "  --quick              fewer runs and looser tolerances (CI checks of the pipeline)\n"
+    "  --micro-poisson NU   the fixed beam Poisson's ratio (default 0.3, SPEC §6.2)\n"
+    "  --radius-range A B   search bounds of r~_mu (default 0.3 1.0, the range of the\n"
+    "                       thesis's parametric study)\n"
+    "  --quiet              no progress lines\n"
+    "\n"
+    "Writes DIR/calibration.json (young_modulus, poisson_ratio, radius_ratio, density,\n"
+    "failure_stress, measured, targets), DIR/beams.xml (the ConvertBondToBeam and SetDensity\n"
+    "lines), DIR/parameters.txt (the same as 'granoo run' -D options), DIR/runs.csv,\n"
+    "DIR/report.md and the plots DIR/young.png, poisson.png, strength.png.\n";
+
+struct Arguments {
+  std::map<std::string, std::vector<std::string>> flags;
+
+  static Arguments Parse(int argc, char* argv[]) {
+    static const std::map<std::string, int> arity = {
+        {"--sample", 1},  {"--young", 1},   {"--poisson", 1},       {"--density", 1},
+        {"--strength", 1}, {"--out", 1},    {"--threads", 1},       {"--quick", 0},
+        {"--quiet", 0},   {"--help", 0},    {"--micro-poisson", 1}, {"--radius-range", 2}};
+    Arguments a;
+    for (int i = 1; i < argc; ++i) {
+      const std::string flag = argv[i];
+      const auto it = arity.find(flag);
+      if (it == arity.end())
+        throw Util::Error("unknown option '" + flag + "'", {}, "run 'granoo-calibrate --help'");
+      std::vector<std::string> values;
+      for (int k = 0; k < it->second; ++k) {
+        if (i + 1 >= argc)
+          throw Util::Error("option " + flag + " needs " + std::to_string(it->second) +
+                                " value(s)",
+                            {}, "run 'granoo-calibrate --help'");
+        values.push_back(argv[++i]);
+      }
+      a.flags[flag] = values;
+    }
+    return a;
+  }
+  bool Has(const std::string& flag) const { return flags.count(flag) > 0; }
+  std::string Text(const std::string& flag) const {
+    const auto it = flags.find(flag);
+    if (it == flags.end())
+      throw Util::Error("missing option " + flag, {}, "run 'granoo-calibrate --help'");
+    return it->second.at(0);
+  }
+  double Number(const std::string& flag, std::optional<double> fallback = std::nullopt,
+                std::size_t index = 0) const {
+    const auto it = flags.find(flag);
+    if (it == flags.end()) {
+      if (fallback) return *fallback;
+      throw Util::Error("missing option " + flag, {}, "run 'granoo-calibrate --help'");
+    }
+    const std::optional<double> v = Util::StringConversion::ToDouble(it->second.at(index));
+    if (!v || !std::isfinite(*v))
+      throw Util::Error("option " + flag + ": '" + it->second.at(index) + "' is not a number");
+    return *v;
+  }
+};
+
+void Require(bool ok, const std::string& message, const std::string& hint) {
+  if (!ok) throw Util::Error(message, {}, hint);
+}
+
+int Cores() {
+  const unsigned n = std::thread::hardware_concurrency();
+  return n ? static_cast<int>(n) : 1;
+}
+
+} // namespace
+
+int main(int argc, char* argv[]) {
+  // Runs end with OpenMP barriers; with the default active wait policy an idle thread spins on
+  // a shared machine (see apps/cooker/main.cpp): restart once with the passive policy.
+  if (!std::getenv("OMP_WAIT_POLICY") && setenv("OMP_WAIT_POLICY", "PASSIVE", 1) == 0)
+    execv("/proc/self/exe", argv);
+  try {
+    const Arguments a = Arguments::Parse(argc, argv);
+    if (a.Has("--help") || argc < 2) {
+      std::cout << Usage;
+      return argc < 2 ? 1 : 0;
+    }
+    Calibrate::Targets targets;
+    targets.youngModulus = a.Number("--young");
+    targets.poissonRatio = a.Number("--poisson");
+    targets.density = a.Number("--density");
+    targets.failureStress = a.Number("--strength");
+    Require(targets.youngModulus > 0., "--young must be positive (Pa)", "silica: 72.5e9");
+    Require(targets.poissonRatio > -1. && targets.poissonRatio < 0.5,
+            "--poisson must lie in (-1, 0.5)", "silica: 0.17");
+    Require(targets.density > 0., "--density must be positive (kg/m^3)", "silica: 2201");
+    Require(targets.failureStress > 0., "--strength must be positive (Pa)", "silica: 50e6");
+    Calibrate::Settings settings;
+    settings.quick = a.Has("--quick");
+    settings.threads = static_cast<int>(a.Number("--threads", Cores()));
+    Require(settings.threads >= 1 && settings.threads == a.Number("--threads", Cores()),
+            "--threads must be a positive integer", "e.g. --threads 2");
+    settings.microPoissonRatio = a.Number("--micro-poisson", 0.3);
+    Require(settings.microPoissonRatio > -1. && settings.microPoissonRatio <= 0.5,
+            "--micro-poisson must lie in (-1, 0.5]", "the thesis fixes 0.3 (SPEC §6.2)");
+    settings.radiusRatioMin = a.Number("--radius-range", 0.3, 0);
+    settings.radiusRatioMax = a.Number("--radius-range", 1.0, 1);
+    Require(settings.radiusRatioMin > 0. && settings.radiusRatioMax > settings.radiusRatioMin,
+            "--radius-range needs 0 < A < B", "the default is 0.3 1.0");
+    const std::string out = a.Text("--out");
+    Require(out.find('\'') == std::string::npos, "--out must not contain a quote (')",
+            "choose another directory name");
+    const std::string samplePath = a.Text("--sample");
+#ifdef _OPENMP
+    omp_set_max_active_levels(1); // runs in parallel, each single-threaded inside
+#endif
+    const bool quiet = a.Has("--quiet");
+    const Calibrate::SampleTests tests(samplePath);
+    if (!quiet)
+      std::cerr << "granoo-calibrate: " << tests.ElementCount() << " elements, "
+                << tests.BondCount() << " bonds, " << settings.threads << " thread(s)"
+                << (settings.quick ? ", quick" : "") << '\n';
+    Calibrate::Calibration calibration(tests, targets, settings, [quiet](const std::string& line) {
+      if (!quiet) std::cerr << "  " << line << std::endl;
+    });
+    const Calibrate::Outcome outcome = calibration.Execute();
+    Calibrate::WriteReport(out, {samplePath, &tests, targets, settings, &outcome});
+    std::cout << "E_mu = " << outcome.micro.youngModulus << " Pa, nu_mu = "
+              << outcome.micro.poissonRatio << ", r~_mu = " << outcome.micro.radiusRatio
+              << ", rho_mu = " << outcome.density << " kg/m^3, sigma_mu_f = "
+              << outcome.micro.failureStress << " Pa\n"
+              << "measured: E_M = " << outcome.elastic.youngModulus
+              << " Pa, nu_M = " << outcome.elastic.poissonRatio
+              << ", sigma_Mf = " << outcome.strength.failureStress << " Pa (" << outcome.seconds
+              << " s)\n-> " << out << "/calibration.json\n";
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "granoo-calibrate: error: " << e.what() << '\n';
+    return 1;
+  }
+}

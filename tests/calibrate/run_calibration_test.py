@@ -1,0 +1,138 @@
+#!/usr/bin/python3
+"""End-to-end tests of granoo-calibrate and SolveStatic (tests/calibrate/CMakeLists.txt).
+
+  run_calibration_test.py STEP --granoo G --cooker C --calibrate K --examples DIR --work W
+
+roundtrip: cook a 1500-element cylinder (L/D = 4, seed 3); measure E_M, nu_M (TensionStatic.inp)
+  and sigma_Mf (TensionFailureStatic.inp, peak reaction / (pi R0^2), eq 3.26) with chosen micro
+  parameters through the granoo runner and the SolveStatic plugin; give them as targets to
+  granoo-calibrate --quick and require the chosen micro parameters back within 2%, and its
+  measured E_M, nu_M, sigma_Mf on the targets (1%, 0.001, 1%).
+validation: the micro parameters of roundtrip on two other seeds (same size): E_M within 6%,
+  nu_M within 6%, sigma_Mf within 15% of the calibration sample's (the thesis's 3%, 2.5%, 10%
+  are for 10,000 elements; a 1500-element sample scatters about twice as much).
+static_vs_dynamic: a stubby 600-element cylinder (L/D = 1.2), whose slowest mode decays fast:
+  E_M and nu_M of TensionStatic.inp (static) and Tension.inp (dynamic relaxation, 40,000 steps)
+  agree within 2e-3 relative and 2e-3 absolute.
+"""
+import argparse
+import json
+import math
+import os
+import subprocess
+import sys
+
+CHOSEN = {"young": 1.5e11, "ratio": 0.55, "strength": 2.0e8}
+
+
+def run(cmd):
+    print("+", " ".join(cmd), flush=True)
+    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    print(p.stdout)
+    if p.returncode != 0:
+        sys.exit("command failed with exit code %d" % p.returncode)
+    return p.stdout
+
+
+def results(path):
+    with open(os.path.join(path, "results.json")) as f:
+        return json.load(f)
+
+
+failures = []
+
+
+def check(name, value, reference, tolerance, relative=True):
+    error = abs(value / reference - 1.0) if relative else abs(value - reference)
+    ok = error <= tolerance
+    print("%-40s %-14.6g reference %-14.6g error %.3g (tolerance %g%s) %s" % (
+        name, value, reference, error, tolerance, " rel" if relative else " abs",
+        "ok" if ok else "FAIL"))
+    if not ok:
+        failures.append(name)
+
+
+def cook(a, name, count, seed, length=0.02):
+    path = os.path.join(a.work, name + ".gdd")
+    if not os.path.exists(path):
+        run([a.cooker, "cylinder", "--length", str(length), "--radius", "0.0025", "--count",
+             str(count), "--seed", str(seed), "--threads", "2", "--out", path])
+    return path
+
+
+def forward(a, sample, tag, micro):
+    """E_M, nu_M, sigma_Mf of a sample with micro parameters, through the granoo runner."""
+    defines = ["-D", "sample=" + sample, "-D", "young=%r" % micro["young"], "-D",
+               "ratio=%r" % micro["ratio"]]
+    out = os.path.join(a.work, tag + "-elastic")
+    run([a.granoo, "run", os.path.join(a.examples, "tension", "TensionStatic.inp"), "--threads",
+         "1", "-D", "out=" + out] + defines)
+    elastic = results(out)
+    out = os.path.join(a.work, tag + "-failure")
+    run([a.granoo, "run", os.path.join(a.examples, "tension", "TensionFailureStatic.inp"),
+         "--threads", "1", "-D", "out=" + out, "-D", "strength=%r" % micro["strength"]] + defines)
+    failure = results(out)
+    if failure["static_failed"] != "yes":
+        sys.exit("the rupture test did not break the sample")
+    sigma = failure["static_peak_measure"] / (math.pi * elastic["R0"] ** 2)  # eq 3.26
+    return elastic["young_modulus"], elastic["poisson_ratio"], sigma
+
+
+def roundtrip(a):
+    sample = cook(a, "seed3", 1500, 3)
+    young, poisson, strength = forward(a, sample, "forward", CHOSEN)
+    out = os.path.join(a.work, "calibration")
+    run([a.calibrate, "--sample", sample, "--young", repr(young), "--poisson", repr(poisson),
+         "--density", "2201", "--strength", repr(strength), "--out", out, "--threads", "2",
+         "--quick"])
+    with open(os.path.join(out, "calibration.json")) as f:
+        cal = json.load(f)
+    check("E_mu recovered", cal["young_modulus"], CHOSEN["young"], 0.02)
+    check("r~_mu recovered", cal["radius_ratio"], CHOSEN["ratio"], 0.02)
+    check("sigma_mu_f recovered", cal["failure_stress"], CHOSEN["strength"], 0.02)
+    check("E_M on target", cal["measured"]["young_modulus"], young, 0.01)
+    check("nu_M on target", cal["measured"]["poisson_ratio"], poisson, 0.001, relative=False)
+    check("sigma_Mf on target", cal["measured"]["failure_stress"], strength, 0.01)
+    for name in ("report.md", "beams.xml", "parameters.txt", "runs.csv"):
+        if not os.path.exists(os.path.join(out, name)):
+            failures.append("missing " + name)
+
+
+def validation(a):
+    with open(os.path.join(a.work, "calibration", "calibration.json")) as f:
+        cal = json.load(f)
+    micro = {"young": cal["young_modulus"], "ratio": cal["radius_ratio"],
+             "strength": cal["failure_stress"]}
+    reference = cal["measured"]
+    for seed in (4, 5):
+        sample = cook(a, "seed%d" % seed, 1500, seed)
+        young, poisson, strength = forward(a, sample, "seed%d" % seed, micro)
+        check("seed %d E_M" % seed, young, reference["young_modulus"], 0.06)
+        check("seed %d nu_M" % seed, poisson, reference["poisson_ratio"], 0.06)
+        check("seed %d sigma_Mf" % seed, strength, reference["failure_stress"], 0.15)
+
+
+def static_vs_dynamic(a):
+    sample = cook(a, "stubby", 600, 2, length=0.006)
+    defines = ["-D", "sample=" + sample, "--threads", "1"]
+    static = os.path.join(a.work, "stubby-static")
+    dynamic = os.path.join(a.work, "stubby-dynamic")
+    run([a.granoo, "run", os.path.join(a.examples, "tension", "TensionStatic.inp"), "-D",
+         "out=" + static, "-D", "force=1000"] + defines)
+    run([a.granoo, "run", os.path.join(a.examples, "tension", "Tension.inp"), "-D",
+         "out=" + dynamic, "-D", "force=1000", "-D", "iterations=40000", "--quiet"] + defines)
+    s, d = results(static), results(dynamic)
+    check("E_M static vs dynamic", s["young_modulus"], d["young_modulus"], 2e-3)
+    check("nu_M static vs dynamic", s["poisson_ratio"], d["poisson_ratio"], 2e-3, relative=False)
+
+
+parser = argparse.ArgumentParser()
+parser.add_argument("step", choices=["roundtrip", "validation", "static_vs_dynamic"])
+for option in ("--granoo", "--cooker", "--calibrate", "--examples", "--work"):
+    parser.add_argument(option, required=True)
+args = parser.parse_args()
+os.makedirs(args.work, exist_ok=True)
+globals()[args.step](args)
+if failures:
+    sys.exit("FAILED: " + ", ".join(failures))
+print("all checks passed")
