@@ -89,6 +89,9 @@ StrengthResponse SampleTests::Strength(const MicroParameters& micro) const {
   };
   DEM::StaticFailure::Options options;
   options.maxIncrement = 100.; // a strain of 1e-2
+  // Only the peak matters: stop once the load has fallen by 20% (the last solutions of a
+  // cascade, on an almost separated sample, are the slowest).
+  options.drop = 0.2;
   const DEM::StaticFailure::Result r = DEM::StaticFailure::Run(solver, d, prescribe, measure, options);
   if (!r.failed)
     throw Util::Error("the strength test did not break the sample (load factor " +

@@ -35,7 +35,7 @@ struct StrengthResponse {
 //    nu_M from the equivalent cylinder (eqs 3.8-3.12), as ComputeElasticProperties does.
 //  * Strength: the rupture tension test of SPEC §6.7, faces xMin and xMax moved by -/+ lambda u
 //    along X (other components held, orientations free, eqs 3.24-3.25) until the reaction drops
-//    to half its peak (DEM::StaticFailure); N_M = (|N_xMax| + |N_xMin|)/2.
+//    to 80% of its peak (DEM::StaticFailure); N_M = (|N_xMax| + |N_xMin|)/2.
 class SampleTests {
 public:
   explicit SampleTests(const std::string& path); // throws Util::Error (file, sets)

@@ -131,7 +131,7 @@ void StaticSolver::ApplyPrescribed() {
 }
 
 // Free DOFs: those not prescribed, in the clusters (connected by intact beams) that hold a
-// prescribed element. A cluster with none must carry no force, and is left in place.
+// prescribed element. A cluster with none is left in place (counted when loaded).
 void StaticSolver::NumberFreeDofs() {
   const std::size_t n = domain_.ElementCount();
   const BondArrays& b = domain_.Bonds();
@@ -139,24 +139,20 @@ void StaticSolver::NumberFreeDofs() {
   std::iota(parent.begin(), parent.end(), 0u);
   for (std::size_t i = 0; i < b.Size(); ++i)
     if (IsLiveBeam(b, i)) parent[Root(parent, b.first[i])] = Root(parent, b.second[i]);
-  std::vector<std::uint8_t> anchored(n, 0), loaded(n, 0), bonded(n, 0);
+  std::vector<std::uint8_t> anchored(n, 0), bonded(n, 0);
   for (std::size_t i = 0; i < b.Size(); ++i)
     if (IsLiveBeam(b, i)) bonded[b.first[i]] = bonded[b.second[i]] = 1;
   for (std::uint32_t i = 0; i < n; ++i) {
     const std::uint32_t r = Root(parent, i);
     anchored[r] = anchored[r] || fixedPosition_[i];
-    loaded[r] = loaded[r] || force_[i].squaredNorm() > 0. || torque_[i].squaredNorm() > 0.;
   }
   dof_.assign(6 * n, -1);
   freeCount_ = 0;
+  unsupportedLoaded_ = 0;
   for (std::uint32_t i = 0; i < n; ++i) {
     const std::uint32_t r = Root(parent, i);
-    if (!anchored[r]) {
-      if (loaded[r])
-        throw Util::Error("StaticSolver: element " + std::to_string(i) +
-                              " is loaded but its cluster of bonded elements has no support",
-                          {}, "a static solution needs every loaded cluster held by a "
-                              "<BoundaryCondition> (e.g. a clamped face)");
+    if (!anchored[r]) { // left in place; a load on it is not transmitted (it would drift away)
+      if (force_[i].squaredNorm() > 0. || torque_[i].squaredNorm() > 0.) ++unsupportedLoaded_;
       continue;
     }
     if (!bonded[i]) continue; // a prescribed element whose beams all broke: nothing holds it
@@ -422,6 +418,7 @@ StaticSolver::Result StaticSolver::Solve(const Options& options) {
     ++result.iterations;
   }
   result.converged = result.residual <= options.tolerance;
+  result.unsupportedLoaded = unsupportedLoaded_;
   return result;
 }
 

@@ -206,6 +206,11 @@ private:
                             " Newton iterations (residual " + Text(r.residual) + ")",
                         {}, "raise MaxIterations, or Tolerance; a large load may be past the "
                             "range of the small-rotation beam law");
+    if (r.unsupportedLoaded > 0)
+      Util::Log(Util::Logger::Level::Warning)
+          << "SolveStatic: " << r.unsupportedLoaded
+          << " loaded element(s) are not bonded to any supported element: their load is not "
+             "transmitted (unbonded elements of the sample?)";
     if (!problem.Quiet())
       Util::Log(Util::Logger::Level::Info) << "SolveStatic: equilibrium in " << r.iterations
                                            << " Newton iterations (residual " << Text(r.residual)

@@ -13,7 +13,6 @@
 #include "GranOO/DEM/DiscreteDomain.hpp"
 #include "GranOO/DEM/StaticFailure.hpp"
 #include "GranOO/DEM/StaticSolver.hpp"
-#include "GranOO/Util/Error.hpp"
 
 #include "CubicSample.hpp"
 
@@ -161,11 +160,18 @@ TEST(StaticSolver, BondedLatticeReactionEqualsLoadAndEnergyIsHalfTheWork) {
   EXPECT_NEAR(d.energy.Strain(), 0.5 * work, 1e-4 * work); // Clapeyron, SPEC §6.3
 }
 
-TEST(StaticSolver, AnUnsupportedLoadedClusterIsAnError) {
-  DiscreteDomain d = Chain(2);
+TEST(StaticSolver, AnUnsupportedLoadedClusterStaysInPlaceAndIsCounted) {
+  DiscreteDomain d = Chain(3);
+  d.Break(1); // elements 2-3 lose their support
   StaticSolver s(d);
-  s.SetForce(2, Vector3d(1., 0., 0.));
-  EXPECT_THROW(s.Solve({}), Util::Error);
+  Clamp(s, d, 0);
+  s.SetForce(1, Vector3d(1e-3, 0., 0.));
+  s.SetForce(3, Vector3d(1., 0., 0.));
+  const StaticSolver::Result r = s.Solve({});
+  EXPECT_TRUE(r.converged);
+  EXPECT_EQ(r.unsupportedLoaded, 1u);
+  EXPECT_EQ(d.Elements().position.Get(3), d.Elements().initialPosition.Get(3));
+  EXPECT_GT(d.Elements().position.Get(1).x(), d.Elements().initialPosition.Get(1).x());
 }
 
 TEST(StaticFailure, OneBeamBreaksAtSigmaFTimesItsSection) {

@@ -23,8 +23,9 @@ namespace DEM {
 // the rotational DOFs are scaled by the mean element radius so that the matrix is well
 // conditioned. The linear systems are solved by preconditioned CG (or SimplicialLDLT). The residual is
 // always the exact one, so the symmetrisation only affects the convergence rate, not the
-// solution. Elements of a cluster that holds no prescribed element and carries no force
-// (fragments after fracture, isolated elements) keep their placement.
+// solution. Elements of a cluster that holds no prescribed element (fragments after fracture,
+// unbonded "rattlers" of a cooked sample) keep their placement; a load on such a cluster is not
+// transmitted (in a dynamic run it would drift away with its load) and is counted in Result.
 //
 // Only beam bonds carry load here (plain bonds are ignored; spring bonds are rejected), and
 // contacts are not computed, as in the thesis's calibration tests (SPEC §5.4).
@@ -45,6 +46,7 @@ public:
     int iterations = 0;   // Newton iterations done
     double residual = 0.; // final scaled residual
     bool converged = false;
+    std::size_t unsupportedLoaded = 0; // loaded elements in clusters without support
   };
 
   explicit StaticSolver(DiscreteDomain& domain);
@@ -66,7 +68,7 @@ public:
   // and torque arrays hold the bond reactions plus the external forces (about zero on free DOFs;
   // minus the support reaction on prescribed ones, as after ApplyBoundaryCondition), and the
   // bonds' last responses (axial force, stress ratio) are those of the equilibrium. Throws
-  // Util::Error when the system is singular (a free cluster under load, a mechanism).
+  // Util::Error when the system is singular (a mechanism).
   Result Solve(const Options& options);
 
   // Sum of the bond reactions on a set of elements at the last evaluation: the force the
@@ -109,6 +111,7 @@ private:
   std::vector<Eigen::Vector3d> force_, torque_;
   std::vector<long> dof_; // 6 per element: index among the free DOFs, or -1
   long freeCount_ = 0;
+  std::size_t unsupportedLoaded_ = 0;
   double forceScale_ = 1.; // F_typ: mean bond force, or the largest external force
   double noiseForce_ = 0.; // F_noise: round-off floor of a net force
   std::unique_ptr<Linear> linear_;
