@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Elastic isotropy of a cooked box (issue 5, item 3): E along x, y and z from three static
-tension tests (AxialStatic.inp), E_a = (F / A_a) / (dL_a / L_a), with L_a the box size along a
+tension tests (AxialStatic.inp), E_a = (F / A_a) / (dL_a / L_a), F the support reaction, with L_a the box size along a
 and A_a the product of the two others (the nominal size given to 'cooker box --size'; the same
 convention on every axis, so the ratios do not depend on it). Writes OUT/results.json with
 E_x, E_y, E_z and the largest relative difference to their mean.
@@ -41,7 +41,10 @@ for k, axis in enumerate("xyz"):
     col = {name.split("[")[0]: i for i, name in enumerate(header)}
     c = "XYZ"[k]
     elongation = row[col["Max_Displacement" + c]] - row[col["Min_Displacement" + c]]
-    moduli[axis] = (force / area) / (elongation / a.size[k])
+    # The force the sample carries: the support's reaction (an unbonded element of the loaded
+    # face keeps its share, SolveStatic warns).
+    carried = row[col["Support_Force" + c]]
+    moduli[axis] = (carried / area) / (elongation / a.size[k])
     print("E_%s = %.6g Pa (support reaction %.6g N for a load of %.6g N)" % (
         axis, moduli[axis], -row[col["Support_Force" + c]], force))
 mean = sum(moduli.values()) / 3.0
