@@ -250,7 +250,7 @@ private:
 
 } // namespace
 
-GRANOO_REGISTER_PLUGIN(SolveStatic, "SolveStatic", ({}),
+GRANOO_REGISTER_PLUGIN(SolveStatic, "SolveStatic", ({"SolveStatic3D"}),
                        "Static equilibrium under the Loads and BoundaryConditions by Newton "
                        "iterations on the exact beam law, or displacement-controlled loading to "
                        "rupture (Mode=Failure)",
