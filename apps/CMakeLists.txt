@@ -17,6 +17,7 @@ target_compile_definitions(granoo PRIVATE GRANOO_VERSION="${PROJECT_VERSION}")
 # symbol of their library: keep it linked even where the linker defaults to --as-needed.
 target_link_options(granoo PRIVATE "LINKER:--no-as-needed")
 add_subdirectory(cooker)
+add_subdirectory(calibrate)
 add_subdirectory(bench)
 
 # granoo-plot: the Python plot tool (matplotlib), installed with the applications and copied to

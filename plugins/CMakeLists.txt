@@ -21,6 +21,7 @@ granoo_add_library(granoo_plugins Plugins
     src/SaveHDF5.cpp
     src/SaveVTK.cpp
     src/SetDensity.cpp
+    src/SolveStatic.cpp
     src/StandardPlugIns.cpp
     src/UpdateDiscreteShape.cpp
     src/WriteSensors.cpp

@@ -12,7 +12,8 @@ std::vector<std::string> StandardPlugInNames() {
           "IntegrateAccelerationAngular", "IntegrateAccelerationLinear",
           "ResetLoad",              "SaveDomain",
           "SaveHDF5",               "SaveVTK",
-          "SetDensity",             "UpdateDiscreteShape",
+          "SetDensity",             "SolveStatic",
+          "UpdateDiscreteShape",
           "WriteSensors"};
 }
 

@@ -44,7 +44,7 @@ TEST(PluginsRegistry, EveryStandardPlugInIsRegisteredWithItsThesisAlias) {
   const std::vector<std::string> names = StandardNames();
   // The output plugins new in GranOO have no thesis counterpart, hence no "3D" alias.
   const std::vector<std::string> withoutThesisAlias{"SaveHDF5", "SaveVTK"};
-  EXPECT_EQ(names.size(), 18u + withoutThesisAlias.size());
+  EXPECT_EQ(names.size(), 19u + withoutThesisAlias.size());
   for (const std::string& name : names) {
     ASSERT_TRUE(factory.Has(name)) << name;
     if (std::find(withoutThesisAlias.begin(), withoutThesisAlias.end(), name) ==
