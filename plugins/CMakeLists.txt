@@ -19,6 +19,7 @@ granoo_add_library(granoo_plugins Plugins
     src/ResetLoad.cpp
     src/SaveDomain.cpp
     src/SetDensity.cpp
+    src/SetVelocity.cpp
     src/StandardPlugIns.cpp
     src/UpdateDiscreteShape.cpp
     src/WriteSensors.cpp

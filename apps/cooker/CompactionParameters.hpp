@@ -41,6 +41,10 @@ struct CompactionParameters {
   long minimiserSteps = 20000;        // per round at most
   double checkInterval = 50.;         // progress and compression checks [time]
   double compressKineticRatio = 0.1;  // end of the compression: kinetic / potential energy
+  double stopCoordination = 0.;       // > 0: stop the compaction (growth method) as soon as the
+                                      // contact coordination 2 contacts / N reaches it, without
+                                      // the stabilisation (the "badly compacted" samples of
+                                      // SPEC §6.9); 0: compact fully
   double maxTime = 30000.;            // MD phases give up (the sample is flagged unstable)
 
   // Sets one parameter by its name above (the cooker's hidden --set name=value,... option, for

@@ -33,6 +33,13 @@ CompactionOutcome GrowthCompaction::Run(const Container& target, const std::vect
                  e.MeanOverlap(), e.VirialPressure());
   };
 
+  // Early stop (SPEC §6.9, badly compacted samples): the inflation ends, unstabilised, as soon
+  // as the contact coordination 2 contacts / N reaches par.stopCoordination.
+  const double elements = static_cast<double>(p.Size());
+  auto reached = [&]() {
+    return par.stopCoordination > 0. && 2. * e.Last().contacts / elements >= par.stopCoordination;
+  };
+
   // 2. inflation
   e.SetDrag(par.compactionDrag);
   long first = e.Steps();
@@ -41,6 +48,12 @@ CompactionOutcome GrowthCompaction::Run(const Container& target, const std::vect
     scale *= 1. + par.growthRate * dt;
     e.SetRadiusScale(scale);
     e.Step();
+    if (reached()) {
+      out.phases.push_back({"inflate", e.Steps() - first, e.Time() - t0});
+      report("stopped");
+      out.RecordEnd(e, target, scale, false);
+      return out;
+    }
     if (e.VirialPressure() >= par.growthPressure * par.finalPressure) break;
     if (e.Steps() % check == 0) {
       report("inflate");

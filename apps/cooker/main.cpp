@@ -60,6 +60,9 @@ const char* Usage =
     "  --density RHO           kg/m^3 (default 2201)\n"
     "  --threads T             OpenMP threads (default: all cores)\n"
     "  --contact-tolerance T   bond the pairs whose gap is below T mean radii (default 0.01)\n"
+    "  --target-coordination C stop the compaction as soon as the contact coordination\n"
+    "                          reaches C, in (0, 12), unstabilised: the badly compacted\n"
+    "                          samples of SPEC §6.9 (C = 5); needs --method growth\n"
     "  --json                  print the metrics as one JSON object on stdout\n"
     "  --verbose               print the compaction's progress on stderr\n"
     "Printed at the end: element and bond counts, coordination 2 bonds / elements, volume\n"
@@ -193,7 +196,7 @@ CookOptions ParseCook(const std::string& shape, const Arguments& a) {
   const std::vector<std::string> common = {"--count", "--dispersion", "--seed", "--density",
                                            "--threads", "--method", "--out", "--json",
                                            "--verbose", "--contact-tolerance", "--help", "--set",
-                                           "--surface"};
+                                           "--surface", "--target-coordination"};
   std::vector<std::string> allowed = common;
   if (shape == "cylinder") {
     o.shape = Container::Kind::Cylinder;
@@ -216,10 +219,22 @@ CookOptions ParseCook(const std::string& shape, const Arguments& a) {
   o.seed = static_cast<std::uint64_t>(seed);
   o.density = a.Number("--density", 2201.);
   o.contactTolerance = a.Number("--contact-tolerance", o.contactTolerance);
+  if (a.Has("--target-coordination")) {
+    o.parameters.stopCoordination = a.Number("--target-coordination");
+    if (!(o.parameters.stopCoordination > 0. && o.parameters.stopCoordination < 12.))
+      throw Util::Error("--target-coordination must be a number in (0, 12), got " +
+                            a.Text("--target-coordination"),
+                        {}, "the thesis's badly compacted samples stop at 5 (SPEC §6.9); a "
+                            "fully compacted sample reaches about 6");
+  }
   const std::string method = a.Text("--method", std::string("dynamic"));
   if (method == "dynamic") o.method = CookOptions::Method::Dynamic;
   else if (method == "growth") o.method = CookOptions::Method::Growth;
   else throw Util::Error("unknown --method '" + method + "'", {}, "methods: dynamic, growth");
+  if (o.parameters.stopCoordination > 0. && o.method != CookOptions::Method::Growth)
+    throw Util::Error("--target-coordination needs --method growth", {},
+                      "the radius growth fills the target's walls from the start, so it can "
+                      "stop early and keep the shape; add --method growth");
   const std::string surface = a.Text("--surface", std::string("cut"));
   if (surface == "cut") o.surface = CookOptions::Surface::Cut;
   else if (surface == "walls") o.surface = CookOptions::Surface::Walls;
@@ -311,11 +326,14 @@ int CookCommand(const std::string& shape, const Arguments& a) {
     std::cout << j.str();
   } else {
     std::printf("cooker: %s %s, %ld steps in %.2f s (%d thread%s)%s\n", method, shape.c_str(), c.steps,
-                seconds, Threads(), Threads() > 1 ? "s" : "", c.stable ? "" : ", NOT STABLE (time limit)");
+                seconds, Threads(), Threads() > 1 ? "s" : "",
+                c.stable                           ? ""
+                : o.parameters.stopCoordination > 0. ? ", stopped at the target coordination (not stable)"
+                                                     : ", NOT STABLE (time limit)");
     ReportMetrics(m, out);
     for (const auto& [id, set] : r.domain.ElementSets()) std::printf("  set %-8s %zu elements\n", id.c_str(), set.Size());
   }
-  if (!c.stable)
+  if (!c.stable && !(o.parameters.stopCoordination > 0.))
     std::fprintf(stderr, "cooker: warning: the compaction stopped at its time limit before the "
                          "sample was stable (kinetic/potential %.3g)\n", c.kineticRatio);
   return 0;

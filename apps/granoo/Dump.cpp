@@ -18,7 +18,8 @@ const char* const DumpUsage =
     "radius, mass and sets (the ';'-joined names of its sets other than Global). With --bonds,\n"
     "one row per bond instead: id, first, second, type, broken, axial_force, force on the first\n"
     "element (f1x f1y f1z), torque on it (t1x t1y t1z), force and torque on the second element\n"
-    "(f2x f2y f2z, t2x t2y t2z), all in the global frame (SI units).\n"
+    "(f2x f2y f2z, t2x t2y t2z), all in the global frame (SI units), then the iteration at\n"
+    "which it broke (-1 while intact) and its mid-point then (broken_x broken_y broken_z).\n"
     "\n"
     "  --bonds  bonds instead of elements\n"
     "  --csv    comma-separated values with a header line (default)\n"
@@ -32,7 +33,7 @@ struct Cell {
 };
 
 Cell Num(double v) { return {JsonNumber(v), NumberText(v)}; }
-Cell Int(std::uint64_t v) { return {std::to_string(v), std::to_string(v)}; }
+Cell Int(std::int64_t v) { return {std::to_string(v), std::to_string(v)}; }
 Cell Text(const std::string& v) { return {JsonString(v), CsvField(v)}; }
 
 class Table {
@@ -97,7 +98,8 @@ Table Elements(const DEM::DiscreteDomain& domain) {
 
 Table Bonds(const DEM::DiscreteDomain& domain) {
   Table table({"id", "first", "second", "type", "broken", "axial_force", "f1x", "f1y", "f1z",
-               "t1x", "t1y", "t1z", "f2x", "f2y", "f2z", "t2x", "t2y", "t2z"});
+               "t1x", "t1y", "t1z", "f2x", "f2y", "f2z", "t2x", "t2y", "t2z",
+               "broken_iteration", "broken_x", "broken_y", "broken_z"});
   const DEM::BondArrays& b = domain.Bonds();
   for (std::size_t i = 0; i < b.Size(); ++i) {
     const bool broken = b.broken[i] != 0;
@@ -108,6 +110,8 @@ Table Bonds(const DEM::DiscreteDomain& domain) {
     AddVector(row, b.torque1, i);
     AddVector(row, b.force1, i, -1.); // the second element gets the opposite force
     AddVector(row, b.torque2, i);
+    row.push_back(Int(b.brokenIteration[i]));
+    AddVector(row, b.brokenPosition, i);
     table.Add(std::move(row));
   }
   return table;

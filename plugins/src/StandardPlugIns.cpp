@@ -11,7 +11,8 @@ std::vector<std::string> StandardPlugInNames() {
           "ConvertBondToBeam",      "ConvertBondToSpring",
           "IntegrateAccelerationAngular", "IntegrateAccelerationLinear",
           "ResetLoad",              "SaveDomain",
-          "SetDensity",             "UpdateDiscreteShape",
+          "SetDensity",             "SetVelocity",
+          "UpdateDiscreteShape",
           "WriteSensors"};
 }
 

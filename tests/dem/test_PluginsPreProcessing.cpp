@@ -41,7 +41,7 @@ std::string Pre(const std::string& plugin) {
 TEST(PluginsRegistry, EveryStandardPlugInIsRegisteredWithItsThesisAlias) {
   const DEM::PlugInFactory& factory = DEM::PlugInFactory::Instance();
   const std::vector<std::string> names = StandardNames();
-  EXPECT_EQ(names.size(), 18u);
+  EXPECT_EQ(names.size(), 19u);
   for (const std::string& name : names) {
     ASSERT_TRUE(factory.Has(name)) << name;
     EXPECT_EQ(factory.Get(name + "3D").name, name) << name << "3D is not an alias";
