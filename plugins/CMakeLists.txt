@@ -20,6 +20,7 @@ granoo_add_library(granoo_plugins Plugins
     src/SaveDomain.cpp
     src/SetDensity.cpp
     src/SetVelocity.cpp
+    src/SolveStatic.cpp
     src/StandardPlugIns.cpp
     src/UpdateDiscreteShape.cpp
     src/WriteSensors.cpp

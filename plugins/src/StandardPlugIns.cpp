@@ -12,6 +12,7 @@ std::vector<std::string> StandardPlugInNames() {
           "IntegrateAccelerationAngular", "IntegrateAccelerationLinear",
           "ResetLoad",              "SaveDomain",
           "SetDensity",             "SetVelocity",
+          "SolveStatic",
           "UpdateDiscreteShape",
           "WriteSensors"};
 }
