@@ -1,7 +1,8 @@
 """Shared helpers of the calibration examples (examples/dynamics, fracture, quasistatic,
 inertia, compaction-counterstudy, speed-vs-error): locating the binaries, the micro parameters,
 running granoo and cooker, reading Sensors.txt and sample files, the sample's own elastic
-properties (examples/tension/Tension.inp), the equivalent continuum and atomic JSON output.
+properties (static tension, examples/quasistatic/Static.inp), the equivalent continuum, the
+spectral peak of a signal and atomic JSON output.
 
 Run the scripts with /usr/bin/python3 (numpy, matplotlib). The binaries are looked up in
 $GRANOO_BUILD_DIR/bin, else <repository>/build/bin.
@@ -20,7 +21,7 @@ import numpy as np
 EXAMPLES = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 ROOT = os.path.dirname(EXAMPLES)
 MICRO_FILE = os.path.join(EXAMPLES, "micro-parameters.json")
-TENSION_INP = os.path.join(EXAMPLES, "tension", "Tension.inp")
+STATIC_INP = os.path.join(EXAMPLES, "quasistatic", "Static.inp")
 
 
 def binary(name):
@@ -126,19 +127,19 @@ def sample_info(sample):
     return json.loads(text)
 
 
-def elastic_properties(sample, out, micro, threads=1, iterations=30000):
-    """E_M, nu_M, L0, R0 of a sample from examples/tension/Tension.inp (dynamic relaxation,
-    SPEC eqs 3.8-3.12) with the given micro parameters. 30000 iterations: E_M settles in
-    ~14000 on a 2000-element cylinder, nu_M drifts slowly (a slow whole-sample bending mode)."""
+def elastic_properties(sample, out, micro, threads=1):
+    """E_M, nu_M, L0, R0 of a cylinder (axis X, sets xMin xMax radius) in tension, SPEC eqs
+    3.8-3.12: examples/quasistatic/Static.inp, xMin clamped, a force on xMax giving a strain of
+    ~1e-4, the equilibrium solved exactly by SolveStatic (dynamic relaxation, as in
+    examples/tension/Tension.inp, leaves nu_M drifting by a few % on a compacted sample)."""
     results_file = os.path.join(out, "results.json")
     if os.path.exists(results_file):
         with open(results_file) as f:
-            results = json.load(f)
-        if results.get("iterations") == iterations:
-            return results
+            return json.load(f)
+    radius = sample_info(sample)["equivalent"]["radius"]
     defines = micro_defines(micro)
-    defines.update(sample=sample, iterations=iterations)
-    results, _ = granoo_run(TENSION_INP, out, defines, threads)
+    defines.update(sample=sample, fx=1e-4 * 1e11 * math.pi * radius ** 2, fy=0)
+    results, _ = granoo_run(STATIC_INP, out, defines, threads)
     return results
 
 

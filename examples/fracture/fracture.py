@@ -1,8 +1,11 @@
 #!/usr/bin/python3
 """Rupture tests of SPEC §6.7-6.8 (thesis §3.6.2-3.6.4, Appendices F-G, Table 3.7):
 tension of a cylinder, pure bending of a box, torsion of a cylinder, each driven in
-displacement (Fracture.inp: a slow linear ramp of the end faces' rigid motion, Cundall local
-damping) past the jump of the broken-bond count.
+displacement past the jump of the broken-bond count, by one of two protocols:
+  --protocol static (default): FractureStatic.inp, SolveStatic's incremental failure mode (a
+    sequence of static equilibria, the load factor stepped to each next break);
+  --protocol dynamic: Fracture.inp, a slow linear ramp of the end faces' rigid motion with
+    Cundall local damping (--iterations, --damping).
 
 Strengths (all from the face sensors, averaged over the two faces):
   tension  sigma_M = N_M / (pi R_M^2),  N_M = (|N_xMax| + |N_xMin|) / 2       (eqs 3.26-3.27)
@@ -52,7 +55,9 @@ def parse():
     p.add_argument("--strain", type=float, default=1.6e-3,
                    help="largest strain of the ramp (tension; the outer fibre in bending, "
                         "the equivalent in torsion)")
-    p.add_argument("--iterations", type=int, default=120000, help="iterations of each ramp")
+    p.add_argument("--protocol", choices=("static", "dynamic"), default="static")
+    p.add_argument("--iterations", type=int, default=120000,
+                   help="dynamic protocol: iterations of each ramp")
     p.add_argument("--damping", type=float, default=0.9)
     p.add_argument("--tests", default="tension,bending,torsion")
     p.add_argument("--check", action="store_true")
@@ -128,19 +133,11 @@ def crack(final_sample, last_iteration):
 
 
 def analyse(test, sensors, geometry):
-    if test == "tension":
-        load = 0.5 * (np.abs(sensors["xMax_ForceX[N]"]) + np.abs(sensors["xMin_ForceX[N]"]))
-        stress = load / (math.pi * geometry["R"] ** 2)                      # eq 3.26
-    elif test == "bending":
-        load = 0.5 * (np.abs(sensors["xMaxT_TorqueZ[N.m]"]) +
-                      np.abs(sensors["xMinT_TorqueZ[N.m]"]))                # F.7-F.9
-        b, h = geometry["b"], geometry["h"]
-        stress = load / (b * h ** 3 / 12.) * h / 2.                         # F.10-F.11
-    else:
-        load = 0.5 * (np.abs(sensors["xMaxT_TorqueX[N.m]"]) +
-                      np.abs(sensors["xMinT_TorqueX[N.m]"]))                # G.7-G.9
-        R = geometry["R"]
-        stress = load / (math.pi * R ** 4 / 2.) * R                         # G.10-G.11
+    column = {"tension": ("xMax_ForceX[N]", "xMin_ForceX[N]"),                   # eq 3.26
+              "bending": ("xMaxT_TorqueZ[N.m]", "xMinT_TorqueZ[N.m]"),           # F.7-F.9
+              "torsion": ("xMaxT_TorqueX[N.m]", "xMinT_TorqueX[N.m]")}[test]     # G.7-G.9
+    load = 0.5 * (np.abs(sensors[column[0]]) + np.abs(sensors[column[1]]))
+    stress = stress_of(test, load, geometry)
     broken = sensors["Global_BrokenBonds[-]"]
     jump = int(np.argmax(np.diff(broken))) + 1
     peak = int(np.argmax(stress))
@@ -152,6 +149,36 @@ def analyse(test, sensors, geometry):
             "jump_iteration": int(sensors["Iteration[-]"][jump]),
             "broken_before_jump": int(broken[jump - 1]), "broken_after_jump": int(broken[jump]),
             "broken_at_end": int(broken[-1]), "stress": stress, "broken": broken}
+
+
+def static_curve(out):
+    """static_failure.csv of SolveStatic Mode="Failure": factor, measure, broken."""
+    data = np.loadtxt(os.path.join(out, "static_failure.csv"), delimiter=",", skiprows=1,
+                      ndmin=2)
+    return {"factor": data[:, 0], "measure": data[:, 1], "broken": data[:, 2]}
+
+
+def stress_of(test, load, geometry):
+    """Macroscopic stress of a face load (force or moment magnitude)."""
+    if test == "tension":
+        return load / (math.pi * geometry["R"] ** 2)                        # eq 3.26
+    if test == "bending":
+        b, h = geometry["b"], geometry["h"]
+        return load / (b * h ** 3 / 12.) * h / 2.                           # F.10-F.11
+    R = geometry["R"]
+    return load / (math.pi * R ** 4 / 2.) * R                               # G.10-G.11
+
+
+def analyse_static(test, curve, geometry):
+    stress = stress_of(test, np.abs(curve["measure"]), geometry)
+    broken = curve["broken"]
+    jump = int(np.argmax(np.diff(broken))) + 1 if len(broken) > 1 else 0
+    peak = int(np.argmax(stress))
+    return {"strength": float(stress[peak]), "peak_factor": float(curve["factor"][peak]),
+            "broken_at_peak": int(broken[peak]), "broken_before_jump": int(broken[jump - 1]),
+            "broken_after_jump": int(broken[jump]), "broken_at_end": int(broken[-1]),
+            "jump_factor": float(curve["factor"][jump]), "stress": stress, "broken": broken,
+            "failure_end_iteration": 0}
 
 
 def run_test(test, sample, out, micro, a):
@@ -174,16 +201,31 @@ def run_test(test, sample, out, micro, a):
             phi = 2. * a.strain / geometry["R"] * d / 2.
             rates = {"rate_twist": phi / a.iterations}
     defines = gx.micro_defines(micro, failure=True)
-    defines.update(sample=sample, iterations=a.iterations, damping=a.damping,
-                   every=max(1, a.iterations // 1500), **rates)
-    results, wall = gx.granoo_run(os.path.join(HERE, "Fracture.inp"), out, defines, a.threads)
-    sensors = gx.read_sensors(os.path.join(out, "Sensors.txt"))
-    r = analyse(test, sensors, geometry)
+    defines["sample"] = sample
+    if a.protocol == "static":
+        # Load factor 1 = the motion of the whole ramp; SolveStatic steps it by <= 0.05.
+        motion = {"rate_u": "u", "rate_phi": "phi", "rate_twist": "twist"}
+        defines.update({motion[k]: v * a.iterations for k, v in rates.items()})
+        defines["measure"] = {"tension": "ForceX", "bending": "MomentZ",
+                              "torsion": "MomentX"}[test]
+        results, wall = gx.granoo_run(os.path.join(HERE, "FractureStatic.inp"), out, defines,
+                                      a.threads)
+        curve = static_curve(out)
+        r = analyse_static(test, curve, geometry)
+        progress = curve["factor"]
+    else:
+        defines.update(iterations=a.iterations, damping=a.damping,
+                       every=max(1, a.iterations // 1500), **rates)
+        results, wall = gx.granoo_run(os.path.join(HERE, "Fracture.inp"), out, defines,
+                                      a.threads)
+        sensors = gx.read_sensors(os.path.join(out, "Sensors.txt"))
+        r = analyse(test, sensors, geometry)
+        progress = sensors["Time[s]"]
     final = [f for f in os.listdir(out) if f.startswith("Final_") and f.endswith(".gdd")]
-    c = crack(os.path.join(out, sorted(final)[-1]), r["failure_end_iteration"])
-    r.update(geometry=geometry, rates=rates, wall_time_s=wall, elements=info["elements"],
-             bonds=info["bonds"], iterations=a.iterations, time=sensors["Time[s]"],
-             crack=c, face_distance=d)
+    c = crack(os.path.join(out, sorted(final)[-1]),
+              r["failure_end_iteration"] if a.protocol == "dynamic" else math.inf)
+    r.update(geometry=geometry, wall_time_s=wall, elements=info["elements"],
+             bonds=info["bonds"], time=progress, crack=c, face_distance=d)
     return r
 
 
@@ -194,12 +236,14 @@ def plot(path, tests):
     fig, axes = plt.subplots(2, len(tests), figsize=(5 * len(tests), 8), squeeze=False)
     for col, (name, r) in enumerate(tests.items()):
         ax = axes[0, col]
-        ax.plot(r["time"] * 1e6, r["stress"] / 1e6, label="stress")
-        ax.set_xlabel("t [µs]")
+        static = "peak_factor" in r
+        x = r["time"] if static else r["time"] * 1e6
+        ax.plot(x, r["stress"] / 1e6, label="stress")
+        ax.set_xlabel("load factor" if static else "t [µs]")
         ax.set_ylabel("macroscopic stress [MPa]")
         ax.set_title(f"{name}: strength {r['strength'] / 1e6:.1f} MPa")
         ax2 = ax.twinx()
-        ax2.plot(r["time"] * 1e6, r["broken"], color="r", lw=0.8)
+        ax2.plot(x, r["broken"], color="r", lw=0.8)
         ax2.set_ylabel("broken bonds", color="r")
         ax = axes[1, col]
         c = r["crack"]
@@ -260,15 +304,17 @@ def main():
                              strength_within_tolerance=strength_ok)
         print(f"{test:8s} {r['elements']} elements: strength {r['strength'] / 1e6:7.2f} MPa "
               f"({100 * diff:+.2f} % of tension), broken bonds {r['broken_before_jump']} -> "
-              f"{r['broken_after_jump']} at iteration {r['jump_iteration']} "
+              f"{r['broken_after_jump']} at the jump "
               f"({r['broken_at_end']} at the end), crack at {angle:.1f} deg to the axis from the "
               f"bonds, {plane:.1f} from the plane fit (expected {EXPECTED_ANGLE[test]:.0f}), "
               f"{r['wall_time_s']:.0f} s")
     gx.write_json(os.path.join(out, "results.json"),
                   {"tests": summary, "micro_parameters": micro, "tolerance": a.tolerance,
                    "angle_tolerance_deg": a.angle_tolerance, "within_tolerance": ok,
-                   "protocol": "dynamic displacement ramp with Cundall local damping "
-                               f"{a.damping}, {a.iterations} iterations to strain {a.strain}",
+                   "protocol": ("SolveStatic Mode=Failure (incremental static failure)"
+                                if a.protocol == "static" else
+                                "dynamic displacement ramp with Cundall local damping "
+                                f"{a.damping}, {a.iterations} iterations to strain {a.strain}"),
                    "threads": a.threads})
     plot(os.path.join(out, "fracture.png"), results)
     if a.check and not ok:

@@ -1,22 +1,22 @@
 #!/usr/bin/python3
 """Quasi-static validation against beam theory (SPEC §6.4, thesis §3.4.4, Table 3.5) on a
-clamped cylinder, by dynamic relaxation (Cundall local damping, as examples/tension).
+clamped cylinder, each equilibrium solved exactly by SolveStatic (docs/decisions.md, "Static
+solver"; the thesis relaxes it dynamically).
 
-1. Tension (examples/tension/Tension.inp): the sample's own E_M, nu_M, L0, R0 (eqs 3.8-3.12).
+1. Tension (Static.inp, force along X): the sample's own E_M, nu_M, L0, R0 (eqs 3.8-3.12).
    E_M is compared with the target Young's modulus of the calibration (--target-young, silica
    72.5 GPa): the tension criterion of Table 3.5 depends on the micro parameters.
-2. Bending (Load.inp, total force F along Y on the free face xMax): the free face's mean
+2. Bending (Static.inp, total force F along Y on the free face xMax): the free face's mean
    deflection against the cantilever tip deflection F L^3 / (3 E I) (Euler-Bernoulli), with
    E = E_M, I = pi R0^4 / 4; the shear deflection of a Timoshenko beam, F L / (k G S) with
    k = 6 (1 + nu) / (7 + 6 nu), is also given.
-3. Torsion (Twist.inp, rotation phi about X imposed on xMax): the torque it receives against
+3. Torsion (StaticTwist.inp, rotation phi about X imposed on xMax): the torque it receives against
    M = G Io phi / L, G = E_M / (2 (1 + nu_M)), Io = pi R0^4 / 2.
 L is d, the distance from the clamp (centroid of xMin) to the centroid of xMax, where the load
 acts and the motion is measured (the figures with L = L0 are also written).
 
-Each relaxed value is the mean over the last 10% of the run; its drift over the last 25% is
-written as a convergence figure. Writes OUT/results.json and OUT/quasistatic.png; --check
-exits 1 when bending or torsion is beyond --tolerance (default 4%, issue 5).
+Writes OUT/results.json and OUT/quasistatic.png; --check exits 1 when bending or torsion is
+beyond --tolerance (default 4%, issue 5).
 """
 import argparse
 import math
@@ -41,10 +41,6 @@ def parse():
     p.add_argument("--out", default="Results-quasistatic")
     p.add_argument("--micro", default=gx.MICRO_FILE)
     p.add_argument("--threads", type=int, default=1)
-    p.add_argument("--iterations", type=int, default=30000,
-                   help="tension and torsion runs (E_M settles in ~14000 on 2000 elements)")
-    p.add_argument("--bending-iterations", type=int, default=150000,
-                   help="bending run (its fundamental period is ~7 x that of tension)")
     p.add_argument("--strain", type=float, default=1e-4, help="largest strain of the loads")
     p.add_argument("--target-young", type=float, default=72.5e9)
     p.add_argument("--tests", default="bending,torsion")
@@ -60,15 +56,6 @@ def face_distance(sample):
     return x["xMax"] - x["xMin"]
 
 
-def settled(values):
-    """Mean of the last 10% of a relaxed signal and its drift over the last 25%."""
-    n = len(values)
-    tail = values[-max(1, n // 10):]
-    mean = float(np.mean(tail))
-    drift = float(values[-1] - values[-max(2, n // 4)]) / mean if mean else math.nan
-    return mean, drift
-
-
 def main():
     a = parse()
     out = os.path.abspath(a.out)
@@ -82,8 +69,7 @@ def main():
         gx.cook("cylinder", sample, ["--length", a.length, "--radius", a.radius, "--count",
                                      a.count, "--seed", a.seed], a.threads)
     sample = os.path.abspath(sample)
-    elastic = gx.elastic_properties(sample, os.path.join(out, "tension"), micro, a.threads,
-                                    iterations=a.iterations)
+    elastic = gx.elastic_properties(sample, os.path.join(out, "tension"), micro, a.threads)
     E, nu, L0, R = (elastic[k] for k in ("young_modulus", "poisson_ratio", "L0", "R0"))
     G = E / (2. * (1. + nu))
     S, I, Io = math.pi * R ** 2, math.pi * R ** 4 / 4., math.pi * R ** 4 / 2.
@@ -92,46 +78,39 @@ def main():
     results = {"tension": {"young_modulus": E, "poisson_ratio": nu,
                            "target_young_modulus": a.target_young,
                            "relative_error": gx.relative_error(E, a.target_young)}}
-    series = {}
     if "bending" in tests:
         # Tip force giving the largest bending strain a.strain at the clamp: F L R / I = E eps.
         F = a.strain * E * I / (R * d)
-        r, wall = gx.granoo_run(os.path.join(HERE, "Load.inp"), os.path.join(out, "bending"),
-                                dict(defines, fy=F, iterations=a.bending_iterations,
-                                     every=max(1, a.bending_iterations // 1000)), a.threads)
+        r, wall = gx.granoo_run(os.path.join(HERE, "Static.inp"), os.path.join(out, "bending"),
+                                dict(defines, fx=0, fy=F), a.threads)
         s = gx.read_sensors(os.path.join(out, "bending", "Sensors.txt"))
-        deflection, drift = settled(s["xMax_DisplacementY[m]"])
+        deflection = float(s["xMax_DisplacementY[m]"][-1])
         kappa = 6. * (1. + nu) / (7. + 6. * nu)
 
         def euler(length):
             return F * length ** 3 / (3. * E * I)
         shear = F * d / (kappa * G * S)
         results["bending"] = {
-            "force": F, "deflection": deflection, "drift_last_quarter": drift,
+            "force": F, "deflection": deflection,
             "euler_bernoulli": euler(d), "timoshenko": euler(d) + shear,
             "relative_error": gx.relative_error(deflection, euler(d)),
             "relative_error_timoshenko": gx.relative_error(deflection, euler(d) + shear),
             "relative_error_with_L0": gx.relative_error(deflection, euler(L0)),
-            "iterations": a.bending_iterations, "wall_time_s": wall}
-        series["bending"] = (s["Iteration[-]"], s["xMax_DisplacementY[m]"], euler(d),
-                             "free-face deflection Y [m]")
+            "wall_time_s": wall}
     if "torsion" in tests:
         phi = a.strain * d / R  # surface shear strain gamma = phi R / L
-        r, wall = gx.granoo_run(os.path.join(HERE, "Twist.inp"), os.path.join(out, "torsion"),
-                                dict(defines, twist=phi, iterations=a.iterations,
-                                     every=max(1, a.iterations // 1000)), a.threads)
+        r, wall = gx.granoo_run(os.path.join(HERE, "StaticTwist.inp"),
+                                os.path.join(out, "torsion"), dict(defines, twist=phi), a.threads)
         s = gx.read_sensors(os.path.join(out, "torsion", "Sensors.txt"))
-        torque_signal = -s["xMax_TorqueX[N.m]"]  # the face receives -M from the sample
-        torque, drift = settled(torque_signal)
+        torque = -float(s["xMax_TorqueX[N.m]"][-1])  # the face receives -M from the sample
 
         def theory(length):
             return G * Io * phi / length
         results["torsion"] = {
-            "rotation": phi, "torque": torque, "drift_last_quarter": drift,
+            "rotation": phi, "torque": torque,
             "theory": theory(d), "relative_error": gx.relative_error(torque, theory(d)),
             "relative_error_with_L0": gx.relative_error(torque, theory(L0)),
-            "iterations": a.iterations, "wall_time_s": wall}
-        series["torsion"] = (s["Iteration[-]"], torque_signal, theory(d), "torque on xMax [N.m]")
+            "wall_time_s": wall}
 
     ok = all(abs(results[t]["relative_error"]) <= a.tolerance for t in tests)
     info = gx.sample_info(sample)
@@ -145,15 +124,18 @@ def main():
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, axes = plt.subplots(1, max(1, len(series)), figsize=(6 * max(1, len(series)), 4),
-                             squeeze=False)
-    for ax, (name, (it, y, ref, label)) in zip(axes[0], series.items()):
-        ax.plot(it, y, label="DEM")
-        ax.axhline(ref, color="k", ls="--", label="beam theory")
-        ax.set_xlabel("iteration")
-        ax.set_ylabel(label)
-        ax.set_title(f"{name}: {100 * results[name]['relative_error']:+.2f} %")
-        ax.legend()
+    names = ["tension"] + tests
+    values = [100 * results[t]["relative_error"] for t in names]
+    fig, ax = plt.subplots(figsize=(6, 4))
+    ax.bar(names, values, color=["0.6"] + ["C0"] * len(tests))
+    ax.axhspan(-100 * a.tolerance, 100 * a.tolerance, color="g", alpha=0.15,
+               label=f"±{100 * a.tolerance:g} %")
+    for k, v in enumerate(values):
+        ax.text(k, v, f"{v:+.2f} %", ha="center", va="bottom" if v >= 0 else "top")
+    ax.set_ylabel("DEM / theory - 1 [%]")
+    ax.set_title(f"{info['elements']} elements (tension: E_M vs {a.target_young / 1e9:g} GPa)",
+                 fontsize=9)
+    ax.legend()
     fig.tight_layout()
     fig.savefig(os.path.join(out, "quasistatic.png"), dpi=110)
     plt.close(fig)
@@ -166,8 +148,7 @@ def main():
         extra = (f", Timoshenko {100 * r['relative_error_timoshenko']:+.2f} %"
                  if t == "bending" else "")
         print(f"  {t:8s} {100 * r['relative_error']:+.2f} % of beam theory{extra} "
-              f"(L0: {100 * r['relative_error_with_L0']:+.2f} %), drift over the last "
-              f"quarter {100 * r['drift_last_quarter']:+.3f} %")
+              f"(with L0: {100 * r['relative_error_with_L0']:+.2f} %)")
     if a.check and not ok:
         print("FAILED: beyond the tolerance", a.tolerance)
         return 1
