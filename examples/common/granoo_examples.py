@@ -21,6 +21,7 @@ import numpy as np
 EXAMPLES = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 ROOT = os.path.dirname(EXAMPLES)
 MICRO_FILE = os.path.join(EXAMPLES, "micro-parameters.json")
+TENSION_INP = os.path.join(EXAMPLES, "tension", "Tension.inp")
 STATIC_INP = os.path.join(EXAMPLES, "quasistatic", "Static.inp")
 
 
@@ -74,7 +75,7 @@ def granoo_run(inp, out, defines, threads=1):
     command = [binary("granoo"), "run", inp, "-D", f"out={out}"]
     for k, v in defines.items():
         command += ["-D", f"{k}={v}"]
-    command += ["--threads", threads, "--quiet"]
+    command += ["--threads", str(threads), "--quiet"]
     os.makedirs(out, exist_ok=True)
     wall = run(command, log=os.path.join(out, "granoo.log"))
     with open(os.path.join(out, "results.json")) as f:
@@ -89,7 +90,7 @@ def cook(shape, out, args, threads=1):
             return json.load(f)
     os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
     command = [binary("cooker")] + shape.split() + [str(a) for a in args] + [
-        "--threads", threads, "--json", "--out", out]
+        "--threads", str(threads), "--json", "--out", out]
     result = subprocess.run(["nice", "-n", "10"] + command, stdout=subprocess.PIPE,
                             stderr=subprocess.PIPE, text=True)
     if result.returncode != 0:
@@ -132,10 +133,6 @@ def elastic_properties(sample, out, micro, threads=1):
     3.8-3.12: examples/quasistatic/Static.inp, xMin clamped, a force on xMax giving a strain of
     ~1e-4, the equilibrium solved exactly by SolveStatic (dynamic relaxation, as in
     examples/tension/Tension.inp, leaves nu_M drifting by a few % on a compacted sample)."""
-    results_file = os.path.join(out, "results.json")
-    if os.path.exists(results_file):
-        with open(results_file) as f:
-            return json.load(f)
     radius = sample_info(sample)["equivalent"]["radius"]
     defines = micro_defines(micro)
     defines.update(sample=sample, fx=1e-4 * 1e11 * math.pi * radius ** 2, fy=0)

@@ -58,6 +58,8 @@ def parse():
     p.add_argument("--periods", type=float, default=20.,
                    help="simulated duration, in expected tension and torsion periods")
     p.add_argument("--bending-periods", type=float, default=10.)
+    p.add_argument("--modes", default="tension,bending,torsion,shock",
+                   help="the tests to run (a comma-separated subset)")
     p.add_argument("--check", action="store_true", help="exit 1 beyond the tolerances")
     p.add_argument("--tolerance", type=float, default=0.01,
                    help="tension, torsion and shock tolerance (relative)")
@@ -121,8 +123,10 @@ def plot(path, runs, spectra, shock_data, theory, measured):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, axes = plt.subplots(2, 3, figsize=(14, 7.5))
-    for col, name in enumerate(("tension", "bending", "torsion")):
+    names = [n for n in ("tension", "bending", "torsion") if n in runs]
+    fig, axes = plt.subplots(2, max(1, len(names)), figsize=(4.7 * max(1, len(names)), 7.5),
+                             squeeze=False)
+    for col, name in enumerate(names):
         t, y, label = runs[name]
         ax = axes[0, col]
         ax.plot(t * 1e6, y, lw=0.6)
@@ -143,6 +147,8 @@ def plot(path, runs, spectra, shock_data, theory, measured):
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
+    if shock_data is None:
+        return
 
     fig, ax = plt.subplots(1, 2, figsize=(11, 4))
     ax[0].plot(shock_data["t"] * 1e6, shock_data["v"], lw=0.8)
@@ -197,8 +203,13 @@ def main():
     excitations = {"tension": ({"vx": speed}, "xMax_DisplacementX[m]", a.periods),
                    "bending": ({"vy": speed}, "xMax_DisplacementY[m]", a.bending_periods),
                    "torsion": ({"wx": speed / R}, "xMax_RotationX[rad]", a.periods)}
+    modes = [m for m in a.modes.split(",") if m]
+    if set(modes) - set(excitations) - {"shock"} or not modes:
+        sys.exit(f"error: --modes takes tension, bending, torsion, shock; not {a.modes}")
     measured, runs, spectra, info = {}, {}, {}, {}
     for name, (excitation, column, periods) in excitations.items():
+        if name not in modes:
+            continue
         s, wall, iterations = vibration(sample, os.path.join(out, name), defines, dt,
                                         theory[name], periods, excitation, a.threads)
         t = s["Time[s]"]
@@ -209,20 +220,25 @@ def main():
         info[name] = {"iterations": iterations, "wall_time_s": wall,
                       "recorded_periods": t[-1] / measured[name]}
 
-    sh = shock(sample, os.path.join(out, "shock"), defines, dt, distance, theory["wave_speed"],
-               speed, a.threads)
-    measured["wave_speed"] = distance / sh["t1"]
-    measured["wave_speed_return"] = 2. * distance / sh["t2"]
-    info["shock"] = {"iterations": sh["iterations"], "wall_time_s": sh["wall"],
-                     "t1": sh["t1"], "t2": sh["t2"], "plateau_force": sh["plateau_force"]}
+    sh = None
+    if "shock" in modes:
+        sh = shock(sample, os.path.join(out, "shock"), defines, dt, distance,
+                   theory["wave_speed"], speed, a.threads)
+        measured["wave_speed"] = distance / sh["t1"]
+        measured["wave_speed_return"] = 2. * distance / sh["t2"]
+        info["shock"] = {"iterations": sh["iterations"], "wall_time_s": sh["wall"],
+                         "t1": sh["t1"], "t2": sh["t2"], "plateau_force": sh["plateau_force"]}
 
     tolerance = {"tension": a.tolerance, "torsion": a.tolerance, "wave_speed": a.tolerance,
                  "bending": a.bending_tolerance}
+    tolerance = {k: v for k, v in tolerance.items() if k in measured}
     errors = {k: gx.relative_error(measured[k], theory[k]) for k in tolerance}
-    errors["wave_speed_return"] = gx.relative_error(measured["wave_speed_return"],
-                                                    theory["wave_speed"])
+    if "wave_speed_return" in measured:
+        errors["wave_speed_return"] = gx.relative_error(measured["wave_speed_return"],
+                                                        theory["wave_speed"])
     ok = all(abs(errors[k]) <= tolerance[k] for k in tolerance)
-    errors_L0 = {k: gx.relative_error(measured[k], theory_L0[k]) for k in theory_L0}
+    errors_L0 = {k: gx.relative_error(measured[k], theory_L0[k]) for k in theory_L0
+                 if k in measured}
     meta = gx.sample_info(sample)
     results = {
         "sample": {"file": sample, "elements": meta["elements"], "bonds": meta["bonds"],
@@ -241,7 +257,8 @@ def main():
     plot(os.path.join(out, "dynamics.png"), runs, spectra, sh, theory, measured)
     print(f"sample {meta['elements']} elements: E_M = {E / 1e9:.3f} GPa, nu_M = {nu:.4f}, "
           f"rho_M = {rho:.1f} kg/m^3, L0 = {L * 1e3:.4f} mm, R0 = {R * 1e3:.4f} mm")
-    for k in ("tension", "bending", "torsion", "wave_speed", "wave_speed_return"):
+    for k in [m for m in ("tension", "bending", "torsion", "wave_speed", "wave_speed_return")
+              if m in measured]:
         ref = theory["wave_speed" if k.startswith("wave") else k]
         print(f"  {k:18s} measured {measured[k]:.6g}  theory {ref:.6g}  error "
               f"{100 * errors[k]:+.2f} %")

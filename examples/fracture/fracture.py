@@ -60,7 +60,8 @@ def parse():
                    help="dynamic protocol: iterations of each ramp")
     p.add_argument("--damping", type=float, default=0.9)
     p.add_argument("--tests", default="tension,bending,torsion")
-    p.add_argument("--check", action="store_true")
+    p.add_argument("--check", nargs="?", const="all", choices=("all", "angles"),
+                   help="exit 1 beyond the tolerances (angles: the crack angles only)")
     p.add_argument("--tolerance", type=float, default=0.07)
     p.add_argument("--angle-tolerance", type=float, default=15.)
     return p.parse_args()
@@ -294,7 +295,7 @@ def main():
         plane = r["crack"]["plane_angle_to_axis_deg"] if r["crack"] else math.nan
         angle_ok = abs(angle - EXPECTED_ANGLE[test]) <= a.angle_tolerance
         strength_ok = abs(diff) <= a.tolerance
-        ok = ok and angle_ok and strength_ok
+        ok = ok and angle_ok and (strength_ok or a.check == "angles")
         summary[test] = {k: v for k, v in r.items() if k not in ("stress", "broken", "time")}
         if r["crack"]:
             summary[test]["crack"] = {k: v for k, v in r["crack"].items()

@@ -78,6 +78,14 @@ TEST(CookerCommand, BadArgumentsGiveClearErrors) {
       {"box --size 0.01 0.01 0.01 --count 1000", "missing option --out"},
       {"box --size 0.01 0.01 --count 1000 --out x.gdd", "option --size needs 3 value"},
       {"cylinder --length abc --radius 0.0025 --count 1000 --out x.gdd", "'abc' is not a number"},
+      {"box --size 0.01 0.01 0.01 --count 1000 --method growth --target-coordination 0 --out x.gdd",
+       "--target-coordination must be a number in \\(0, 12\\), got 0"},
+      {"box --size 0.01 0.01 0.01 --count 1000 --method growth --target-coordination 12 --out x.gdd",
+       "--target-coordination must be a number in \\(0, 12\\), got 12"},
+      {"box --size 0.01 0.01 0.01 --count 1000 --method growth --target-coordination x --out x.gdd",
+       "'x' is not a number"},
+      {"box --size 0.01 0.01 0.01 --count 1000 --target-coordination 5 --out x.gdd",
+       "--target-coordination needs --method growth"},
   };
   for (const Bad& b : cases) {
     const Outcome r = Execute(b.arguments);
@@ -108,6 +116,23 @@ TEST(CookerCommand, GrowthMethodIsReproducibleToo) {
   ASSERT_EQ(Execute(args + "--threads 1 --out growth_a.gdd").rc, 0);
   ASSERT_EQ(Execute(args + "--threads 2 --out growth_b.gdd").rc, 0);
   EXPECT_TRUE(Bytes("growth_a.gdd") == Bytes("growth_b.gdd"));
+}
+
+// SPEC §6.9: the badly compacted samples stop at coordination 5. The bonds (gaps below 1% of a
+// radius) slightly outnumber the overlapping contacts the stop counts; the fully compacted
+// growth sample of the same seed has clearly more, and a larger volume fraction.
+TEST(CookerCommand, TargetCoordinationStopsTheCompactionEarly) {
+  const std::string args = "cylinder --length 0.01 --radius 0.0025 --count 1500 --method growth "
+                           "--seed 2 --threads 1 --json ";
+  const Outcome bad = Execute(args + "--target-coordination 5 --out early.gdd");
+  const Outcome full = Execute(args + "--out full.gdd");
+  ASSERT_EQ(bad.rc, 0) << bad.out;
+  ASSERT_EQ(full.rc, 0) << full.out;
+  EXPECT_GE(JsonValue(bad.out, "coordination"), 5.);
+  EXPECT_LT(JsonValue(bad.out, "coordination"), 5.5);
+  EXPECT_GT(JsonValue(full.out, "coordination"), JsonValue(bad.out, "coordination") + 0.4);
+  EXPECT_GT(JsonValue(full.out, "volume_fraction"), JsonValue(bad.out, "volume_fraction"));
+  EXPECT_EQ(JsonValue(bad.out, "elements"), 1500.);
 }
 
 TEST(CookerCommand, JsonHasTheMetricsAndGranooInfoAgrees) {

@@ -56,3 +56,38 @@ set_tests_properties(
   examples.thesis_tension.as_printed examples.custom_plugin.build_tree
   examples.custom_plugin.install_tree
   PROPERTIES LABELS examples TIMEOUT 120)
+
+# The calibration examples (examples/dynamics, fracture, inertia), run by their python scripts
+# on small samples with --check: each exits 1 when its figures leave the stated tolerances.
+# They need /usr/bin/python3 with numpy and matplotlib (Debian python3-numpy,
+# python3-matplotlib).
+find_program(GRANOO_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(GRANOO_PYTHON3)
+  execute_process(COMMAND ${GRANOO_PYTHON3} -c "import numpy, matplotlib"
+                  RESULT_VARIABLE _granoo_python_modules OUTPUT_QUIET ERROR_QUIET)
+endif()
+if(GRANOO_PYTHON3 AND _granoo_python_modules EQUAL 0)
+  set(_calib ${CMAKE_CURRENT_BINARY_DIR}/calibration)
+  # 2000-element cylinder (0.02 x 0.0025 m): tension first-mode period (FFT of the free face)
+  # against 4 L sqrt(rho/E) and the shock wave speed against sqrt(E/rho), E, rho of the sample
+  # itself, within 2% (the 10,000-element figures of examples/dynamics/README.md are within
+  # 1%).
+  add_test(NAME examples.dynamics.tension_and_shock
+    COMMAND ${GRANOO_PYTHON3} ${_examples}/dynamics/dynamics.py --count 2000 --periods 8
+            --modes tension,shock --tolerance 0.02 --check --out ${_calib}/dynamics)
+  # 1000-element cylinder, static incremental failure in tension and torsion: the crack plane
+  # at 90 +- 15 degrees to the axis in tension and 45 +- 15 degrees in torsion.
+  add_test(NAME examples.fracture.crack_angles
+    COMMAND ${GRANOO_PYTHON3} ${_examples}/fracture/fracture.py --count 1000
+            --tests tension,torsion --angle-tolerance 15 --check angles
+            --out ${_calib}/fracture)
+  # Chains of 5 and 20 spheres (Appendix E): at N = 20 the tension period and the torsion
+  # period with the inertia-equivalent density within 1% of theory, the mass-equivalent
+  # torsion period within 1% of sqrt(12/15) x theory.
+  add_test(NAME examples.inertia.chain
+    COMMAND ${GRANOO_PYTHON3} ${_examples}/inertia/inertia.py --counts 5,20 --check
+            --tolerance 0.01 --out ${_calib}/inertia)
+  set_tests_properties(examples.dynamics.tension_and_shock examples.fracture.crack_angles
+                       examples.inertia.chain PROPERTIES LABELS examples TIMEOUT 300
+                       ENVIRONMENT GRANOO_BUILD_DIR=${PROJECT_BINARY_DIR})
+endif()
