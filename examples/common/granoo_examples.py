@@ -140,6 +140,19 @@ def elastic_properties(sample, out, micro, threads=1):
     return results
 
 
+def elastic_properties_if_supported(sample, out, micro, threads=1):
+    """elastic_properties, or None when the loaded face holds an element with no bond (a
+    rattler of the packing: SolveStatic refuses a loaded cluster without support, and the
+    dynamic relaxation would lose its share of the load). The studies over seeds replace such
+    samples by the next seed and say so."""
+    try:
+        return elastic_properties(sample, out, micro, threads)
+    except SystemExit as failure:
+        if "has no support" in str(failure):
+            return None
+        raise
+
+
 def continuum_density(sample, micro_density, length, radius):
     """Density of the equivalent continuum, total mass / equivalent volume (SPEC eq 3.14 read
     backwards): rho_mu * sum(4/3 pi r^3) / (pi R^2 L)."""

@@ -8,7 +8,9 @@ Families (cooker cylinder, the same length and radius):
   well   the standard compaction (cooker default: dynamic, stabilised, coordination ~5.8-6);
   growth the radius-growth compaction run to its end (same method as "bad", fully compacted);
   bad    --method growth --target-coordination 5: stopped at coordination 5, not stabilised.
-E_M and nu_M come from the static tension test (examples/quasistatic/Static.inp, SolveStatic;
+A seed whose loaded face holds an unbonded element (SolveStatic refuses it) is replaced by
+the next one (listed in results.json as skipped_seeds). E_M and nu_M come from the static
+tension test (examples/quasistatic/Static.inp, SolveStatic;
 eqs 3.8-3.12). The spread of a count is the largest deviation from the mean of its seeds,
 relative to that mean (the thesis's "within 3% of the mean" figure).
 
@@ -59,22 +61,26 @@ def main():
     for family in families:
         table[family] = []
         for n in counts:
-            runs = []
-            for seed in range(1, a.seeds + 1):
+            runs, skipped, seed = [], [], 0
+            while len(runs) < a.seeds and seed < a.seeds + 6:
+                seed += 1
                 name = f"{family}_{n}_s{seed}"
                 sample = os.path.join(out, "samples", name + ".gdd")
                 metrics = gx.cook("cylinder", sample,
                                   ["--length", a.length, "--radius", a.radius, "--count", n,
                                    "--seed", seed] + FAMILIES[family], a.threads)
-                r = gx.elastic_properties(sample, os.path.join(out, "tension", name), micro,
-                                          a.threads)
+                r = gx.elastic_properties_if_supported(sample, os.path.join(out, "tension", name),
+                                                       micro, a.threads)
+                if r is None:
+                    skipped.append(seed)
+                    continue
                 runs.append({"seed": seed, "young_modulus": r["young_modulus"],
                              "poisson_ratio": r["poisson_ratio"],
                              "coordination": metrics["coordination"],
                              "volume_fraction": metrics["volume_fraction"]})
             e = [r["young_modulus"] for r in runs]
             nu = [r["poisson_ratio"] for r in runs]
-            row = {"count": n, "runs": runs, "young_mean": float(np.mean(e)),
+            row = {"count": n, "runs": runs, "skipped_seeds": skipped, "young_mean": float(np.mean(e)),
                    "poisson_mean": float(np.mean(nu)), "young_spread": spread(e),
                    "poisson_spread": spread(nu),
                    "coordination_mean": float(np.mean([r["coordination"] for r in runs]))}

@@ -9,7 +9,8 @@ A. Element count: cylinders of the same size (0.02 x 0.0025 m), several seeds pe
    spread over the seeds (standard deviation / mean, and the largest deviation from the mean),
    the error of the mean against the converged value (the mean of the largest count), the
    error of the dynamic runs against the static answer of the same sample, and the wall time
-   per run of each.
+   per run of each. A seed whose loaded face holds an unbonded element (SolveStatic refuses
+   it) is replaced by the next one (skipped_seeds in results.json).
 B. Dynamic-relaxation settings, on the first sample of --settings-count: E_M(n) from the
    free face's displacement every 100 iterations against the static E_M of the sample, for
    several time-step ratios (damping 0.9) and several damping coefficients (ratio 0.14): the
@@ -78,12 +79,16 @@ def main():
 
     by_count = []
     for n, k in zip(counts, seeds):
-        runs = []
-        for seed in range(1, k + 1):
+        runs, skipped, seed = [], [], 0
+        while len(runs) < k and seed < k + 6:
+            seed += 1
             sample = cylinder(out, n, seed, a.threads)
             name = f"{n}_s{seed}"
-            st = gx.elastic_properties(sample, os.path.join(out, "static", name), micro,
-                                       a.threads)
+            st = gx.elastic_properties_if_supported(sample, os.path.join(out, "static", name),
+                                                    micro, a.threads)
+            if st is None:
+                skipped.append(seed)
+                continue
             dy, dy_wall = dynamic(sample, os.path.join(out, "dynamic", name), micro,
                                   a.dynamic_iterations, 0.14, 0.9, a.threads)
             runs.append({"seed": seed, "static_young": st["young_modulus"],
@@ -92,7 +97,7 @@ def main():
                          "dynamic_error": gx.relative_error(dy["young_modulus"],
                                                             st["young_modulus"])})
         e = np.array([r["static_young"] for r in runs])
-        by_count.append({"count": n, "seeds": k, "runs": runs, "young_mean": float(e.mean()),
+        by_count.append({"count": n, "seeds": k, "runs": runs, "skipped_seeds": skipped, "young_mean": float(e.mean()),
                          "young_std": float(e.std(ddof=1)) / e.mean() if k > 1 else math.nan,
                          "young_max_deviation": float(np.max(np.abs(e - e.mean())) / e.mean()),
                          "static_wall_s": float(np.mean([r["static_wall_s"] for r in runs])),
@@ -108,8 +113,11 @@ def main():
         row["error_vs_converged"] = gx.relative_error(row["young_mean"], converged)
 
     # B. settings of the dynamic relaxation.
-    sample = cylinder(out, a.settings_count, 1, a.threads)
-    st = gx.elastic_properties(sample, os.path.join(out, "static", f"{a.settings_count}_s1"),
+    settings_seed = next(r["seed"] for row in by_count if row["count"] == a.settings_count
+                         for r in row["runs"]) if a.settings_count in counts else 1
+    sample = cylinder(out, a.settings_count, settings_seed, a.threads)
+    st = gx.elastic_properties(sample, os.path.join(out, "static",
+                                                    f"{a.settings_count}_s{settings_seed}"),
                                micro, a.threads)
     settings = []
     combos = [(float(r), 0.9) for r in a.ratios.split(",")] + \

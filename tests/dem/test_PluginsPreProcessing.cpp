@@ -129,6 +129,29 @@ TEST(PluginsSetDensity, MassAndInertiaOfASphere) {
   EXPECT_TRUE(Contains(bad.Error(), "Density"));
 }
 
+// Rigid velocity about the set's centroid: the chain's centroid is (1, 0, 0), so with V = (1, 0, 0)
+// and Omega = (0, 0, 2) the ends move at V -/+ (0, 2, 0); the kinetic energy is summed again.
+TEST(PluginsSetVelocity, RigidVelocityAboutTheCentroid) {
+  Case run(Chain(), Pre("<PlugIn Id=\"SetVelocity3D\" VelocityX=\"1\" AngularVelocityZ=\"2\"/>"));
+  const DEM::DiscreteDomain& d = run.Run().Domain();
+  const DEM::ElementArrays& e = d.Elements();
+  const Eigen::Vector3d expected[3] = {{1., -2., 0.}, {1., 0., 0.}, {1., 2., 0.}};
+  double kinetic = 0.;
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_NEAR((e.velocity.Get(i) - expected[i]).norm(), 0., 1e-15) << i;
+    EXPECT_NEAR((e.angularVelocity.Get(i) - Eigen::Vector3d(0., 0., 2.)).norm(), 0., 1e-15);
+    kinetic += 0.5 * e.mass[i] * expected[i].squaredNorm() + 0.5 * e.inertia[i] * 4.; // eq D.8
+  }
+  EXPECT_NEAR(d.energy.Kinetic(), kinetic, 1e-12 * kinetic);
+  // A set: only its elements move.
+  Case middle(Chain(), Pre("<PlugIn Id=\"SetVelocity\" Set=\"Middle\" VelocityY=\"3\"/>"));
+  const DEM::ElementArrays& m = middle.Run().Domain().Elements();
+  EXPECT_EQ(m.velocity.Get(0).norm(), 0.);
+  EXPECT_EQ(m.velocity.Get(1).y(), 3.);
+  Case bad(Chain(), Pre("<PlugIn Id=\"SetVelocity\" Set=\"Nowhere\"/>"));
+  EXPECT_TRUE(Contains(bad.Error(), "Nowhere"));
+}
+
 TEST(PluginsComputeOptimalTimeStep, RatioTimesTheCriticalStepOfATwoElementBeam) {
   DEM::DiscreteDomain d;
   d.AddSphere({0., 0., 0.}, 0.5, 1000.);
