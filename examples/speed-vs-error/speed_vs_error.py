@@ -34,7 +34,7 @@ def parse():
     p.add_argument("--counts", default="1000,2000,4000,8000,15000,30000")
     p.add_argument("--seeds", default="3,3,3,3,2,1", help="seeds per count")
     p.add_argument("--dynamic-iterations", type=int, default=14000)
-    p.add_argument("--settings-count", type=int, default=2000)
+    p.add_argument("--settings-count", type=int, default=2000, help="0: skip part B")
     p.add_argument("--settings-iterations", type=int, default=40000)
     p.add_argument("--ratios", default="0.14,0.3,0.6,1.0")
     p.add_argument("--dampings", default="0.5,0.7,0.8,0.9,0.95")
@@ -113,12 +113,35 @@ def main():
         row["error_vs_converged"] = gx.relative_error(row["young_mean"], converged)
 
     # B. settings of the dynamic relaxation.
+    settings, settings_young = [], math.nan
+    if a.settings_count > 0:
+        sample, st = settings_sample(out, a, counts, by_count, micro)
+        settings_young = st["young_modulus"]
+        settings = settings_runs(sample, st, out, a, micro)
+
+    gx.write_json(os.path.join(out, "results.json"),
+                  {"by_count": by_count, "converged_young": converged,
+                   "settings_sample": {"count": a.settings_count,
+                                       "static_young": settings_young},
+                   "settings": settings, "micro_parameters": micro, "threads": a.threads})
+    write_report(os.path.join(out, "report.md"), by_count, settings, a)
+    plot(os.path.join(out, "speed_vs_error.png"), by_count, settings)
+    return 0
+
+
+def settings_sample(out, a, counts, by_count, micro):
+    """The sample of part B (the first accepted seed of its count) and its static answer."""
     settings_seed = next(r["seed"] for row in by_count if row["count"] == a.settings_count
                          for r in row["runs"]) if a.settings_count in counts else 1
     sample = cylinder(out, a.settings_count, settings_seed, a.threads)
     st = gx.elastic_properties(sample, os.path.join(out, "static",
                                                     f"{a.settings_count}_s{settings_seed}"),
                                micro, a.threads)
+    return sample, st
+
+
+def settings_runs(sample, st, out, a, micro):
+    """Part B: E_M(n) of dynamic relaxation runs against the static E_M, per setting."""
     settings = []
     combos = [(float(r), 0.9) for r in a.ratios.split(",")] + \
              [(0.14, float(c)) for c in a.dampings.split(",") if float(c) != 0.9]
@@ -153,14 +176,7 @@ def main():
               f"({row['wall_to_1pct_s']:.1f} s), 0.1 % after {row['iterations_to_0.1pct']:.0f} it, "
               f"final {100 * row['final_error']:+.3f} %")
 
-    gx.write_json(os.path.join(out, "results.json"),
-                  {"by_count": by_count, "converged_young": converged,
-                   "settings_sample": {"count": a.settings_count, "static_young":
-                                       st["young_modulus"]},
-                   "settings": settings, "micro_parameters": micro, "threads": a.threads})
-    write_report(os.path.join(out, "report.md"), by_count, settings, a)
-    plot(os.path.join(out, "speed_vs_error.png"), by_count, settings)
-    return 0
+    return settings
 
 
 def write_report(path, by_count, settings, a):
