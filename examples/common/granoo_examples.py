@@ -70,6 +70,12 @@ def run(command, log=None):
     return wall
 
 
+def plot_sensors(sensors, x, columns, png, title):
+    """The product's plot tool, granoo-plot, on a Sensors.txt: columns against x into png."""
+    run(["/usr/bin/python3", binary("granoo-plot"), sensors, "--x", x, "--y", *columns,
+         "--out", png, "--title", title])
+
+
 def granoo_run(inp, out, defines, threads=1):
     """granoo run INP -D out=OUT -D k=v ... --threads T --quiet; returns (results, wall)."""
     command = [binary("granoo"), "run", inp, "-D", f"out={out}"]

@@ -220,6 +220,9 @@ def run_test(test, sample, out, micro, a):
         results, wall = gx.granoo_run(os.path.join(HERE, "Fracture.inp"), out, defines,
                                       a.threads)
         sensors = gx.read_sensors(os.path.join(out, "Sensors.txt"))
+        gx.plot_sensors(os.path.join(out, "Sensors.txt"), "Time", ["Global_BrokenBonds"],
+                        os.path.join(out, "broken_bonds.png"),
+                        f"{test}: broken bonds against time (thesis Fig 3.25)")
         r = analyse(test, sensors, geometry)
         progress = sensors["Time[s]"]
     final = [f for f in os.listdir(out) if f.startswith("Final_") and f.endswith(".gdd")]
