@@ -16,6 +16,7 @@ granoo_add_library(granoo_plugins Plugins
     src/IntegrateAccelerationAngular.cpp
     src/IntegrateAccelerationLinear.cpp
     src/PlugInSupport.cpp
+    src/TensionTest.cpp
     src/ResetLoad.cpp
     src/SaveDomain.cpp
     src/SaveHDF5.cpp

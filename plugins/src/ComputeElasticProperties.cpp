@@ -12,6 +12,7 @@
 // dL, dR, force.
 
 #include "PlugInSupport.hpp"
+#include "TensionTest.hpp"
 
 #include "GranOO/DEM/ComputeProblem.hpp"
 #include "GranOO/DEM/EquivalentCylinder.hpp"
@@ -19,6 +20,7 @@
 #include "GranOO/DEM/TensionElasticity.hpp"
 #include "GranOO/Util/Logger.hpp"
 
+#include <optional>
 
 namespace Plugins {
 namespace {
@@ -40,42 +42,12 @@ public:
   }
 
   void Init(DEM::ComputeProblem& problem) override {
-    const std::vector<DEM::LoadInput>& loads = problem.Loads();
-    load_ = nullptr;
-    if (loads.empty())
-      throw Util::Error("the input has no <Load>, so there is no force F for eq 3.11", {},
-                        "apply the tension with a <Load> on a face (SPEC §6.1) and ApplyLoad");
-    std::string ids;
-    for (const DEM::LoadInput& load : loads) {
-      if (loadId_.empty() || load.id == loadId_) {
-        load_ = &load;
-        break;
-      }
-      ids += (ids.empty() ? "'" : ", '") + load.id + "'";
-    }
-    if (!load_)
-      throw Util::Error("no <Load> '" + loadId_ + "'", {}, "the loads are " + ids);
-    const DEM::DiscreteDomain& domain = problem.Domain();
-    // Errors now, before the run, rather than after it.
-    (void)DEM::EquivalentCylinder::Compute(domain, minSet_, maxSet_, radiusSet_, true);
-    loaded_ = domain.GetElementSet(load_->setId);
+    test_.emplace(problem, loadId_, TensionTest::Faces{minSet_, maxSet_, radiusSet_});
   }
 
   void Run(DEM::ComputeProblem& problem) override {
-    const DEM::DiscreteDomain& domain = problem.Domain();
-    const DEM::EquivalentCylinder initial =
-        DEM::EquivalentCylinder::Compute(domain, minSet_, maxSet_, radiusSet_, true);
-    const DEM::EquivalentCylinder current =
-        DEM::EquivalentCylinder::Compute(domain, minSet_, maxSet_, radiusSet_, false);
-    // Outward direction of the loaded face, from its reference centroid.
-    double faceX = 0.;
-    for (std::uint32_t i : loaded_) faceX += domain.Elements().initialPosition.x[i];
-    faceX /= static_cast<double>(loaded_.Size());
-    const double middle = initial.axisOrigin.x() + 0.5 * initial.length;
-    const double outward = faceX >= middle ? 1. : -1.;
-    const double force = outward * problem.Evaluate(load_->totalForce).x();
-
-    const DEM::TensionElasticity t = DEM::TensionElasticity::Measure(initial, current, force);
+    double force = 0.;
+    const DEM::TensionElasticity t = test_->Measure(problem, problem.Domain(), &force);
     const double youngModulus = t.youngModulus, poissonRatio = t.poissonRatio;
     const double l0 = t.l0, r0 = t.r0, dl = t.dl, dr = t.dr;
     if (dl == 0.)
@@ -98,8 +70,7 @@ public:
 
 private:
   std::string loadId_, minSet_, maxSet_, radiusSet_;
-  const DEM::LoadInput* load_ = nullptr;
-  DEM::ElementSet loaded_;
+  std::optional<TensionTest> test_;
 };
 
 } // namespace

@@ -14,8 +14,11 @@
 // the strain terms need ApplyBondLoad ComputeDeformationEnergy="yes"), BrokenBonds (count in a
 // bond set, default Global), EquivalentLength and EquivalentRadius (m, the cylinder of the last
 // UpdateDiscreteShape, else computed from the sets xMin/xMax/radius when the sample has them,
-// else NaN). Id prefixes the columns; by default it is the Set ("Global" for BrokenBonds without
-// one), "Energy" for Energy and "Cylinder" for the equivalent cylinder. The first two columns
+// else NaN), ElasticProperties (E_M in Pa and nu_M of eqs 3.11-3.12 so far, the thesis's
+// Fig 3.12, for a tension along X pulled by the <Load> of attribute Load, default the first,
+// between the sets xMin/xMax/radius; NaN while dL = 0). Id prefixes the columns; by default it
+// is the Set ("Global" for BrokenBonds without one), "Energy" for Energy, "Cylinder" for the
+// equivalent cylinder and "Tension" for ElasticProperties. The first two columns
 // are always Iteration[-] and Time[s].
 //
 // Placement: right after the force plugins (ApplyBondLoad, ApplyLoad) and before
@@ -28,6 +31,7 @@
 // digit is dropped. Each row is flushed; after the first row, writing one allocates nothing.
 
 #include "PlugInSupport.hpp"
+#include "TensionTest.hpp"
 
 #include "GranOO/DEM/ComputeProblem.hpp"
 #include "GranOO/DEM/EquivalentCylinder.hpp"
@@ -40,6 +44,7 @@
 #include <cstring>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <set>
 
 namespace Plugins {
@@ -57,7 +62,8 @@ enum class Kind {
   Energy,
   BrokenBonds,
   EquivalentLength,
-  EquivalentRadius
+  EquivalentRadius,
+  ElasticProperties
 };
 
 enum class SetUse { Elements, Bonds, None };
@@ -92,6 +98,8 @@ const std::vector<KindInfo>& Kinds() {
        {{"EquivalentLength", "m"}}},
       {"EquivalentRadius", Kind::EquivalentRadius, SetUse::None, "Cylinder",
        {{"EquivalentRadius", "m"}}},
+      {"ElasticProperties", Kind::ElasticProperties, SetUse::None, "Tension",
+       {{"YoungModulus", "Pa"}, {"PoissonRatio", "-"}}},
   };
   return kinds;
 }
@@ -102,6 +110,8 @@ struct Sensor {
   Util::SourceLocation where;
   std::vector<std::uint32_t> items; // element or bond indices; empty with allBonds
   bool allBonds = false;
+  std::string loadId;                // ElasticProperties: the <Load> (empty: the first)
+  std::optional<TensionTest> tension; // ElasticProperties, from Init
 };
 
 class WriteSensors final : public DEM::PlugIn {
@@ -116,7 +126,7 @@ public:
     std::set<std::string> columnNames{"Iteration[-]", "Time[s]"};
     header_ = "Iteration[-]\tTime[s]";
     for (const Util::XmlElement& child : element.Children("Sensor")) {
-      child.CheckAttributes({"Type", "Set", "Id"});
+      child.CheckAttributes({"Type", "Set", "Id", "Load"});
       Sensor sensor;
       const std::string type = child.Get<std::string>("Type");
       for (const KindInfo& k : Kinds())
@@ -140,6 +150,10 @@ public:
       sensor.id = child.Get<std::string>("Id", defaultId ? std::string(defaultId) : sensor.setId);
       Require(!sensor.id.empty(), child, "Id", "the sensor Id is empty",
               "Id prefixes the column names");
+      if (child.Has("Load") && sensor.info->kind != Kind::ElasticProperties)
+        throw Util::Error("only an ElasticProperties sensor takes a Load", child.Where("Load"),
+                          "remove Load");
+      sensor.loadId = child.Get<std::string>("Load", std::string());
       sensor.where = child.Where();
       for (const auto& [quantity, unit] : sensor.info->columns) {
         const std::string column = sensor.id + "_" + quantity + "[" + unit + "]";
@@ -165,6 +179,8 @@ public:
           if (sensor.items.empty())
             throw Util::Error("the element set '" + sensor.setId + "' is empty", {},
                               "a sensor needs at least one element");
+        } else if (sensor.info->kind == Kind::ElasticProperties) {
+          sensor.tension.emplace(problem, sensor.loadId, TensionTest::Faces{});
         } else if (sensor.info->set == SetUse::Bonds) {
           sensor.allBonds = sensor.setId == DEM::DiscreteDomain::GlobalSetId;
           if (!sensor.allBonds) sensor.items = domain.GetBondSet(sensor.setId).Items();
@@ -281,6 +297,12 @@ private:
       Append(static_cast<double>(broken));
       return;
     }
+    case Kind::ElasticProperties: { // E_M(t), nu_M(t) as in the thesis's Fig 3.12
+      const DEM::TensionElasticity t = sensor.tension->Measure(problem, domain);
+      Append(t.youngModulus);
+      Append(t.poissonRatio);
+      return;
+    }
     case Kind::EquivalentLength:
     case Kind::EquivalentRadius: {
       const DEM::EquivalentCylinder* cylinder = Cylinder(problem, domain);
@@ -324,7 +346,8 @@ private:
 
 GRANOO_REGISTER_PLUGIN(WriteSensors, "WriteSensors", ({"WriteSensors3D"}),
                        "Writes the <Sensor> columns (displacements, rotations, forces, torques, "
-                       "energies, broken bonds, equivalent cylinder) to OutDir/Sensors.txt",
+                       "energies, broken bonds, equivalent cylinder, E_M and nu_M of a tension test) to "
+                       "OutDir/Sensors.txt",
                        (attributeSpecs))
 
 } // namespace Plugins

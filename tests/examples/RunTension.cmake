@@ -49,6 +49,12 @@ if(STEP STREQUAL "elastic")
   set(sensors ${WORK}/base/Sensors.txt)
   granoo_sensor_last(${sensors} "Support_ForceX[N]" support)
   granoo_check_close("support reaction [N]" ${support} ${force} 1e-3)
+  # The ElasticProperties sensor (E_M, nu_M so far) has settled on the post-processing result:
+  # the last row is 100 iterations before the end of a converged run.
+  granoo_sensor_last(${sensors} "Tension_YoungModulus[Pa]" sensorE)
+  granoo_sensor_last(${sensors} "Tension_PoissonRatio[-]" sensorNu)
+  granoo_check_close("E_M sensor vs results.json" ${sensorE} ${e} 1e-3)
+  granoo_check_close("nu_M sensor vs results.json" ${sensorNu} ${nu} 1e-3)
   granoo_sensor_last(${sensors} "xMax_DisplacementX[m]" d)
   granoo_sensor_last(${sensors} "Energy_Tension[J]" tension)
   granoo_sensor_last(${sensors} "Energy_Bending[J]" bending)
