@@ -69,13 +69,13 @@ std::string BeamsXml(const Outcome& o) {
   return x.str();
 }
 
-// The -D options of an input that names its parameters young, ratio, poisson, strength and
-// density (examples/tension/*.inp use the first ones).
+// The -D options of an input that names its parameters young, poisson, radius_ratio, density
+// and failure_stress, as examples/tension/Tension.inp and the calibration examples do.
 std::string Parameters(const Outcome& o) {
   std::ostringstream p;
-  p << "-D young=" << N(o.micro.youngModulus) << " -D ratio=" << N(o.micro.radiusRatio)
-    << " -D poisson=" << N(o.micro.poissonRatio) << " -D strength=" << N(o.micro.failureStress)
-    << " -D density=" << N(o.density) << "\n";
+  p << "-D young=" << N(o.micro.youngModulus) << " -D poisson=" << N(o.micro.poissonRatio)
+    << " -D radius_ratio=" << N(o.micro.radiusRatio) << " -D density=" << N(o.density)
+    << " -D failure_stress=" << N(o.micro.failureStress) << "\n";
   return p.str();
 }
 

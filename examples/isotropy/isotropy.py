@@ -32,7 +32,7 @@ for k, axis in enumerate("xyz"):
     out = os.path.join(a.out, axis)
     cmd = [a.granoo, "run", os.path.join(here, "AxialStatic.inp"), "--threads", "1", "--quiet",
            "-D", "sample=" + os.path.abspath(a.sample), "-D", "out=" + out, "-D", "axis=" + axis,
-           "-D", "f%s=%r" % (axis, force), "-D", "young=%r" % a.young, "-D", "ratio=%r" % a.ratio]
+           "-D", "f%s=%r" % (axis, force), "-D", "young=%r" % a.young, "-D", "radius_ratio=%r" % a.ratio]
     if subprocess.run(cmd).returncode != 0:
         sys.exit("granoo failed: " + " ".join(cmd))
     with open(os.path.join(out, "Sensors.txt")) as f:

@@ -67,7 +67,7 @@ def forward(a, sample, tag, micro):
     elastic test is run at a strain of 1e-4 like granoo-calibrate's (a first run gives E_M): the
     measured nu_M depends on the load level, see docs/calibration.md."""
     defines = ["-D", "sample=" + sample, "-D", "young=%r" % micro["young"], "-D",
-               "ratio=%r" % micro["ratio"]]
+               "radius_ratio=%r" % micro["ratio"]]
     out = os.path.join(a.work, tag + "-elastic")
     force = 240.0
     for _ in range(2):
@@ -77,7 +77,7 @@ def forward(a, sample, tag, micro):
         force = 1e-4 * elastic["young_modulus"] * math.pi * elastic["R0"] ** 2
     out = os.path.join(a.work, tag + "-failure")
     run([a.granoo, "run", os.path.join(a.examples, "tension", "TensionFailureStatic.inp"),
-         "--threads", "1", "-D", "out=" + out, "-D", "strength=%r" % micro["strength"]] + defines)
+         "--threads", "1", "-D", "out=" + out, "-D", "failure_stress=%r" % micro["strength"]] + defines)
     failure = results(out)
     if failure["static_failed"] != "yes":
         sys.exit("the rupture test did not break the sample")

@@ -10,6 +10,7 @@ Exit 77 (CTest SKIP_RETURN_CODE) when matplotlib or h5py, which the tutorial use
 """
 import argparse
 import importlib.util
+import json
 import os
 import re
 import shutil
@@ -47,7 +48,9 @@ made = ["cylinder.gdd", "cylinder.png", "faces.png", "cylinder.vtu",
         "Results-tension/results.json", "Results-tension/Tension.pvd", "Results-tension/Tension.h5",
         "Results-tension/Final_00014000.gdd", "Results-tension/load.png",
         "Results-tension/energy.png", "Results-tension/displacement.png",
-        "Results-tension/force-displacement.png", "Results-tension/final.png"]
+        "Results-tension/force-displacement.png", "Results-tension/final.png",
+        "Calibration/calibration.json", "Calibration/report.md", "Calibration/young.png",
+        "Calibration/poisson.png", "Calibration/strength.png", "Results-calibrated/results.json"]
 for name in made:
     path = os.path.join(args.work, name)
     if not os.path.isfile(path) or os.path.getsize(path) == 0:
@@ -56,4 +59,11 @@ for name in made:
         with open(path, "rb") as f:
             if f.read(8) != b"\x89PNG\r\n\x1a\n":
                 sys.exit("FAILED: %s is not a PNG" % name)
+# The tutorial promises that the calibrated parameters give silica's E_M and nu_M back in the
+# static tension test (--quick tolerances: 2 % on E_M, 0.005 on nu_M).
+with open(os.path.join(args.work, "Results-calibrated/results.json")) as f:
+    check = json.load(f)
+if abs(check["young_modulus"] / 72.5e9 - 1.) > 0.02 or abs(check["poisson_ratio"] - 0.17) > 0.005:
+    sys.exit("FAILED: the calibrated static tension gives E_M = %g Pa, nu_M = %g (72.5e9, 0.17)"
+             % (check["young_modulus"], check["poisson_ratio"]))
 print("the tutorial ran as written: %d command blocks, %d files checked" % (len(blocks), len(made)))
