@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 DEM::DiscreteDomain SampleBuilder::Build(const Packing& p, const Container& c, double unit,
                                          double density, double contactTolerance,
@@ -23,6 +24,7 @@ DEM::DiscreteDomain SampleBuilder::Build(const Packing& p, const Container& c, d
 
   // Bonds at the contacts, in increasing (i, j) order.
   const double tolerance = contactTolerance * rMean;
+  std::vector<int> bonds(n, 0);
   DEM::NeighbourGrid grid;
   grid.Build(p.x, p.y, p.z, 2. * rMax + tolerance);
   for (const auto& [i, j] : grid.Pairs(p.x, p.y, p.z, 2. * rMax + tolerance)) {
@@ -30,7 +32,7 @@ DEM::DiscreteDomain SampleBuilder::Build(const Packing& p, const Container& c, d
                                  (p.y[j] - p.y[i]) * (p.y[j] - p.y[i]) +
                                  (p.z[j] - p.z[i]) * (p.z[j] - p.z[i])) -
                        p.radius[i] - p.radius[j];
-    if (gap < tolerance) d.AddBond(i, j);
+    if (gap < tolerance) d.AddBond(i, j), ++bonds[i], ++bonds[j];
   }
 
   // Face sets.
@@ -38,7 +40,7 @@ DEM::DiscreteDomain SampleBuilder::Build(const Packing& p, const Container& c, d
   auto faceSet = [&](const char* id, auto distanceOf) {
     DEM::ElementSet& set = d.CreateElementSet(id);
     for (std::uint32_t i = 0; i < n; ++i)
-      if (distanceOf(i) - rule.radiusWeight * p.radius[i] < band) set.Add(i);
+      if (bonds[i] > 0 && distanceOf(i) - rule.radiusWeight * p.radius[i] < band) set.Add(i);
   };
   faceSet("xMin", [&](std::uint32_t i) { return p.x[i] - c.xLo; });
   faceSet("xMax", [&](std::uint32_t i) { return c.xHi - p.x[i]; });

@@ -15,7 +15,10 @@
 //   use radiusWeight 1, faceBand 1/2 (the gap between the sphere and the wall below half a
 //   mean radius: the layer touching the wall); cut samples radiusWeight 0, faceBand 3/2 (the
 //   centres within 1.5 mean radii of the cut face: the outer layer, whose mean centre lies one
-//   mean radius inside, as eqs 3.8-3.9 assume).
+//   mean radius inside, as eqs 3.8-3.9 assume). An element without a bond (a rattler, ~0.1% of
+//   a packing) belongs to no face: a load or a boundary condition on it would act on a loose
+//   grain (a pulled rattler flies off), not on the material. It stays in the sample (its mass
+//   and volume are part of the packing's).
 struct SampleBuilder {
   struct FaceRule {
     double radiusWeight = 1., band = 0.5;

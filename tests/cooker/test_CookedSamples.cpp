@@ -3,7 +3,8 @@
 // its diameter (L = 10 mm, R = 2.5 mm), both methods, chi = 0.25:
 //   coordination 5.9 - 6.5, interior volume fraction 0.62 - 0.66, e / e_noise < 5,
 //   the equivalent shape within 2% of the target;
-// and chi = 0 gives a far higher anisotropy with the default (dynamic) method.
+// and chi = 0 gives a far higher anisotropy with the default (dynamic) method. No face set holds
+// an unbonded element (a load on it would pull a loose grain, not the material).
 #include "CompactionCooker.hpp"
 
 #include "GranOO/DEM/SampleMetrics.hpp"
@@ -35,10 +36,26 @@ CookOptions Options(Container::Kind shape, CookOptions::Method method, double ch
   return o;
 }
 
+struct CookedFigures {
+  DEM::SampleMetrics metrics;
+  bool stable = false;
+  std::size_t unbondedOnFaces = 0; // face-set elements without a bond
+};
+
+std::size_t UnbondedOnFaces(const DEM::DiscreteDomain& d) {
+  std::vector<int> bonds(d.ElementCount(), 0);
+  for (std::size_t b = 0; b < d.BondCount(); ++b) ++bonds[d.Bonds().first[b]], ++bonds[d.Bonds().second[b]];
+  std::size_t count = 0;
+  for (const char* id : {"xMin", "xMax", "radius", "yMin", "yMax", "zMin", "zMax"})
+    if (d.HasElementSet(id))
+      for (std::uint32_t i : d.GetElementSet(id)) count += bonds[i] == 0;
+  return count;
+}
+
 // Cooked once per configuration and shared by the tests.
 const DEM::SampleMetrics& Cooked(Container::Kind shape, CookOptions::Method method, double chi,
-                                 bool* stable = nullptr) {
-  static std::map<std::tuple<int, int, double>, std::pair<DEM::SampleMetrics, bool>> cache;
+                                 bool* stable = nullptr, std::size_t* unbondedOnFaces = nullptr) {
+  static std::map<std::tuple<int, int, double>, CookedFigures> cache;
   const auto key = std::make_tuple(static_cast<int>(shape), static_cast<int>(method), chi);
   auto it = cache.find(key);
   if (it == cache.end()) {
@@ -46,10 +63,13 @@ const DEM::SampleMetrics& Cooked(Container::Kind shape, CookOptions::Method meth
     omp_set_dynamic(1); // as the cooker does: no more threads than idle cores
 #endif
     const CompactionCooker::Result r = CompactionCooker::Cook(Options(shape, method, chi));
-    it = cache.emplace(key, std::make_pair(DEM::SampleMetrics::Compute(r.domain), r.outcome.stable)).first;
+    it = cache.emplace(key, CookedFigures{DEM::SampleMetrics::Compute(r.domain), r.outcome.stable,
+                                          UnbondedOnFaces(r.domain)})
+             .first;
   }
-  if (stable) *stable = it->second.second;
-  return it->second.first;
+  if (stable) *stable = it->second.stable;
+  if (unbondedOnFaces) *unbondedOnFaces = it->second.unbondedOnFaces;
+  return it->second.metrics;
 }
 
 struct Case {
@@ -65,8 +85,10 @@ class CookedSample : public ::testing::TestWithParam<Case> {};
 TEST_P(CookedSample, MeetsTheAcceptanceCriteria) {
   const Case c = GetParam();
   bool stable = false;
-  const DEM::SampleMetrics& m = Cooked(c.shape, c.method, 0.25, &stable);
+  std::size_t unbondedOnFaces = 1;
+  const DEM::SampleMetrics& m = Cooked(c.shape, c.method, 0.25, &stable, &unbondedOnFaces);
   EXPECT_TRUE(stable);
+  EXPECT_EQ(unbondedOnFaces, 0u) << "a face set holds elements without a bond";
   EXPECT_EQ(m.elements, static_cast<std::size_t>(CiCount));
   EXPECT_GE(m.coordination, 5.9);
   EXPECT_LE(m.coordination, 6.5);
