@@ -128,6 +128,14 @@ def dump(sample, bonds=False):
     return rows
 
 
+def face_distance(rows):
+    """Distance along x between the centroids of the xMin and xMax face sets, from the rows of
+    dump(sample): the length d that the examples use in the beam formulas."""
+    x = {s: sum(r["x"] for r in rows if s in str(r["sets"]).split(";")) /
+         sum(1 for r in rows if s in str(r["sets"]).split(";")) for s in ("xMin", "xMax")}
+    return x["xMax"] - x["xMin"]
+
+
 def sample_info(sample):
     text = subprocess.run([binary("granoo"), "info", sample, "--json"], stdout=subprocess.PIPE,
                           check=True, text=True).stdout

@@ -67,13 +67,6 @@ def parse():
     return p.parse_args()
 
 
-def face_centroid_distance(sample):
-    rows = gx.dump(sample)
-    mean = {s: np.mean([r["x"] for r in rows if s in str(r["sets"]).split(";")])
-            for s in ("xMin", "xMax")}
-    return mean["xMax"] - mean["xMin"]
-
-
 def time_step(sample, out, defines):
     results, _ = gx.granoo_run(os.path.join(HERE, "Vibration.inp"), out,
                                dict(defines, sample=sample, iterations=20, every=10))
@@ -186,7 +179,7 @@ def main():
     rho = gx.continuum_density(sample, micro["density"], L, R)
     G = E / (2. * (1. + nu))
     S, I = math.pi * R ** 2, math.pi * R ** 4 / 4.
-    distance = face_centroid_distance(sample)
+    distance = gx.face_distance(gx.dump(sample))
 
     def periods(length):
         return {"tension": 4. * length * math.sqrt(rho / E),                        # eq 3.15

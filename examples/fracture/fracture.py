@@ -67,12 +67,6 @@ def parse():
     return p.parse_args()
 
 
-def face_distance(rows):
-    x = {s: np.mean([r["x"] for r in rows if s in str(r["sets"]).split(";")])
-         for s in ("xMin", "xMax")}
-    return x["xMax"] - x["xMin"]
-
-
 def largest_cluster(points, link):
     """Indices of the largest group of points connected by distances below link (single
     linkage): the main crack when the run also broke bonds elsewhere (e.g. at a face)."""
@@ -184,7 +178,7 @@ def analyse_static(test, curve, geometry):
 
 def run_test(test, sample, out, micro, a):
     rows = gx.dump(sample)
-    d = face_distance(rows)
+    d = gx.face_distance(rows)
     info = gx.sample_info(sample)
     eq = info["equivalent"]
     if test == "bending":

@@ -49,13 +49,6 @@ def parse():
     return p.parse_args()
 
 
-def face_distance(sample):
-    rows = gx.dump(sample)
-    x = {s: np.mean([r["x"] for r in rows if s in str(r["sets"]).split(";")])
-         for s in ("xMin", "xMax")}
-    return x["xMax"] - x["xMin"]
-
-
 def main():
     a = parse()
     out = os.path.abspath(a.out)
@@ -73,7 +66,7 @@ def main():
     E, nu, L0, R = (elastic[k] for k in ("young_modulus", "poisson_ratio", "L0", "R0"))
     G = E / (2. * (1. + nu))
     S, I, Io = math.pi * R ** 2, math.pi * R ** 4 / 4., math.pi * R ** 4 / 2.
-    d = face_distance(sample)
+    d = gx.face_distance(gx.dump(sample))
     defines = dict(gx.micro_defines(micro), sample=sample)
     results = {"tension": {"young_modulus": E, "poisson_ratio": nu,
                            "target_young_modulus": a.target_young,
