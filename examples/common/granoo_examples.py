@@ -128,6 +128,17 @@ def dump(sample, bonds=False):
     return rows
 
 
+def cylinder_sample(a, out):
+    """The absolute path of the run's cylinder: a.sample if given, else one cooked in
+    OUT/sample from a.length, a.radius, a.count, a.seed (a.threads threads)."""
+    sample = a.sample
+    if not sample:
+        sample = os.path.join(out, "sample", f"cylinder_{a.count}_s{a.seed}.gdd")
+        cook("cylinder", sample, ["--length", a.length, "--radius", a.radius, "--count",
+                                  a.count, "--seed", a.seed], a.threads)
+    return os.path.abspath(sample)
+
+
 def face_distance(rows):
     """Distance along x between the centroids of the xMin and xMax face sets, from the rows of
     dump(sample): the length d that the examples use in the beam formulas."""

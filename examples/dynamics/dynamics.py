@@ -166,12 +166,7 @@ def main():
     out = os.path.abspath(a.out)
     os.makedirs(out, exist_ok=True)
     micro = gx.micro_parameters(a.micro)
-    sample = a.sample
-    if not sample:
-        sample = os.path.join(out, "sample", f"cylinder_{a.count}_s{a.seed}.gdd")
-        gx.cook("cylinder", sample, ["--length", a.length, "--radius", a.radius, "--count",
-                                     a.count, "--seed", a.seed], a.threads)
-    sample = os.path.abspath(sample)
+    sample = gx.cylinder_sample(a, out)
     defines = gx.micro_defines(micro)
 
     elastic = gx.elastic_properties(sample, os.path.join(out, "tension"), micro, a.threads)

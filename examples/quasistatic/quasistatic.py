@@ -56,12 +56,7 @@ def main():
     tests = [t.strip() for t in a.tests.split(",") if t.strip()]
     if set(tests) - {"bending", "torsion"}:
         sys.exit(f"error: --tests takes bending and/or torsion, not {a.tests}")
-    sample = a.sample
-    if not sample:
-        sample = os.path.join(out, "sample", f"cylinder_{a.count}_s{a.seed}.gdd")
-        gx.cook("cylinder", sample, ["--length", a.length, "--radius", a.radius, "--count",
-                                     a.count, "--seed", a.seed], a.threads)
-    sample = os.path.abspath(sample)
+    sample = gx.cylinder_sample(a, out)
     elastic = gx.elastic_properties(sample, os.path.join(out, "tension"), micro, a.threads)
     E, nu, L0, R = (elastic[k] for k in ("young_modulus", "poisson_ratio", "L0", "R0"))
     G = E / (2. * (1. + nu))
