@@ -93,12 +93,7 @@ std::vector<ElasticResponse> Calibration::ElasticRuns(const std::string& step,
   std::vector<double> seconds;
   const std::vector<ElasticResponse> out = ParallelMap<ElasticResponse>(
       micro.size(), settings_.threads, seconds,
-      [&](std::size_t i) {
-        // Load scale: E_M expected ~ E_mu r~^2 / 2 (axial beam stiffness E_mu pi r_mu^2 / L
-        // per bond), for a strain of about 1e-4 whatever the parameters.
-        const double expected = 0.5 * micro[i].youngModulus * micro[i].radiusRatio * micro[i].radiusRatio;
-        return tests_.Elastic(micro[i], expected);
-      });
+      [&](std::size_t i) { return tests_.Elastic(micro[i]); });
   for (std::size_t i = 0; i < micro.size(); ++i) {
     Run run;
     run.step = step;

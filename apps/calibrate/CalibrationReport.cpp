@@ -105,8 +105,9 @@ std::string ReportMarkdown(const ReportInput& in, bool plotted) {
     << "Mode: " << (in.settings.quick ? "quick" : "full") << ", " << in.settings.threads
     << " thread(s), " << o.runs.size() << " runs, " << N(o.seconds) << " s.\n\n"
     << "Static tests (DEM::StaticSolver, docs/decisions.md \"Static solver\"): elastic tension "
-       "with xMin clamped and a total force on xMax (eqs 3.10-3.12); rupture tension with both "
-       "faces displaced (eqs 3.24-3.27).\n\n"
+       "with xMin clamped and xMax pulled through a rigid plate by 1e-4 L0 (eqs 3.11-3.12, "
+       "docs/decisions.md \"Calibration tension protocol\"); rupture tension with both faces "
+       "displaced (eqs 3.24-3.27).\n\n"
     << "## Micro parameters\n\n"
     << "| Parameter | Value |\n|---|---|\n"
     << "| E_mu (YoungModulus) | " << N(o.micro.youngModulus) << " Pa |\n"

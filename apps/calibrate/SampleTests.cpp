@@ -49,7 +49,7 @@ DEM::DiscreteDomain SampleTests::Prepared(const MicroParameters& micro) const {
   return d;
 }
 
-ElasticResponse SampleTests::Elastic(const MicroParameters& micro, double scale) const {
+ElasticResponse SampleTests::Elastic(const MicroParameters& micro) const {
   MicroParameters elastic = micro;
   elastic.failureStress = 0.;
   DEM::DiscreteDomain d = Prepared(elastic);
@@ -57,13 +57,18 @@ ElasticResponse SampleTests::Elastic(const MicroParameters& micro, double scale)
   DEM::StaticSolver solver(d);
   for (std::uint32_t i : xMin_)
     solver.Prescribe(i, e.initialPosition.Get(i), e.initialOrientation.Get(i));
-  const double force = 1e-4 * scale * M_PI * radius_ * radius_; // strain ~1e-4
-  const Eigen::Vector3d share(force / double(xMax_.size()), 0., 0.); // eq 3.10
-  for (std::uint32_t i : xMax_) solver.SetForce(i, share);
+  // xMax pulled along X through a rigid plate: every element moved by u (a strain of 1e-4),
+  // free to contract sideways, orientations free. Equal forces instead (eq 3.10) put the
+  // resultant at the face set's centroid, off the elastic axis by up to a grain: the sample
+  // bends, and eq 3.12 sees the bending (docs/decisions.md, "Calibration tension protocol").
+  const double u = 1e-4 * length_;
+  for (std::uint32_t i : xMax_)
+    solver.Prescribe(i, e.initialPosition.Get(i) + Eigen::Vector3d(u, 0., 0.), 1);
   const DEM::StaticSolver::Result r = solver.Solve({});
   if (!r.converged)
     throw Util::Error("the elastic test did not converge (residual " + std::to_string(r.residual) +
                       ")");
+  const double force = -solver.BondForceOn(xMax_).x(); // the plate's pull
   const DEM::TensionElasticity t = DEM::TensionElasticity::Measure(
       DEM::EquivalentCylinder::Compute(d, MinSet, MaxSet, RadiusSet, true),
       DEM::EquivalentCylinder::Compute(d, MinSet, MaxSet, RadiusSet, false), force);
@@ -75,13 +80,15 @@ StrengthResponse SampleTests::Strength(const MicroParameters& micro) const {
   const DEM::ElementArrays& e = d.Elements();
   DEM::StaticSolver solver(d);
   // Load factor 1: each face moved by u, a strain 2u/L0 of 1e-4 (the peak is found by the
-  // linear prediction of StaticFailure whatever the unit).
+  // linear prediction of StaticFailure whatever the unit). Eqs 3.24-3.25 impose d.X only:
+  // the faces slide on frictionless plates, free to contract (a rigid face drive concentrates
+  // the stress at the faces, where the crack then starts).
   const double u = 0.5e-4 * length_;
   auto prescribe = [&](double factor) {
     for (std::uint32_t i : xMin_)
-      solver.Prescribe(i, e.initialPosition.Get(i) - Eigen::Vector3d(factor * u, 0., 0.));
+      solver.Prescribe(i, e.initialPosition.Get(i) - Eigen::Vector3d(factor * u, 0., 0.), 1);
     for (std::uint32_t i : xMax_)
-      solver.Prescribe(i, e.initialPosition.Get(i) + Eigen::Vector3d(factor * u, 0., 0.));
+      solver.Prescribe(i, e.initialPosition.Get(i) + Eigen::Vector3d(factor * u, 0., 0.), 1);
   };
   // Reactions of the supports on the faces, minus the bond forces (eq 3.26).
   auto measure = [&]() {

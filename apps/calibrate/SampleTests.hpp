@@ -30,16 +30,16 @@ struct StrengthResponse {
 
 // The calibration tests on one cooked cylinder along X (sets xMin, xMax, radius), each on a
 // fresh copy of the sample, solved statically (DEM::StaticSolver, docs/decisions.md):
-//  * Elastic: xMin clamped (positions and orientations), a total force along +X spread over
-//    xMax (eq 3.10) giving a strain of about 1e-4 for a material of modulus `scale`; E_M and
-//    nu_M from the equivalent cylinder (eqs 3.8-3.12), as ComputeElasticProperties does.
+//  * Elastic: xMin clamped (positions and orientations), xMax moved by 1e-4 L0 along X (a rigid
+//    plate: the other components and the orientations free), F the plate's pull; E_M and nu_M
+//    from the equivalent cylinder (eqs 3.8-3.12), as ComputeElasticProperties does.
 //  * Strength: the rupture tension test of SPEC §6.7, faces xMin and xMax moved by -/+ lambda u
-//    along X (other components held, orientations free, eqs 3.24-3.25) until the reaction drops
+//    along X (only X imposed, eqs 3.24-3.25: frictionless plates; orientations free) until the reaction drops
 //    to 80% of its peak (DEM::StaticFailure); N_M = (|N_xMax| + |N_xMin|)/2.
 class SampleTests {
 public:
   explicit SampleTests(const std::string& path); // throws Util::Error (file, sets)
-  ElasticResponse Elastic(const MicroParameters& micro, double scale) const;
+  ElasticResponse Elastic(const MicroParameters& micro) const;
   StrengthResponse Strength(const MicroParameters& micro) const;
   // f = sum of the element volumes / volume of the equivalent cylinder (eqs 3.8-3.9, 3.14).
   double VolumeFraction() const;

@@ -12,6 +12,7 @@ add_library(granoo_cooker_core STATIC
   NeighbourList.cpp
   SampleBuilder.cpp
   SampleCutter.cpp
+  PressureFit.cpp
   TargetFit.cpp)
 target_include_directories(granoo_cooker_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(granoo_cooker_core PRIVATE ${GRANOO_WARNING_FLAGS} ${GRANOO_OPT_FLAGS})

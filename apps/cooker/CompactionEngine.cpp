@@ -105,6 +105,16 @@ bool CompactionEngine::Minimise(double tolerance, long maxSteps) {
   return converged;
 }
 
+void CompactionEngine::Settle(double gamma, double kineticRatio, double checkInterval,
+                              double maxTime) {
+  SetDrag(gamma);
+  const long check = std::max(1L, static_cast<long>(checkInterval / dt_));
+  for (long s = 1; s <= static_cast<long>(maxTime / dt_); ++s) {
+    Step();
+    if (s % check == 0 && KineticRatio() < kineticRatio) break;
+  }
+}
+
 void CompactionEngine::ComputeForces() {
   const long n = static_cast<long>(p_.Size());
   const long chunks = static_cast<long>(partial_.size());

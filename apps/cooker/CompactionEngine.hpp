@@ -62,6 +62,10 @@ public:
   // FIRE minimisation until ForceResidual() < tolerance (and, with a free pressure wall, its
   // net force below tolerance x its load) or maxSteps; returns whether it converged.
   bool Minimise(double tolerance, long maxSteps);
+  // Damped dynamics (drag gamma) until kinetic / potential energy is below kineticRatio,
+  // checked every checkInterval, for at most maxTime: FIRE restarts (stops everything)
+  // whenever the power turns negative somewhere, which is slow from an agitated state.
+  void Settle(double gamma, double kineticRatio, double checkInterval, double maxTime);
   const Measures& Last() const { return last_; }
   double TimeStep() const { return dt_; }
   double Time() const { return time_; }

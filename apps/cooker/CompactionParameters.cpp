@@ -29,6 +29,7 @@ void CompactionParameters::Set(const std::string& name, double value) {
       {"compressKineticRatio", &compressKineticRatio},
       {"maxTime", &maxTime},
       {"settleDrag", &settleDrag},
+      {"pressureTolerance", &pressureTolerance},
       {"settleKineticRatio", &settleKineticRatio},
   };
   if (auto it = doubles.find(name); it != doubles.end()) {

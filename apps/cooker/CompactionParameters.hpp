@@ -35,6 +35,7 @@ struct CompactionParameters {
   // forceTolerance x its load), with the pressure wall at the target length
   double forceTolerance = 1e-2;
   double positionTolerance = 1e-3;    // |x_wall - x_target| / L (dynamic)
+  double pressureTolerance = 0.02;    // |P / finalPressure - 1| (growth)
   double settleDrag = 0.05;           // damped dynamics before the first minimisation ...
   double settleKineticRatio = 0.2;    // ... until kinetic / potential energy is below this
   int fitIterations = 8;              // minimise / rescale rounds at most

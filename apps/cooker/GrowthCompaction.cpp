@@ -2,7 +2,7 @@
 
 #include "CompactionEngine.hpp"
 #include "GridPlacement.hpp"
-#include "TargetFit.hpp"
+#include "PressureFit.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -61,10 +61,9 @@ CompactionOutcome GrowthCompaction::Run(const Container& target, const std::vect
   }
   out.phases.push_back({"inflate", e.Steps() - first, e.Time() - t0});
 
-  // 3. fit: the end wall at x = xHi is freed under the final pressure
+  // 3. fit: every wall fixed, the radii scaled to the final pressure
   first = e.Steps(), t0 = e.Time();
-  c.wallMass = par.wallMassLayers * c.EndArea() * 2. * 0.6 * 3. / (4. * M_PI);
-  const TargetFit::Result fit = TargetFit::Run(e, p, c, target, scale, par, verbose);
+  const PressureFit::Result fit = PressureFit::Run(e, scale, par, verbose);
   scale = fit.scale;
   out.phases.push_back({"fit", e.Steps() - first, e.Time() - t0});
 

@@ -11,14 +11,7 @@ TargetFit::Result TargetFit::Run(CompactionEngine& e, Packing& p, Container& c,
   c.pressureWallFree = true;
   c.pressure = par.finalPressure;
   const double length = target.xHi - target.xLo;
-  // Damped dynamics first, until the motion has calmed down: FIRE restarts (stops everything)
-  // whenever the power turns negative somewhere, which is slow from an agitated state.
-  e.SetDrag(par.settleDrag);
-  const long check = std::max(1L, static_cast<long>(par.checkInterval / e.TimeStep()));
-  for (long s = 1; s <= static_cast<long>(par.maxTime / e.TimeStep()); ++s) {
-    e.Step();
-    if (s % check == 0 && e.KineticRatio() < par.settleKineticRatio) break;
-  }
+  e.Settle(par.settleDrag, par.settleKineticRatio, par.checkInterval, par.maxTime);
   if (verbose)
     std::fprintf(stderr, "  settle    step %7ld  wall %9.3f  Ek/Ep %.3g\n", e.Steps(), c.xHi,
                  e.KineticRatio());

@@ -2,6 +2,7 @@
 
 #include "CompactionEngine.hpp"
 #include "CompactionParameters.hpp"
+#include "FitResult.hpp"
 #include "Container.hpp"
 
 // The last phase of both compactions: the pressure wall, free under finalPressure, and FIRE
@@ -12,11 +13,7 @@
 // stretch (the elements' volume follows the packing's) and it is minimised again. The sample
 // then fills the target shape.
 struct TargetFit {
-  struct Result {
-    bool converged = false;
-    int rounds = 0;
-    double scale = 1.;
-  };
+  using Result = FitResult;
   // `container` is the engine's; `target` holds the target walls.
   static Result Run(CompactionEngine& engine, Packing& packing, Container& container,
                     const Container& target, double scale, const CompactionParameters& parameters,

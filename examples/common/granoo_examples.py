@@ -128,14 +128,26 @@ def dump(sample, bonds=False):
     return rows
 
 
+# The calibration campaign's cylinders have wall surfaces: their E_M converges with the
+# element count (10,000 -> 30,000 elements: +1.1%, against +4.3% for a cut surface, whose outer
+# half-grains carry almost nothing) and they are closer to beam theory in bending and torsion
+# (docs/calibration.md).
+CYLINDER_SURFACE = "walls"
+
+
+def cook_cylinder(sample, length, radius, count, seed, threads=1):
+    """cooker cylinder with the campaign's surface (CYLINDER_SURFACE); returns the metrics."""
+    return cook("cylinder", sample, ["--length", length, "--radius", radius, "--count", count,
+                                     "--seed", seed, "--surface", CYLINDER_SURFACE], threads)
+
+
 def cylinder_sample(a, out):
     """The absolute path of the run's cylinder: a.sample if given, else one cooked in
     OUT/sample from a.length, a.radius, a.count, a.seed (a.threads threads)."""
     sample = a.sample
     if not sample:
         sample = os.path.join(out, "sample", f"cylinder_{a.count}_s{a.seed}.gdd")
-        cook("cylinder", sample, ["--length", a.length, "--radius", a.radius, "--count",
-                                  a.count, "--seed", a.seed], a.threads)
+        cook_cylinder(sample, a.length, a.radius, a.count, a.seed, a.threads)
     return os.path.abspath(sample)
 
 

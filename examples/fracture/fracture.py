@@ -60,6 +60,9 @@ def parse():
                    help="dynamic protocol: iterations of each ramp")
     p.add_argument("--damping", type=float, default=0.9)
     p.add_argument("--tests", default="tension,bending,torsion")
+    p.add_argument("--rigid-faces", action="store_true",
+                   help="drive the tension and bending faces as rigid bodies (lateral motion "
+                        "held) instead of through frictionless plates (only X imposed)")
     p.add_argument("--check", nargs="?", const="all", choices=("all", "angles"),
                    help="exit 1 beyond the tolerances (angles: the crack angles only)")
     p.add_argument("--tolerance", type=float, default=0.07)
@@ -197,6 +200,7 @@ def run_test(test, sample, out, micro, a):
             rates = {"rate_twist": phi / a.iterations}
     defines = gx.micro_defines(micro, failure=True)
     defines["sample"] = sample
+    defines["free"] = "" if test == "torsion" or a.rigid_faces else "YZ"
     if a.protocol == "static":
         # Load factor 1 = the motion of the whole ramp; SolveStatic steps it by <= 0.05.
         motion = {"rate_u": "u", "rate_phi": "phi", "rate_twist": "twist"}
@@ -274,8 +278,7 @@ def main():
     cylinder = a.cylinder_sample or os.path.join(out, "sample", f"cylinder_{a.count}_s{a.seed}.gdd")
     box = a.box_sample or os.path.join(out, "sample", f"box_{a.count}_s{a.seed}.gdd")
     if not a.cylinder_sample:
-        gx.cook("cylinder", cylinder, ["--length", a.cylinder[0], "--radius", a.cylinder[1],
-                                       "--count", a.count, "--seed", a.seed], a.threads)
+        gx.cook_cylinder(cylinder, a.cylinder[0], a.cylinder[1], a.count, a.seed, a.threads)
     if "bending" in tests and not a.box_sample:
         gx.cook("box", box, ["--size"] + a.box + ["--count", a.count, "--seed", a.seed],
                 a.threads)

@@ -46,8 +46,7 @@ def parse():
 
 def cylinder(out, n, seed, threads):
     sample = os.path.join(out, "samples", f"cylinder_{n}_s{seed}.gdd")
-    gx.cook("cylinder", sample, ["--length", 0.02, "--radius", 0.0025, "--count", n,
-                                 "--seed", seed], threads)
+    gx.cook_cylinder(sample, 0.02, 0.0025, n, seed, threads)
     return sample
 
 
@@ -191,9 +190,10 @@ def write_report(path, by_count, settings, a):
                      f"{100 * r['young_std']:.2f} | {100 * r['young_max_deviation']:.2f} | "
                      f"{100 * r['error_vs_converged']:+.2f} | {r['static_wall_s']:.1f} | "
                      f"{r['dynamic_wall_s']:.1f} | {100 * r['dynamic_error']:.2f} |")
-    lines += ["", f"Dynamic relaxation settings ({a.settings_count} elements):", "",
-              "| ratio | damping | iterations to 1 % | wall to 1 % [s] | iterations to 0.1 % | "
-              "wall to 0.1 % [s] | error at the end [%] |", "|---|---|---|---|---|---|---|"]
+    if settings:
+        lines += ["", f"Dynamic relaxation settings ({a.settings_count} elements):", "",
+                  "| ratio | damping | iterations to 1 % | wall to 1 % [s] | iterations to 0.1 % | "
+                  "wall to 0.1 % [s] | error at the end [%] |", "|---|---|---|---|---|---|---|"]
     for r in settings:
         if not r["stable"]:
             lines.append(f"| {r['ratio']} | {r['damping']} | unstable | | | | |")
@@ -237,7 +237,8 @@ def plot(path, by_count, settings):
     ax.set_xlabel("iteration")
     ax.set_ylabel("|E_M(n) - E_M static| [%]")
     ax.set_ylim(1e-3, 1e3)
-    ax.legend(fontsize=7)
+    if settings:
+        ax.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)

@@ -11,6 +11,7 @@
 #include "GranOO/Util/XmlDocument.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -174,6 +175,24 @@ Arguments ParseArguments(int argc, char* argv[]) {
   if (!parsed.help && parsed.input.empty())
     throw Error("no input file given", {}, "usage: FILE.inp [-D name=value]... (see --help)");
   return parsed;
+}
+
+// <Displacement Free="YZ">: the letters of the components left free; bits of the others.
+std::uint8_t ReadPrescribedAxes(const XmlElement& displacement) {
+  if (!displacement.Has("Free")) return 7;
+  const std::string free = displacement.Get<std::string>("Free");
+  std::uint8_t axes = 7;
+  for (char c : free) {
+    const std::size_t axis = std::string("XYZ").find(static_cast<char>(std::toupper(c)));
+    if (axis == std::string::npos)
+      throw Error("Free=\"" + free + "\" names '" + std::string(1, c) + "', not an axis",
+                  displacement.Where("Free"), "Free lists the free components: X, Y and/or Z");
+    axes &= static_cast<std::uint8_t>(~(1u << axis));
+  }
+  if (axes == 0)
+    throw Error("Free=\"" + free + "\" frees every component", displacement.Where("Free"),
+                "a condition imposes at least one component: remove the BoundaryCondition instead");
+  return axes;
 }
 
 } // namespace
@@ -345,7 +364,7 @@ void ComputeProblem::Read() {
     loads_.push_back(std::move(load));
   }
 
-  // <BoundaryCondition Id DiscreteElement3DSetId><Displacement><Vector3D/>
+  // <BoundaryCondition Id DiscreteElement3DSetId><Displacement [Free="YZ"]><Vector3D/>
   //   [<Quaternion3D Qx Qy Qz Qreal/> | <Rotation3D X Y Z/>]</Displacement></BoundaryCondition>
   std::set<std::string> conditionIds;
   for (const XmlElement& element : root.Children("BoundaryCondition")) {
@@ -358,7 +377,8 @@ void ComputeProblem::Read() {
                   "every BoundaryCondition Id must be unique");
     condition.setId = readSetId(element);
     const XmlElement displacement = *UniqueChild(element, "Displacement", true);
-    displacement.CheckAttributes({});
+    displacement.CheckAttributes({"Free"});
+    condition.prescribedAxes = ReadPrescribedAxes(displacement);
     displacement.CheckChildren({"Vector3D", "Quaternion3D", "Rotation3D"});
     const std::vector<ScalarInput> move =
         readVector(displacement, "Vector3D", {"X", "Y", "Z"}, true);

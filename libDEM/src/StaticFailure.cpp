@@ -80,10 +80,16 @@ StaticFailure::Result StaticFailure::Run(StaticSolver& solver, DiscreteDomain& d
     SolveOrThrow(solver, options.solver, factor);
     ++steps;
     record();
-    // Break and re-solve at the same factor until no beam is past its threshold.
+    // Break and re-solve at the same factor until no beam is past its threshold. A cascade
+    // with no equilibrium left is an unstable crack (a piece held by free components only
+    // slides away): the sample has failed at the peak reached.
     while (BreakOverstressed(domain) > 0 && steps < options.maxSteps) {
-      SolveOrThrow(solver, options.solver, factor);
+      const StaticSolver::Result r = solver.Solve(options.solver);
       ++steps;
+      if (!r.converged) {
+        result.failed = result.unstable = true;
+        return result;
+      }
       if (record() < (1. - options.drop) * peak) {
         result.failed = true;
         return result;

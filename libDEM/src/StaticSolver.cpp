@@ -94,8 +94,11 @@ StaticSolver::StaticSolver(DiscreteDomain& domain)
   torque_.assign(n, Eigen::Vector3d::Zero());
 }
 
-void StaticSolver::Prescribe(std::uint32_t i, const Eigen::Vector3d& position) {
-  fixedPosition_[i] = 1;
+void StaticSolver::Prescribe(std::uint32_t i, const Eigen::Vector3d& position,
+                             std::uint8_t axes) {
+  if (axes == 0 || axes > AllAxes)
+    throw Util::Error("StaticSolver::Prescribe: axes must name 1 to 3 of X, Y, Z (bits 1, 2, 4)");
+  fixedPosition_[i] = axes;
   targetPosition_[i] = position;
 }
 
@@ -125,7 +128,8 @@ void StaticSolver::ClearForces() {
 void StaticSolver::ApplyPrescribed() {
   ElementArrays& e = domain_.Elements();
   for (std::size_t i = 0; i < e.Size(); ++i) {
-    if (fixedPosition_[i]) e.position.Set(i, targetPosition_[i]);
+    for (int c = 0; c < 3; ++c)
+      if (fixedPosition_[i] >> c & 1) e.position.Component(c)[i] = targetPosition_[i][c];
     if (fixedOrientation_[i]) e.orientation.Set(i, targetOrientation_[i]);
   }
 }
@@ -157,7 +161,7 @@ void StaticSolver::NumberFreeDofs() {
     }
     if (!bonded[i]) continue; // a prescribed element whose beams all broke: nothing holds it
     for (int c = 0; c < 3; ++c) {
-      if (!fixedPosition_[i]) dof_[6 * i + c] = freeCount_++;
+      if (!(fixedPosition_[i] >> c & 1)) dof_[6 * i + c] = freeCount_++;
       if (!fixedOrientation_[i]) dof_[6 * i + 3 + c] = freeCount_++;
     }
   }
@@ -183,6 +187,9 @@ void StaticSolver::EvaluateResidual(std::vector<double>& residual) {
       residual[6 * i + 3 + c] = t[c];
     }
   }
+  ForEachSlidingDof([&](std::size_t i, int c, long) {
+    residual[6 * i + c] -= slideStiffness_ * (e.position.Component(c)[i] - targetPosition_[i][c]);
+  });
   const BondArrays& b = domain_.Bonds();
   double sum = 0.;
   std::size_t live = 0;
@@ -206,8 +213,9 @@ double StaticSolver::ResidualNorm(const std::vector<double>& residual) const {
 }
 
 // Round-off floor of a net force: a few hundred ulps of the largest coordinate times the mean
-// axial stiffness E S / L0 (a bond force is a stiffness times a difference of coordinates).
-void StaticSolver::EstimateNoiseForce() {
+// axial stiffness E S / L0 (a bond force is a stiffness times a difference of coordinates);
+// and the sliding springs' stiffness, a fraction of that mean.
+void StaticSolver::EstimateFloors() {
   const ElementArrays& e = domain_.Elements();
   const BondArrays& b = domain_.Bonds();
   double extent = 0., stiffness = 0.;
@@ -218,6 +226,17 @@ void StaticSolver::EstimateNoiseForce() {
   noiseForce_ = live ? 256. * std::numeric_limits<double>::epsilon() * extent * stiffness /
                            double(live)
                      : 0.;
+  slideStiffness_ = live ? SlideStiffnessRatio * stiffness / double(live) : 0.;
+}
+
+// The free components of partly prescribed elements (a face on a frictionless plate).
+template <class Visit>
+void StaticSolver::ForEachSlidingDof(const Visit& visit) const {
+  for (std::size_t i = 0; i < fixedPosition_.size(); ++i) {
+    if (fixedPosition_[i] == 0 || fixedPosition_[i] == AllAxes) continue;
+    for (int c = 0; c < 3; ++c)
+      if (!(fixedPosition_[i] >> c & 1) && dof_[6 * i + c] >= 0) visit(i, c, dof_[6 * i + c]);
+  }
 }
 
 // x <- x + fraction * step (step in the scaled DOFs: rotations times the mean radius).
@@ -340,6 +359,7 @@ void StaticSolver::AssembleTangent(const Options& options) {
     if (t.row() == t.col()) trace += t.value();
   const double shift = 1e-10 * trace / double(std::max(1L, freeCount_));
   for (long d = 0; d < freeCount_; ++d) triplets.emplace_back(d, d, shift);
+  ForEachSlidingDof([&](std::size_t, int, long d) { triplets.emplace_back(d, d, slideStiffness_); });
   linear_->stiffness.resize(freeCount_, freeCount_);
   linear_->stiffness.setFromTriplets(triplets.begin(), triplets.end());
   tangentDofs_ = dof_;
@@ -382,7 +402,7 @@ Eigen::VectorXd StaticSolver::SolveLinear(const Eigen::VectorXd& rhs, double eta
 StaticSolver::Result StaticSolver::Solve(const Options& options) {
   ApplyPrescribed();
   NumberFreeDofs();
-  EstimateNoiseForce();
+  EstimateFloors();
   Result result;
   std::vector<double> residual;
   EvaluateResidual(residual);

@@ -46,6 +46,8 @@ public:
       Condition c;
       c.input = &input;
       c.rotates = input.quaternion.has_value() || input.rotationVector.has_value();
+      for (int a = 0; a < 3; ++a) c.imposed[a] = input.prescribedAxes >> a & 1;
+      c.turnsOrientations = c.rotates && input.prescribedAxes == 7; // free components: free orientations
       const std::vector<std::uint32_t> elements = ElementIndices(domain, input.setId);
       if (elements.empty())
         throw Util::Error("the element set '" + input.setId + "' of BoundaryCondition '" +
@@ -62,7 +64,7 @@ public:
         c.elements.push_back(p);
       }
       c.stateIteration = domain.iteration;
-      rotates_ = rotates_ || c.rotates;
+      rotates_ = rotates_ || c.turnsOrientations;
       conditions_.push_back(std::move(c));
     }
   }
@@ -86,7 +88,9 @@ public:
       for (Prescribed& p : c.elements) {
         const std::uint32_t i = p.index;
         // Reaction work over the last increment (trapezoid), then the new increment starts.
-        const Eigen::Vector3d reaction = -e.force.Get(i);
+        // Only the imposed components carry a support reaction; free ones keep the state the
+        // integrator gave them.
+        const Eigen::Vector3d reaction = -e.force.Get(i).cwiseProduct(c.imposed);
         if (c.started) work += 0.5 * (p.reaction + reaction).dot(p.position - p.positionAtReaction);
         p.reaction = reaction;
         p.positionAtReaction = p.position;
@@ -95,12 +99,14 @@ public:
         const Eigen::Vector3d x =
             c.rotates ? Eigen::Vector3d(c.centroid + rotation * (x0 - c.centroid) + d)
                       : Eigen::Vector3d(x0 + d);
-        e.velocity.Set(i, (x - p.position) * rate);
-        e.position.Set(i, x);
-        e.acceleration.Set(i, Eigen::Vector3d::Zero());
-        p.position = x;
+        const Eigen::Vector3d free = Eigen::Vector3d::Ones() - c.imposed;
+        e.velocity.Set(i, (x - p.position).cwiseProduct(c.imposed) * rate +
+                              e.velocity.Get(i).cwiseProduct(free));
+        e.position.Set(i, x.cwiseProduct(c.imposed) + e.position.Get(i).cwiseProduct(free));
+        e.acceleration.Set(i, e.acceleration.Get(i).cwiseProduct(free));
+        p.position = e.position.Get(i);
 
-        if (!c.rotates) continue;
+        if (!c.turnsOrientations) continue;
         const Eigen::Vector3d reactionTorque = -e.torque.Get(i);
         if (c.started) {
           const Eigen::Vector3d turn =
@@ -182,13 +188,15 @@ private:
   struct Condition {
     const DEM::BoundaryConditionInput* input = nullptr;
     bool rotates = false;
+    bool turnsOrientations = false;
     bool started = false;
+    Eigen::Vector3d imposed = Eigen::Vector3d::Ones(); // 1 on the imposed components, 0 on free ones
     std::int64_t stateIteration = 0; // iteration of the placement in Prescribed::position
     Eigen::Vector3d centroid;         // c0
     std::vector<Prescribed> elements;
   };
   std::vector<Condition> conditions_;
-  bool rotates_ = false; // some condition imposes a rotation
+  bool rotates_ = false; // some condition turns the orientations
 };
 
 } // namespace

@@ -27,6 +27,8 @@ namespace {
 
 const std::vector<Util::AttributeSpec> attributeSpecs = {
     {"LoadId", "string", "", "", "Id of the <Load> whose total force is F (default: the first)"},
+    {"ReactionId", "string", "", "",
+     "Id of the <BoundaryCondition> whose support reaction is F instead (displacement control)"},
     {"MinSet", "string", "xMin", "", "element set of the xMin end face"},
     {"MaxSet", "string", "xMax", "", "element set of the xMax end face"},
     {"RadiusSet", "string", "radius", "", "element set of the lateral surface"},
@@ -36,13 +38,14 @@ class ComputeElasticProperties final : public DEM::PlugIn {
 public:
   void ReadXml(const Util::XmlElement& element) override {
     loadId_ = ReadString(element, attributeSpecs, "LoadId");
+    reactionId_ = ReadString(element, attributeSpecs, "ReactionId");
     minSet_ = ReadString(element, attributeSpecs, "MinSet");
     maxSet_ = ReadString(element, attributeSpecs, "MaxSet");
     radiusSet_ = ReadString(element, attributeSpecs, "RadiusSet");
   }
 
   void Init(DEM::ComputeProblem& problem) override {
-    test_.emplace(problem, loadId_, TensionTest::Faces{minSet_, maxSet_, radiusSet_});
+    test_.emplace(problem, loadId_, reactionId_, TensionTest::Faces{minSet_, maxSet_, radiusSet_});
   }
 
   void Run(DEM::ComputeProblem& problem) override {
@@ -69,7 +72,7 @@ public:
   }
 
 private:
-  std::string loadId_, minSet_, maxSet_, radiusSet_;
+  std::string loadId_, reactionId_, minSet_, maxSet_, radiusSet_;
   std::optional<TensionTest> test_;
 };
 

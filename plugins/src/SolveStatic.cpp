@@ -184,10 +184,10 @@ private:
       for (std::uint32_t i : c.elements) {
         const Eigen::Vector3d x0 = e.initialPosition.Get(i);
         const Eigen::Vector3d x = c.centroid + rotation * (x0 - c.centroid) + factor * c.displacement;
-        if (c.rotates)
+        if (c.rotates && c.input->prescribedAxes == DEM::StaticSolver::AllAxes)
           solver.Prescribe(i, x, rotation * e.initialOrientation.Get(i));
         else
-          solver.Prescribe(i, x);
+          solver.Prescribe(i, x, c.input->prescribedAxes);
       }
     }
   }
@@ -231,6 +231,7 @@ private:
     problem.SetResult("static_broken_final",
                       static_cast<double>(r.curve.empty() ? 0 : r.curve.back().broken));
     problem.SetResult("static_failed", r.failed ? "yes" : "no");
+    problem.SetResult("static_unstable", r.unstable ? "yes" : "no");
     if (!problem.Quiet())
       Util::Log(Util::Logger::Level::Info)
           << "SolveStatic: peak " << measureNames[measure_] << " " << Text(peak.measure)

@@ -1,7 +1,9 @@
 #pragma once
 
 // A quasi-static tension test along X (SPEC §6.1) seen from the plugins: the <Load> that pulls
-// a face, and E_M, nu_M of the current state (eqs 3.11-3.12). Shared by ComputeElasticProperties
+// a face (force control, the thesis's eq 3.10), or the <BoundaryCondition> that displaces it
+// (displacement control, F its support reaction), and E_M, nu_M of the current state
+// (eqs 3.11-3.12). Shared by ComputeElasticProperties
 // and the ElasticProperties sensor of WriteSensors.
 
 #include "GranOO/DEM/ComputeProblem.hpp"
@@ -16,18 +18,27 @@ public:
   struct Faces {
     std::string min = "xMin", max = "xMax", radius = "radius";
   };
-  // loadId empty: the first <Load>. Util::Error (before the run) when there is no such load or
-  // the face sets do not give an equivalent cylinder.
-  TensionTest(DEM::ComputeProblem& problem, const std::string& loadId, const Faces& faces);
+  // reactionId empty: F is a load's total force (loadId empty: the first <Load>); otherwise the
+  // reaction of that <BoundaryCondition> (loadId must then be empty). Util::Error (before the
+  // run) when there is no such load or condition, or the face sets do not give an equivalent
+  // cylinder.
+  TensionTest(DEM::ComputeProblem& problem, const std::string& loadId,
+              const std::string& reactionId, const Faces& faces);
 
-  // F is the load's total force now, projected on the outward X direction of the face it pulls
+  // F is the load's total force now, or the support reaction on the condition's set (minus the
+  // bond forces on it, SolveStatic's and ApplyBoundaryCondition's force arrays), projected on the outward X direction of the face it pulls
   // (+X for a face beyond the middle of the sample, -X otherwise): tension is positive whichever
   // face carries the load. NaN moduli while dL = 0.
   DEM::TensionElasticity Measure(const DEM::ComputeProblem& problem, const DEM::DiscreteDomain& domain,
                                  double* force = nullptr) const;
 
 private:
-  const DEM::LoadInput* load_ = nullptr;
+  void FindLoad(const std::vector<DEM::LoadInput>& loads, const std::string& loadId);
+  void FindCondition(const std::vector<DEM::BoundaryConditionInput>& conditions,
+                     const std::string& reactionId);
+
+  const DEM::LoadInput* load_ = nullptr; // null: the reaction of a condition is measured
+  const DEM::BoundaryConditionInput* condition_ = nullptr;
   Faces faces_;
   std::vector<std::uint32_t> loaded_;
 };

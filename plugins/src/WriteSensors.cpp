@@ -180,7 +180,7 @@ public:
             throw Util::Error("the element set '" + sensor.setId + "' is empty", {},
                               "a sensor needs at least one element");
         } else if (sensor.info->kind == Kind::ElasticProperties) {
-          sensor.tension.emplace(problem, sensor.loadId, TensionTest::Faces{});
+          sensor.tension.emplace(problem, sensor.loadId, std::string(), TensionTest::Faces{});
         } else if (sensor.info->set == SetUse::Bonds) {
           sensor.allBonds = sensor.setId == DEM::DiscreteDomain::GlobalSetId;
           if (!sensor.allBonds) sensor.items = domain.GetBondSet(sensor.setId).Items();

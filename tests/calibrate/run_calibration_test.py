@@ -3,19 +3,22 @@
 
   run_calibration_test.py STEP --granoo G --cooker C --calibrate K --examples DIR --work W
 
-roundtrip: cook a 1500-element cylinder (L/D = 4, seed 3); measure E_M, nu_M (TensionStatic.inp)
+roundtrip: cook a 1500-element cylinder (L/D = 4, wall surfaces, seed 3); measure E_M, nu_M (TensionStatic.inp,
+  xMax pulled through a rigid plate)
   and sigma_Mf (TensionFailureStatic.inp, peak reaction / (pi R0^2), eq 3.26) with chosen micro
   parameters through the granoo runner and the SolveStatic plugin; give them as targets to
   granoo-calibrate --quick and require the chosen micro parameters back within 2%, and its
   measured E_M, nu_M, sigma_Mf on the targets (1%, 0.001, 1%).
-validation: the micro parameters of roundtrip on two other seeds (same size): E_M within 15%,
-  nu_M within 0.1 (absolute), sigma_Mf within 25% of the calibration sample's. These are the
-  CI-size tolerances: the thesis's 3%, 2.5%, 10% are for 10,000 elements; at 1500 elements the
-  measured spread is ~12% on E_M and up to 0.09 on nu_M, which the tension protocol's bending
-  under an off-centre resultant inflates (docs/calibration.md).
+validation: the micro parameters of roundtrip on two other seeds (same size): E_M within 6%,
+  nu_M within 0.02 (absolute), sigma_Mf within 35% of the calibration sample's. These are the
+  CI-size tolerances: the thesis's 3%, 2.5%, 10% are for 10,000 elements (docs/calibration.md
+  gives the spread measured at both sizes; at 1500 elements, seeds 4 and 5 differ by 3.6% and
+  3.9% on E_M, 0.0065 and 0.0033 on nu_M, -29% and +0.6% on sigma_Mf: on seed 4 the first
+  break starts the crack).
 static_vs_dynamic: a stubby 600-element cylinder (L/D = 1.2), whose slowest mode decays fast:
-  E_M and nu_M of TensionStatic.inp (static) and Tension.inp (dynamic relaxation, 40,000 steps)
-  agree within 2e-3 relative and 2e-3 absolute.
+  E_M and nu_M of TensionStatic.inp (static) and TensionPlate.inp (the same test by dynamic
+  relaxation, 40,000 steps, ApplyBoundaryCondition imposing X only) agree within 2e-3 relative
+  and 2e-3 absolute.
 """
 import argparse
 import json
@@ -24,6 +27,7 @@ import os
 import subprocess
 import sys
 
+HERE = os.path.dirname(os.path.abspath(__file__))
 CHOSEN = {"young": 1.5e11, "ratio": 0.55, "strength": 2.0e8}
 
 
@@ -54,27 +58,28 @@ def check(name, value, reference, tolerance, relative=True):
         failures.append(name)
 
 
-def cook(a, name, count, seed, length=0.02):
+LENGTH = 0.02  # of the cylinders (L/D = 4), wall surfaces as in the calibration campaign
+
+
+def cook(a, name, count, seed, length=LENGTH):
     path = os.path.join(a.work, name + ".gdd")
     if not os.path.exists(path):
         run([a.cooker, "cylinder", "--length", str(length), "--radius", "0.0025", "--count",
-             str(count), "--seed", str(seed), "--threads", "2", "--out", path])
+             str(count), "--seed", str(seed), "--surface", "walls", "--threads", "2", "--out",
+             path])
     return path
 
 
 def forward(a, sample, tag, micro):
     """E_M, nu_M, sigma_Mf of a sample with micro parameters, through the granoo runner. The
-    elastic test is run at a strain of 1e-4 like granoo-calibrate's (a first run gives E_M): the
-    measured nu_M depends on the load level, see docs/calibration.md."""
+    elastic test is run at a strain of 1e-4 like granoo-calibrate's: the measured nu_M depends
+    on the load level, see docs/calibration.md."""
     defines = ["-D", "sample=" + sample, "-D", "young=%r" % micro["young"], "-D",
                "radius_ratio=%r" % micro["ratio"]]
     out = os.path.join(a.work, tag + "-elastic")
-    force = 240.0
-    for _ in range(2):
-        run([a.granoo, "run", os.path.join(a.examples, "tension", "TensionStatic.inp"),
-             "--threads", "1", "-D", "out=" + out, "-D", "force=%r" % force] + defines)
-        elastic = results(out)
-        force = 1e-4 * elastic["young_modulus"] * math.pi * elastic["R0"] ** 2
+    run([a.granoo, "run", os.path.join(a.examples, "tension", "TensionStatic.inp"),
+         "--threads", "1", "-D", "out=" + out, "-D", "elongation=%r" % (1e-4 * LENGTH)] + defines)
+    elastic = results(out)
     out = os.path.join(a.work, tag + "-failure")
     run([a.granoo, "run", os.path.join(a.examples, "tension", "TensionFailureStatic.inp"),
          "--threads", "1", "-D", "out=" + out, "-D", "failure_stress=%r" % micro["strength"]] + defines)
@@ -114,9 +119,9 @@ def validation(a):
     for seed in (4, 5):
         sample = cook(a, "seed%d" % seed, 1500, seed)
         young, poisson, strength = forward(a, sample, "seed%d" % seed, micro)
-        check("seed %d E_M" % seed, young, reference["young_modulus"], 0.15)
-        check("seed %d nu_M" % seed, poisson, reference["poisson_ratio"], 0.1, relative=False)
-        check("seed %d sigma_Mf" % seed, strength, reference["failure_stress"], 0.25)
+        check("seed %d E_M" % seed, young, reference["young_modulus"], 0.06)
+        check("seed %d nu_M" % seed, poisson, reference["poisson_ratio"], 0.02, relative=False)
+        check("seed %d sigma_Mf" % seed, strength, reference["failure_stress"], 0.35)
 
 
 def static_vs_dynamic(a):
@@ -124,10 +129,11 @@ def static_vs_dynamic(a):
     defines = ["-D", "sample=" + sample, "--threads", "1"]
     static = os.path.join(a.work, "stubby-static")
     dynamic = os.path.join(a.work, "stubby-dynamic")
+    elongation = "elongation=%r" % (1e-4 * 0.006)
     run([a.granoo, "run", os.path.join(a.examples, "tension", "TensionStatic.inp"), "-D",
-         "out=" + static, "-D", "force=1000"] + defines)
-    run([a.granoo, "run", os.path.join(a.examples, "tension", "Tension.inp"), "-D",
-         "out=" + dynamic, "-D", "force=1000", "-D", "iterations=40000", "--quiet"] + defines)
+         "out=" + static, "-D", elongation] + defines)
+    run([a.granoo, "run", os.path.join(HERE, "TensionPlate.inp"), "-D", "out=" + dynamic, "-D",
+         elongation, "--quiet"] + defines)
     s, d = results(static), results(dynamic)
     check("E_M static vs dynamic", s["young_modulus"], d["young_modulus"], 2e-3)
     check("nu_M static vs dynamic", s["poisson_ratio"], d["poisson_ratio"], 2e-3, relative=False)

@@ -169,7 +169,7 @@ TEST_F(ComputeProblemTest, ReadsMathFunctionsLoadsAndBoundaryConditions) {
   EXPECT_EQ(load.totalForce[1].function, nullptr);
   EXPECT_DOUBLE_EQ(load.totalForce[2].constant, -1.5);
 
-  ASSERT_EQ(problem.BoundaryConditions().size(), 2u);
+  ASSERT_EQ(problem.BoundaryConditions().size(), 3u);
   const DEM::BoundaryConditionInput& fix = problem.BoundaryConditions()[0];
   EXPECT_EQ(fix.id, "Fix");
   EXPECT_EQ(fix.setId, "xMin"); // given with the DiscreteElementSet alias
@@ -181,6 +181,8 @@ TEST_F(ComputeProblemTest, ReadsMathFunctionsLoadsAndBoundaryConditions) {
   EXPECT_FALSE(twist.quaternion.has_value());
   ASSERT_TRUE(twist.rotationVector.has_value());
   EXPECT_NE((*twist.rotationVector)[0].function, nullptr);
+  EXPECT_EQ(fix.prescribedAxes, 7);
+  EXPECT_EQ(problem.BoundaryConditions()[2].prescribedAxes, 1); // Free="yZ": X imposed only
 
   // RampAndConstant Limit=4 Constant=8 on the iteration: 2 n up to 4, then 8.
   ASSERT_EQ(Probes().size(), 6u);

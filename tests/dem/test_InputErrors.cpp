@@ -162,6 +162,12 @@ TEST_F(InputErrors, SetIdAndItsAliasTogether) {
   EXPECT_CONTAINS(error, "both DiscreteElement3DSetId and DiscreteElementSet");
 }
 
+TEST_F(InputErrors, FreeComponentsAreAxes) {
+  const std::string error = ErrorFor("free_unknown_axis.inp");
+  EXPECT_CONTAINS(error, "free_unknown_axis.inp:6: <Displacement> attribute 'Free':");
+  EXPECT_CONTAINS(error, "names 'W', not an axis");
+}
+
 TEST_F(InputErrors, SecondComputeProblem) {
   const std::string error = ErrorFor("duplicate_compute_problem.inp");
   EXPECT_CONTAINS(error, "duplicate_compute_problem.inp:4: <ComputeProblem> a second <ComputeProblem>");

@@ -13,6 +13,7 @@
 #include "GranOO/DEM/DiscreteDomain.hpp"
 #include "GranOO/DEM/StaticFailure.hpp"
 #include "GranOO/DEM/StaticSolver.hpp"
+#include "GranOO/Util/Error.hpp"
 
 #include "CubicSample.hpp"
 
@@ -129,6 +130,37 @@ void CheckCantilever(int n) {
 
 TEST(StaticSolver, OneBeamCantileverMatchesBeamTheory) { CheckCantilever(1); }
 TEST(StaticSolver, TenBeamChainMatchesBeamTheory) { CheckCantilever(10); }
+
+// Per-axis prescription: the tip of a 4-beam chain pulled along X by u (X imposed) while a
+// lateral force acts on it (Y, Z free): the axial reaction is E S u / L and the tip is a
+// cantilever end, F L^3 / (3 E I), held besides by the solver's sliding spring on free
+// components, SlideStiffnessRatio E S / l (l = 2 r, one beam): deflection
+// F / (3 E I / L^3 + k_slide). The
+// strain u / L = 1e-8 and the deflection 1e-7 L keep the geometric couplings below 1e-6: the
+// tension's stiffening of the bending, 1 - (2/5) N L^2 / (E I) (at a strain of 1e-5 the solver
+// gives the -0.28% of that formula), and the chord's lengthening by the deflection, (dy / L)^2.
+TEST(StaticSolver, ImposedAxialDisplacementWithFreeLateralComponents) {
+  const int n = 4;
+  const double L = 2. * Radius * n, u = 1e-8 * L, Fb = 1e-7 * 3. * E * I / (L * L);
+  DiscreteDomain d = Chain(n);
+  StaticSolver s(d);
+  Clamp(s, d, 0);
+  s.Prescribe(n, d.Elements().initialPosition.Get(n) + Vector3d(u, 0., 0.), 1);
+  s.SetForce(n, Vector3d(0., Fb, 0.));
+  const StaticSolver::Result r = s.Solve({});
+  ASSERT_TRUE(r.converged) << r.residual;
+  const Vector3d tip = d.Elements().position.Get(n) - d.Elements().initialPosition.Get(n);
+  const double bending = 3. * E * I / std::pow(L, 3), slide = StaticSolver::SlideStiffnessRatio * E * S / (2. * Radius);
+  const double deflection = Fb / (bending + slide);
+  EXPECT_GT(slide / bending, 50. * 1e-5); // the spring's share (~0.1) is well above the tolerance
+  EXPECT_NEAR(tip.x(), u, 1e-15);
+  EXPECT_NEAR(tip.y(), deflection, 1e-5 * deflection);
+  EXPECT_NEAR(tip.z(), 0., 1e-9 * deflection);
+  const Vector3d pull = -s.BondForceOn({static_cast<std::uint32_t>(n)});
+  EXPECT_NEAR(pull.x(), E * S * u / L, 1e-5 * E * S * u / L); // the plate's reaction
+  EXPECT_NEAR(pull.y(), bending * deflection, 1e-5 * Fb);      // the beams' share of Fb
+  EXPECT_THROW(s.Prescribe(n, Vector3d::Zero(), 0), Util::Error);
+}
 
 TEST(StaticSolver, BondedLatticeReactionEqualsLoadAndEnergyIsHalfTheWork) {
   DiscreteDomain d = DisorderedCubicSample(6, 7);

@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 
 #include <array>
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <optional>
@@ -38,6 +39,11 @@ struct LoadInput {
 struct BoundaryConditionInput {
   std::string id, setId;
   std::array<ScalarInput, 3> displacement;
+  // Bits X = 1, Y = 2, Z = 4 of the position components imposed (<Displacement Free="YZ">
+  // leaves Y and Z of the rigid placement to the dynamics: a plate the face slides on). With
+  // free components the orientations are free too, even under an imposed rotation (then only
+  // the imposed components follow the rotated placement: a frictionless rotating plate).
+  std::uint8_t prescribedAxes = 7;
   std::optional<std::array<ScalarInput, 4>> quaternion; // Qx, Qy, Qz, Qreal
   std::optional<std::array<ScalarInput, 3>> rotationVector;
 };

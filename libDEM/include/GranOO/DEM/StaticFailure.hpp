@@ -19,7 +19,9 @@ namespace DEM {
 // its threshold (lambda / maxRatio, times 1 + overshoot), capped by maxIncrement, so the first
 // breaks, and the peak, are hit to within `overshoot`; the displacements of the last
 // equilibrium, scaled to the new lambda, are the starting guess. The run stops once the measured load
-// (measure(), e.g. the reaction on a face) has dropped below (1 - drop) times its peak.
+// (measure(), e.g. the reaction on a face) has dropped below (1 - drop) times its peak, or when a
+// cascade of breaks leaves no equilibrium (an unstable crack). No equilibrium at a new lambda,
+// before any break of the cascade, is an error.
 class StaticFailure {
 public:
   struct Options {
@@ -46,7 +48,8 @@ public:
   struct Result {
     std::vector<Point> curve; // before and after the breaks of each increment
     std::size_t peak = 0;     // index of the largest |measure| in curve
-    bool failed = false;      // the load dropped by `drop` after the peak
+    bool failed = false;      // the load dropped by `drop` after the peak, or unstable
+    bool unstable = false;    // a cascade of breaks found no equilibrium
   };
 
   static Result Run(StaticSolver& solver, DiscreteDomain& domain,

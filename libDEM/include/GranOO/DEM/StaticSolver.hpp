@@ -54,8 +54,11 @@ public:
   StaticSolver(const StaticSolver&) = delete;
   StaticSolver& operator=(const StaticSolver&) = delete;
 
-  // Imposed placement of element i: position only (orientation free), or both.
-  void Prescribe(std::uint32_t i, const Eigen::Vector3d& position);
+  // Imposed placement of element i: position only (orientation free), or both. `axes` (bits
+  // X = 1, Y = 2, Z = 4) names the position components imposed; the others stay free (a
+  // face pulled through a rigid plate that lets it contract: X only).
+  static constexpr std::uint8_t AllAxes = 7;
+  void Prescribe(std::uint32_t i, const Eigen::Vector3d& position, std::uint8_t axes = AllAxes);
   void Prescribe(std::uint32_t i, const Eigen::Vector3d& position,
                  const Eigen::Quaterniond& orientation);
   void ReleaseAll(); // forget every prescription
@@ -78,6 +81,11 @@ public:
   Eigen::Vector3d BondMomentOn(const std::vector<std::uint32_t>& elements,
                                const Eigen::Vector3d& o) const;
   double MeanRadius() const { return meanRadius_; }
+  // The free components of a partly prescribed element are tied to their prescribed placement
+  // by a spring of this fraction of the mean axial beam stiffness: two faces on frictionless
+  // plates leave the sample free to slide sideways and turn about the axis (a mechanism the
+  // linear solver cannot resolve); at 1e-4 the spring changes the reactions by ~1e-4.
+  static constexpr double SlideStiffnessRatio = 1e-4;
 
   // Tangent stiffness K = -dR/dx of one beam, R = (force 1, torque 1, force 2, torque 2) and
   // x = (displacement 1, rotation 1, displacement 2, rotation 2), rotations applied on the
@@ -92,12 +100,14 @@ public:
 private:
   void EvaluateResidual(std::vector<double>& residual);
   double ResidualNorm(const std::vector<double>& residual) const;
-  void EstimateNoiseForce();
+  void EstimateFloors();
   void NumberFreeDofs();
   void ApplyPrescribed();
   void Advance(const Eigen::VectorXd& step, double fraction);
   void AssembleTangent(const Options& options);
   bool UpdateTangentForBreaks(const Options& options);
+  template <class Visit>
+  void ForEachSlidingDof(const Visit& visit) const; // visit(element, component, dof)
   template <class Add>
   bool ForEachTangentEntry(std::size_t bond, const Options& options, const Add& add) const;
   Eigen::VectorXd SolveLinear(const Eigen::VectorXd& rhs, double eta, const Options& options);
@@ -105,7 +115,7 @@ private:
 
   DiscreteDomain& domain_;
   double meanRadius_ = 0.;
-  std::vector<std::uint8_t> fixedPosition_, fixedOrientation_;
+  std::vector<std::uint8_t> fixedPosition_, fixedOrientation_; // axes bits; 0 or 1
   std::vector<Eigen::Vector3d> targetPosition_;
   std::vector<Eigen::Quaterniond> targetOrientation_;
   std::vector<Eigen::Vector3d> force_, torque_;
@@ -114,6 +124,7 @@ private:
   std::size_t unsupportedLoaded_ = 0;
   double forceScale_ = 1.; // F_typ: mean bond force, or the largest external force
   double noiseForce_ = 0.; // F_noise: round-off floor of a net force
+  double slideStiffness_ = 0.;
   std::unique_ptr<Linear> linear_;
   std::vector<std::uint8_t> inTangent_; // per bond: its block is in the stored tangent
   std::vector<long> tangentDofs_;       // the DOF numbering of the stored tangent

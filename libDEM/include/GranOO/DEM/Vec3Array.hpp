@@ -38,6 +38,8 @@ struct Vec3Array {
     y[i] += v.y();
     z[i] += v.z();
   }
+  std::vector<double>& Component(int c) { return c == 0 ? x : c == 1 ? y : z; }
+  const std::vector<double>& Component(int c) const { return c == 0 ? x : c == 1 ? y : z; }
   bool operator==(const Vec3Array& o) const { return x == o.x && y == o.y && z == o.z; }
 };
 
