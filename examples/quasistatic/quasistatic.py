@@ -77,13 +77,16 @@ def main():
 
         def euler(length):
             return F * length ** 3 / (3. * E * I)
-        shear = F * d / (kappa * G * S)
+
+        def timoshenko(length):  # plus the shear deflection F L / (kappa G S)
+            return euler(length) + F * length / (kappa * G * S)
         results["bending"] = {
             "force": F, "deflection": deflection,
-            "euler_bernoulli": euler(d), "timoshenko": euler(d) + shear,
+            "euler_bernoulli": euler(d), "timoshenko": timoshenko(d),
             "relative_error": gx.relative_error(deflection, euler(d)),
-            "relative_error_timoshenko": gx.relative_error(deflection, euler(d) + shear),
+            "relative_error_timoshenko": gx.relative_error(deflection, timoshenko(d)),
             "relative_error_with_L0": gx.relative_error(deflection, euler(L0)),
+            "relative_error_timoshenko_with_L0": gx.relative_error(deflection, timoshenko(L0)),
             "wall_time_s": wall}
     if "torsion" in tests:
         phi = a.strain * d / R  # surface shear strain gamma = phi R / L
@@ -133,10 +136,10 @@ def main():
           f"{a.target_young / 1e9:g} GPa), nu_M = {nu:.4f}")
     for t in tests:
         r = results[t]
-        extra = (f", Timoshenko {100 * r['relative_error_timoshenko']:+.2f} %"
-                 if t == "bending" else "")
-        print(f"  {t:8s} {100 * r['relative_error']:+.2f} % of beam theory{extra} "
-              f"(with L0: {100 * r['relative_error_with_L0']:+.2f} %)")
+        extra = (f"; Timoshenko {100 * r['relative_error_timoshenko']:+.2f} % (with L0: "
+                 f"{100 * r['relative_error_timoshenko_with_L0']:+.2f} %)" if t == "bending" else "")
+        print(f"  {t:8s} {100 * r['relative_error']:+.2f} % of beam theory (with L0: "
+              f"{100 * r['relative_error_with_L0']:+.2f} %){extra}")
     if a.check and not ok:
         print("FAILED: beyond the tolerance", a.tolerance)
         return 1
