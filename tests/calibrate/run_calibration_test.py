@@ -9,12 +9,12 @@ roundtrip: cook a 1500-element cylinder (L/D = 4, wall surfaces, seed 3); measur
   parameters through the granoo runner and the SolveStatic plugin; give them as targets to
   granoo-calibrate --quick and require the chosen micro parameters back within 2%, and its
   measured E_M, nu_M, sigma_Mf on the targets (1%, 0.001, 1%).
-validation: the micro parameters of roundtrip on two other seeds (same size): E_M within 6%,
-  nu_M within 0.02 (absolute), sigma_Mf within 35% of the calibration sample's. These are the
-  CI-size tolerances: the thesis's 3%, 2.5%, 10% are for 10,000 elements (docs/calibration.md
-  gives the spread measured at both sizes; at 1500 elements, seeds 4 and 5 differ by 3.6% and
-  3.9% on E_M, 0.0065 and 0.0033 on nu_M, -29% and +0.6% on sigma_Mf: on seed 4 the first
-  break starts the crack).
+validation: the micro parameters of roundtrip on two other seeds (same size): E_M within 8%,
+  nu_M within 0.015 (absolute), sigma_Mf within 25% of the calibration sample's: the thesis's
+  bands for 10,000 elements (3%, 2.5%, 10%) widened by sqrt(10000 / 1500) = 2.6, as a spread
+  over seeds falls with the element count (docs/calibration.md gives the spread at both sizes;
+  at 1500 elements seeds 4 and 5 differ by 0.4% and 3.3% on E_M, 0.0071 and 0.0067 on nu_M,
+  1.1% and 4.7% on sigma_Mf).
 static_vs_dynamic: a stubby 600-element cylinder (L/D = 1.2), whose slowest mode decays fast:
   E_M and nu_M of TensionStatic.inp (static) and TensionPlate.inp (the same test by dynamic
   relaxation, 40,000 steps, ApplyBoundaryCondition imposing X only) agree within 2e-3 relative
@@ -119,9 +119,9 @@ def validation(a):
     for seed in (4, 5):
         sample = cook(a, "seed%d" % seed, 1500, seed)
         young, poisson, strength = forward(a, sample, "seed%d" % seed, micro)
-        check("seed %d E_M" % seed, young, reference["young_modulus"], 0.06)
-        check("seed %d nu_M" % seed, poisson, reference["poisson_ratio"], 0.02, relative=False)
-        check("seed %d sigma_Mf" % seed, strength, reference["failure_stress"], 0.35)
+        check("seed %d E_M" % seed, young, reference["young_modulus"], 0.08)
+        check("seed %d nu_M" % seed, poisson, reference["poisson_ratio"], 0.015, relative=False)
+        check("seed %d sigma_Mf" % seed, strength, reference["failure_stress"], 0.25)
 
 
 def static_vs_dynamic(a):
