@@ -7,54 +7,47 @@
 
 namespace Plugins {
 
+namespace {
+
+// The input of that Id (an empty Id: the first one); Util::Error listing the Ids otherwise.
+template <class Input>
+const Input& FindById(const std::vector<Input>& inputs, const std::string& id, const char* tag,
+                      const char* plural) {
+  std::string ids;
+  for (const Input& input : inputs) {
+    if (id.empty() || input.id == id) return input;
+    ids += (ids.empty() ? "'" : ", '") + input.id + "'";
+  }
+  throw Util::Error(std::string("no ") + tag + " '" + id + "'", {},
+                    ids.empty() ? std::string("the input has none")
+                                : std::string("the ") + plural + " are " + ids);
+}
+
+} // namespace
+
 TensionTest::TensionTest(DEM::ComputeProblem& problem, const std::string& loadId,
                          const std::string& reactionId, const Faces& faces)
     : faces_(faces) {
   std::string set;
   if (reactionId.empty()) {
-    FindLoad(problem.Loads(), loadId);
+    if (problem.Loads().empty())
+      throw Util::Error("the input has no <Load>, so there is no force F for eq 3.11", {},
+                        "apply the tension with a <Load> on a face (SPEC §6.1) and ApplyLoad, or "
+                        "measure the reaction of a displaced face (ReactionId)");
+    load_ = &FindById(problem.Loads(), loadId, "<Load>", "loads");
     set = load_->setId;
   } else {
     if (!loadId.empty())
       throw Util::Error("both a <Load> ('" + loadId + "') and a <BoundaryCondition> ('" +
                             reactionId + "') give F",
                         {}, "name one: LoadId (force control) or ReactionId (displacement control)");
-    FindCondition(problem.BoundaryConditions(), reactionId);
+    condition_ = &FindById(problem.BoundaryConditions(), reactionId, "<BoundaryCondition>",
+                           "conditions");
     set = condition_->setId;
   }
   const DEM::DiscreteDomain& domain = problem.Domain();
   (void)DEM::EquivalentCylinder::Compute(domain, faces_.min, faces_.max, faces_.radius, true);
   loaded_ = ElementIndices(domain, set);
-}
-
-void TensionTest::FindLoad(const std::vector<DEM::LoadInput>& loads, const std::string& loadId) {
-  if (loads.empty())
-    throw Util::Error("the input has no <Load>, so there is no force F for eq 3.11", {},
-                      "apply the tension with a <Load> on a face (SPEC §6.1) and ApplyLoad, or "
-                      "measure the reaction of a displaced face (ReactionId)");
-  std::string ids;
-  for (const DEM::LoadInput& load : loads) {
-    if (loadId.empty() || load.id == loadId) {
-      load_ = &load;
-      return;
-    }
-    ids += (ids.empty() ? "'" : ", '") + load.id + "'";
-  }
-  throw Util::Error("no <Load> '" + loadId + "'", {}, "the loads are " + ids);
-}
-
-void TensionTest::FindCondition(const std::vector<DEM::BoundaryConditionInput>& conditions,
-                                const std::string& reactionId) {
-  std::string ids;
-  for (const DEM::BoundaryConditionInput& c : conditions) {
-    if (c.id == reactionId) {
-      condition_ = &c;
-      return;
-    }
-    ids += (ids.empty() ? "'" : ", '") + c.id + "'";
-  }
-  throw Util::Error("no <BoundaryCondition> '" + reactionId + "'", {},
-                    ids.empty() ? "the input has none" : "the conditions are " + ids);
 }
 
 DEM::TensionElasticity TensionTest::Measure(const DEM::ComputeProblem& problem,

@@ -33,10 +33,6 @@ public:
                                  double* force = nullptr) const;
 
 private:
-  void FindLoad(const std::vector<DEM::LoadInput>& loads, const std::string& loadId);
-  void FindCondition(const std::vector<DEM::BoundaryConditionInput>& conditions,
-                     const std::string& reactionId);
-
   const DEM::LoadInput* load_ = nullptr; // null: the reaction of a condition is measured
   const DEM::BoundaryConditionInput* condition_ = nullptr;
   Faces faces_;
