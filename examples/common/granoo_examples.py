@@ -128,17 +128,23 @@ def dump(sample, bonds=False):
     return rows
 
 
-# The calibration campaign's cylinders have wall surfaces: their E_M converges with the
+# The calibration campaign's samples have wall surfaces: a cylinder's E_M converges with the
 # element count (10,000 -> 30,000 elements: +1.1%, against +4.3% for a cut surface, whose outer
-# half-grains carry almost nothing) and they are closer to beam theory in bending and torsion
-# (docs/calibration.md).
-CYLINDER_SURFACE = "walls"
+# half-grains carry almost nothing), it is closer to beam theory in bending and torsion, and a
+# box in bending breaks in its span instead of at the cut end faces (docs/calibration.md).
+SURFACE = "walls"
 
 
 def cook_cylinder(sample, length, radius, count, seed, threads=1):
-    """cooker cylinder with the campaign's surface (CYLINDER_SURFACE); returns the metrics."""
+    """cooker cylinder with the campaign's surface (SURFACE); returns the metrics."""
     return cook("cylinder", sample, ["--length", length, "--radius", radius, "--count", count,
-                                     "--seed", seed, "--surface", CYLINDER_SURFACE], threads)
+                                     "--seed", seed, "--surface", SURFACE], threads)
+
+
+def cook_box(sample, size, count, seed, threads=1):
+    """cooker box (size: LX, LY, LZ) with the campaign's surface (SURFACE)."""
+    return cook("box", sample, ["--size"] + list(size) + ["--count", count, "--seed", seed,
+                                                        "--surface", SURFACE], threads)
 
 
 def cylinder_sample(a, out):

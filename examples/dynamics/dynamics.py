@@ -10,13 +10,15 @@
    displacement Y and rotation X (Hann window, zero padding, Gaussian peak interpolation),
    compared with the clamped-free beam theory on the equivalent cylinder:
      tension  T = 4 L sqrt(rho/E)                                     (SPEC eq 3.15)
-     bending  T = (2 pi / 1.8751^2) L^2 sqrt(rho S / (E I))            (clamped-free; eq 3.16
+     bending  the first mode of a Timoshenko beam (shear deformation and rotary inertia,
+              beam_theory.py: +3.2% on the Euler-Bernoulli period at L = 8 R), the
+              Euler-Bernoulli T = (2 pi / 1.8751^2) L^2 sqrt(rho S / (E I)) beside it (eq 3.16
               as printed is the pinned-pinned period, SPEC GAP-12, docs/decisions.md)
      torsion  T = 4 L sqrt(rho/G), G = E / (2 (1 + nu))                (eq 3.17)
-   with S = pi R0^2, I = pi R0^4 / 4, E = E_M, nu = nu_M, rho = rho_M and L = d, the
-   distance from the clamp (the centroid of the clamped face xMin) to the free face's centroid
-   (whose motion is measured): the length over which the shock wave below travels, and the
-   length whose change is the strain of E_M (eq 3.8). The figures with L = L0 are also written
+   with S = pi R0^2, I = pi R0^4 / 4, E = E_M, nu = nu_M, rho = rho_M and L = L0: the
+   equivalent cylinder (eqs 3.8-3.9), whose tension stiffness is the sample's by the
+   definition of E_M (eq 3.11) and whose mass is the sample's by that of rho_M. The figures
+   with L = d, the distance between the centroids of the faces xMin and xMax, are also written
    (docs/decisions.md, "Calibration examples").
 3. Shock.inp (face xMax driven at a constant velocity v from t = 0, the rest free): the
    velocity of xMin jumps from 0 to -2 v when the compression step arrives (reflection at a free
@@ -24,8 +26,8 @@
    weakly dispersive medium (lattice and lateral inertia: omega = c k - beta k^3) arrives as the
    Airy integral, whose value at the point moving at c is exactly 1/3 of the jump: t1 is the
    time at which the velocity of xMin reaches 1/3 of -2 v, t2 the time at which the force has
-   fallen by 1/3 of 2 F0. c = d / t1 and c = 2 d / t2 are compared with c = sqrt(E/rho)
-   (eq 3.20).
+   fallen by 1/3 of 2 F0. c = d / t1 and c = 2 d / t2 (d: the distance between the faces
+   whose motion and force are recorded) are compared with c = sqrt(E/rho) (eq 3.20).
 
 Writes OUT/results.json and OUT/dynamics.png. --check exits 1 when a figure is beyond the
 tolerances (tension, torsion, shock 1%; bending 5%, the targets of issue 5) or as given.
@@ -37,11 +39,11 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
 import granoo_examples as gx  # noqa: E402
+import beam_theory as bt  # noqa: E402
 
 import numpy as np  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-BETA1 = 1.8751040687119611  # first root of cos(b) cosh(b) = -1 (clamped-free beam)
 
 
 def parse():
@@ -172,19 +174,18 @@ def main():
     elastic = gx.elastic_properties(sample, os.path.join(out, "tension"), micro, a.threads)
     E, nu, L, R = (elastic[k] for k in ("young_modulus", "poisson_ratio", "L0", "R0"))
     rho = gx.continuum_density(sample, micro["density"], L, R)
-    G = E / (2. * (1. + nu))
-    S, I = math.pi * R ** 2, math.pi * R ** 4 / 4.
     distance = gx.face_distance(gx.dump(sample))
 
     def periods(length):
-        return {"tension": 4. * length * math.sqrt(rho / E),                        # eq 3.15
-                "bending": 2. * math.pi / BETA1 ** 2 * length ** 2
-                * math.sqrt(rho * S / (E * I)),                                     # GAP-12
-                "torsion": 4. * length * math.sqrt(rho / G)}                        # eq 3.17
-    theory = periods(distance)
+        return {"tension": bt.period_tension(length, E, rho),
+                "bending": bt.period_bending_timoshenko(length, E, nu, rho, R),
+                "torsion": bt.period_torsion(length, E, nu, rho)}
+    theory = periods(L)
     theory["wave_speed"] = math.sqrt(E / rho)                                       # eq 3.20
     theory["shock_arrival"] = distance / theory["wave_speed"]
-    theory_L0 = periods(L)
+    theory_d = periods(distance)
+    euler = {"with_L0": bt.period_bending_euler(L, E, rho, R),
+             "with_d": bt.period_bending_euler(distance, E, rho, R)}
 
     dt = time_step(sample, os.path.join(out, "timestep"), defines)
     speed = 1e-6 * theory["wave_speed"] * 2.  # strain speed/c = 2e-6
@@ -225,19 +226,23 @@ def main():
         errors["wave_speed_return"] = gx.relative_error(measured["wave_speed_return"],
                                                         theory["wave_speed"])
     ok = all(abs(errors[k]) <= tolerance[k] for k in tolerance)
-    errors_L0 = {k: gx.relative_error(measured[k], theory_L0[k]) for k in theory_L0
-                 if k in measured}
+    errors_d = {k: gx.relative_error(measured[k], theory_d[k]) for k in theory_d
+                if k in measured}
+    errors_euler = ({k: gx.relative_error(measured["bending"], v) for k, v in euler.items()}
+                    if "bending" in measured else {})
     meta = gx.sample_info(sample)
     results = {
         "sample": {"file": sample, "elements": meta["elements"], "bonds": meta["bonds"],
                    "coordination": meta["coordination"]},
         "micro_parameters": micro,
-        "equivalent_continuum": {"young_modulus": E, "poisson_ratio": nu, "shear_modulus": G,
+        "equivalent_continuum": {"young_modulus": E, "poisson_ratio": nu, "shear_modulus": bt.shear_modulus(E, nu),
                                  "density": rho, "L0": L, "R0": R,
                                  "face_centroid_distance": distance},
+        "length_in_theory": "L0",
         "time_step": dt,
         "theory": theory, "measured": measured, "relative_error": errors,
-        "theory_with_L0": theory_L0, "relative_error_with_L0": errors_L0,
+        "theory_with_d": theory_d, "relative_error_with_d": errors_d,
+        "bending_euler_bernoulli": euler, "relative_error_bending_euler_bernoulli": errors_euler,
         "tolerance": tolerance, "within_tolerance": ok, "runs": info,
         "threads": a.threads,
     }
@@ -248,8 +253,11 @@ def main():
     for k in [m for m in ("tension", "bending", "torsion", "wave_speed", "wave_speed_return")
               if m in measured]:
         ref = theory["wave_speed" if k.startswith("wave") else k]
+        with_d = (f" (with L = d: {100 * errors_d[k]:+.2f} %)" if k in errors_d else "")
+        extra = (f"; Euler-Bernoulli {100 * errors_euler['with_L0']:+.2f} % (with d: "
+                 f"{100 * errors_euler['with_d']:+.2f} %)" if k == "bending" else "")
         print(f"  {k:18s} measured {measured[k]:.6g}  theory {ref:.6g}  error "
-              f"{100 * errors[k]:+.2f} %")
+              f"{100 * errors[k]:+.2f} %{with_d}{extra}")
     if a.check and not ok:
         print("FAILED: beyond the tolerances", tolerance)
         return 1

@@ -3,7 +3,8 @@
 tension of a cylinder, pure bending of a box, torsion of a cylinder, each driven in
 displacement past the jump of the broken-bond count, by one of two protocols:
   --protocol static (default): FractureStatic.inp, SolveStatic's incremental failure mode (a
-    sequence of static equilibria, the load factor stepped to each next break);
+    sequence of static equilibria, the load factor stepped to each next break) up to the
+    rupture, where the measured load has fallen by --drop (20%) of its peak;
   --protocol dynamic: Fracture.inp, a slow linear ramp of the end faces' rigid motion with
     Cundall local damping (--iterations, --damping).
 
@@ -11,8 +12,9 @@ Strengths (all from the face sensors, averaged over the two faces):
   tension  sigma_M = N_M / (pi R_M^2),  N_M = (|N_xMax| + |N_xMin|) / 2       (eqs 3.26-3.27)
   bending  sigma_M = (m_fM / I_gZ) h/2, I_gZ = b h^3 / 12                      (F.7-F.12)
   torsion  tau_M   = (m_tM / I_o) R_M,  I_o = pi R_M^4 / 2                     (G.7-G.12)
-the strength being the largest value reached (eq 3.27); R_M, b, h are those of the equivalent
-cylinder / box of the sample at rest (eqs 3.8-3.9). Bending and torsion are compared with
+the strength being the largest value reached up to the rupture (eq 3.27); R_M, b, h are those
+of the equivalent cylinder / box of the sample at rest (eqs 3.8-3.9). The samples have wall
+surfaces (gx.SURFACE), the box's end faces included. Bending and torsion are compared with
 tension (target: within 7%, thesis 6.5% and 0.3%).
 
 Crack orientation (crack()): the main crack is the largest cluster of broken-bond midpoints;
@@ -59,6 +61,9 @@ def parse():
     p.add_argument("--iterations", type=int, default=120000,
                    help="dynamic protocol: iterations of each ramp")
     p.add_argument("--damping", type=float, default=0.9)
+    p.add_argument("--drop", type=float, default=0.2,
+                   help="static protocol: the rupture, where the test stops: the measured "
+                        "load has fallen by this fraction of its peak")
     p.add_argument("--tests", default="tension,bending,torsion")
     p.add_argument("--rigid-faces", action="store_true",
                    help="drive the tension and bending faces as rigid bodies (lateral motion "
@@ -207,6 +212,7 @@ def run_test(test, sample, out, micro, a):
         defines.update({motion[k]: v * a.iterations for k, v in rates.items()})
         defines["measure"] = {"tension": "ForceX", "bending": "MomentZ",
                               "torsion": "MomentX"}[test]
+        defines["drop"] = a.drop
         results, wall = gx.granoo_run(os.path.join(HERE, "FractureStatic.inp"), out, defines,
                                       a.threads)
         curve = static_curve(out)
@@ -280,8 +286,7 @@ def main():
     if not a.cylinder_sample:
         gx.cook_cylinder(cylinder, a.cylinder[0], a.cylinder[1], a.count, a.seed, a.threads)
     if "bending" in tests and not a.box_sample:
-        gx.cook("box", box, ["--size"] + a.box + ["--count", a.count, "--seed", a.seed],
-                a.threads)
+        gx.cook_box(box, a.box, a.count, a.seed, a.threads)
     results = {}
     for test in tests:
         sample = os.path.abspath(box if test == "bending" else cylinder)

@@ -25,10 +25,10 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
 import granoo_examples as gx  # noqa: E402
+import beam_theory as bt  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 VIBRATION = os.path.join(HERE, "..", "dynamics", "Vibration.inp")
-BETA1 = 1.8751040687119611
 # Silica (SPEC Table 1.3); a 1D chain needs no calibration (eq 3.19).
 E, NU, RHO = 72.5e9, 0.17, 2201.
 
@@ -49,8 +49,6 @@ def main():
     out = os.path.abspath(a.out)
     counts = [int(c) for c in a.counts.split(",")]
     R = a.radius
-    G = E / (2. * (1. + NU))
-    S, I = math.pi * R ** 2, math.pi * R ** 4 / 4.
     cases = {"tension": ({"vx": 1e-3}, "xMax_DisplacementX[m]", 0.75),
              "bending": ({"vy": 1e-3}, "xMax_DisplacementY[m]", 0.75),
              "torsion_mass": ({"wx": 1e-3 / R}, "xMax_RotationX[rad]", 0.75),
@@ -62,9 +60,9 @@ def main():
             os.makedirs(os.path.dirname(sample), exist_ok=True)
             gx.run([gx.binary("cooker"), "chain", "--count", n, "--radius", R, "--out", sample])
         L = 2. * R * (n - 1)
-        theory = {"tension": 4. * L * math.sqrt(RHO / E),
-                  "bending": 2. * math.pi / BETA1 ** 2 * L ** 2 * math.sqrt(RHO * S / (E * I)),
-                  "torsion_mass": 4. * L * math.sqrt(RHO / G)}
+        theory = {"tension": bt.period_tension(L, E, RHO),
+                  "bending": bt.period_bending_euler(L, E, RHO, R),
+                  "torsion_mass": bt.period_torsion(L, E, NU, RHO)}
         theory["torsion_inertia"] = theory["torsion_mass"]
         row = {"N": n, "L": L}
         for name, (excitation, column, factor) in cases.items():

@@ -7,26 +7,27 @@ solver"; the thesis relaxes it dynamically).
    E_M is compared with the target Young's modulus of the calibration (--target-young, silica
    72.5 GPa): the tension criterion of Table 3.5 depends on the micro parameters.
 2. Bending (Static.inp, total force F along Y on the free face xMax): the free face's mean
-   deflection against the cantilever tip deflection F L^3 / (3 E I) (Euler-Bernoulli), with
-   E = E_M, I = pi R0^4 / 4; the shear deflection of a Timoshenko beam, F L / (k G S) with
-   k = 6 (1 + nu) / (7 + 6 nu), is also given.
+   deflection against the cantilever tip deflection of a Timoshenko beam,
+   F L^3 / (3 E I) + F L / (kappa G S), kappa = 6 (1 + nu) / (7 + 6 nu) (Euler-Bernoulli's
+   F L^3 / (3 E I) is also given: at L = 8 R it leaves out 3% of the deflection).
 3. Torsion (StaticTwist.inp, rotation phi about X imposed on xMax): the torque it receives against
    M = G Io phi / L, G = E_M / (2 (1 + nu_M)), Io = pi R0^4 / 2.
-L is d, the distance from the clamp (centroid of xMin) to the centroid of xMax, where the load
-acts and the motion is measured (the figures with L = L0 are also written).
+The beam is the sample's equivalent cylinder (eqs 3.8-3.9): L = L0, R = R0, E = E_M, nu = nu_M,
+the cylinder whose tension stiffness is the sample's by the definition of E_M (eq 3.11 takes the
+strain over L0). The figures with L = d, the distance between the face centroids, are also
+written (docs/decisions.md, "Calibration examples").
 
 Writes OUT/results.json and OUT/quasistatic.png; --check exits 1 when bending or torsion is
 beyond --tolerance (default 4%, issue 5).
 """
 import argparse
-import math
 import os
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
 import granoo_examples as gx  # noqa: E402
+import beam_theory as bt  # noqa: E402
 
-import numpy as np  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 
@@ -59,8 +60,7 @@ def main():
     sample = gx.cylinder_sample(a, out)
     elastic = gx.elastic_properties(sample, os.path.join(out, "tension"), micro, a.threads)
     E, nu, L0, R = (elastic[k] for k in ("young_modulus", "poisson_ratio", "L0", "R0"))
-    G = E / (2. * (1. + nu))
-    S, I, Io = math.pi * R ** 2, math.pi * R ** 4 / 4., math.pi * R ** 4 / 2.
+    I = bt.section(R)[1]
     d = gx.face_distance(gx.dump(sample))
     defines = dict(gx.micro_defines(micro), sample=sample)
     results = {"tension": {"young_modulus": E, "poisson_ratio": nu,
@@ -73,20 +73,17 @@ def main():
                                 dict(defines, fx=0, fy=F), a.threads)
         s = gx.read_sensors(os.path.join(out, "bending", "Sensors.txt"))
         deflection = float(s["xMax_DisplacementY[m]"][-1])
-        kappa = 6. * (1. + nu) / (7. + 6. * nu)
-
-        def euler(length):
-            return F * length ** 3 / (3. * E * I)
-
-        def timoshenko(length):  # plus the shear deflection F L / (kappa G S)
-            return euler(length) + F * length / (kappa * G * S)
+        timoshenko = bt.tip_deflection_timoshenko(F, L0, E, nu, R)
+        euler = bt.tip_deflection_euler(F, L0, E, R)
         results["bending"] = {
-            "force": F, "deflection": deflection,
-            "euler_bernoulli": euler(d), "timoshenko": timoshenko(d),
-            "relative_error": gx.relative_error(deflection, euler(d)),
-            "relative_error_timoshenko": gx.relative_error(deflection, timoshenko(d)),
-            "relative_error_with_L0": gx.relative_error(deflection, euler(L0)),
-            "relative_error_timoshenko_with_L0": gx.relative_error(deflection, timoshenko(L0)),
+            "force": F, "deflection": deflection, "theory": timoshenko,
+            "relative_error": gx.relative_error(deflection, timoshenko),
+            "euler_bernoulli": euler,
+            "relative_error_euler_bernoulli": gx.relative_error(deflection, euler),
+            "relative_error_with_d": gx.relative_error(
+                deflection, bt.tip_deflection_timoshenko(F, d, E, nu, R)),
+            "relative_error_euler_bernoulli_with_d": gx.relative_error(
+                deflection, bt.tip_deflection_euler(F, d, E, R)),
             "wall_time_s": wall}
     if "torsion" in tests:
         phi = a.strain * d / R  # surface shear strain gamma = phi R / L
@@ -94,13 +91,11 @@ def main():
                                 os.path.join(out, "torsion"), dict(defines, twist=phi), a.threads)
         s = gx.read_sensors(os.path.join(out, "torsion", "Sensors.txt"))
         torque = -float(s["xMax_TorqueX[N.m]"][-1])  # the face receives -M from the sample
-
-        def theory(length):
-            return G * Io * phi / length
+        theory = bt.torque(phi, L0, E, nu, R)
         results["torsion"] = {
-            "rotation": phi, "torque": torque,
-            "theory": theory(d), "relative_error": gx.relative_error(torque, theory(d)),
-            "relative_error_with_L0": gx.relative_error(torque, theory(L0)),
+            "rotation": phi, "torque": torque, "theory": theory,
+            "relative_error": gx.relative_error(torque, theory),
+            "relative_error_with_d": gx.relative_error(torque, bt.torque(phi, d, E, nu, R)),
             "wall_time_s": wall}
 
     ok = all(abs(results[t]["relative_error"]) <= a.tolerance for t in tests)
@@ -136,10 +131,11 @@ def main():
           f"{a.target_young / 1e9:g} GPa), nu_M = {nu:.4f}")
     for t in tests:
         r = results[t]
-        extra = (f"; Timoshenko {100 * r['relative_error_timoshenko']:+.2f} % (with L0: "
-                 f"{100 * r['relative_error_timoshenko_with_L0']:+.2f} %)" if t == "bending" else "")
-        print(f"  {t:8s} {100 * r['relative_error']:+.2f} % of beam theory (with L0: "
-              f"{100 * r['relative_error_with_L0']:+.2f} %){extra}")
+        extra = (f"; Euler-Bernoulli {100 * r['relative_error_euler_bernoulli']:+.2f} % (with d: "
+                 f"{100 * r['relative_error_euler_bernoulli_with_d']:+.2f} %)"
+                 if t == "bending" else "")
+        print(f"  {t:8s} {100 * r['relative_error']:+.2f} % of beam theory (with L = d: "
+              f"{100 * r['relative_error_with_d']:+.2f} %){extra}")
     if a.check and not ok:
         print("FAILED: beyond the tolerance", a.tolerance)
         return 1

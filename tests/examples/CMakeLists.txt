@@ -99,4 +99,9 @@ if(GRANOO_PYTHON3 AND _granoo_python_modules EQUAL 0)
   set_tests_properties(examples.dynamics.tension_and_shock examples.fracture.crack_angles
                        examples.inertia.chain PROPERTIES LABELS examples TIMEOUT 300
                        ENVIRONMENT GRANOO_BUILD_DIR=${PROJECT_BINARY_DIR})
+  # The beam-theory references of the quasi-static and dynamic examples (Timoshenko cantilever
+  # in finite elements) against independent closed forms (beam_theory_test.py states them).
+  add_test(NAME examples.beam_theory
+    COMMAND ${GRANOO_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/beam_theory_test.py)
+  set_tests_properties(examples.beam_theory PROPERTIES LABELS examples TIMEOUT 60)
 endif()
