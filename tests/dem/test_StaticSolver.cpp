@@ -8,7 +8,10 @@
 //    equals half the work of the load (Clapeyron), both being consequences of equilibrium and
 //    linearity that the solver does not impose;
 //  * the displacement-controlled rupture of one beam: the peak force equals sigma_f S, at the
-//    imposed elongation sigma_f L / E.
+//    imposed elongation sigma_f L / E;
+//  * two parallel beams of thresholds sigma_f and 3 sigma_f: the first break halves the force
+//    (2 sigma_f S -> sigma_f S), so a Drop of 0.4 ends the test there and a Drop of 0.6 goes on
+//    to the second break, at the new peak 3 sigma_f S.
 #include "GranOO/DEM/BondUpdate.hpp"
 #include "GranOO/DEM/DiscreteDomain.hpp"
 #include "GranOO/DEM/StaticFailure.hpp"
@@ -226,6 +229,43 @@ TEST(StaticFailure, OneBeamBreaksAtSigmaFTimesItsSection) {
   EXPECT_NEAR(r.curve[r.peak].factor, 10., 2. * options.overshoot * 10.);
   EXPECT_EQ(r.curve.back().broken, 1u);
   EXPECT_NEAR(r.curve.back().measure, 0., 1e-12 * peak);
+}
+
+// Two beams between the same elements, thresholds sigmaF and 3 sigmaF, the same stiffness.
+DEM::StaticFailure::Result PullParallelBeams(double drop, double sigmaF) {
+  DiscreteDomain d;
+  d.AddSphere(Vector3d::Zero(), Radius, 1000.);
+  d.AddSphere(Vector3d(2. * Radius, 0., 0.), Radius, 1000.);
+  d.MakeBeam(d.AddBond(0, 1), E, Nu, Ratio, sigmaF);
+  d.MakeBeam(d.AddBond(0, 1), E, Nu, Ratio, 3. * sigmaF);
+  StaticSolver s(d);
+  Clamp(s, d, 0);
+  const double L = 2. * Radius, unit = 0.1 * sigmaF * L / E;
+  auto prescribe = [&](double factor) {
+    s.Prescribe(1, Vector3d(L + factor * unit, 0., 0.), Quaterniond::Identity());
+  };
+  auto measure = [&]() { return -s.BondForceOn({1}).x(); };
+  DEM::StaticFailure::Options options;
+  options.maxIncrement = 3.;
+  options.drop = drop;
+  return DEM::StaticFailure::Run(s, d, prescribe, measure, options);
+}
+
+TEST(StaticFailure, DropEndsTheTestAtTheFirstLoadFallThatLarge) {
+  const double sigmaF = 1e7, tolerance = 2. * DEM::StaticFailure::Options{}.overshoot;
+  const DEM::StaticFailure::Result early = PullParallelBeams(0.4, sigmaF);
+  ASSERT_TRUE(early.failed);
+  EXPECT_FALSE(early.unstable);
+  EXPECT_EQ(early.curve.back().broken, 1u);
+  EXPECT_NEAR(early.curve[early.peak].measure, 2. * sigmaF * S, tolerance * 2. * sigmaF * S);
+  EXPECT_NEAR(early.curve.back().measure, 0.5 * early.curve[early.peak].measure,
+              1e-9 * sigmaF * S);
+
+  const DEM::StaticFailure::Result late = PullParallelBeams(0.6, sigmaF);
+  ASSERT_TRUE(late.failed);
+  EXPECT_EQ(late.curve.back().broken, 2u);
+  EXPECT_NEAR(late.curve[late.peak].measure, 3. * sigmaF * S, tolerance * 3. * sigmaF * S);
+  EXPECT_NEAR(late.curve[late.peak].factor, 30., tolerance * 30.);
 }
 
 } // namespace
