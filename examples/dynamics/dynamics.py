@@ -176,10 +176,14 @@ def main():
     rho = gx.continuum_density(sample, micro["density"], L, R)
     distance = gx.face_distance(gx.dump(sample))
 
+    modes = [m for m in a.modes.split(",") if m]
+
     def periods(length):
-        return {"tension": bt.period_tension(length, E, rho),
-                "bending": bt.period_bending_timoshenko(length, E, nu, rho, R),
-                "torsion": bt.period_torsion(length, E, nu, rho)}
+        p = {"tension": bt.period_tension(length, E, rho),
+             "torsion": bt.period_torsion(length, E, nu, rho)}
+        if "bending" in modes:  # an eigenproblem of ~800 unknowns: only when it is run
+            p["bending"] = bt.period_bending_timoshenko(length, E, nu, rho, R)
+        return p
     theory = periods(L)
     theory["wave_speed"] = math.sqrt(E / rho)                                       # eq 3.20
     theory["shock_arrival"] = distance / theory["wave_speed"]
@@ -192,7 +196,6 @@ def main():
     excitations = {"tension": ({"vx": speed}, "xMax_DisplacementX[m]", a.periods),
                    "bending": ({"vy": speed}, "xMax_DisplacementY[m]", a.bending_periods),
                    "torsion": ({"wx": speed / R}, "xMax_RotationX[rad]", a.periods)}
-    modes = [m for m in a.modes.split(",") if m]
     if set(modes) - set(excitations) - {"shock"} or not modes:
         sys.exit(f"error: --modes takes tension, bending, torsion, shock; not {a.modes}")
     measured, runs, spectra, info = {}, {}, {}, {}
