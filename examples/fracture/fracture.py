@@ -39,15 +39,19 @@ import numpy as np  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 EXPECTED_ANGLE = {"tension": 90., "bending": 90., "torsion": 45.}
+# The face reaction FractureStatic.inp measures: its load of eqs 3.26, F.7 and G.7.
+MEASURE = {"tension": "ForceX", "bending": "MomentZ", "torsion": "MomentX"}
+CYLINDER = [0.02, 0.0025]       # length, radius [m]
+BOX = [0.02, 0.005, 0.005]      # size along x, y, z [m]
 
 
 def parse():
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("--count", type=int, default=2000, help="elements of each sample")
     p.add_argument("--seed", type=int, default=1)
-    p.add_argument("--cylinder", nargs=2, type=float, default=[0.02, 0.0025],
+    p.add_argument("--cylinder", nargs=2, type=float, default=CYLINDER,
                    metavar=("LENGTH", "RADIUS"))
-    p.add_argument("--box", nargs=3, type=float, default=[0.02, 0.005, 0.005],
+    p.add_argument("--box", nargs=3, type=float, default=BOX,
                    metavar=("LX", "LY", "LZ"))
     p.add_argument("--cylinder-sample", help="an existing cylinder .gdd instead of cooking")
     p.add_argument("--box-sample", help="an existing box .gdd instead of cooking")
@@ -184,7 +188,23 @@ def analyse_static(test, curve, geometry):
             "failure_end_iteration": 0}
 
 
-def run_test(test, sample, out, micro, a):
+def samples(a, out, with_box):
+    """The cylinder and box of the arguments (--cylinder-sample, --box-sample), or those of
+    --cylinder, --box, --count, --seed cooked into OUT/sample (wall surfaces, gx.SURFACE)."""
+    cylinder = a.cylinder_sample or os.path.join(out, "sample", f"cylinder_{a.count}_s{a.seed}.gdd")
+    box = a.box_sample or os.path.join(out, "sample", f"box_{a.count}_s{a.seed}.gdd")
+    if not a.cylinder_sample:
+        gx.cook_cylinder(cylinder, a.cylinder[0], a.cylinder[1], a.count, a.seed, a.threads)
+    if with_box and not a.box_sample:
+        gx.cook_box(box, a.box, a.count, a.seed, a.threads)
+    return cylinder, box
+
+
+def test_setup(test, sample, micro, strain, rigid_faces):
+    """The sample's geometry (eqs 3.8-3.9), its face distance d, its info, the -D defines of the
+    .inp files common to both protocols (micro parameters, sample, free components) and the
+    faces' motion at the end of the ramp (load factor 1 of the static protocol): "u", "phi" or
+    "twist"."""
     rows = gx.dump(sample)
     d = gx.face_distance(rows)
     info = gx.sample_info(sample)
@@ -192,27 +212,27 @@ def run_test(test, sample, out, micro, a):
     if test == "bending":
         geometry = {"b": eq["size"][2], "h": eq["size"][1]}
         # Outer fibre strain eps = kappa h/2, relative rotation of the faces kappa d.
-        phi = a.strain * 2. / geometry["h"] * d / 2.
-        rates = {"rate_phi": phi / a.iterations}
+        motion = {"phi": strain * 2. / geometry["h"] * d / 2.}
     else:
         geometry = {"R": eq["radius"], "L": eq["length"]}
         if test == "tension":
-            rates = {"rate_u": a.strain * d / 2. / a.iterations}
+            motion = {"u": strain * d / 2.}
         else:
             # Shear strain gamma = theta' R = 2 eps (principal strain eps in pure shear, taken
             # as the tensile one at nu ~ 0.2, with margin), relative twist theta' d.
-            phi = 2. * a.strain / geometry["R"] * d / 2.
-            rates = {"rate_twist": phi / a.iterations}
+            motion = {"twist": 2. * strain / geometry["R"] * d / 2.}
     defines = gx.micro_defines(micro, failure=True)
     defines["sample"] = sample
-    defines["free"] = "" if test == "torsion" or a.rigid_faces else "YZ"
+    defines["free"] = "" if test == "torsion" or rigid_faces else "YZ"
+    return geometry, d, info, defines, motion
+
+
+def run_test(test, sample, out, micro, a):
+    geometry, d, info, defines, motion = test_setup(test, sample, micro, a.strain,
+                                                    a.rigid_faces)
     if a.protocol == "static":
         # Load factor 1 = the motion of the whole ramp; SolveStatic steps it by <= 0.05.
-        motion = {"rate_u": "u", "rate_phi": "phi", "rate_twist": "twist"}
-        defines.update({motion[k]: v * a.iterations for k, v in rates.items()})
-        defines["measure"] = {"tension": "ForceX", "bending": "MomentZ",
-                              "torsion": "MomentX"}[test]
-        defines["drop"] = a.drop
+        defines.update(motion, measure=MEASURE[test], drop=a.drop)
         results, wall = gx.granoo_run(os.path.join(HERE, "FractureStatic.inp"), out, defines,
                                       a.threads)
         curve = static_curve(out)
@@ -220,7 +240,8 @@ def run_test(test, sample, out, micro, a):
         progress = curve["factor"]
     else:
         defines.update(iterations=a.iterations, damping=a.damping,
-                       every=max(1, a.iterations // 1500), **rates)
+                       every=max(1, a.iterations // 1500),
+                       **{"rate_" + k: v / a.iterations for k, v in motion.items()})
         results, wall = gx.granoo_run(os.path.join(HERE, "Fracture.inp"), out, defines,
                                       a.threads)
         sensors = gx.read_sensors(os.path.join(out, "Sensors.txt"))
@@ -281,12 +302,7 @@ def main():
     if unknown or "tension" not in tests:
         sys.exit(f"error: --tests takes tension (required, the reference), bending, torsion; "
                  f"not {','.join(sorted(unknown)) or a.tests}")
-    cylinder = a.cylinder_sample or os.path.join(out, "sample", f"cylinder_{a.count}_s{a.seed}.gdd")
-    box = a.box_sample or os.path.join(out, "sample", f"box_{a.count}_s{a.seed}.gdd")
-    if not a.cylinder_sample:
-        gx.cook_cylinder(cylinder, a.cylinder[0], a.cylinder[1], a.count, a.seed, a.threads)
-    if "bending" in tests and not a.box_sample:
-        gx.cook_box(box, a.box, a.count, a.seed, a.threads)
+    cylinder, box = samples(a, out, "bending" in tests)
     results = {}
     for test in tests:
         sample = os.path.abspath(box if test == "bending" else cylinder)

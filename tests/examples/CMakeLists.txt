@@ -90,6 +90,13 @@ if(GRANOO_PYTHON3 AND _granoo_python_modules EQUAL 0)
     COMMAND ${GRANOO_PYTHON3} ${_examples}/fracture/fracture.py --count 1000
             --tests tension,torsion --angle-tolerance 15 --check angles
             --out ${_calib}/fracture)
+  # 1000-element cylinder and box, one elastic solve each: the beams along the axis in the
+  # box's outer tensile layer carry, per unit of F.10's nominal bending stress, the mean
+  # sigma_I of the cylinder's axial beams per unit of eq 3.26's tension stress, within 5%
+  # (+0.3% measured; -4.5% to +1.2% on four 10,000-element seeds, examples/fracture/README.md).
+  add_test(NAME examples.fracture.bending_stress
+    COMMAND ${GRANOO_PYTHON3} ${_examples}/fracture/stress_tail.py --count 1000
+            --tolerance 0.05 --check --out ${_calib}/stress_tail)
   # Chains of 5 and 20 spheres (Appendix E): at N = 20 the tension period and the torsion
   # period with the inertia-equivalent density within 1% of theory, the mass-equivalent
   # torsion period within 1% of sqrt(12/15) x theory.
@@ -97,7 +104,8 @@ if(GRANOO_PYTHON3 AND _granoo_python_modules EQUAL 0)
     COMMAND ${GRANOO_PYTHON3} ${_examples}/inertia/inertia.py --counts 5,20 --check
             --tolerance 0.01 --out ${_calib}/inertia)
   set_tests_properties(examples.dynamics.tension_and_shock examples.fracture.crack_angles
-                       examples.inertia.chain PROPERTIES LABELS examples TIMEOUT 300
+                       examples.fracture.bending_stress examples.inertia.chain
+                       PROPERTIES LABELS examples TIMEOUT 300
                        ENVIRONMENT GRANOO_BUILD_DIR=${PROJECT_BINARY_DIR})
   # The beam-theory references of the quasi-static and dynamic examples (Timoshenko cantilever
   # in finite elements) against independent closed forms (beam_theory_test.py states them).
