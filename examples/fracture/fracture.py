@@ -43,6 +43,7 @@ EXPECTED_ANGLE = {"tension": 90., "bending": 90., "torsion": 45.}
 MEASURE = {"tension": "ForceX", "bending": "MomentZ", "torsion": "MomentX"}
 CYLINDER = [0.02, 0.0025]       # length, radius [m]
 BOX = [0.02, 0.005, 0.005]      # size along x, y, z [m]
+STRAIN = 1.6e-3                 # the ramp's largest strain (load factor 1 of the static protocol)
 
 
 def parse():
@@ -58,7 +59,7 @@ def parse():
     p.add_argument("--out", default="Results-fracture")
     p.add_argument("--micro", default=gx.MICRO_FILE)
     p.add_argument("--threads", type=int, default=1)
-    p.add_argument("--strain", type=float, default=1.6e-3,
+    p.add_argument("--strain", type=float, default=STRAIN,
                    help="largest strain of the ramp (tension; the outer fibre in bending, "
                         "the equivalent in torsion)")
     p.add_argument("--protocol", choices=("static", "dynamic"), default="static")

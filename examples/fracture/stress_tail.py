@@ -31,7 +31,7 @@ import numpy as np  # noqa: E402
 RANKS = (1, 10, 30, 100)
 AXIAL = 0.95      # |u_x| of the beams along the axis
 LAYER = 1.5       # the box's outer layer, in mean radii from the tensile face
-FACTOR = 1e-3     # the load factor of the solve (fracture.py's ramp reaches strain 1.6e-3 at 1)
+FACTOR = 1e-3     # the load factor of the solve (fracture.STRAIN at 1)
 
 
 def parse():
@@ -65,8 +65,8 @@ def bond_table(final):
 
 
 def elastic_test(test, sample, out, micro, threads):
-    geometry, d, info, defines, motion = fracture.test_setup(test, sample, micro, 1.6e-3,
-                                                             False)
+    geometry, d, info, defines, motion = fracture.test_setup(test, sample, micro,
+                                                             fracture.STRAIN, False)
     defines.update(motion, measure=fracture.MEASURE[test], drop=0.2, increment=FACTOR,
                    max_factor=1.5 * FACTOR)
     gx.granoo_run(os.path.join(fracture.HERE, "FractureStatic.inp"), out, defines, threads)
@@ -76,16 +76,15 @@ def elastic_test(test, sample, out, micro, threads):
     mid, axis, ratio, mean_radius = bond_table(os.path.join(out, "Final_00000000.gdd"))
     stress = ratio * micro["failure_stress"] / nominal      # sigma_I / sigma_M
     axial = np.abs(axis[:, 0]) > AXIAL
-    strain = factor * 1.6e-3                                # over d (fracture.test_setup)
+    # sigma_M over the strain over d: E in tension, m_fM h / (2 I_gZ) / (kappa h/2) in bending.
+    modulus = nominal / (factor * fracture.STRAIN)
     if test == "tension":
         population = axial & (np.abs(mid[:, 0]) < d / 2. - geometry["R"])
-        modulus = nominal / strain
     else:
         # The tensile face is the one whose axial beams are stretched.
         top = mid[:, 1] > 0.
         side = 1. if np.mean(stress[axial & top]) > np.mean(stress[axial & ~top]) else -1.
         population = axial & (side * mid[:, 1] > geometry["h"] / 2. - LAYER * mean_radius)
-        modulus = nominal / strain                          # m_fM h / (2 I_gZ) / (kappa h/2)
     ranked = np.sort(stress)[::-1]
     return {"elements": info["elements"], "bonds": int(len(stress)),
             "mean_radius": mean_radius, "nominal_at_solve": nominal,
