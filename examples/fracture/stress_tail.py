@@ -145,7 +145,8 @@ def main():
     plot(os.path.join(out, "stress_tail.png"), tests)
     for name, r in tests.items():
         print(f"{name:8s} {r['elements']} elements: first break at "
-              f"{r['first_break_nominal'] / 1e6:.2f} MPa; sigma_I/sigma_M of ranks {', '.join(map(str, RANKS))}: "
+              f"{r['first_break_nominal'] / 1e6:.2f} MPa; sigma_I/sigma_M of ranks "
+              f"{', '.join(map(str, RANKS))}: "
               f"{', '.join(f'{v:.3f}' for v in r['ranked'].values())}; {r['axial_population']} "
               f"axial beams, mean {r['axial_mean']:.3f}, 99th percentile {r['axial_p99']:.3f}; "
               f"modulus over d {r['modulus_over_d'] / 1e9:.2f} GPa")
