@@ -1,6 +1,6 @@
 # Google Benchmark programs (find_package(benchmark) is done in cmake/GranOODependencies.cmake).
 
-# libGeometrical against raw Eigen, the operations of the thesis's Fig 2.9 (SPEC §3.3).
+# libGeometrical against raw Eigen, the operations of the thesis's Fig 2.9 (thesis §2.4.1).
 add_executable(bench_geometry bench_geometry.cpp)
 target_compile_options(bench_geometry PRIVATE ${GRANOO_WARNING_FLAGS} ${GRANOO_OPT_FLAGS})
 target_link_libraries(bench_geometry PRIVATE GranOO::Geometrical benchmark::benchmark)

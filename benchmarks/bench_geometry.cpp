@@ -1,4 +1,4 @@
-// libGeometrical against raw Eigen on the operations of the thesis's Fig 2.9 (SPEC §3.3):
+// libGeometrical against raw Eigen on the operations of the thesis's Fig 2.9 (thesis §2.4.1):
 // matrix·vector product, normalisation with and without assignment, dot and cross products,
 // vector addition and scaling, quaternion product and quaternion rotation of a vector.
 //

@@ -1,6 +1,11 @@
 granoo_add_library(granoo_dem DEM
   SOURCES
+    src/BeamLaw.cpp
+    src/BondLaw.cpp
     src/BondUpdate.cpp
+    src/ContactLaw.cpp
+    src/HertzContact.cpp
+    src/LinearSpringContact.cpp
     src/ContactUpdate.cpp
     src/ComputeProblem.cpp
     src/CriticalTimeStep.cpp
@@ -12,6 +17,8 @@ granoo_add_library(granoo_dem DEM
     src/Handles.cpp
     src/NeighbourGrid.cpp
     src/SampleMetrics.cpp
+    src/LawParameters.cpp
+    src/SpringLaw.cpp
     src/StaticFailure.cpp
     src/StaticSolver.cpp
     src/TensionElasticity.cpp

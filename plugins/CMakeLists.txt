@@ -1,4 +1,4 @@
-# The standard plugins (SPEC §3.9, Appendix B): one plugin per src/<PluginName>.cpp, registered
+# The standard plugins (thesis §2.7, Appendix B): one plugin per src/<PluginName>.cpp, registered
 # there with GRANOO_REGISTER_PLUGIN together with its attributes.
 granoo_add_library(granoo_plugins Plugins
   SOURCES
@@ -11,8 +11,6 @@ granoo_add_library(granoo_plugins Plugins
     src/Check.cpp
     src/ComputeElasticProperties.cpp
     src/ComputeOptimalTimeStep.cpp
-    src/ConvertBondToBeam.cpp
-    src/ConvertBondToSpring.cpp
     src/IntegrateAccelerationAngular.cpp
     src/IntegrateAccelerationLinear.cpp
     src/PlugInSupport.cpp

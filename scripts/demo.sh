@@ -14,7 +14,7 @@ work="$root/Results-demo"
 mkdir -p "$work"
 cd "$work"
 start=$SECONDS
-echo "== cooking a compacted cylinder (length 20 mm, radius 2.5 mm, 2000 elements, SPEC §5)"
+echo "== cooking a compacted cylinder (length 20 mm, radius 2.5 mm, 2000 elements, thesis §3.3)"
 "$bin/cooker" cylinder --length 0.02 --radius 0.0025 --count 2000 --out cylinder.gdd
 # A random packing's slowest mode (bending of the whole cylinder) needs more iterations than
 # the default's 14000 to settle: 30000 put E_M within 1e-3 of its converged value.
@@ -27,5 +27,5 @@ results="$work/tension/results.json"
 value() { sed -n "s/^ *\"$1\": *\([^,]*\),*$/\1/p" "$results"; }
 echo "== results in $work/tension (results.json, Sensors.txt), $((SECONDS - start)) s"
 awk -v e="$(value young_modulus)" -v nu="$(value poisson_ratio)" 'BEGIN {
-  printf "E_M  = %.2f GPa   (macroscopic Young modulus, SPEC eq 3.11)\n", e / 1e9
-  printf "nu_M = %.4f       (macroscopic Poisson ratio, SPEC eq 3.12)\n", nu }'
+  printf "E_M  = %.2f GPa   (macroscopic Young modulus, thesis eq 3.11)\n", e / 1e9
+  printf "nu_M = %.4f       (macroscopic Poisson ratio, thesis eq 3.12)\n", nu }'

@@ -1,4 +1,4 @@
-# granoo-calibrate: micro parameters from target macroscopic properties (SPEC §6).
+# granoo-calibrate: micro parameters from target macroscopic properties (thesis §3.4–3.6).
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/plot_calibration.py GRANOO_PLOT_SCRIPT)
 configure_file(PlotScript.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/PlotScript.hpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS plot_calibration.py)

@@ -167,7 +167,7 @@ Run Calibration::CalibrateRadiusRatio() {
                           Text(nuMin) + ", " + Text(nuMax) + "] that r~_mu in [" +
                           Text(settings_.radiusRatioMin) + ", " + Text(settings_.radiusRatioMax) +
                           "] gives on this sample",
-                      {}, "a beam lattice gives nu_M between about 0 and 0.35 (SPEC §6.2); "
+                      {}, "a beam lattice gives nu_M between about 0 and 0.35 (thesis §3.4.3); "
                           "widen --radius-range");
   }
   Run best = error(done[i]) < error(done[i + 1]) ? done[i] : done[i + 1];

@@ -9,7 +9,7 @@
 
 namespace Calibrate {
 
-// Target macroscopic properties (SPEC Table 1.3 for silica).
+// Target macroscopic properties (thesis Table 1.3 for silica).
 struct Targets {
   double youngModulus = 0., poissonRatio = 0., density = 0., failureStress = 0.;
 };
@@ -17,8 +17,8 @@ struct Targets {
 struct Settings {
   int threads = 1;
   bool quick = false;
-  double microPoissonRatio = 0.3; // fixed, SPEC §6.2 (it barely matters: Table 3.1)
-  // Generic search bounds of the dimensionless radius (SPEC eq 3.5).
+  double microPoissonRatio = 0.3; // fixed, thesis §3.4.2 (it barely matters: Table 3.1)
+  // Generic search bounds of the dimensionless radius (thesis eq 3.5).
   double radiusRatioMin = 0.3, radiusRatioMax = 1.0; // the thesis's parametric study
 };
 
@@ -43,7 +43,7 @@ struct Outcome {
   double seconds = 0.;
 };
 
-// The thesis's three-step calibration (SPEC §6.2, §6.5, §6.7), with static tests:
+// The thesis's three-step calibration (thesis §3.4.2–3.4.3, §3.5, §3.6.3), with static tests:
 //  1. nu_M depends on r~_mu only (Table 3.2): a sweep of r~_mu over generic bounds, run in
 //     parallel, brackets the target; inverse interpolation through the nearest points then
 //     refines it (|nu_M - target| < 1e-4, 5e-4 with quick), each refinement run at the E_mu

@@ -60,7 +60,7 @@ std::string CalibrationJson(const ReportInput& in) {
 
 std::string BeamsXml(const Outcome& o) {
   std::ostringstream x;
-  x << "<!-- granoo-calibrate: paste into <PreProcessing> (SPEC §4.2, eq 3.14) -->\n"
+  x << "<!-- granoo-calibrate: paste into <PreProcessing> (thesis §3.2, eq 3.14) -->\n"
     << "<PlugIn Id=\"ConvertBondToBeam\" Bond3DSet=\"Global\" YoungModulus=\""
     << N(o.micro.youngModulus) << "\" RadiusRatio=\"" << N(o.micro.radiusRatio)
     << "\" PoissonRatio=\"" << N(o.micro.poissonRatio) << "\" FailureStress=\""

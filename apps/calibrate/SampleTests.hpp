@@ -7,7 +7,7 @@
 
 namespace Calibrate {
 
-// The beam parameters of a run (SPEC §4.2, eq 3.5); failureStress 0 = unbreakable.
+// The beam parameters of a run (thesis §3.2, eq 3.5); failureStress 0 = unbreakable.
 struct MicroParameters {
   double youngModulus = 0.;
   double poissonRatio = 0.3;
@@ -33,9 +33,10 @@ struct StrengthResponse {
 //  * Elastic: xMin clamped (positions and orientations), xMax moved by 1e-4 L0 along X (a rigid
 //    plate: the other components and the orientations free), F the plate's pull; E_M and nu_M
 //    from the equivalent cylinder (eqs 3.8-3.12), as ComputeElasticProperties does.
-//  * Strength: the rupture tension test of SPEC §6.7, faces xMin and xMax moved by -/+ lambda u
-//    along X (only X imposed, eqs 3.24-3.25: frictionless plates; orientations free) until the reaction drops
-//    to 80% of its peak (DEM::StaticFailure); N_M = (|N_xMax| + |N_xMin|)/2.
+//  * Strength: the rupture tension test of thesis §3.6.2, faces xMin and xMax moved by
+//    -/+ lambda u along X (only X imposed, eqs 3.24-3.25: frictionless plates; orientations free)
+//    until the reaction drops to 80% of its peak (DEM::StaticFailure); N_M =
+//    (|N_xMax| + |N_xMin|)/2.
 class SampleTests {
 public:
   explicit SampleTests(const std::string& path); // throws Util::Error (file, sets)

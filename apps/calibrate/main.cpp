@@ -1,6 +1,6 @@
 // granoo-calibrate: the micro parameters of the beam bonds that give a cooked sample target
-// macroscopic properties, by the thesis's three-step procedure (SPEC §6.2, §6.5, §6.7) on
-// static tests. See Calibration.hpp and docs/calibration.md.
+// macroscopic properties, by the thesis's three-step procedure (thesis §3.4.2-3.4.3, §3.5,
+// §3.6.3) on static tests. See Calibration.hpp and docs/calibration.md.
 #include "Calibration.hpp"
 #include "CalibrationReport.hpp"
 #include "SampleTests.hpp"
@@ -31,8 +31,8 @@ const char* Usage =
     "Finds the beam parameters (E_mu, r~_mu, sigma_mu_f; nu_mu fixed) and the element density\n"
     "rho_mu that give the cooked cylinder FILE.gdd (along X, sets xMin, xMax, radius: 'cooker\n"
     "cylinder') the macroscopic Young's modulus E [Pa], Poisson's ratio NU, density RHO\n"
-    "[kg/m^3] and tensile strength SIGMA [Pa], by the three steps of SPEC §6: nu_M depends on\n"
-    "r~_mu only (sweep then inverse interpolation), E_M is linear in E_mu (scaling),\n"
+    "[kg/m^3] and tensile strength SIGMA [Pa], by the three steps of thesis §3.4-3.6: nu_M\n"
+    "depends on r~_mu only (sweep then inverse interpolation), E_M is linear in E_mu (scaling),\n"
     "rho_mu = RHO / f (eq 3.14), sigma_Mf is proportional to sigma_mu_f (scaling), each checked\n"
     "by a run. The tests are solved statically (SolveStatic's solver).\n"
     "\n"
@@ -40,7 +40,7 @@ const char* Usage =
     "  --threads T          independent runs in parallel (default: all cores); the result does\n"
     "                       not depend on T\n"
     "  --quick              fewer runs and looser tolerances (CI checks of the pipeline)\n"
-    "  --micro-poisson NU   the fixed beam Poisson's ratio (default 0.3, SPEC §6.2)\n"
+    "  --micro-poisson NU   the fixed beam Poisson's ratio (default 0.3, thesis §3.4.2)\n"
     "  --radius-range A B   search bounds of r~_mu (default 0.3 1.0, the range of the\n"
     "                       thesis's parametric study)\n"
     "  --quiet              no progress lines\n"
@@ -136,7 +136,7 @@ int main(int argc, char* argv[]) {
             "--threads must be a positive integer", "e.g. --threads 2");
     settings.microPoissonRatio = a.Number("--micro-poisson", 0.3);
     Require(settings.microPoissonRatio > -1. && settings.microPoissonRatio <= 0.5,
-            "--micro-poisson must lie in (-1, 0.5]", "the thesis fixes 0.3 (SPEC §6.2)");
+            "--micro-poisson must lie in (-1, 0.5]", "the thesis fixes 0.3 (thesis §3.4.2)");
     settings.radiusRatioMin = a.Number("--radius-range", 0.3, 0);
     settings.radiusRatioMax = a.Number("--radius-range", 1.0, 1);
     Require(settings.radiusRatioMin > 0. && settings.radiusRatioMax > settings.radiusRatioMin,

@@ -5,8 +5,8 @@
 
 #include "GranOO/DEM/DiscreteDomain.hpp"
 
-// Cooks a compacted, bonded sample (SPEC §5): checks the request, chooses the length unit (the
-// mean radius at which `count` elements would fill the target at the expected volume
+// Cooks a compacted, bonded sample (thesis §3.3): checks the request, chooses the length unit
+// (the mean radius at which `count` elements would fill the target at the expected volume
 // fraction), runs the chosen compaction in reduced units, cuts the target out of it (default
 // surface; SampleCutter) and builds the bonded sample (SampleBuilder).
 struct CompactionCooker {

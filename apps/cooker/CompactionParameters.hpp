@@ -4,9 +4,9 @@
 
 #include <string>
 
-// Every parameter of the compactions (SPEC §5.1, GAP-18: the thesis gives none), in the reduced
-// units of Packing (lengths in mean radii r, masses in masses of a mean sphere m, contact
-// stiffness k = 1, times in sqrt(m / k)). apps/cooker/README.md explains the choices.
+// Every parameter of the compactions (thesis §3.3.1, GAP-18: the thesis gives none), in the
+// reduced units of Packing (lengths in mean radii r, masses in masses of a mean sphere m,
+// contact stiffness k = 1, times in sqrt(m / k)). apps/cooker/README.md explains the choices.
 struct CompactionParameters {
   CompactionEngine::Parameters contact; // k = 1, zeta = 0.3, mu = 0.5 (shear wall), dt factor, skin
 
@@ -45,7 +45,7 @@ struct CompactionParameters {
   double stopCoordination = 0.;       // > 0: stop the compaction (growth method) as soon as the
                                       // contact coordination 2 contacts / N reaches it, without
                                       // the stabilisation (the "badly compacted" samples of
-                                      // SPEC §6.9); 0: compact fully
+                                      // thesis §3.6.6); 0: compact fully
   double maxTime = 30000.;            // MD phases give up (the sample is flagged unstable)
 
   // Sets one parameter by its name above (the cooker's hidden --set name=value,... option, for

@@ -18,7 +18,7 @@ struct CookOptions {
   double length = 0., radius = 0.;                    // cylinder, axis x
   Eigen::Vector3d size = Eigen::Vector3d::Zero();     // box edges
   long count = 0;
-  double dispersion = 0.25;                           // chi, SPEC eq 3.6
+  double dispersion = 0.25;                           // chi, thesis eq 3.6
   std::uint64_t seed = 1;
   double density = 2201.;                             // kg/m^3
   Method method = Method::Dynamic;

@@ -6,7 +6,7 @@
 
 #include <vector>
 
-// The thesis's dynamic compaction (SPEC §5.1), the cooker's default method:
+// The thesis's dynamic compaction (thesis §3.3.1), the cooker's default method:
 //
 // 1. the elements (radii given, mean 1) sit on a simple cubic grid of spacing
 //    2 rMax (1 + gridGap) filling the target cross-section, stacked from the shear wall

@@ -53,7 +53,7 @@ void Place(Packing& p, std::size_t i, const Site& s, double radius, double speed
 
 std::vector<double> GridPlacement::DrawRadii(std::size_t n, double chi, Random& random) {
   std::vector<double> radii(n);
-  for (auto& r : radii) r = 1. + chi * (random.Uniform() - 0.5); // SPEC eq 3.6, uniform law
+  for (auto& r : radii) r = 1. + chi * (random.Uniform() - 0.5); // thesis eq 3.6, uniform law
   return radii;
 }
 

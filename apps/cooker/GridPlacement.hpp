@@ -8,7 +8,7 @@
 #include <vector>
 
 // Initial states of a compaction (reduced units): radii drawn from the uniform law of
-// dispersion chi (SPEC eq 3.6) and centres on a regular ("parallelepiped") grid, every element
+// dispersion chi (thesis eq 3.6) and centres on a regular ("parallelepiped") grid, every element
 // given a small random velocity so that the grid's symmetry breaks at once.
 struct GridPlacement {
   // n base radii, uniform on [1 - chi/2, 1 + chi/2] (mean 1, (Rmax - Rmin) / mean = chi).

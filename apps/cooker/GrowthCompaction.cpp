@@ -33,7 +33,7 @@ CompactionOutcome GrowthCompaction::Run(const Container& target, const std::vect
                  e.MeanOverlap(), e.VirialPressure());
   };
 
-  // Early stop (SPEC §6.9, badly compacted samples): the inflation ends, unstabilised, as soon
+  // Early stop (thesis §3.6.6, badly compacted samples): the inflation ends, unstabilised, as soon
   // as the contact coordination 2 contacts / N reaches par.stopCoordination.
   const double elements = static_cast<double>(p.Size());
   auto reached = [&]() {

@@ -41,9 +41,10 @@ const char* Usage =
     "  cooker lattice cylinder --length L --radius R --count N [--density RHO] --out FILE.gdd [--json]\n"
     "  cooker lattice box --size LX LY LZ --count N [--density RHO] --out FILE.gdd [--json]\n"
     "\n"
-    "cylinder, box: a compacted random sample of N elements (SPEC §5) filling the shape: a\n"
-    "cylinder of axis x centred on the origin (length L along x, radius R), or a box centred on\n"
-    "the origin. Radii follow a uniform law of dispersion chi = (Rmax - Rmin) / mean R (eq 3.6).\n"
+    "cylinder, box: a compacted random sample of N elements (thesis §3.3) filling the shape:\n"
+    "a cylinder of axis x centred on the origin (length L along x, radius R), or a box centred\n"
+    "on the origin. Radii follow a uniform law of dispersion chi = (Rmax - Rmin) / mean R\n"
+    "(eq 3.6).\n"
     "Every contact (gap below the contact tolerance) gets a plain bond (give it a law with the\n"
     "ConvertBondToBeam plugin). Face sets: xMin, xMax and radius (cylinder) or xMin, xMax, yMin,\n"
     "yMax, zMin, zMax (box), the outer layer of elements at each face.\n"
@@ -62,7 +63,7 @@ const char* Usage =
     "  --contact-tolerance T   bond the pairs whose gap is below T mean radii (default 0.01)\n"
     "  --target-coordination C stop the compaction as soon as the contact coordination\n"
     "                          reaches C, in (0, 12), unstabilised: the badly compacted\n"
-    "                          samples of SPEC §6.9 (C = 5); needs --method growth\n"
+    "                          samples of thesis §3.6.6 (C = 5); needs --method growth\n"
     "  --json                  print the metrics as one JSON object on stdout\n"
     "  --verbose               print the compaction's progress on stderr\n"
     "Printed at the end: element and bond counts, coordination 2 bonds / elements, volume\n"
@@ -224,7 +225,7 @@ CookOptions ParseCook(const std::string& shape, const Arguments& a) {
     if (!(o.parameters.stopCoordination > 0. && o.parameters.stopCoordination < 12.))
       throw Util::Error("--target-coordination must be a number in (0, 12), got " +
                             a.Text("--target-coordination"),
-                        {}, "the thesis's badly compacted samples stop at 5 (SPEC §6.9); a "
+                        {}, "the thesis's badly compacted samples stop at 5 (thesis §3.6.6); a "
                             "fully compacted sample reaches about 6");
   }
   const std::string method = a.Text("--method", std::string("dynamic"));

@@ -1,7 +1,6 @@
 #include "Commands.hpp"
 #include "Output.hpp"
 
-#include "GranOO/DEM/BondKind.hpp"
 #include "GranOO/DEM/DomainFile.hpp"
 #include "GranOO/Util/Error.hpp"
 
@@ -105,7 +104,7 @@ Table Bonds(const DEM::DiscreteDomain& domain) {
   const DEM::BondArrays& b = domain.Bonds();
   for (std::size_t i = 0; i < b.Size(); ++i) {
     const bool broken = b.broken[i] != 0;
-    std::vector<Cell> row{Int(i), Int(b.first[i]), Int(b.second[i]), Text(DEM::ToString(b.kind[i])),
+    std::vector<Cell> row{Int(i), Int(b.first[i]), Int(b.second[i]), Text(b.LawName(i)),
                           Cell{broken ? "true" : "false", broken ? "1" : "0"},
                           Num(b.axialForce[i])};
     AddVector(row, b.force1, i);

@@ -21,7 +21,7 @@ const char* const InfoUsage =
     "Summarises a .gdd sample: element, bond, broken-bond and contact counts (the contacts of\n"
     "the last detection, as saved), the element and bond sets with their sizes, the bounding\n"
     "box of the element spheres (centre +/- radius), the radius statistics, the time and the\n"
-    "iteration, and the sample's quality figures (SPEC §5.2-5.3, as `cooker` prints them):\n"
+    "iteration, and the sample's quality figures (thesis §3.3, as `cooker` prints them):\n"
     "coordination 2 x intact bonds / spheres; the equivalent cylinder (sets xMin, xMax, radius;\n"
     "eqs 3.8-3.9) or box (sets xMin ... zMax) with the volume fraction over it and in its\n"
     "interior (two mean diameters from every face); the radius dispersion (eq 3.6); the\n"

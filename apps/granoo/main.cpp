@@ -27,7 +27,7 @@ const char* const Usage =
     "\n"
     "commands:\n"
     "  run FILE.inp [-D name=value]... [--threads N] [--quiet]\n"
-    "                 runs the simulation of an input file (SPEC Appendix B)\n"
+    "                 runs the simulation of an input file (thesis Appendix B)\n"
     "  info FILE.gdd [--json]\n"
     "                 summarises a sample: counts, sets, bounding box, radii, clock\n"
     "  dump FILE.gdd [--bonds] [--csv|--json]\n"

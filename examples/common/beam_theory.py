@@ -1,5 +1,5 @@
 """Beam theory of a clamped-free circular cylinder (length L, radius R; E, nu, rho of the
-equivalent continuum, SPEC §6.4-6.5): the references of the quasi-static and dynamic
+equivalent continuum, thesis §3.4.4-3.5): the references of the quasi-static and dynamic
 validations (examples/quasistatic, examples/dynamics, examples/inertia).
 
 Euler-Bernoulli neglects the shear deformation and the rotary inertia of the sections; for the
@@ -46,16 +46,16 @@ def torque(phi, L, E, nu, R):
 
 
 def period_tension(L, E, rho):
-    return 4. * L * math.sqrt(rho / E)                                   # SPEC eq 3.15
+    return 4. * L * math.sqrt(rho / E)                                   # thesis eq 3.15
 
 
 def period_torsion(L, E, nu, rho):
-    return 4. * L * math.sqrt(rho / shear_modulus(E, nu))                # SPEC eq 3.17
+    return 4. * L * math.sqrt(rho / shear_modulus(E, nu))                # thesis eq 3.17
 
 
 def period_bending_euler(L, E, rho, R):
     """Clamped-free first mode, 2 pi / beta1^2 L^2 sqrt(rho S / (E I)); eq 3.16 as printed
-    is the pinned-pinned period (SPEC GAP-12)."""
+    is the pinned-pinned period (docs/decisions.md, "1D chains and the helical spring")."""
     S, I, _ = section(R)
     return 2. * math.pi / BETA1 ** 2 * L ** 2 * math.sqrt(rho * S / (E * I))
 

@@ -172,7 +172,7 @@ def sample_info(sample):
 
 
 def elastic_properties(sample, out, micro, threads=1):
-    """E_M, nu_M, L0, R0 of a cylinder (axis X, sets xMin xMax radius) in tension, SPEC eqs
+    """E_M, nu_M, L0, R0 of a cylinder (axis X, sets xMin xMax radius) in tension, thesis eqs
     3.8-3.12: examples/quasistatic/Static.inp, xMin clamped, a force on xMax giving a strain of
     ~1e-4, the equilibrium solved exactly by SolveStatic (dynamic relaxation, as in
     examples/tension/Tension.inp, leaves nu_M drifting by a few % on a compacted sample)."""
@@ -197,7 +197,7 @@ def elastic_properties_if_supported(sample, out, micro, threads=1):
 
 
 def continuum_density(sample, micro_density, length, radius):
-    """Density of the equivalent continuum, total mass / equivalent volume (SPEC eq 3.14 read
+    """Density of the equivalent continuum, total mass / equivalent volume (thesis eq 3.14 read
     backwards): rho_mu * sum(4/3 pi r^3) / (pi R^2 L)."""
     volume = sum(4. / 3. * math.pi * row["radius"] ** 3 for row in dump(sample))
     return micro_density * volume / (math.pi * radius ** 2 * length)

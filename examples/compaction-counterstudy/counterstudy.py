@@ -1,6 +1,6 @@
 #!/usr/bin/python3
-"""The "badly compacted" counter-study of SPEC §6.9 (thesis §3.6.6, Fig 3.29): the mesh
-convergence study of §6.4 (E_M and nu_M of cylinders of the same size and growing element
+"""The "badly compacted" counter-study of thesis §3.6.6 (Fig 3.29): the mesh
+convergence study of thesis §3.4.5 (E_M and nu_M of cylinders of the same size and growing element
 counts, several samples per count, the same micro parameters) on well-compacted samples and
 on samples whose compaction stopped as soon as the coordination reached 5.
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Reproduces SPEC Figures 3.8 and 3.9 with the cooker (thesis §3.3.3-3.3.4).
+"""Reproduces thesis Figures 3.8 and 3.9 with the cooker (thesis §3.3.3-3.3.4).
 
 Fig 3.8: the anisotropy e (eq 3.7) against the radius dispersion chi (0 to 0.4).
 Fig 3.9: volume fraction, coordination and anisotropy against the number of elements

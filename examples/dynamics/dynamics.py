@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Dynamic validation of SPEC §6.5 (thesis §3.5.2, Table 3.6) on a clamped-free cylinder.
+"""Dynamic validation of thesis §3.5.2 (Table 3.6) on a clamped-free cylinder.
 
 1. The sample's own E_M, nu_M, L0, R0 from the quasi-static tension test
    (examples/tension/Tension.inp) and the density of its equivalent continuum,
@@ -9,11 +9,11 @@
    first-mode period is the highest peak of the FFT of the free face's mean displacement X,
    displacement Y and rotation X (Hann window, zero padding, Gaussian peak interpolation),
    compared with the clamped-free beam theory on the equivalent cylinder:
-     tension  T = 4 L sqrt(rho/E)                                     (SPEC eq 3.15)
+     tension  T = 4 L sqrt(rho/E)                                     (thesis eq 3.15)
      bending  the first mode of a Timoshenko beam (shear deformation and rotary inertia,
               beam_theory.py: +3.2% on the Euler-Bernoulli period at L = 8 R), the
               Euler-Bernoulli T = (2 pi / 1.8751^2) L^2 sqrt(rho S / (E I)) beside it (eq 3.16
-              as printed is the pinned-pinned period, SPEC GAP-12, docs/decisions.md)
+              as printed is the pinned-pinned period, docs/decisions.md, "1D chains")
      torsion  T = 4 L sqrt(rho/G), G = E / (2 (1 + nu))                (eq 3.17)
    with S = pi R0^2, I = pi R0^4 / 4, E = E_M, nu = nu_M, rho = rho_M and L = L0: the
    equivalent cylinder (eqs 3.8-3.9), whose tension stiffness is the sample's by the

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Rupture tests of SPEC §6.7-6.8 (thesis §3.6.2-3.6.4, Appendices F-G, Table 3.7):
+"""Rupture tests of thesis §3.6.2-3.6.4 (Appendices F-G, Table 3.7):
 tension of a cylinder, pure bending of a box, torsion of a cylinder, each driven in
 displacement past the jump of the broken-bond count, by one of two protocols:
   --protocol static (default): FractureStatic.inp, SolveStatic's incremental failure mode (a

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Why pure bending reads stronger than tension: the beams' stresses in the elastic rupture
-tests of fracture.py (SPEC §6.7-6.8), before any break.
+tests of fracture.py (thesis §3.6.2-3.6.4), before any break.
 
 The cylinder in tension and the box in pure bending, with fracture.py's samples, drive and
 micro parameters, are solved once far below the first break (FractureStatic.inp stopped at its

@@ -1,10 +1,10 @@
 #!/usr/bin/python3
-"""The 1D inertia study of SPEC §6.5 / Appendix E (thesis §3.5.1, Fig 3.21-3.22): a chain of
+"""The 1D inertia study of thesis §3.5.1 and Appendix E (Fig 3.21-3.22): a chain of
 N spheres of radius R (cooker chain), the first clamped, the last given a small velocity and
 released (examples/dynamics/Vibration.inp, no damping), in tension, bending and torsion. The
 first-mode period of the free end (FFT peak, as examples/dynamics) is compared with the
 clamped-free beam theory:
-  T_tension = 4 L sqrt(rho/E)                          (SPEC eq 3.15)
+  T_tension = 4 L sqrt(rho/E)                          (thesis eq 3.15)
   T_bending = (2 pi / 1.8751^2) L^2 sqrt(rho S/(E I))  (clamped-free; GAP-12)
   T_torsion = 4 L sqrt(rho/G)                          (eq 3.17)
 with the bonds' parameters equal to the macroscopic ones (eq 3.19: E_mu = E, nu_mu = nu,
@@ -29,7 +29,7 @@ import beam_theory as bt  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 VIBRATION = os.path.join(HERE, "..", "dynamics", "Vibration.inp")
-# Silica (SPEC Table 1.3); a 1D chain needs no calibration (eq 3.19).
+# Silica (thesis Table 1.3); a 1D chain needs no calibration (eq 3.19).
 E, NU, RHO = 72.5e9, 0.17, 2201.
 
 

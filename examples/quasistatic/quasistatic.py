@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Quasi-static validation against beam theory (SPEC §6.4, thesis §3.4.4, Table 3.5) on a
+"""Quasi-static validation against beam theory (thesis §3.4.4, Table 3.5) on a
 clamped cylinder, each equilibrium solved exactly by SolveStatic (docs/decisions.md, "Static
 solver"; the thesis relaxes it dynamically).
 

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
-"""Speed against error of the tension test's E_M (SPEC §6.1, §6.4), so that a user can pick
-the cheapest setting for a given accuracy.
+"""Speed against error of the tension test's E_M (thesis §3.4.1, §3.4.4-3.4.5), so that a
+user can pick the cheapest setting for a given accuracy.
 
 A. Element count: cylinders of the same size (0.02 x 0.0025 m), several seeds per count
    (fewer at the largest counts). For each sample E_M by the static solver (SolveStatic,

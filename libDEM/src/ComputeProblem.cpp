@@ -429,7 +429,12 @@ void ComputeProblem::Read() {
     for (const XmlElement& element : phase->Children("PlugIn")) {
       const std::string id = element.Get<std::string>("Id");
       const PlugInFactory::Entry& entry = factory.Get(id, element.Where("Id"));
-      std::vector<std::string> declared = Util::AttributeSpec::Names(entry.attributes);
+      ScheduledPlugIn scheduled;
+      scheduled.plugin = factory.Create(entry.name, element.Where("Id"));
+      std::vector<Util::AttributeSpec> specs = entry.attributes;
+      const std::vector<Util::AttributeSpec> extra = scheduled.plugin->ExtraAttributes(element);
+      specs.insert(specs.end(), extra.begin(), extra.end());
+      std::vector<std::string> declared = Util::AttributeSpec::Names(specs);
       const bool declaresIterLoop =
           std::find(declared.begin(), declared.end(), "IterLoop") != declared.end();
       if (!processing && element.Has("IterLoop") && !declaresIterLoop)
@@ -439,7 +444,7 @@ void ComputeProblem::Read() {
       declared.insert(declared.begin(), "Id");
       if (processing && !declaresIterLoop) declared.insert(declared.begin() + 1, "IterLoop");
       element.CheckAttributes(declared);
-      for (const Util::AttributeSpec& spec : entry.attributes) {
+      for (const Util::AttributeSpec& spec : specs) {
         if (spec.IsRequired() && !element.Has(spec.name))
           throw Error("required attribute of plugin '" + entry.name + "' is missing",
                       element.Where(spec.name),
@@ -447,7 +452,6 @@ void ComputeProblem::Read() {
                           std::to_string(element.Line()));
         CheckDeclaredType(element, spec);
       }
-      ScheduledPlugIn scheduled;
       scheduled.name = entry.name;
       scheduled.where = element.Where();
       if (processing) {
@@ -456,7 +460,6 @@ void ComputeProblem::Read() {
           throw Error("IterLoop must be at least 1, not " + std::to_string(scheduled.iterLoop),
                       element.Where("IterLoop"), "IterLoop=\"n\" runs the plugin every n iterations");
       }
-      scheduled.plugin = factory.Create(entry.name, element.Where("Id"));
       try {
         scheduled.plugin->ReadXml(element);
       } catch (const Error&) {

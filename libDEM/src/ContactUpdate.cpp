@@ -1,6 +1,6 @@
 #include "GranOO/DEM/ContactUpdate.hpp"
 
-#include "GranOO/DEM/ContactLaw.hpp"
+#include "GranOO/Util/Error.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -21,11 +21,37 @@ bool Bonded(DiscreteDomain& domain, std::uint32_t i, std::uint32_t j) {
 
 } // namespace
 
-void ContactUpdate::Apply(DiscreteDomain& domain, const Law& law) {
+std::uint8_t ContactArrays::LawId(const std::string& name) {
+  const auto it = std::find(lawNames.begin(), lawNames.end(), name);
+  if (it != lawNames.end()) return static_cast<std::uint8_t>(it - lawNames.begin());
+  if (lawNames.size() >= 255) throw Util::Error("too many contact laws in one domain");
+  lawNames.push_back(name);
+  return static_cast<std::uint8_t>(lawNames.size() - 1);
+}
+
+ContactUpdate::ContactUpdate(const std::string& law, const std::vector<double>& parameters,
+                             double damping)
+    : name_(ContactLawFactory::Instance().Get(law).name),
+      law_(ContactLawFactory::Instance().Create(law)), damping_(damping) {
+  if (parameters.size() != ContactLawFactory::Instance().Get(law).attributes.size())
+    throw Util::Error("contact law " + name_ + ": " + std::to_string(parameters.size()) +
+                      " parameters given, " +
+                      std::to_string(ContactLawFactory::Instance().Get(law).attributes.size()) +
+                      " expected");
+  try {
+    law_->CheckParameters(parameters);
+  } catch (const ContactLaw::ParameterError& e) {
+    throw Util::Error("contact law " + name_ + ": " + e.attribute + ": " + e.what(), {}, e.hint);
+  }
+  law_->Configure(parameters);
+}
+
+void ContactUpdate::Apply(DiscreteDomain& domain) {
   ElementArrays& e = domain.Elements();
   ContactArrays& c = domain.Contacts();
   c.Clear();
   if (e.Size() < 2) return;
+  const std::uint8_t id = c.LawId(name_);
   const double rMax = *std::max_element(e.radius.begin(), e.radius.end());
   grid_.Build(e.position.x, e.position.y, e.position.z, 2. * rMax);
   grid_.ForEachPair(e.position.x, e.position.y, e.position.z, 2. * rMax,
@@ -36,31 +62,19 @@ void ContactUpdate::Apply(DiscreteDomain& domain, const Law& law) {
                       if (overlap <= 0. || Bonded(domain, i, j)) return;
                       c.first.push_back(i);
                       c.second.push_back(j);
-                      c.kind.push_back(law.kind);
+                      c.law.push_back(id);
                       c.overlap.push_back(overlap);
                       c.normal.PushBack(d / distance);
-                      c.damping.push_back(law.damping);
-                      const double k =
-                          law.kind == ContactKind::LinearSpring
-                              ? law.stiffness
-                              : ContactLaw::HertzConstant( // SPEC eqs 4.5-4.7, GAP-1
-                                    ContactLaw::EffectiveModulus(law.youngModulus, law.poissonRatio,
-                                                                 law.youngModulus, law.poissonRatio),
-                                    ContactLaw::EffectiveRadius(e.radius[i], e.radius[j]));
-                      c.stiffness.push_back(k);
-                      c.normalForce.push_back(0.);
+                      c.damping.push_back(damping_);
+                      c.stiffness.push_back(law_->PairConstant(e, i, j));
                     });
+  c.normalForce.assign(c.Size(), 0.);
+  c.tangent.assign(c.Size(), 0.);
+  law_->Compute({e, c, id}, 0, static_cast<long>(c.Size()));
   for (std::size_t k = 0; k < c.Size(); ++k) {
-    const std::uint32_t i = c.first[k], j = c.second[k];
-    const Eigen::Vector3d n = c.normal.Get(k);
-    const double elastic = c.kind[k] == ContactKind::LinearSpring
-                               ? ContactLaw::LinearForce(c.stiffness[k], c.overlap[k])
-                               : ContactLaw::HertzForce(c.stiffness[k], c.overlap[k]);
-    const double closing = (e.velocity.Get(i) - e.velocity.Get(j)).dot(n); // d(overlap)/dt
-    const double force = std::max(0., elastic + c.damping[k] * closing);    // never attractive
-    c.normalForce[k] = force;
-    e.force.Add(i, -force * n);
-    e.force.Add(j, force * n);
+    const Eigen::Vector3d f = c.normalForce[k] * c.normal.Get(k);
+    e.force.Add(c.first[k], -f);
+    e.force.Add(c.second[k], f);
   }
 }
 

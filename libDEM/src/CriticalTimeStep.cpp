@@ -1,7 +1,6 @@
 #include "GranOO/DEM/CriticalTimeStep.hpp"
 
 #include "GranOO/DEM/BondUpdate.hpp"
-#include "GranOO/DEM/ContactLaw.hpp"
 #include "GranOO/DEM/RotationMath.hpp"
 
 #include <algorithm>
@@ -15,27 +14,23 @@ double CriticalTimeStep::Compute(DiscreteDomain& domain) {
   const DiscreteDomain::Adjacency& adj = domain.GetAdjacency();
   const ElementArrays& e = domain.Elements();
   const BondArrays& b = domain.Bonds();
-  // Contact stiffness per element: k, or the Hertz tangent 3/2 C sqrt(delta) at the current
-  // overlap (a contact's stiffness grows with its overlap: recompute when it matters).
+  // Contact stiffness per element: each contact law's tangent dF/d(delta) at the current
+  // overlap (a Hertz contact stiffens as it closes: recompute when it matters).
   const ContactArrays& c = domain.Contacts();
   std::vector<double> kContact(e.Size(), 0.);
   for (std::size_t k = 0; k < c.Size(); ++k) {
-    const double stiffness = c.kind[k] == ContactKind::LinearSpring
-                                 ? c.stiffness[k]
-                                 : ContactLaw::HertzStiffness(c.stiffness[k], c.overlap[k]);
-    kContact[c.first[k]] += stiffness;
-    kContact[c.second[k]] += stiffness;
+    kContact[c.first[k]] += c.tangent[k];
+    kContact[c.second[k]] += c.tangent[k];
   }
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < e.Size(); ++i) {
     double kLinear = kContact[i], kAngular = 0.;
     for (std::uint32_t k = adj.start[i]; k < adj.start[i + 1]; ++k) {
       const std::uint32_t j = adj.bond[k];
-      if (b.broken[j] || b.kind[j] == BondKind::Plain) continue;
-      const double length = b.restLength[j];
-      // shear = 6EI/L^2, bending = 2EI/L: 12EI/L^3 = 2 shear / L, 4EI/L = 2 bending.
-      kLinear += std::max(b.axial[j], 2. * b.shear[j] / length);
-      kAngular += std::max(2. * b.bending[j], b.torsion[j]);
+      if (b.broken[j] || b.law[j] == BondLawTable::Plain) continue;
+      const BondStiffness stiffness = b.laws.Get(b.law[j]).StableStiffness(b, j);
+      kLinear += stiffness.linear;
+      kAngular += stiffness.angular;
     }
     if (kLinear > 0.) best = std::min(best, std::sqrt(e.mass[i] / kLinear));
     if (kAngular > 0.) best = std::min(best, std::sqrt(e.inertia[i] / kAngular));

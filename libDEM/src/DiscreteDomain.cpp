@@ -139,19 +139,19 @@ std::uint32_t DiscreteDomain::AddBond(std::uint32_t first, std::uint32_t second)
   BondArrays& b = bonds_;
   b.first.push_back(first);
   b.second.push_back(second);
-  b.kind.push_back(BondKind::Plain);
+  b.law.push_back(BondLawTable::Plain);
   b.axis1.PushBack(q1c * u);
   b.axis2.PushBack(q2c * (-u));
   b.reference1.PushBack(q1c * v);
   b.reference2.PushBack(q2c * v);
   b.restLength.push_back(length);
-  for (auto* a : {&b.youngModulus, &b.poissonRatio, &b.beamRadius, &b.failureStress, &b.axial,
-                  &b.bending, &b.shear, &b.torsion, &b.axialForce, &b.stressRatio, &b.brokenTime})
+  for (auto* a : {&b.axialForce, &b.stressRatio, &b.brokenTime})
     a->push_back(0.);
   for (auto* a : {&b.force1, &b.torque1, &b.torque2, &b.brokenPosition})
     a->PushBack(Eigen::Vector3d::Zero());
   b.broken.push_back(0);
   b.brokenIteration.push_back(-1);
+  b.laws.Resize(b.Size());
   InvalidateAdjacency();
   return static_cast<std::uint32_t>(b.Size() - 1);
 }
@@ -165,33 +165,39 @@ Bond DiscreteDomain::GetBond(std::uint32_t index) {
   return Bond(*this, index);
 }
 
+void DiscreteDomain::SetBondLaw(std::uint32_t bond, const std::string& law,
+                                const std::vector<double>& parameters) {
+  GRANOO_REQUIRE(bond < BondCount(), "bond index out of range");
+  BondArrays& b = bonds_;
+  const std::uint8_t id = b.laws.Require(law, b.Size());
+  BondLaw& target = b.laws.Get(id);
+  try {
+    target.CheckParameters(parameters);
+  } catch (const BondLaw::ParameterError& e) {
+    throw Util::Error("bond " + std::to_string(bond) + ", law " + law + ": " + e.attribute +
+                          ": " + e.what(),
+                      {}, e.hint);
+  }
+  b.law[bond] = id;
+  target.Assign(elements_, b, bond, parameters);
+  lawCountsValid_ = false;
+}
+
+const std::vector<std::size_t>& DiscreteDomain::BondLawCounts() {
+  if (lawCountsValid_) return lawCounts_;
+  lawCounts_.assign(bonds_.laws.Size(), 0);
+  for (const std::uint8_t id : bonds_.law) ++lawCounts_[id];
+  lawCountsValid_ = true;
+  return lawCounts_;
+}
+
 void DiscreteDomain::MakeBeam(std::uint32_t bond, double youngModulus, double poissonRatio,
                               double radiusRatio, double failureStress) {
-  BondArrays& b = bonds_;
-  const double meanRadius =
-      0.5 * (elements_.radius[b.first[bond]] + elements_.radius[b.second[bond]]);
-  const double beamRadius = radiusRatio * meanRadius; // SPEC eq 3.5
-  const BeamStiffness k = BeamStiffness::From(youngModulus, poissonRatio, beamRadius,
-                                              b.restLength[bond], failureStress);
-  b.kind[bond] = BondKind::Beam;
-  b.youngModulus[bond] = youngModulus;
-  b.poissonRatio[bond] = poissonRatio;
-  b.beamRadius[bond] = beamRadius;
-  b.failureStress[bond] = failureStress;
-  b.axial[bond] = k.axial;
-  b.bending[bond] = k.bending;
-  b.shear[bond] = k.shear;
-  b.torsion[bond] = k.torsion;
+  SetBondLaw(bond, "Beam", {youngModulus, radiusRatio, poissonRatio, failureStress});
 }
 
 void DiscreteDomain::MakeSpring(std::uint32_t bond, double stiffness) {
-  BondArrays& b = bonds_;
-  b.kind[bond] = BondKind::Spring;
-  b.youngModulus[bond] = b.poissonRatio[bond] = b.beamRadius[bond] = b.failureStress[bond] = 0.;
-  b.torque1.Set(bond, Eigen::Vector3d::Zero()); // a spring applies no torque
-  b.torque2.Set(bond, Eigen::Vector3d::Zero());
-  b.axial[bond] = stiffness;
-  b.bending[bond] = b.shear[bond] = b.torsion[bond] = 0.;
+  SetBondLaw(bond, "Spring", {stiffness});
 }
 
 void DiscreteDomain::Break(std::uint32_t bond) {
@@ -268,13 +274,12 @@ void DiscreteDomain::RemoveElements(const std::vector<std::uint32_t>& indices) {
     i = newElement[i];
   for (auto& i : b.second)
     i = newElement[i];
-  KeepIf(b.kind, newBond);
+  KeepIf(b.law, newBond);
+  b.laws.KeepIf(newBond);
   for (Vec3Array* a : {&b.axis1, &b.axis2, &b.reference1, &b.reference2, &b.force1, &b.torque1,
                        &b.torque2, &b.brokenPosition})
     KeepIf(*a, newBond);
-  for (auto* a :
-       {&b.restLength, &b.youngModulus, &b.poissonRatio, &b.beamRadius, &b.failureStress, &b.axial,
-        &b.bending, &b.shear, &b.torsion, &b.axialForce, &b.stressRatio, &b.brokenTime})
+  for (auto* a : {&b.restLength, &b.axialForce, &b.stressRatio, &b.brokenTime})
     KeepIf(*a, newBond);
   KeepIf(b.broken, newBond);
   KeepIf(b.brokenIteration, newBond);
@@ -349,21 +354,19 @@ bool DiscreteDomain::operator==(const DiscreteDomain& o) const {
       a.density == b.density && a.mass == b.mass && a.inertia == b.inertia &&
       a.material == b.material && a.shape == b.shape;
   const BondArrays &c = bonds_, &d = o.bonds_;
-  const bool sameBonds = c.first == d.first && c.second == d.second && c.kind == d.kind &&
+  const bool sameBonds = c.first == d.first && c.second == d.second && c.law == d.law && c.laws == d.laws &&
                          c.axis1 == d.axis1 && c.axis2 == d.axis2 && c.reference1 == d.reference1 &&
                          c.reference2 == d.reference2 && c.restLength == d.restLength &&
-                         c.youngModulus == d.youngModulus && c.poissonRatio == d.poissonRatio &&
-                         c.beamRadius == d.beamRadius && c.failureStress == d.failureStress &&
-                         c.axial == d.axial && c.bending == d.bending && c.shear == d.shear &&
-                         c.torsion == d.torsion && c.broken == d.broken &&
+                         c.broken == d.broken &&
                          c.brokenIteration == d.brokenIteration && c.brokenTime == d.brokenTime &&
                          c.brokenPosition == d.brokenPosition;
   return sameElements && sameBonds && elementSets_ == o.elementSets_ && bondSets_ == o.bondSets_ &&
          time == o.time && iteration == o.iteration && timeStep == o.timeStep &&
          contacts_.first == o.contacts_.first && contacts_.second == o.contacts_.second &&
-         contacts_.kind == o.contacts_.kind && contacts_.overlap == o.contacts_.overlap &&
+         contacts_.law == o.contacts_.law && contacts_.lawNames == o.contacts_.lawNames && contacts_.overlap == o.contacts_.overlap &&
          contacts_.stiffness == o.contacts_.stiffness && contacts_.damping == o.contacts_.damping &&
-         contacts_.normalForce == o.contacts_.normalForce && contacts_.normal == o.contacts_.normal &&
+         contacts_.normalForce == o.contacts_.normalForce && contacts_.tangent == o.contacts_.tangent &&
+         contacts_.normal == o.contacts_.normal &&
          linearAccelerationKnown == o.linearAccelerationKnown &&
          angularAccelerationKnown == o.angularAccelerationKnown;
 }

@@ -1,5 +1,7 @@
 #include "GranOO/DEM/DomainFile.hpp"
 
+#include "GranOO/DEM/SpringLaw.hpp"
+
 #include "GranOO/Util/AtomicFile.hpp"
 #include "GranOO/Util/Error.hpp"
 
@@ -43,7 +45,8 @@
 //     [v2] energy doubles {kineticLinear, kineticAngular, tension, bending, torsion, spring,
 //          externalWork}, then the integrator flags (1: linear, 2: angular accelerations known)
 //     element arrays (ElementArrays order; [v2] material between inertia and shape)
-//     bond arrays (BondArrays order)   [v2] contact arrays (ContactArrays order)
+//     bond arrays (BondArrays order)   [v3] bond law table
+//     [v2] contact arrays (ContactArrays order)
 //     element sets   [v2] bond sets      end marker "end-of-gdd"
 // Arrays: a count then the values. Doubles are written by the archive with max_digits10
 // significant digits (exact round trip); non-finite values (a text archive cannot read them
@@ -63,6 +66,14 @@
 //      array; element sets. (tests/dem/data/chain_v1.gdd is a version 1 file.)
 //   2: the EnergyAccount, element `material`, bond sets. Loading a version 1 file gives a zero
 //      EnergyAccount, material 0 for every element and no bond sets.
+//   3: bond and contact laws. The bond array `kind` becomes `law` (an id into the law table),
+//      the eight beam/spring parameter arrays after restLength leave the bond arrays, and
+//      after them comes the law table: a count, then per law its registered name, its column
+//      count and its named columns (name, then the array). Versions 1 and 2 load with kind 1 as the
+//      Beam law and kind 2 as the Spring law (its stiffness was the `axial` array).
+//      Contacts: `contact.kind` becomes `contact.law`, an id into the contact law names that
+//      follow the contact arrays, and `contact.tangent` (dF/d(overlap)) follows normalForce;
+//      version 2 contacts load with kind 0 as LinearSpring and 1 as Hertz.
 
 namespace DEM {
 
@@ -140,6 +151,12 @@ public:
     const std::uint64_t count = values.size();
     ar_ << count;
     for (const T& v : values) Integer(name, v);
+  }
+
+  void Texts(const std::string& name, const std::vector<std::string>& texts) {
+    const std::uint64_t count = texts.size();
+    ar_ << count;
+    for (const std::string& text : texts) Text(name, text);
   }
 
   template <class Set>
@@ -234,6 +251,13 @@ public:
     for (std::uint64_t i = 0; i < count; ++i) values.push_back(ReadInteger<T>());
   }
 
+  void Texts(const std::string& name, std::vector<std::string>& texts) {
+    field_ = name;
+    const std::uint64_t count = Count(name);
+    texts.assign(count, {});
+    for (std::string& text : texts) Text(name, text);
+  }
+
   template <class Set>
   void Sets(const std::string& name, std::map<std::string, Set>& sets) {
     field_ = name;
@@ -291,6 +315,7 @@ public:
   template <class T>
   void Integers(const std::string& name, const std::vector<T>& v) { Check(name, v.size()); }
   void Doubles(const std::string& name, const std::vector<double>& v) { Check(name, v.size()); }
+  void Texts(const std::string&, const std::vector<std::string>&) {} // not per-contact
 
 private:
   void Check(const std::string& name, std::size_t size) {
@@ -339,24 +364,27 @@ void VisitElements(IO& io, E& e, unsigned version) {
   io.Integers("shape", e.shape);
 }
 
+// The per-bond parameter columns of the Beam and Spring laws, which versions 1 and 2 stored
+// for every bond after the rest length, whatever its kind (0 Plain, 1 Beam, 2 Spring).
+struct LegacyBondColumns {
+  static constexpr const char* Names[] = {"youngModulus", "poissonRatio", "beamRadius",
+                                          "failureStress", "axial",        "bending",
+                                          "shear",        "torsion"};
+  std::vector<double> values[8];
+};
+
 template <class IO, class B>
-void VisitBonds(IO& io, B& b, unsigned /*version*/) {
+void VisitBonds(IO& io, B& b, unsigned version, LegacyBondColumns* legacy = nullptr) {
   io.Integers("first", b.first);
   io.Integers("second", b.second);
-  io.Integers("kind", b.kind);
+  io.Integers(version >= 3 ? "law" : "kind", b.law);
   Vec3(io, "axis1", b.axis1);
   Vec3(io, "axis2", b.axis2);
   Vec3(io, "reference1", b.reference1);
   Vec3(io, "reference2", b.reference2);
   io.Doubles("restLength", b.restLength);
-  io.Doubles("youngModulus", b.youngModulus);
-  io.Doubles("poissonRatio", b.poissonRatio);
-  io.Doubles("beamRadius", b.beamRadius);
-  io.Doubles("failureStress", b.failureStress);
-  io.Doubles("axial", b.axial);
-  io.Doubles("bending", b.bending);
-  io.Doubles("shear", b.shear);
-  io.Doubles("torsion", b.torsion);
+  if (version < 3)
+    for (int k = 0; k < 8; ++k) io.Doubles(LegacyBondColumns::Names[k], legacy->values[k]);
   Vec3(io, "force1", b.force1);
   Vec3(io, "torque1", b.torque1);
   Vec3(io, "torque2", b.torque2);
@@ -368,16 +396,97 @@ void VisitBonds(IO& io, B& b, unsigned /*version*/) {
   Vec3(io, "brokenPosition", b.brokenPosition);
 }
 
+// Version 3 on: the bond laws by name, each followed by its named parameter columns.
+void VisitLaws(Writer& w, const BondArrays& b) {
+  w.Integer("bond law count", static_cast<std::uint64_t>(b.laws.Size() - 1));
+  for (std::size_t id = 1; id < b.laws.Size(); ++id) {
+    const BondLaw& law = b.laws.Get(static_cast<std::uint8_t>(id));
+    w.Text("bond law", b.laws.Name(static_cast<std::uint8_t>(id)));
+    w.Integer("bond law columns", static_cast<std::uint64_t>(law.ColumnCount()));
+    for (std::size_t c = 0; c < law.ColumnCount(); ++c) {
+      w.Text("bond law column", law.ColumnName(c));
+      w.Doubles(law.ColumnName(c), law.Column(c));
+    }
+  }
+}
+
+void VisitLaws(Reader& r, BondArrays& b) {
+  std::uint64_t count = 0;
+  r.Integer("bond law count", count);
+  if (count >= BondLawTable::NotFound) throw FormatError("holds too many bond laws");
+  for (std::uint64_t k = 0; k < count; ++k) {
+    std::string name;
+    r.Text("bond law", name);
+    if (!BondLawFactory::Instance().Has(name) || b.laws.Find(name) != BondLawTable::NotFound)
+      throw FormatError(
+          "uses the bond law '" + name + "', " +
+              (BondLawFactory::Instance().Has(name) ? "twice" : "unknown to this program"),
+          "the law is registered by the plugin library that defines it: run a program built "
+          "with that library (`granoo plugins` lists the known laws)");
+    BondLaw& law = b.laws.Get(b.laws.Require(name, 0));
+    std::uint64_t columns = 0;
+    r.Integer("bond law columns", columns);
+    if (columns != law.ColumnCount())
+      throw FormatError("its bond law '" + name + "' has " + std::to_string(columns) +
+                        " columns; this program's has " + std::to_string(law.ColumnCount()));
+    for (std::size_t c = 0; c < law.ColumnCount(); ++c) {
+      std::string column;
+      r.Text("bond law column", column);
+      if (column != law.ColumnName(c))
+        throw FormatError("its bond law '" + name + "' has a column '" + column + "' where '" +
+                          law.ColumnName(c) + "' is expected");
+      r.Doubles(name + "." + column, law.Column(c));
+    }
+  }
+}
+
+// Versions 1 and 2: kinds 1 (Beam) and 2 (Spring) become the laws of those names.
+void ConvertLegacyKinds(BondArrays& b, LegacyBondColumns& legacy) {
+  const std::size_t m = b.Size();
+  for (const auto& column : legacy.values)
+    if (column.size() != m) throw FormatError("a bond parameter array has the wrong length");
+  std::uint8_t beam = BondLawTable::NotFound, spring = BondLawTable::NotFound;
+  for (std::size_t i = 0; i < m; ++i) {
+    if (b.law[i] > 2)
+      throw FormatError("bond " + std::to_string(i) + " has an unknown kind " +
+                        std::to_string(unsigned(b.law[i])));
+    if (b.law[i] == 1 && beam == BondLawTable::NotFound) beam = b.laws.Require("Beam", m);
+    if (b.law[i] == 2 && spring == BondLawTable::NotFound) spring = b.laws.Require("Spring", m);
+  }
+  for (std::size_t i = 0; i < m; ++i) {
+    if (b.law[i] == 1) {
+      BondLaw& law = b.laws.Get(beam);
+      for (int k = 0; k < 8; ++k) law.Column(k)[i] = legacy.values[k][i];
+      b.law[i] = beam;
+    } else if (b.law[i] == 2) {
+      b.laws.Get(spring).Column(SpringLaw::Stiffness)[i] = legacy.values[4][i]; // "axial"
+      b.law[i] = spring;
+    }
+  }
+}
+
 template <class IO, class C>
-void VisitContacts(IO& io, C& c) {
+void VisitContacts(IO& io, C& c, unsigned version) {
   io.Integers("contact.first", c.first);
   io.Integers("contact.second", c.second);
-  io.Integers("contact.kind", c.kind);
+  io.Integers(version >= 3 ? "contact.law" : "contact.kind", c.law);
   io.Doubles("contact.overlap", c.overlap);
   io.Doubles("contact.stiffness", c.stiffness);
   io.Doubles("contact.damping", c.damping);
   io.Doubles("contact.normalForce", c.normalForce);
+  if (version >= 3) io.Doubles("contact.tangent", c.tangent);
   Vec3(io, "contact.normal", c.normal);
+  if (version >= 3) io.Texts("contact law", c.lawNames);
+}
+
+// Version 2 contacts: kind 0 was the linear spring, 1 Hertz; their tangent is recomputed.
+void ConvertLegacyContacts(ContactArrays& c) {
+  c.lawNames = {"LinearSpring", "Hertz"};
+  c.tangent.resize(c.Size());
+  for (std::size_t k = 0; k < c.Size(); ++k) {
+    if (c.law[k] > 1) throw FormatError("contact " + std::to_string(k) + " has an unknown law");
+    c.tangent[k] = c.law[k] == 0 ? c.stiffness[k] : 1.5 * c.stiffness[k] * std::sqrt(c.overlap[k]);
+  }
 }
 
 // The archive's body between the units and the sets, for a const (Save) or mutable (Load)
@@ -401,8 +510,20 @@ void VisitState(IO& io, D& d, unsigned version) {
     d.linearAccelerationKnown = d.angularAccelerationKnown = d.iteration > 0;
   }
   VisitElements(io, d.Elements(), version);
-  VisitBonds(io, d.Bonds(), version);
-  if (version >= 2) VisitContacts(io, d.Contacts());
+  if constexpr (std::is_const_v<D>) {
+    VisitBonds(io, d.Bonds(), version);
+    VisitLaws(io, d.Bonds());
+  } else if (version >= 3) {
+    VisitBonds(io, d.Bonds(), version);
+    VisitLaws(io, d.Bonds());
+  } else {
+    LegacyBondColumns legacy;
+    VisitBonds(io, d.Bonds(), version, &legacy);
+    ConvertLegacyKinds(d.Bonds(), legacy);
+  }
+  if (version >= 2) VisitContacts(io, d.Contacts(), version);
+  if constexpr (!std::is_const_v<D>)
+    if (version == 2) ConvertLegacyContacts(d.Contacts());
 }
 
 // Everything Load must find consistent in memory (whatever the file's version), and Save
@@ -419,6 +540,12 @@ void Validate(const DiscreteDomain& d) {
   VisitElements(elementSizes, e, version);
   SizeCheck bondSizes("bond", m);
   VisitBonds(bondSizes, b, version);
+  for (std::size_t id = 1; id < b.laws.Size(); ++id) {
+    const BondLaw& law = b.laws.Get(static_cast<std::uint8_t>(id));
+    for (std::size_t c = 0; c < law.ColumnCount(); ++c)
+      bondSizes.Doubles(b.laws.Name(static_cast<std::uint8_t>(id)) + "." + law.ColumnName(c),
+                        law.Column(c));
+  }
 
   for (std::size_t i = 0; i < n; ++i)
     if (static_cast<unsigned>(e.shape[i]) > static_cast<unsigned>(ElementShape::Plane))
@@ -432,23 +559,25 @@ void Validate(const DiscreteDomain& d) {
     if (b.first[i] == b.second[i])
       throw FormatError("bond " + std::to_string(i) + " ties element " +
                         std::to_string(b.first[i]) + " to itself");
-    if (static_cast<unsigned>(b.kind[i]) > static_cast<unsigned>(BondKind::Spring))
-      throw FormatError("bond " + std::to_string(i) + " has an unknown kind " +
-                        std::to_string(static_cast<unsigned>(b.kind[i])));
+    if (b.law[i] >= b.laws.Size())
+      throw FormatError("bond " + std::to_string(i) + " has an unknown law id " +
+                        std::to_string(static_cast<unsigned>(b.law[i])) + " (" +
+                        std::to_string(b.laws.Size() - 1) + " laws)");
     if (b.broken[i] > 1)
       throw FormatError("bond " + std::to_string(i) + " has a broken flag " +
                         std::to_string(b.broken[i]) + " (0 or 1 expected)");
   }
   const ContactArrays& c = d.Contacts();
   SizeCheck contactSizes("contact", c.Size());
-  VisitContacts(contactSizes, c);
+  VisitContacts(contactSizes, c, version);
   for (std::size_t i = 0; i < c.Size(); ++i) {
     if (c.first[i] >= n || c.second[i] >= n || c.first[i] == c.second[i])
       throw FormatError("contact " + std::to_string(i) + " joins elements " +
                         std::to_string(c.first[i]) + " and " + std::to_string(c.second[i]) +
                         " (" + std::to_string(n) + " elements)");
-    if (static_cast<unsigned>(c.kind[i]) > static_cast<unsigned>(ContactKind::Hertz))
-      throw FormatError("contact " + std::to_string(i) + " has an unknown law");
+    if (c.law[i] >= c.lawNames.size())
+      throw FormatError("contact " + std::to_string(i) + " has an unknown law id " +
+                        std::to_string(static_cast<unsigned>(c.law[i])));
   }
   auto checkSets = [](const auto& sets, std::size_t count, const char* what) {
     for (const auto& [id, set] : sets)

@@ -3,6 +3,7 @@
 #include "GranOO/DEM/DiscreteElement.hpp"
 #include "GranOO/DEM/SpringBond.hpp"
 #include "GranOO/Util/Contract.hpp"
+#include "GranOO/Util/Error.hpp"
 
 namespace DEM {
 
@@ -32,31 +33,30 @@ std::uint32_t Bond::GetOtherElement(std::uint32_t element) const {
 
 Geom::Point Bond::GetBrokenPosition() const { return Geom::Point(B().brokenPosition.Get(index_)); }
 
-BeamBond::BeamBond(DiscreteDomain& domain, std::uint32_t index) : Bond(domain, index) {
-  GRANOO_REQUIRE(GetKind() == BondKind::Beam, "the bond is not a beam");
+namespace {
+
+// The law of a bond as class Law, or a contract failure naming what it is.
+template <class Law> const Law* LawOf(const DiscreteDomain& domain, std::uint32_t index,
+                                      const char* what) {
+  const BondArrays& b = domain.Bonds();
+  if (index >= b.Size())
+    throw Util::Error("bond index " + std::to_string(index) + " out of range (" +
+                      std::to_string(b.Size()) + " bonds)");
+  const Law* law = b.law[index] == BondLawTable::Plain
+                       ? nullptr
+                       : dynamic_cast<const Law*>(&b.laws.Get(b.law[index]));
+  if (law == nullptr)
+    throw Util::Error("bond " + std::to_string(index) + " carries the " + b.LawName(index) +
+                      " law: " + what);
+  return law;
 }
 
-BeamStiffness BeamBond::GetStiffness() const {
-  return BeamStiffness::From(GetYoungModulus(), GetPoissonRatio(), GetRadius(), GetRestLength(),
-                             GetFailureStress());
-}
+} // namespace
 
-BeamRest BeamBond::GetRest() const {
-  return {B().axis1.Get(index_), B().axis2.Get(index_), B().reference1.Get(index_),
-          B().reference2.Get(index_), GetRestLength()};
-}
+BeamBond::BeamBond(DiscreteDomain& domain, std::uint32_t index)
+    : Bond(domain, index), law_(LawOf<BeamLaw>(domain, index, "the bond is not a beam")) {}
 
-SpringBond::SpringBond(DiscreteDomain& domain, std::uint32_t index) : Bond(domain, index) {
-  GRANOO_REQUIRE(GetKind() == BondKind::Spring, "the bond is not a spring");
-}
-
-std::string ToString(BondKind kind) {
-  switch (kind) {
-  case BondKind::Plain: return "Plain";
-  case BondKind::Beam: return "Beam";
-  case BondKind::Spring: return "Spring";
-  }
-  return "Unknown";
-}
+SpringBond::SpringBond(DiscreteDomain& domain, std::uint32_t index)
+    : Bond(domain, index), law_(LawOf<SpringLaw>(domain, index, "the bond is not a spring")) {}
 
 } // namespace DEM

@@ -12,8 +12,8 @@ namespace DEM {
 
 namespace {
 
-bool IsLiveBeam(const BondArrays& b, std::size_t i) {
-  return b.kind[i] == BondKind::Beam && !b.broken[i];
+bool IsLive(const BondArrays& b, std::size_t i) {
+  return b.law[i] != BondLawTable::Plain && !b.broken[i];
 }
 
 // Breaks every intact beam at or past its threshold; returns how many.
@@ -21,14 +21,14 @@ std::size_t BreakOverstressed(DiscreteDomain& domain) {
   BondArrays& b = domain.Bonds();
   std::size_t count = 0;
   for (std::uint32_t i = 0; i < b.Size(); ++i)
-    if (IsLiveBeam(b, i) && b.stressRatio[i] >= 1.) domain.Break(i), ++count;
+    if (IsLive(b, i) && b.stressRatio[i] >= 1.) domain.Break(i), ++count;
   return count;
 }
 
 double LargestStressRatio(const BondArrays& b) {
   double worst = 0.;
   for (std::size_t i = 0; i < b.Size(); ++i)
-    if (IsLiveBeam(b, i)) worst = std::max(worst, b.stressRatio[i]);
+    if (IsLive(b, i)) worst = std::max(worst, b.stressRatio[i]);
   return worst;
 }
 

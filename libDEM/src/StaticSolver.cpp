@@ -1,6 +1,5 @@
 #include "GranOO/DEM/StaticSolver.hpp"
 
-#include "GranOO/DEM/BeamLaw.hpp"
 #include "GranOO/DEM/BondUpdate.hpp"
 #include "GranOO/DEM/RotationMath.hpp"
 #include "GranOO/Util/Error.hpp"
@@ -22,23 +21,27 @@ namespace {
 
 using Vector12 = Eigen::Matrix<double, 12, 1>;
 
-// The generalised reactions of a beam on its two ends: force and torque on element 1, then on
-// element 2 (BeamLaw: element 2 gets -force1).
-Vector12 Reactions(const BeamResponse& r) {
+// The generalised reactions of a bond on its two ends: force and torque on element 1, then on
+// element 2 (element 2 gets -force1).
+Vector12 Reactions(const Eigen::Vector3d& force1, const Eigen::Vector3d& torque1,
+                   const Eigen::Vector3d& torque2) {
   Vector12 v;
-  v << r.force1, r.torque1, -r.force1, r.torque2;
+  v << force1, torque1, -force1, torque2;
   return v;
 }
 
 } // namespace
 
-StaticSolver::Matrix12 StaticSolver::BeamTangent(const Eigen::Vector3d& p1,
-                                                 const Eigen::Quaterniond& q1,
-                                                 const Eigen::Vector3d& p2,
-                                                 const Eigen::Quaterniond& q2,
-                                                 const BeamRest& rest, const BeamStiffness& k,
-                                                 double hTranslation, double hRotation) {
-  Matrix12 tangent;
+namespace {
+
+// Tangent K = -dR/dx of one bond whose exact form is reactions(p1, q1, p2, q2), by central
+// differences with steps hTranslation [m] and hRotation [rad], rotations applied on the left.
+template <class Reactions>
+StaticSolver::Matrix12 TangentOf(const Reactions& reactions, const Eigen::Vector3d& p1,
+                                 const Eigen::Quaterniond& q1, const Eigen::Vector3d& p2,
+                                 const Eigen::Quaterniond& q2, double hTranslation,
+                                 double hRotation) {
+  StaticSolver::Matrix12 tangent;
   for (int j = 0; j < 12; ++j) {
     const int end = j / 6, component = j % 3;
     const bool rotation = (j % 6) >= 3;
@@ -56,17 +59,34 @@ StaticSolver::Matrix12 StaticSolver::BeamTangent(const Eigen::Vector3d& p1,
         b1 = RotationMath::FromRotationVector(delta) * q1;
       else
         b2 = RotationMath::FromRotationVector(delta) * q2;
-      sides[s] = Reactions(BeamLaw::Evaluate(a1, b1, a2, b2, rest, k));
+      sides[s] = reactions(a1, b1, a2, b2);
     }
     tangent.col(j) = -(sides[0] - sides[1]) / (2. * h);
   }
   return tangent;
 }
 
+} // namespace
+
+StaticSolver::Matrix12 StaticSolver::BondTangent(const BondArrays& b, std::uint32_t i,
+                                                 const Eigen::Vector3d& p1,
+                                                 const Eigen::Quaterniond& q1,
+                                                 const Eigen::Vector3d& p2,
+                                                 const Eigen::Quaterniond& q2,
+                                                 double hTranslation, double hRotation) {
+  const BondLaw& law = b.laws.Get(b.law[i]);
+  const auto reactions = [&](const Eigen::Vector3d& a1, const Eigen::Quaterniond& b1,
+                             const Eigen::Vector3d& a2, const Eigen::Quaterniond& b2) {
+    const BondResponse r = law.Evaluate(b, i, a1, b1, a2, b2);
+    return Reactions(r.force1, r.torque1, r.torque2);
+  };
+  return TangentOf(reactions, p1, q1, p2, q2, hTranslation, hRotation);
+}
+
 namespace {
 
-bool IsLiveBeam(const BondArrays& b, std::size_t i) {
-  return b.kind[i] == BondKind::Beam && !b.broken[i];
+bool IsLive(const BondArrays& b, std::size_t i) {
+  return b.law[i] != BondLawTable::Plain && !b.broken[i];
 }
 
 // Union-find root with path halving.
@@ -81,10 +101,6 @@ StaticSolver::StaticSolver(DiscreteDomain& domain)
     : domain_(domain), linear_(std::make_unique<Linear>()) {
   const ElementArrays& e = domain_.Elements();
   const std::size_t n = e.Size();
-  for (std::size_t i = 0; i < domain_.BondCount(); ++i)
-    if (domain_.Bonds().kind[i] == BondKind::Spring)
-      throw Util::Error("StaticSolver: bond " + std::to_string(i) + " is a spring", {},
-                        "the static solver handles beam bonds only (ConvertBondToBeam)");
   meanRadius_ = n ? std::accumulate(e.radius.begin(), e.radius.end(), 0.) / double(n) : 1.;
   fixedPosition_.assign(n, 0);
   fixedOrientation_.assign(n, 0);
@@ -142,10 +158,15 @@ void StaticSolver::NumberFreeDofs() {
   std::vector<std::uint32_t> parent(n);
   std::iota(parent.begin(), parent.end(), 0u);
   for (std::size_t i = 0; i < b.Size(); ++i)
-    if (IsLiveBeam(b, i)) parent[Root(parent, b.first[i])] = Root(parent, b.second[i]);
-  std::vector<std::uint8_t> anchored(n, 0), bonded(n, 0);
-  for (std::size_t i = 0; i < b.Size(); ++i)
-    if (IsLiveBeam(b, i)) bonded[b.first[i]] = bonded[b.second[i]] = 1;
+    if (IsLive(b, i)) parent[Root(parent, b.first[i])] = Root(parent, b.second[i]);
+  // bonded: held by a live bond; turning: one of them resists rotation (a spring does not).
+  std::vector<std::uint8_t> anchored(n, 0), bonded(n, 0), turning(n, 0);
+  for (std::size_t i = 0; i < b.Size(); ++i) {
+    if (!IsLive(b, i)) continue;
+    bonded[b.first[i]] = bonded[b.second[i]] = 1;
+    if (b.laws.Get(b.law[i]).StableStiffness(b, static_cast<std::uint32_t>(i)).angular > 0.)
+      turning[b.first[i]] = turning[b.second[i]] = 1;
+  }
   for (std::uint32_t i = 0; i < n; ++i) {
     const std::uint32_t r = Root(parent, i);
     anchored[r] = anchored[r] || fixedPosition_[i];
@@ -162,7 +183,7 @@ void StaticSolver::NumberFreeDofs() {
     if (!bonded[i]) continue; // a prescribed element whose beams all broke: nothing holds it
     for (int c = 0; c < 3; ++c) {
       if (!(fixedPosition_[i] >> c & 1)) dof_[6 * i + c] = freeCount_++;
-      if (!fixedOrientation_[i]) dof_[6 * i + 3 + c] = freeCount_++;
+      if (!fixedOrientation_[i] && turning[i]) dof_[6 * i + 3 + c] = freeCount_++;
     }
   }
 }
@@ -194,7 +215,7 @@ void StaticSolver::EvaluateResidual(std::vector<double>& residual) {
   double sum = 0.;
   std::size_t live = 0;
   for (std::size_t i = 0; i < b.Size(); ++i)
-    if (IsLiveBeam(b, i)) sum += b.force1.Get(i).norm(), ++live;
+    if (IsLive(b, i)) sum += b.force1.Get(i).norm(), ++live;
   forceScale_ = std::max(live ? sum / double(live) : 0., external);
 }
 
@@ -222,7 +243,7 @@ void StaticSolver::EstimateFloors() {
   std::size_t live = 0;
   for (std::size_t i = 0; i < e.Size(); ++i) extent = std::max(extent, e.position.Get(i).norm());
   for (std::size_t i = 0; i < b.Size(); ++i)
-    if (IsLiveBeam(b, i)) stiffness += b.axial[i], ++live;
+    if (IsLive(b, i)) stiffness += b.laws.Get(b.law[i]).StableStiffness(b, i).linear, ++live;
   noiseForce_ = live ? 256. * std::numeric_limits<double>::epsilon() * extent * stiffness /
                            double(live)
                      : 0.;
@@ -324,9 +345,8 @@ bool StaticSolver::ForEachTangentEntry(std::size_t i, const Options& options,
     any = any || index[j] >= 0;
   }
   if (!any) return false;
-  const Matrix12 k = BeamTangent(e.position.Get(i1), e.orientation.Get(i1), e.position.Get(i2),
-                                 e.orientation.Get(i2), BondUpdate::RestOf(b, i),
-                                 BondUpdate::StiffnessOf(b, i),
+  const Matrix12 k = BondTangent(b, static_cast<std::uint32_t>(i), e.position.Get(i1),
+                                 e.orientation.Get(i1), e.position.Get(i2), e.orientation.Get(i2),
                                  options.translationStep * meanRadius_, options.rotationStep);
   for (int r = 0; r < 12; ++r) {
     if (index[r] < 0) continue;
@@ -347,7 +367,7 @@ void StaticSolver::AssembleTangent(const Options& options) {
   triplets.reserve(144 * b.Size());
   inTangent_.assign(b.Size(), 0);
   for (std::size_t i = 0; i < b.Size(); ++i)
-    if (IsLiveBeam(b, i))
+    if (IsLive(b, i))
       inTangent_[i] = ForEachTangentEntry(i, options, [&](long r, long c, double v) {
         triplets.emplace_back(r, c, v);
       });

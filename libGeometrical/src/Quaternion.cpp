@@ -10,13 +10,13 @@ Quaternion::Quaternion(const Vector& axis, double angle) : frame_(&axis.GetFrame
   GRANOO_REQUIRE(!axis.IsNull(), "the rotation axis must not be the null vector");
   const Eigen::Vector3d u = axis.GetEigen() / axis.GetNorm();
   const double s = std::sin(0.5 * angle);
-  // SPEC eq A.20: Q = (cos(θ/2), p sin(θ/2)).
+  // Thesis eq A.20: Q = (cos(θ/2), p sin(θ/2)).
   q_ = Eigen::Quaterniond(std::cos(0.5 * angle), s * u.x(), s * u.y(), s * u.z());
 }
 
 Quaternion Quaternion::Inverse() const {
   RequireNonZero();
-  // SPEC eq A.8.
+  // Thesis eq A.8.
   return Quaternion(Eigen::Quaterniond(q_.conjugate().coeffs() / q_.squaredNorm()), *frame_);
 }
 
@@ -82,7 +82,7 @@ Quaternion& Quaternion::SetVecFromTo(const Vector& a, const Vector& b) {
 
 Matrix Quaternion::ToMatrix() const {
   const double q0 = q_.w(), q1 = q_.x(), q2 = q_.y(), q3 = q_.z();
-  // SPEC eq A.21 with the corrected (1,1) entry (GAP-15), the factor 2 distributed.
+  // Thesis eq A.21 with the corrected (1,1) entry (GAP-15), the factor 2 distributed.
   return Matrix(q0 * q0 + q1 * q1 - q2 * q2 - q3 * q3, 2. * (q1 * q2 - q0 * q3),
                 2. * (q1 * q3 + q0 * q2), //
                 2. * (q1 * q2 + q0 * q3), q0 * q0 - q1 * q1 + q2 * q2 - q3 * q3,

@@ -14,7 +14,8 @@ RampAndConstant::RampAndConstant(double limit, double constant, Variable variabl
                 "Limit is the value of the variable where the ramp reaches Constant");
 }
 
-// SPEC §3.9 [INFERRED]: Constant·x/Limit below Limit, Constant from Limit on.
+// Thesis Appendix B.6 (meaning inferred from the name): Constant·x/Limit below Limit, Constant
+// from Limit on.
 double RampAndConstant::Value(double x) const {
   return x < limit_ ? constant_ * x / limit_ : constant_;
 }

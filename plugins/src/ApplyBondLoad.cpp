@@ -13,7 +13,7 @@ namespace {
 
 const std::vector<Util::AttributeSpec> attributeSpecs = {
     {"ComputeDeformationEnergy", "bool", "no", "",
-     "refresh the strain energies (tension, bending, torsion, spring) of SPEC §6.3 every run"},
+     "refresh the strain energies (tension, bending, torsion, spring) of thesis Appendix D every run"},
     {"AllowFailure", "bool", "yes", "", "break the beams whose principal stress reaches sigma_f"},
 };
 

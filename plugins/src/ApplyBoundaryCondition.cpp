@@ -1,5 +1,5 @@
 // ApplyBoundaryCondition (ApplyBoundaryCondition3D): imposes every <BoundaryCondition> of the
-// input on the elements of its set (SPEC §3.9 B.7):
+// input on the elements of its set (thesis Appendix B.7):
 //
 //   x = c0 + R(t) (x0 - c0) + d(t),     q = R(t) q0
 //
@@ -17,7 +17,7 @@
 // pass; a correction by difference would cancel catastrophically once the free motion has died
 // out), so that the Energy sensor and Check see the motion that actually happens.
 //
-// Reaction work (SPEC eq D.3): the support holding an element against the force f it received
+// Reaction work (thesis eq D.3): the support holding an element against the force f it received
 // this step (the force array, at the placement x_n imposed by the previous call) exerts
 // R = -f (its acceleration is imposed, so the element transmits f to the support). Its work is
 // integrated by the trapezoidal rule between calls, W += 1/2 (R_{n-1} + R_n) . (x_n - x_{n-1}),
@@ -130,7 +130,7 @@ public:
   }
 
 private:
-  // SPEC eq D.8 over the final velocities; the angular part only changes where a rotation is
+  // Thesis eq D.8 over the final velocities; the angular part only changes where a rotation is
   // imposed.
   void RefreshKineticEnergy(DEM::DiscreteDomain& domain) const {
     const DEM::ElementArrays& e = domain.Elements();

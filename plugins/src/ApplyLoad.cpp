@@ -1,7 +1,8 @@
 // ApplyLoad (ApplyLoad3D): applies every <Load> of the input. The total force F(t) of a load is
-// spread equally over the n elements of its set, each receiving F/n (SPEC §3.9 B.6, eq 3.10).
+// spread equally over the n elements of its set, each receiving F/n (thesis Appendix B.6,
+// eq 3.10).
 //
-// External work (SPEC eq D.3) by the trapezoidal rule between successive applications k-1, k:
+// External work (thesis eq D.3) by the trapezoidal rule between successive applications k-1, k:
 //   W += sum_i 1/2 (F_{k-1} + F_k)/n . (x_i,k - x_i,k-1) = 1/2 (F_{k-1} + F_k) . (c_k - c_{k-1})
 // where c is the centroid of the set (all elements carry the same force), so one vector per load
 // is kept instead of every element's previous position.
@@ -36,7 +37,7 @@ public:
     for (Applied& load : loads_) {
       const Eigen::Vector3d total = problem.Evaluate(load.input->totalForce);
       const double n = static_cast<double>(load.elements.size());
-      const Eigen::Vector3d share = total / n; // SPEC eq 3.10
+      const Eigen::Vector3d share = total / n; // thesis eq 3.10
       Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
       for (std::uint32_t i : load.elements) {
         e.force.Add(i, share);

@@ -1,6 +1,6 @@
 // ApplyLocalDamping (ApplyLocalDamping3D): Cundall's non-viscous local damping for quasi-static
 // runs, our documented replacement for the thesis's unspecified Tchamwa-Wielgosz scheme
-// (SPEC §6.1, GAP-17). Per component of every element:
+// (thesis §3.4.1, GAP-17). Per component of every element:
 //
 //   f_i <- f_i - alpha |f_i| sign(v_i),        tau_i <- tau_i - alpha |tau_i| sign(omega_i)
 //

@@ -1,4 +1,4 @@
-// CalculusInfo: prints and records the run information (SPEC §3.9 B.5): wall and CPU time,
+// CalculusInfo: prints and records the run information (thesis Appendix B.5): wall and CPU time,
 // iterations, elements, bonds, broken bonds, cost per element-step, compiler, operating system
 // and OpenMP threads. The clock starts when the plugins are initialised, just before the
 // PreProcessing sequence.

@@ -1,5 +1,5 @@
 // Check (Check3D): scans the state for consistency and stops the run on the first problem
-// (SPEC §3.9 B.4), after saving the last good state:
+// (thesis Appendix B.4), after saving the last good state:
 //
 // * NaN or infinite position, orientation, velocity, angular velocity, force or torque;
 // * runaway motion: an element moving more than MaxStepFraction of its radius in one step,
@@ -75,12 +75,14 @@ public:
     previousKinetic_.reset();
   }
 
-  // Sum over intact bonds of 1/2 k (1e-6 L0)^2.
+  // Sum over intact bonds of 1/2 k (1e-6 L0)^2, k the bond's translational stiffness.
   static double MicroStrainEnergy(const DEM::DiscreteDomain& domain) {
     const DEM::BondArrays& b = domain.Bonds();
     double energy = 0.;
-    for (std::size_t i = 0; i < b.Size(); ++i)
-      if (!b.broken[i]) energy += 0.5 * b.axial[i] * std::pow(1e-6 * b.restLength[i], 2);
+    for (std::uint32_t i = 0; i < b.Size(); ++i)
+      if (!b.broken[i] && b.law[i] != DEM::BondLawTable::Plain)
+        energy += 0.5 * b.laws.Get(b.law[i]).StableStiffness(b, i).linear *
+                  std::pow(1e-6 * b.restLength[i], 2);
     return energy;
   }
 

@@ -1,5 +1,5 @@
 // ComputeElasticProperties (ComputeElasticProperties3D): the macroscopic Young's modulus and
-// Poisson's ratio of a quasi-static tension test (SPEC §6.1), run in <PostProcessing>:
+// Poisson's ratio of a quasi-static tension test (thesis §3.4.1), run in <PostProcessing>:
 //
 //   E_M = (F / S0) (L0 / dL)              (eq 3.11),  S0 = pi R0^2
 //   nu_M = -(dR / R0) (L0 / dL)           (eq 3.12)
@@ -81,6 +81,6 @@ private:
 GRANOO_REGISTER_PLUGIN(ComputeElasticProperties, "ComputeElasticProperties",
                        ({"ComputeElasticProperties3D"}),
                        "Macroscopic E and nu of a quasi-static tension test from the equivalent "
-                       "cylinder (SPEC §6.1, eqs 3.11-3.12)", (attributeSpecs))
+                       "cylinder (thesis §3.4.1, eqs 3.11-3.12)", (attributeSpecs))
 
 } // namespace Plugins

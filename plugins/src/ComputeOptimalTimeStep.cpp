@@ -1,5 +1,5 @@
 // ComputeOptimalTimeStep (ComputeOptimalTimeStep3D): dt = Ratio * min_i sqrt(M_i / K_i)
-// (SPEC eq 4.13, GAP-21), the minimum taken by DEM::CriticalTimeStep.
+// (thesis eq 4.13, GAP-21), the minimum taken by DEM::CriticalTimeStep.
 
 #include "PlugInSupport.hpp"
 
@@ -15,7 +15,7 @@ namespace {
 
 const std::vector<Util::AttributeSpec> attributeSpecs = {
     {"Ratio", "double", "0.14", "",
-     "dt / min sqrt(M/K), the 1/k of SPEC eq 4.13 (k >= 2 pi gives Ratio <= 0.159); in (0, 2)"},
+     "dt / min sqrt(M/K), the 1/k of thesis eq 4.13 (k >= 2 pi gives Ratio <= 0.159); in (0, 2)"},
 };
 
 class ComputeOptimalTimeStep final : public DEM::PlugIn {
@@ -26,7 +26,7 @@ public:
     // for the stiffest element even before its neighbours couple in.
     Require(ratio_ > 0. && ratio_ < 2., element, "Ratio",
             "the time step ratio must lie in (0, 2), not " + Text(ratio_),
-            "the thesis uses 0.14 (SPEC §3.9); above 2 velocity Verlet is unstable");
+            "the thesis uses 0.14 (Appendix B.8); above 2 velocity Verlet is unstable");
   }
 
   void Run(DEM::ComputeProblem& problem) override {

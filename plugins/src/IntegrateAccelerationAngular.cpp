@@ -1,5 +1,5 @@
 // IntegrateAccelerationAngular (IntegrateAccelerationAngular3D): velocity Verlet on the angular
-// velocities and orientations (SPEC §2.2), see DEM::VelocityVerlet.
+// velocities and orientations (thesis §2.1.2), see DEM::VelocityVerlet.
 
 #include "GranOO/DEM/ComputeProblem.hpp"
 #include "GranOO/DEM/PlugIn.hpp"
@@ -19,7 +19,7 @@ public:
 
 GRANOO_REGISTER_PLUGIN(IntegrateAccelerationAngular, "IntegrateAccelerationAngular",
                        ({"IntegrateAccelerationAngular3D"}),
-                       "Velocity Verlet on the angular velocities and orientations (SPEC §2.2)",
+                       "Velocity Verlet on the angular velocities and orientations (thesis §2.1.2)",
                        ({}))
 
 } // namespace Plugins

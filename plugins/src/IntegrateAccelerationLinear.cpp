@@ -1,5 +1,5 @@
 // IntegrateAccelerationLinear (IntegrateAccelerationLinear3D): velocity Verlet on the linear
-// velocities and positions (SPEC eqs 2.1-2.3), see DEM::VelocityVerlet.
+// velocities and positions (thesis eqs 2.1-2.3), see DEM::VelocityVerlet.
 
 #include "GranOO/DEM/ComputeProblem.hpp"
 #include "GranOO/DEM/PlugIn.hpp"

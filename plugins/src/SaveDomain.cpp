@@ -1,4 +1,4 @@
-// SaveDomain (SaveDomain3D): writes the domain to OutDir/<Name>_<iteration>.gdd (SPEC §3.7),
+// SaveDomain (SaveDomain3D): writes the domain to OutDir/<Name>_<iteration>.gdd (thesis §2.4.2),
 // the iteration zero-padded to 8 digits so that the files sort in time order. With
 // IterLoop="100" it saves every 100 iterations.
 

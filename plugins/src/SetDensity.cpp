@@ -1,5 +1,5 @@
 // SetDensity (SetDensity3D): sets the density of the elements of a set; their mass
-// (4/3 pi r^3 rho) and inertia (2/5 m r^2, SPEC GAP-14) follow.
+// (4/3 pi r^3 rho) and inertia (2/5 m r^2; docs/decisions.md, "Strain energy") follow.
 
 #include "PlugInSupport.hpp"
 
@@ -22,7 +22,7 @@ public:
     setId_ = ReadString(element, attributeSpecs, "Set");
     Require(density_ > 0., element, "Density",
             "the density must be positive, not " + Text(density_),
-            "Density is in kg/m^3 (silica: 2200; SPEC §6.5 scales it for the compaction)");
+            "Density is in kg/m^3 (silica: 2200; thesis §3.5 scales it for the compaction)");
   }
 
   void Run(DEM::ComputeProblem& problem) override {

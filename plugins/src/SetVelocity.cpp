@@ -1,5 +1,5 @@
 // SetVelocity (SetVelocity3D): gives the elements of a set a rigid-body velocity about the
-// centroid c of their positions, the initial condition of the dynamic tests of SPEC §6.5
+// centroid c of their positions, the initial condition of the dynamic tests of thesis §3.5
 // (a face set in motion, then released):
 //
 //   v_i = V + Omega x (x_i - c),     omega_i = Omega
@@ -70,7 +70,7 @@ public:
   }
 
 private:
-  // SPEC eq D.8 over the whole domain.
+  // Thesis eq D.8 over the whole domain.
   static void SumKineticEnergy(DEM::DiscreteDomain& domain) {
     const DEM::ElementArrays& e = domain.Elements();
     double linear = 0., angular = 0.;

@@ -7,15 +7,15 @@
 // force) and time Iteration * dt:
 //  * a <Load> puts F/n on each of the n elements of its set, as ApplyLoad does (eq 3.10);
 //  * a <BoundaryCondition> imposes x = c0 + R (x0 - c0) + d and, when it has a rotation,
-//    q = R q0, as ApplyBoundaryCondition does (SPEC B.7, Appendices F-G).
+//    q = R q0, as ApplyBoundaryCondition does (thesis Appendices B.7, F-G).
 //
 // Mode="Equilibrium" solves once. Mode="Failure" is the displacement-controlled rupture test
-// (SPEC §6.7-6.8) by DEM::StaticFailure: the conditions' displacement d and rotation vector are
-// scaled by a load factor lambda (1 = their value at Iteration) which grows until the measured
+// (thesis §3.6.2-3.6.4) by DEM::StaticFailure: the conditions' displacement d and rotation vector
+// are scaled by a load factor lambda (1 = their value at Iteration) which grows until the measured
 // reaction (component Measure of the reaction on the set of condition MeasureId) has dropped by
-// Drop after its peak; the beams past their threshold break at each increment. The curve goes
-// to OutDir/static_failure.csv, the peak to results.json (static_peak_measure,
-// static_peak_factor, static_broken_at_peak, static_broken_final).
+// Drop after its peak; the beams past their threshold break at each increment. The curve goes to
+// OutDir/static_failure.csv, the peak to results.json (static_peak_measure, static_peak_factor,
+// static_broken_at_peak, static_broken_final).
 
 #include "PlugInSupport.hpp"
 
@@ -114,7 +114,8 @@ public:
       if (!measured_)
         throw Util::Error("SolveStatic: Mode=\"Failure\" needs a <BoundaryCondition>" +
                               (measureId_.empty() ? std::string() : " '" + measureId_ + "'"),
-                          {}, "the rupture test is driven by imposed displacements (SPEC §6.7)");
+                          {},
+                          "the rupture test is driven by imposed displacements (thesis §3.6.2)");
     }
   }
 

@@ -32,8 +32,8 @@ TensionTest::TensionTest(DEM::ComputeProblem& problem, const std::string& loadId
   if (reactionId.empty()) {
     if (problem.Loads().empty())
       throw Util::Error("the input has no <Load>, so there is no force F for eq 3.11", {},
-                        "apply the tension with a <Load> on a face (SPEC §6.1) and ApplyLoad, or "
-                        "measure the reaction of a displaced face (ReactionId)");
+                        "apply the tension with a <Load> on a face (thesis §3.4.1) and ApplyLoad, "
+                        "or measure the reaction of a displaced face (ReactionId)");
     load_ = &FindById(problem.Loads(), loadId, "<Load>", "loads");
     set = load_->setId;
   } else {
@@ -70,7 +70,7 @@ DEM::TensionElasticity TensionTest::Measure(const DEM::ComputeProblem& problem,
   }
   const double f = outward * pull;
   if (force) *force = f;
-  return DEM::TensionElasticity::Measure(initial, current, f); // SPEC eqs 3.11-3.12
+  return DEM::TensionElasticity::Measure(initial, current, f); // thesis eqs 3.11-3.12
 }
 
 } // namespace Plugins

@@ -1,6 +1,6 @@
 #pragma once
 
-// A quasi-static tension test along X (SPEC §6.1) seen from the plugins: the <Load> that pulls
+// A quasi-static tension test along X (thesis §3.4.1) seen from the plugins: the <Load> that pulls
 // a face (force control, the thesis's eq 3.10), or the <BoundaryCondition> that displaces it
 // (displacement control, F its support reaction), and E_M, nu_M of the current state
 // (eqs 3.11-3.12). Shared by ComputeElasticProperties

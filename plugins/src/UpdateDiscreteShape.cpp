@@ -1,5 +1,5 @@
 // UpdateDiscreteShape (UpdateDiscreteShape3D): refreshes the equivalent cylinder of the sample
-// (SPEC §6.1, DEM::EquivalentCylinder) from the current positions for the sensors
+// (thesis §3.4.1, DEM::EquivalentCylinder) from the current positions for the sensors
 // (EquivalentLength, EquivalentRadius). The thesis lists the plugin without describing it
 // (GAP-8); this is our reading. Without the face sets it does nothing and warns once.
 

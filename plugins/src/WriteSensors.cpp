@@ -1,4 +1,4 @@
-// WriteSensors (WriteSensors3D): the numerical sensors of SPEC §3.8, one row per run in the
+// WriteSensors (WriteSensors3D): the numerical sensors of thesis §2.6.3, one row per run in the
 // tab-separated file OutDir/Sensors.txt. Child elements choose the columns:
 //
 //   <PlugIn Id="WriteSensors" IterLoop="100">

@@ -1,4 +1,4 @@
-# The sample cooker (apps/cooker) and the sample metrics of libDEM (SPEC §5).
+# The sample cooker (apps/cooker) and the sample metrics of libDEM (thesis §3.3).
 granoo_add_test(test_GeodesicSphere SOURCES test_GeodesicSphere.cpp DEPENDS GranOO::DEM)
 granoo_add_test(test_FabricAnisotropy SOURCES test_FabricAnisotropy.cpp DEPENDS GranOO::DEM)
 granoo_add_test(test_SampleMetrics SOURCES test_SampleMetrics.cpp DEPENDS granoo_cooker_core)

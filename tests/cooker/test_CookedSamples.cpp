@@ -1,4 +1,4 @@
-// Cooked samples meet the acceptance criteria of SPEC §5.2 (the targets of the cooker's issue)
+// Cooked samples meet the acceptance criteria of thesis §3.3 (the targets of the cooker's issue)
 // at a size suited to CI: N = 3000 elements in a cube (10 mm) and in a cylinder of length twice
 // its diameter (L = 10 mm, R = 2.5 mm), both methods, chi = 0.25:
 //   coordination 5.9 - 6.5, interior volume fraction 0.62 - 0.66, e / e_noise < 5,
@@ -120,9 +120,9 @@ INSTANTIATE_TEST_SUITE_P(
     [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.name); });
 
 TEST(CookedSample, MonodisperseSamplesAreClearlyMoreAnisotropic) {
-  // The ordering the thesis saw with chi = 0 (SPEC §5.2, Fig 3.8), with the default method: far
-  // above the bound e / e_noise < 5 that MeetsTheAcceptanceCriteria holds chi = 0.25 samples to
-  // (measured: ~200 and ~250 against ~2).
+  // The ordering the thesis saw with chi = 0 (thesis §3.3.3, Fig 3.8), with the default method:
+  // far above the bound e / e_noise < 5 that MeetsTheAcceptanceCriteria holds chi = 0.25 samples
+  // to (measured: ~200 and ~250 against ~2).
   for (Container::Kind shape : {Container::Kind::Cylinder, Container::Kind::Box}) {
     const DEM::SampleMetrics& ordered = Cooked(shape, CookOptions::Method::Dynamic, 0.);
     const double ratio = ordered.anisotropy / ordered.anisotropyNoise;

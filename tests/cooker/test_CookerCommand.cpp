@@ -118,7 +118,7 @@ TEST(CookerCommand, GrowthMethodIsReproducibleToo) {
   EXPECT_TRUE(Bytes("growth_a.gdd") == Bytes("growth_b.gdd"));
 }
 
-// SPEC §6.9: the badly compacted samples stop at coordination 5. The bonds (gaps below 1% of a
+// Thesis §3.6.6: the badly compacted samples stop at coordination 5. The bonds (gaps below 1% of a
 // radius) slightly outnumber the overlapping contacts the stop counts; the fully compacted
 // growth sample of the same seed has clearly more, and a larger volume fraction.
 TEST(CookerCommand, TargetCoordinationStopsTheCompactionEarly) {

@@ -1,4 +1,4 @@
-// The anisotropy measure e of SPEC eq 3.7 and its noise level (DEM::FabricAnisotropy).
+// The anisotropy measure e of thesis eq 3.7 and its noise level (DEM::FabricAnisotropy).
 #include "GranOO/DEM/FabricAnisotropy.hpp"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// The 320-facet geodesic sphere of the anisotropy measure (SPEC §5.3, GAP-18).
+// The 320-facet geodesic sphere of the anisotropy measure (thesis §3.3.3, GAP-18).
 #include "GranOO/DEM/GeodesicSphere.hpp"
 
 #include <gtest/gtest.h>

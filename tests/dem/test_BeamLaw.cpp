@@ -189,11 +189,11 @@ TEST(BeamLaw, PrincipalStressOfPureTensionAndPureTorsion) {
   const BeamStiffness k = Stiffness();
   const double strain = 1e-4;
   BeamResponse tension = At(Vector3d(L * (1 + strain), 0, 0), Quaterniond::Identity());
-  EXPECT_NEAR(BeamLaw::PrincipalStress(tension, k), E * strain, 1e-9 * E * strain); // sigma = E eps
+  EXPECT_NEAR(tension.principalStress, E * strain, 1e-9 * E * strain); // sigma = E eps
   const double twist = 1e-4;
   BeamResponse torsion = At(Vector3d(L, 0, 0), Turn(Vector3d(twist, 0, 0)));
   const double tau = GIo() * twist / L * Radius / (M_PI * std::pow(Radius, 4) / 2.); // T r / Io
-  EXPECT_NEAR(BeamLaw::PrincipalStress(torsion, k), tau, 1e-9 * tau); // sigma_I = tau in pure shear
+  EXPECT_NEAR(torsion.principalStress, tau, 1e-9 * tau); // sigma_I = tau in pure shear
 }
 
 TEST(BeamLaw, PrincipalStressOfPureBendingUsesTheMidSpanMoment) {
@@ -204,7 +204,7 @@ TEST(BeamLaw, PrincipalStressOfPureBendingUsesTheMidSpanMoment) {
       BeamLaw::Evaluate(Vector3d::Zero(), Turn(Vector3d(0, 0, -phi)), Vector3d(L, 0, 0),
                         Turn(Vector3d(0, 0, phi)), RestAlongX(), Stiffness());
   const double sigma = E * 2. * phi / L * Radius;
-  EXPECT_NEAR(BeamLaw::PrincipalStress(r, Stiffness()), sigma, 1e-6 * sigma);
+  EXPECT_NEAR(r.principalStress, sigma, 1e-6 * sigma);
 }
 
 } // namespace

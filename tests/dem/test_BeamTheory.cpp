@@ -8,6 +8,7 @@
 // Step loop (SPEC §2.3's practical order): reset loads, apply the external load, bond reactions
 // (DEM::BondUpdate::Apply), Cundall local damping for the quasi-static cases, velocity Verlet
 // (DEM::VelocityVerlet), then the kinematic boundary conditions.
+#include "GranOO/DEM/BeamBond.hpp"
 #include "GranOO/DEM/BondUpdate.hpp"
 #include "GranOO/DEM/CriticalTimeStep.hpp"
 #include "GranOO/DEM/DiscreteDomain.hpp"
@@ -146,7 +147,7 @@ StaticResult SolveCantilever(const TipLoad& load) {
   d.AddSphere(Vector3d::Zero(), R1, Density);
   d.AddSphere(Vector3d(L, 0., 0.), R2, Density);
   d.MakeBeam(d.AddBond(0, 1), E, Nu, Ratio, NoFailure);
-  EXPECT_NEAR(d.Bonds().beamRadius[0], BeamRadius, 1e-15);
+  EXPECT_NEAR(DEM::BeamBond(d, 0).GetRadius(), BeamRadius, 1e-15);
   // dt = 0.3 t_os (eq 4.13); the true stability limit is larger (docs/decisions.md).
   d.timeStep = 0.3 * DEM::CriticalTimeStep::Compute(d);
   const double loadScale = load.force.norm() + load.torque.norm() / L;

@@ -54,7 +54,9 @@ void ExpectMatchesReferenceLaw(DiscreteDomain& d) {
   for (std::uint32_t i = 0; i < b.Size(); ++i) {
     const DEM::BeamRest rest{b.axis1.Get(i), b.axis2.Get(i), b.reference1.Get(i),
                              b.reference2.Get(i), b.restLength[i]};
-    const auto k = DEM::BeamStiffness::From(E, Nu, b.beamRadius[i], b.restLength[i], 1e300);
+    const auto k = DEM::BeamStiffness::From(
+        E, Nu, d.FindBondLaw<DEM::BeamLaw>()->Column(DEM::BeamLaw::Radius)[i], b.restLength[i],
+        1e300);
     const auto r = DEM::BeamLaw::Evaluate(e.position.Get(b.first[i]), e.orientation.Get(b.first[i]),
                                           e.position.Get(b.second[i]),
                                           e.orientation.Get(b.second[i]), rest, k);

@@ -1,4 +1,4 @@
-// Contact detection and the normal laws against closed forms (SPEC §7.4, GAP-1).
+// Contact detection and the normal laws against closed forms (thesis §4.3.3, eqs 4.5-4.7).
 #include "GranOO/DEM/ContactLaw.hpp"
 #include "GranOO/DEM/ContactUpdate.hpp"
 #include "GranOO/DEM/CriticalTimeStep.hpp"
@@ -13,7 +13,6 @@
 
 namespace {
 
-using DEM::ContactKind;
 using DEM::ContactUpdate;
 using DEM::DiscreteDomain;
 using Eigen::Vector3d;
@@ -36,10 +35,8 @@ DiscreteDomain TwoSpheres(double r1, double r2, double overlap) {
 TEST(ContactUpdate, HertzForceOfTwoSpheres) {
   const double r1 = 1e-3, r2 = 2e-3, delta = 1e-6, E = 70e9, nu = 0.2;
   DiscreteDomain d = TwoSpheres(r1, r2, delta);
-  ContactUpdate update;
-  ContactUpdate::Law law;
-  law.kind = ContactKind::Hertz, law.youngModulus = E, law.poissonRatio = nu;
-  update.Apply(d, law);
+  ContactUpdate update("Hertz", {E, nu});
+  update.Apply(d);
   ASSERT_EQ(d.ContactCount(), 1u);
   // F = 4/3 E* sqrt(R*) delta^1.5 with E* = E / (2 (1 - nu^2)), R* = r1 r2 / (r1 + r2).
   const double eStar = E / (2. * (1. - nu * nu)), rStar = r1 * r2 / (r1 + r2);
@@ -51,25 +48,23 @@ TEST(ContactUpdate, HertzForceOfTwoSpheres) {
 }
 
 TEST(ContactUpdate, LinearSpringTouchingSeparatedAndBonded) {
-  ContactUpdate update;
-  ContactUpdate::Law law;
-  law.kind = ContactKind::LinearSpring, law.stiffness = 1e6;
+  ContactUpdate update("LinearSpring", {1e6});
   DiscreteDomain pressed = TwoSpheres(1e-3, 1e-3, 1e-6);
-  update.Apply(pressed, law);
+  update.Apply(pressed);
   ASSERT_EQ(pressed.ContactCount(), 1u);
   EXPECT_NEAR(pressed.Contacts().normalForce[0], 1e6 * 1e-6, 1e-12);
   DiscreteDomain apart = TwoSpheres(1e-3, 1e-3, -1e-9);
-  update.Apply(apart, law);
+  update.Apply(apart);
   EXPECT_EQ(apart.ContactCount(), 0u); // unilateral: no force at a distance
   DiscreteDomain tangent = TwoSpheres(1e-3, 1e-3, 0.);
-  update.Apply(tangent, law);
+  update.Apply(tangent);
   EXPECT_EQ(tangent.Elements().force.Get(0).norm(), 0.); // exact touching carries no load
   DiscreteDomain bonded = TwoSpheres(1e-3, 1e-3, 1e-6);
   bonded.AddBond(0, 1);
-  update.Apply(bonded, law);
+  update.Apply(bonded);
   EXPECT_EQ(bonded.ContactCount(), 0u); // an intact bond replaces the contact
   bonded.Break(0);
-  update.Apply(bonded, law);
+  update.Apply(bonded);
   EXPECT_EQ(bonded.ContactCount(), 1u); // crack closure: debonded pairs touch again
 }
 
@@ -78,10 +73,8 @@ TEST(ContactUpdate, GridFindsExactlyTheOverlappingPairsOfARandomCloud) {
   std::uniform_real_distribution<double> u(0., 1.), radius(0.01, 0.03);
   DiscreteDomain d;
   for (int i = 0; i < 2000; ++i) d.AddSphere(Vector3d(u(rng), u(rng), u(rng)), radius(rng), 1000.);
-  ContactUpdate update;
-  ContactUpdate::Law law;
-  law.kind = ContactKind::LinearSpring, law.stiffness = 1.;
-  update.Apply(d, law);
+  ContactUpdate update("LinearSpring", {1.});
+  update.Apply(d);
   std::set<std::pair<std::uint32_t, std::uint32_t>> found, expected;
   for (std::size_t k = 0; k < d.ContactCount(); ++k)
     found.emplace(d.Contacts().first[k], d.Contacts().second[k]);
@@ -96,10 +89,8 @@ TEST(ContactUpdate, GridFindsExactlyTheOverlappingPairsOfARandomCloud) {
 
 TEST(ContactUpdate, ContactStiffnessEntersTheTimeStep) {
   DiscreteDomain d = TwoSpheres(1e-3, 1e-3, 1e-6);
-  ContactUpdate update;
-  ContactUpdate::Law law;
-  law.kind = ContactKind::LinearSpring, law.stiffness = 1e6;
-  update.Apply(d, law);
+  ContactUpdate update("LinearSpring", {1e6});
+  update.Apply(d);
   EXPECT_NEAR(DEM::CriticalTimeStep::Compute(d), std::sqrt(d.Elements().mass[0] / 1e6), 1e-15);
 }
 
@@ -121,14 +112,12 @@ TEST(ContactUpdate, HertzImpactReboundsElasticallyWithTheHertzContactTime) {
   const double mStar = m / 2., rStar = r / 2., eStar = E / (2. * (1. - nu * nu));
   const double contactTime = 2.8683 * std::pow(mStar * mStar / (rStar * eStar * eStar * v), 0.2);
   d.timeStep = contactTime / 2000.;
-  ContactUpdate update;
-  ContactUpdate::Law law;
-  law.kind = ContactKind::Hertz, law.youngModulus = E, law.poissonRatio = nu;
+  ContactUpdate update("Hertz", {E, nu});
   int inContact = 0;
   bool touched = false;
   for (int s = 0; s < 100000; ++s) { // until the pair has touched and separated again
     d.Elements().force.Fill(0.);
-    update.Apply(d, law);
+    update.Apply(d);
     const bool touching = d.ContactCount() > 0;
     inContact += touching ? 1 : 0;
     if (touched && !touching) break;
@@ -150,12 +139,10 @@ namespace {
 
 TEST(ContactUpdate, ContactHandleViewsTheLastDetection) {
   DiscreteDomain d = TwoSpheres(1e-3, 1e-3, 2e-6);
-  ContactUpdate update;
-  ContactUpdate::Law law;
-  law.kind = ContactKind::LinearSpring, law.stiffness = 1e6;
-  update.Apply(d, law);
+  ContactUpdate update("LinearSpring", {1e6});
+  update.Apply(d);
   const DEM::Contact c(d, 0);
-  EXPECT_EQ(c.GetKind(), ContactKind::LinearSpring);
+  EXPECT_EQ(c.GetLawName(), "LinearSpring");
   EXPECT_EQ(c.GetFirst(), 0u);
   EXPECT_EQ(c.GetSecond(), 1u);
   EXPECT_NEAR(c.GetOverlap(), 2e-6, 1e-15);

@@ -1,6 +1,8 @@
 // .gdd persistence (SPEC §3.7): round trips, byte identity, version 1 compatibility, errors on
 // missing, foreign, newer, truncated and corrupted files, and atomic writes.
+#include "GranOO/DEM/BeamLaw.hpp"
 #include "GranOO/DEM/DomainFile.hpp"
+#include "GranOO/DEM/SpringLaw.hpp"
 
 #include "GranOO/Util/Error.hpp"
 
@@ -28,7 +30,6 @@
 #include <vector>
 
 namespace fs = std::filesystem;
-using DEM::BondKind;
 using DEM::DiscreteDomain;
 using DEM::DomainFile;
 using DEM::ElementShape;
@@ -116,20 +117,20 @@ void ExpectIdentical(const DiscreteDomain& a, const DiscreteDomain& b) {
   const auto &ba = a.Bonds(), &bb = b.Bonds();
   EXPECT_EQ(ba.first, bb.first);
   EXPECT_EQ(ba.second, bb.second);
-  EXPECT_EQ(ba.kind, bb.kind);
+  EXPECT_EQ(ba.law, bb.law);
+  ASSERT_EQ(ba.laws.Size(), bb.laws.Size());
+  for (std::uint8_t id = 1; id < ba.laws.Size(); ++id) {
+    const DEM::BondLaw &la = ba.laws.Get(id), &lb = bb.laws.Get(id);
+    EXPECT_EQ(ba.laws.Name(id), bb.laws.Name(id));
+    ASSERT_EQ(la.ColumnCount(), lb.ColumnCount());
+    for (std::size_t c = 0; c < la.ColumnCount(); ++c)
+      ExpectSameBits(la.Column(c), lb.Column(c), la.ColumnName(c).c_str());
+  }
   ExpectSameBits(ba.axis1, bb.axis1, "axis1");
   ExpectSameBits(ba.axis2, bb.axis2, "axis2");
   ExpectSameBits(ba.reference1, bb.reference1, "reference1");
   ExpectSameBits(ba.reference2, bb.reference2, "reference2");
   ExpectSameBits(ba.restLength, bb.restLength, "restLength");
-  ExpectSameBits(ba.youngModulus, bb.youngModulus, "youngModulus");
-  ExpectSameBits(ba.poissonRatio, bb.poissonRatio, "poissonRatio");
-  ExpectSameBits(ba.beamRadius, bb.beamRadius, "beamRadius");
-  ExpectSameBits(ba.failureStress, bb.failureStress, "failureStress");
-  ExpectSameBits(ba.axial, bb.axial, "axial");
-  ExpectSameBits(ba.bending, bb.bending, "bending");
-  ExpectSameBits(ba.shear, bb.shear, "shear");
-  ExpectSameBits(ba.torsion, bb.torsion, "torsion");
   ExpectSameBits(ba.force1, bb.force1, "force1");
   ExpectSameBits(ba.torque1, bb.torque1, "torque1");
   ExpectSameBits(ba.torque2, bb.torque2, "torque2");
@@ -370,8 +371,8 @@ TEST_F(DomainFileTest, DoublesRoundTripBitExact) {
   d.Elements().force.z = specials;
   std::vector<double> reversed(specials.rbegin(), specials.rend());
   d.Elements().mass = reversed;
-  d.AddBond(0, 1);
-  d.Bonds().failureStress[0] = L::infinity(); // an unbreakable bond
+  d.MakeBeam(d.AddBond(0, 1), 1e9, 0.3, 0.5, 0.);
+  d.FindBondLaw<DEM::BeamLaw>()->Column(DEM::BeamLaw::FailureStress)[0] = L::infinity();
   d.Bonds().stressRatio[0] = L::quiet_NaN();
   d.time = L::denorm_min();
   d.timeStep = L::max();
@@ -496,19 +497,22 @@ TEST_F(DomainFileTest, LoadsCommittedVersion1Sample) {
   const auto& b = d.Bonds();
   EXPECT_EQ(b.first, (std::vector<std::uint32_t>{0, 1, 2}));
   EXPECT_EQ(b.second, (std::vector<std::uint32_t>{1, 2, 3}));
-  EXPECT_EQ(b.kind, (std::vector<BondKind>{BondKind::Beam, BondKind::Spring, BondKind::Plain}));
+  EXPECT_EQ(b.LawName(0), "Beam");
+  EXPECT_EQ(b.LawName(1), "Spring");
+  EXPECT_EQ(b.LawName(2), "Plain");
   EXPECT_EQ(b.restLength[0], 1e-3);
   EXPECT_EQ(b.axis1.Get(0), Eigen::Vector3d(1., 0., 0.));
   EXPECT_EQ(b.axis2.Get(0), Eigen::Vector3d(-1., 0., 0.));
-  EXPECT_EQ(b.youngModulus[0], 72.5e9);
-  EXPECT_EQ(b.poissonRatio[0], 0.17);
-  EXPECT_EQ(b.beamRadius[0], 0.6 * 0.5e-3);
-  EXPECT_EQ(b.failureStress[0], 1e8);
-  EXPECT_EQ(b.axial[0], 20498892.064673398);
-  EXPECT_EQ(b.bending[0], 0.92245014291030258);
-  EXPECT_EQ(b.shear[0], 2767.3504287309083);
-  EXPECT_EQ(b.torsion[0], 0.39420946278218066);
-  EXPECT_EQ(b.axial[1], 1.5e6);
+  const DEM::BeamLaw& beam = *d.FindBondLaw<DEM::BeamLaw>();
+  EXPECT_EQ(beam.Column(DEM::BeamLaw::YoungModulus)[0], 72.5e9);
+  EXPECT_EQ(beam.Column(DEM::BeamLaw::PoissonRatio)[0], 0.17);
+  EXPECT_EQ(beam.Column(DEM::BeamLaw::Radius)[0], 0.6 * 0.5e-3);
+  EXPECT_EQ(beam.Column(DEM::BeamLaw::FailureStress)[0], 1e8);
+  EXPECT_EQ(beam.Column(DEM::BeamLaw::Axial)[0], 20498892.064673398);
+  EXPECT_EQ(beam.Column(DEM::BeamLaw::Bending)[0], 0.92245014291030258);
+  EXPECT_EQ(beam.Column(DEM::BeamLaw::Shear)[0], 2767.3504287309083);
+  EXPECT_EQ(beam.Column(DEM::BeamLaw::Torsion)[0], 0.39420946278218066);
+  EXPECT_EQ(d.FindBondLaw<DEM::SpringLaw>()->Column(DEM::SpringLaw::Stiffness)[1], 1.5e6);
   EXPECT_EQ(b.broken, (std::vector<std::uint8_t>{0, 0, 1}));
   EXPECT_EQ(b.brokenIteration, (std::vector<std::int64_t>{-1, -1, 42}));
   EXPECT_EQ(b.brokenTime[2], 4.2e-6);
@@ -529,7 +533,9 @@ TEST_F(DomainFileTest, LoadsCommittedVersion1Sample) {
 TEST_F(DomainFileTest, Version1SampleResavesAsCurrentVersion) {
   const DiscreteDomain v1 = DomainFile::Load(SampleV1);
   DomainFile::Save(v1, Path("upgraded.gdd"));
-  EXPECT_EQ(ReadBytes(Path("upgraded.gdd")).rfind("GranOO-gdd 2\n", 0), 0u);
+  EXPECT_EQ(ReadBytes(Path("upgraded.gdd")).rfind(
+                "GranOO-gdd " + std::to_string(DomainFile::CurrentVersion) + "\n", 0),
+            0u);
   ExpectIdentical(DomainFile::Load(Path("upgraded.gdd")), v1);
 }
 
@@ -726,9 +732,21 @@ TEST_F(DomainFileTest, ArrayLengthMismatchIsReported) {
 
 TEST_F(DomainFileTest, InvalidEnumValuesAreReported) {
   const std::string path = SaveEdited(MakeTwelve(), " 1 7 1 11 1 0 ", " 1 7 1 11 1 9 ");
-  ExpectLoadError(path, "unknown kind 9");
+  ExpectLoadError(path, "bond 0 has an unknown law id 9");
   SaveEdited(MakeTwelve(), " 1 7 1 11 1 0 ", " 1 7 1 11 1 300 ");
-  ExpectLoadError(path, "out of range in 'kind'");
+  ExpectLoadError(path, "out of range in 'law'");
+}
+
+TEST_F(DomainFileTest, UnknownBondLawIsReported) {
+  DiscreteDomain d = MakeTwelve();
+  d.MakeSpring(0, 10.);
+  DomainFile::Save(d, Path("law.gdd"));
+  std::string text = ReadBytes(Path("law.gdd"));
+  const auto at = text.find(" 6 Spring ");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 10, " 6 Sprung ");
+  WriteBytes(Path("law.gdd"), text);
+  ExpectLoadError(Path("law.gdd"), "uses the bond law 'Sprung', unknown to this program");
 }
 
 TEST_F(DomainFileTest, ImplausibleCountsFailWithoutAllocating) {

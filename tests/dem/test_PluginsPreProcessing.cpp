@@ -3,7 +3,8 @@
 
 #include "test_PluginsSupport.hpp"
 
-#include "GranOO/DEM/BondKind.hpp"
+#include "GranOO/DEM/BeamLaw.hpp"
+#include "GranOO/DEM/SpringBond.hpp"
 #include "GranOO/DEM/PlugIn.hpp"
 
 #include <gtest/gtest.h>
@@ -58,27 +59,31 @@ TEST(PluginsRegistry, EveryStandardPlugInIsRegisteredWithItsThesisAlias) {
 TEST(PluginsConvertBondToBeam, BeamRadiusIsRadiusRatioTimesMeanElementRadius) {
   Case run(Chain(), Pre("<PlugIn Id=\"ConvertBondToBeam3D\" YoungModulus=\"1e9\" "
                         "RadiusRatio=\"0.6\" PoissonRatio=\"0.25\" FailureStress=\"3e7\"/>"));
-  const DEM::BondArrays& b = run.Run().Domain().Bonds();
-  // SPEC eq 3.5: r_mu = 0.6 (0.5 + 0.3)/2 = 0.24 for both bonds.
+  DEM::DiscreteDomain& d = run.Run().Domain();
+  const DEM::BondArrays& b = d.Bonds();
+  const DEM::BeamLaw& beam = *d.FindBondLaw<DEM::BeamLaw>();
+  // Thesis eq 3.5: r_mu = 0.6 (0.5 + 0.3)/2 = 0.24 for both bonds.
   for (std::size_t i = 0; i < 2; ++i) {
-    EXPECT_EQ(b.kind[i], DEM::BondKind::Beam);
-    EXPECT_NEAR(b.beamRadius[i], 0.24, 1e-15);
-    EXPECT_EQ(b.youngModulus[i], 1e9);
-    EXPECT_EQ(b.poissonRatio[i], 0.25);
-    EXPECT_EQ(b.failureStress[i], 3e7);
+    EXPECT_EQ(b.LawName(i), "Beam");
+    EXPECT_NEAR(beam.Column(DEM::BeamLaw::Radius)[i], 0.24, 1e-15);
+    EXPECT_EQ(beam.Column(DEM::BeamLaw::YoungModulus)[i], 1e9);
+    EXPECT_EQ(beam.Column(DEM::BeamLaw::PoissonRatio)[i], 0.25);
+    EXPECT_EQ(beam.Column(DEM::BeamLaw::FailureStress)[i], 3e7);
     // E S / L with S = pi 0.24^2, L = 1 m.
-    EXPECT_NEAR(b.axial[i], 1e9 * M_PI * 0.24 * 0.24, 1e-6);
+    EXPECT_NEAR(beam.Column(DEM::BeamLaw::Axial)[i], 1e9 * M_PI * 0.24 * 0.24, 1e-6);
   }
 }
 
 TEST(PluginsConvertBondToBeam, OnlyTheGivenBondSetAndUnbreakableByDefault) {
   Case run(Chain(), Pre("<PlugIn Id=\"ConvertBondToBeam\" Bond3DSet=\"Second\" "
                         "YoungModulus=\"2e9\" RadiusRatio=\"1\" PoissonRatio=\"0.5\"/>"));
-  const DEM::BondArrays& b = run.Run().Domain().Bonds();
-  EXPECT_EQ(b.kind[0], DEM::BondKind::Plain);
-  EXPECT_EQ(b.kind[1], DEM::BondKind::Beam);
-  EXPECT_NEAR(b.beamRadius[1], 0.4, 1e-15);
-  EXPECT_EQ(b.failureStress[1], 0.); // 0 = never breaks (BondUpdate skips it)
+  DEM::DiscreteDomain& d = run.Run().Domain();
+  const DEM::BondArrays& b = d.Bonds();
+  const DEM::BeamLaw& beam = *d.FindBondLaw<DEM::BeamLaw>();
+  EXPECT_EQ(b.LawName(0), "Plain");
+  EXPECT_EQ(b.LawName(1), "Beam");
+  EXPECT_NEAR(beam.Column(DEM::BeamLaw::Radius)[1], 0.4, 1e-15);
+  EXPECT_EQ(beam.Column(DEM::BeamLaw::FailureStress)[1], 0.); // 0 = never breaks
 }
 
 TEST(PluginsConvertBondToBeam, NonPhysicalValuesAreRejectedAtTheirAttribute) {
@@ -112,10 +117,10 @@ TEST(PluginsConvertBondToBeam, NonPhysicalValuesAreRejectedAtTheirAttribute) {
 
 TEST(PluginsConvertBondToSpring, SetsTheStiffnessOfTheSet) {
   Case run(Chain(), Pre("<PlugIn Id=\"ConvertBondToSpring\" Stiffness=\"1234.5\"/>"));
-  const DEM::BondArrays& b = run.Run().Domain().Bonds();
-  for (std::size_t i = 0; i < 2; ++i) {
-    EXPECT_EQ(b.kind[i], DEM::BondKind::Spring);
-    EXPECT_EQ(b.axial[i], 1234.5);
+  DEM::DiscreteDomain& d = run.Run().Domain();
+  for (std::uint32_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(d.Bonds().LawName(i), "Spring");
+    EXPECT_EQ(DEM::SpringBond(d, i).GetStiffness(), 1234.5);
   }
   Case bad(Chain(), Pre("<PlugIn Id=\"ConvertBondToSpring\" Stiffness=\"0\"/>"));
   EXPECT_TRUE(Contains(bad.Error(), "must be positive"));

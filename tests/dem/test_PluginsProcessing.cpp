@@ -363,3 +363,55 @@ TEST(PluginsCheck, AStableRunPasses) {
  </Load>)");
   EXPECT_EQ(run.Error(), "<no error>");
 }
+
+namespace {
+
+// Two unbonded spheres of radius 0.5 whose centres are 0.99 apart: overlap 0.01.
+DEM::DiscreteDomain Touching() {
+  DEM::DiscreteDomain d;
+  d.AddSphere({0., 0., 0.}, 0.5, 1000.);
+  d.AddSphere({0.99, 0., 0.}, 0.5, 1000.);
+  return d;
+}
+
+std::string ContactRun(const std::string& attributes) {
+  return General(1, 1e-6) + Phase("Processing", {"<PlugIn Id=\"ResetLoad\"/>",
+                                                 "<PlugIn Id=\"ApplyContactLoad\" " + attributes +
+                                                     "/>"});
+}
+
+} // namespace
+
+TEST(PluginsApplyContactLoad, TheLawNamedTakesItsOwnAttributes) {
+  Case linear(Touching(), ContactRun("Law=\"LinearSpring\" Stiffness=\"2e3\""));
+  const DEM::ContactArrays& c = linear.Run().Domain().Contacts();
+  ASSERT_EQ(c.Size(), 1u);
+  EXPECT_NEAR(c.normalForce[0], 2e3 * 0.01, 1e-9); // k delta
+  // Hertz, one material: E* = E / (2 (1 - nu^2)), R* = 0.25; F = 4/3 E* sqrt(R*) delta^1.5.
+  Case hertz(Touching(), ContactRun("Law=\"Hertz\" YoungModulus=\"1e6\" PoissonRatio=\"0.2\""));
+  const double eStar = 1e6 / (2. * (1. - 0.04));
+  const double force = 4. / 3. * eStar * 0.5 * std::pow(0.01, 1.5);
+  EXPECT_NEAR(hertz.Run().Domain().Contacts().normalForce[0], force, 1e-12 * force);
+}
+
+TEST(PluginsApplyContactLoad, UnknownLawsAndAttributesAreRejectedWithSuggestions) {
+  const std::string misspelt =
+      Case(Touching(), ContactRun("Law=\"LinearSpring\" Stifness=\"2e3\"")).Error();
+  EXPECT_TRUE(Contains(misspelt, "Stifness")) << misspelt;
+  EXPECT_TRUE(Contains(misspelt, "Stiffness")) << misspelt;
+  const std::string foreign =
+      Case(Touching(), ContactRun("Law=\"LinearSpring\" Stiffness=\"1\" YoungModulus=\"1e9\""))
+          .Error();
+  EXPECT_TRUE(Contains(foreign, "YoungModulus")) << foreign;
+  const std::string unknown = Case(Touching(), ContactRun("Law=\"Hurtz\"")).Error();
+  EXPECT_TRUE(Contains(unknown, "Hurtz")) << unknown;
+  EXPECT_TRUE(Contains(unknown, "Hertz")) << unknown;
+  const std::string missing = Case(Touching(), ContactRun("Law=\"Hertz\"")).Error();
+  EXPECT_TRUE(Contains(missing, "YoungModulus")) << missing;
+  EXPECT_TRUE(Contains(missing, "missing")) << missing;
+  const std::string bad =
+      Case(Touching(), ContactRun("Law=\"Hertz\" YoungModulus=\"1e9\" PoissonRatio=\"0.7\""))
+          .Error();
+  EXPECT_TRUE(Contains(bad, "case.inp:")) << bad;
+  EXPECT_TRUE(Contains(bad, "(-1, 0.5]")) << bad;
+}

@@ -52,10 +52,9 @@ void Clamp(StaticSolver& s, const DiscreteDomain& d, std::uint32_t i) {
 TEST(StaticSolver, BeamTangentAtRestIsTheEulerBernoulliStiffnessMatrix) {
   DiscreteDomain d = Chain(1);
   const double L = 2. * Radius;
-  const DEM::BondArrays& b = d.Bonds();
-  const StaticSolver::Matrix12 k = StaticSolver::BeamTangent(
-      Vector3d::Zero(), Quaterniond::Identity(), Vector3d(L, 0., 0.), Quaterniond::Identity(),
-      DEM::BondUpdate::RestOf(b, 0), DEM::BondUpdate::StiffnessOf(b, 0), 1e-9, 1e-6);
+  const StaticSolver::Matrix12 k = StaticSolver::BondTangent(
+      d.Bonds(), 0, Vector3d::Zero(), Quaterniond::Identity(), Vector3d(L, 0., 0.),
+      Quaterniond::Identity(), 1e-9, 1e-6);
   // Closed form, DOFs (u1, theta1, u2, theta2), x along the beam.
   StaticSolver::Matrix12 ref = StaticSolver::Matrix12::Zero();
   auto sym = [&](int i, int j, double v) { ref(i, j) = ref(j, i) = v; };

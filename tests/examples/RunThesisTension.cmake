@@ -1,4 +1,4 @@
-# The thesis's Tension.inp (examples/tension/thesis/Tension.inp, SPEC §3.9 B.8 with the
+# The thesis's Tension.inp (examples/tension/thesis/Tension.inp, thesis Appendix B.8 with the
 # reconstruction fixes) on a small lattice cylinder:
 #   cmake -DGRANOO=<granoo> -DCOOKER=<cooker> -DINPUT=<thesis Tension.inp> -DWORK=<dir>
 #         -DSTEP=cook|physical|as_printed -P RunThesisTension.cmake

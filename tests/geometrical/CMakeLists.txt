@@ -1,4 +1,4 @@
-# libGeometrical tests (SPEC §2.4, §3.3).
+# libGeometrical tests (thesis §2.4.1, Appendix A).
 set(_granoo_geometrical_tests
   test_Vector
   test_Frame

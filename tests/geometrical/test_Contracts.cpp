@@ -1,4 +1,4 @@
-// Contract checks (SPEC §3.3 "Robustness"): compiled in with GRANOO_CONTRACTS (Debug builds),
+// Contract checks (thesis §2.4.1, robustness): compiled in with GRANOO_CONTRACTS (Debug builds),
 // compiled out otherwise.
 #include "GranOO/Geometrical/Box.hpp"
 #include "GranOO/Geometrical/Matrix.hpp"

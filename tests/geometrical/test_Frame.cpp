@@ -1,4 +1,4 @@
-// Frames and changes of frame (SPEC §3.3 "Frame-aware entities and change of frame").
+// Frames and changes of frame (thesis §2.4.1).
 #include "GranOO/Geometrical/Frame.hpp"
 #include "GranOO/Geometrical/Point.hpp"
 #include "GranOO/Geometrical/Quaternion.hpp"
@@ -43,7 +43,7 @@ TEST(Frame, GlobalFrame) {
 }
 
 TEST(Frame, SpecExampleCompilesAndGivesTheExpectedCoordinates) {
-  // The code of SPEC §3.3, in our spelling.
+  // The example code of thesis §2.4.1, in our spelling.
   const Frame& f0 = Frame::Global();
   Point p1(1., 1., 1.);
   Vector v0(1., 1., 1.);
@@ -146,7 +146,8 @@ TEST(Frame, MovingAFrameMovesWhatIsExpressedInIt) {
 }
 
 TEST(Frame, QuaternionReexpression) {
-  // An orientation q given in f, expressed in global: R_f • q (SPEC §4.3, Quaternion(q, frame)).
+  // An orientation q given in f, expressed in global: R_f • q (thesis §C.5.2,
+  // Quaternion(q, frame)).
   const Frame f(Point(3., 0., 0.), Quaternion(Vector(0., 0., 1.), kPi / 2.));
   const Quaternion q(Vector(1., 0., 0., f), kPi / 2.); // quarter turn about f's x = global y
   const Quaternion qg(q, Frame::Global());

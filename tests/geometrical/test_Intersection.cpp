@@ -1,4 +1,4 @@
-// Intersection tests (SPEC §3.3). Touching counts as intersecting.
+// Intersection tests (thesis §2.4.1). Touching counts as intersecting.
 #include "GranOO/Geometrical/Cone.hpp"
 #include "GranOO/Geometrical/Intersection.hpp"
 #include "GranOO/Util/Error.hpp"

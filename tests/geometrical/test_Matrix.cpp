@@ -1,4 +1,4 @@
-// Matrix (SPEC §3.3: inertia matrix, matrix·vector product).
+// Matrix (thesis §2.4.1: inertia matrix, matrix·vector product).
 #include "GranOO/Geometrical/Matrix.hpp"
 #include "GranOO/Geometrical/Quaternion.hpp"
 #include "GranOO/Geometrical/Vector.hpp"
@@ -46,7 +46,7 @@ TEST(Matrix, ProductsTransposeInverse) {
 }
 
 TEST(Matrix, SphereInertia) {
-  // I = (2/5) m r² Id (SPEC §2.2; GAP-14 corrects D.8's r to r²): m = 5, r = 2 gives 8.
+  // I = (2/5) m r² Id (thesis §2.1.2; GAP-14 corrects D.8's r to r²): m = 5, r = 2 gives 8.
   const Matrix I = Matrix::SphereInertia(5., 2.);
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) EXPECT_EQ(I(i, j), i == j ? 8. : 0.);

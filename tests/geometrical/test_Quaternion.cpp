@@ -1,4 +1,4 @@
-// Quaternion algebra (SPEC §2.4, Appendix A).
+// Quaternion algebra (thesis Appendix A).
 #include "GranOO/Geometrical/Matrix.hpp"
 #include "GranOO/Geometrical/Quaternion.hpp"
 #include "GranOO/Geometrical/Vector.hpp"
@@ -43,7 +43,7 @@ Quaternion RandomRotation(GeomTest::Random& rnd) {
 } // namespace
 
 TEST(Quaternion, ComponentOrder) {
-  // Constructor: scalar first (SPEC eq A.2). operator[]: 0,1,2 vector part, 3 scalar.
+  // Constructor: scalar first (thesis eq A.2). operator[]: 0,1,2 vector part, 3 scalar.
   const Quaternion q(1., 2., 3., 4.);
   EXPECT_EQ(q.W(), 1.);
   EXPECT_EQ(q.X(), 2.);
@@ -59,7 +59,7 @@ TEST(Quaternion, ComponentOrder) {
 }
 
 TEST(Quaternion, UnitProductTableA1) {
-  // Table A.1 of SPEC §2.4, row • column, with 1 = (1,0,0,0), i = (0,1,0,0), ...
+  // Table A.1 of the thesis, row • column, with 1 = (1,0,0,0), i = (0,1,0,0), ...
   const Quaternion one(1., 0., 0., 0.), i(0., 1., 0., 0.), j(0., 0., 1., 0.), k(0., 0., 0., 1.);
   const Quaternion units[4] = {one, i, j, k};
   const Quaternion table[4][4] = {{one, i, j, k},
@@ -128,7 +128,7 @@ TEST(Quaternion, ConjugateNormInverse) {
 }
 
 TEST(Quaternion, AxisAngleConstructor) {
-  // SPEC eq A.20: Q = (cos(θ/2), p sin(θ/2)); the axis is normalised inside.
+  // Thesis eq A.20: Q = (cos(θ/2), p sin(θ/2)); the axis is normalised inside.
   const Quaternion q(Vector(0., 0., 2.), kPi / 2.);
   ExpectNear(q, Quaternion(std::cos(kPi / 4.), 0., 0., std::sin(kPi / 4.)), 1e-16);
   // Quarter turn about z takes x to y (right-hand rule).
@@ -268,7 +268,7 @@ TEST(Quaternion, SetVecFromToMapsAOntoB) {
       check(a, b, 2e-15);
     }
   }
-  // Frame: the result is expressed in the vectors' frame (SPEC §4.3 usage).
+  // Frame: the result is expressed in the vectors' frame (as thesis §C.5.2 uses it).
   const Frame f(Geom::Point(1., 2., 3.), Quaternion(Vector(1., 0., 0.), 0.5));
   Quaternion q;
   q.SetVecFromTo(Vector(1., 0., 0., f), Vector(0., 1., 0., f));
@@ -278,7 +278,7 @@ TEST(Quaternion, SetVecFromToMapsAOntoB) {
 
 TEST(Quaternion, DerivativeAgainstFiniteDifference) {
   // q(t) = exp(t ω/2) • q0, with exp((0, w)) = (cos|w|, sin|w| w/|w|) written by hand; then
-  // q̇(0) = ½ (0, ω) • q0 (SPEC eq A.24). Central difference with h = 1e-5: truncation error
+  // q̇(0) = ½ (0, ω) • q0 (thesis eq A.24). Central difference with h = 1e-5: truncation error
   // h²/6 |q'''| <= 2e-11 |ω|³ and rounding 1e-16/h = 1e-11, so 1e-8 leaves a wide margin.
   GeomTest::Random rnd(9);
   const double h = 1e-5;

@@ -1,4 +1,4 @@
-// Shapes (SPEC §3.3, Fig 2.8): volumes, areas, bounding boxes, Contains.
+// Shapes (thesis §2.4.1, Fig 2.8): volumes, areas, bounding boxes, Contains.
 #include "GranOO/Geometrical/BoundingBox.hpp"
 #include "GranOO/Geometrical/Box.hpp"
 #include "GranOO/Geometrical/Cone.hpp"

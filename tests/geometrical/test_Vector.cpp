@@ -1,4 +1,4 @@
-// Vector and Point algebra (SPEC §3.3).
+// Vector and Point algebra (thesis §2.4.1).
 #include "GranOO/Geometrical/Point.hpp"
 #include "GranOO/Geometrical/Vector.hpp"
 
@@ -15,7 +15,7 @@ using Geom::Point;
 using Geom::Vector;
 
 TEST(Vector, ConstructorsOfTheThesis) {
-  // SPEC §3.3 "Constructor overloads".
+  // Thesis §2.4.1: the overloaded constructors.
   const Vector v1(0., 0., 0.);
   const Vector v2;
   const Point p1(1., 2., 3.);

@@ -38,8 +38,8 @@ std::unique_ptr<MathFunction> Parse(const std::string& text) {
 } // namespace
 
 TEST(RampAndConstant, ThesisTensionRampValues) {
-  // SPEC §3.9: Limit 1000, Constant 1e9. Hand computed: 1e9·0/1000 = 0, 1e9·500/1000 = 5e8,
-  // then 1e9 from x = Limit on.
+  // Thesis Appendix B.8: Limit 1000, Constant 1e9. Hand computed: 1e9·0/1000 = 0,
+  // 1e9·500/1000 = 5e8, then 1e9 from x = Limit on.
   const Util::RampAndConstant ramp(1000.0, 1.0e9);
   EXPECT_DOUBLE_EQ(ramp.Value(0.0), 0.0);
   EXPECT_DOUBLE_EQ(ramp.Value(500.0), 5.0e8);

@@ -70,7 +70,7 @@ TEST(Statistics, LinearFitHandComputedScatter) {
 }
 
 TEST(Statistics, ExponentialFitRecoversExactThesisParameters) {
-  // SPEC eq 4.21: a = 55, b = 0.13 (reference lapping run). 50 exact samples on [0, 30].
+  // Thesis eq 4.21: a = 55, b = 0.13 (reference lapping run). 50 exact samples on [0, 30].
   std::vector<double> x, y;
   Exponential(55.0, 0.13, 50, 30.0, x, y);
   const auto fit = Statistics::ExponentialFit(x, y);

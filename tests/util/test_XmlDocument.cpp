@@ -61,9 +61,9 @@ TEST(XmlDocument, UnclosedTagReportsTheLineTinyXmlGives) {
 }
 
 TEST(XmlDocument, ThesisB8TagEndedBySlashOnlyIsReportedOnItsLine) {
-  // data/thesis_b8_defect.inp reproduces the SPEC §3.9 B.8 defect: the ConvertBondToBeam3D
-  // tag opened on line 6 ends with "/" instead of "/>" on line 7. tinyxml2 reports the line
-  // where the faulty tag starts.
+  // data/thesis_b8_defect.inp reproduces a defect of the thesis's Appendix B.8: the
+  // ConvertBondToBeam3D tag opened on line 6 ends with "/" instead of "/>" on line 7. tinyxml2
+  // reports the line where the faulty tag starts.
   const Error error = Caught([&] { XmlDocument::Load(dataDir + "/thesis_b8_defect.inp"); });
   EXPECT_EQ(error.Where().line, 6);
   EXPECT_TRUE(Contains(error.Hint(), "tinyxml2")) << error.Hint();
@@ -256,7 +256,7 @@ TEST(XmlDocument, BadTypedValuesAreRejectedWithTheText) {
 // ---- navigation ---------------------------------------------------------------------------
 
 TEST(XmlDocument, NavigatesTheReconstructedThesisTensionInput) {
-  // data/tension.inp is the reconstructed Tension.inp of SPEC §3.9, copied verbatim.
+  // data/tension.inp is the thesis's Tension.inp (Appendix B.8) made well-formed, copied verbatim.
   const std::string path = dataDir + "/tension.inp";
   const XmlDocument doc = XmlDocument::Load(path);
   const XmlElement root = doc.Root();

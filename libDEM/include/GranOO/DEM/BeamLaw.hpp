@@ -1,5 +1,6 @@
 #pragma once
 
+#include "GranOO/DEM/BondLaw.hpp"
 #include "GranOO/DEM/RotationMath.hpp"
 
 #include <Eigen/Geometry>
@@ -8,39 +9,40 @@
 
 namespace DEM {
 
-// Euler-Bernoulli beam clamped at two element centres (SPEC §4). The law is a pure function of
-// the two ends' current placement, the bond's rest geometry and its stiffness.
-//
-// Kinematics (our answer to GAP-5 and the thesis's small-angle extraction, see
-// docs/decisions.md): each end stores, in its element's body frame, the bond axis and one
-// orthogonal reference direction at rest. The bending rotation of end k is the exact rotation
-// vector taking the current chord u onto the end's axis; the twist is the signed angle between
-// the two ends' reference directions once both are carried onto the plane orthogonal to u by the
-// shortest arc. All of this is invariant under any rigid motion of the pair.
+// Section of a circular beam of radius r: S = pi r^2, I = pi r^4 / 4, Io = 2 I (thesis §3.2).
+struct BeamSection {
+  double area = 0., inertia = 0., polar = 0.;
+  static BeamSection Of(double radius) {
+    const double area = M_PI * radius * radius;
+    return {area, 0.25 * area * radius * radius, 0.5 * area * radius * radius};
+  }
+};
+
+// The stiffnesses of one beam (thesis §3.2 and eq 3.13 for G).
 struct BeamStiffness {
   double axial = 0.;   // E S / L0
   double bending = 0.; // 2 E I / L0
   double shear = 0.;   // 6 E I / L0^2 (transverse stiffness scale, used by the time step)
   double torsion = 0.; // G Io / L0
   double radius = 0.;  // beam radius r_mu
-  double area = 0.;    // S = pi r^2
-  double inertia = 0.; // I = pi r^4 / 4
-  double polar = 0.;   // Io = 2 I
+  double area = 0.;    // S
+  double inertia = 0.; // I
+  double polar = 0.;   // Io
   double failureStress = 0.;
 
-  // SPEC §4.2 section properties and eq 3.13 for G.
   static BeamStiffness From(double youngModulus, double poissonRatio, double beamRadius,
                             double restLength, double failureStress) {
     BeamStiffness k;
+    const BeamSection s = BeamSection::Of(beamRadius);
     const double shearModulus = youngModulus / (2. * (1. + poissonRatio)); // eq 3.13
     k.radius = beamRadius;
-    k.area = M_PI * beamRadius * beamRadius;
-    k.inertia = M_PI * std::pow(beamRadius, 4) / 4.; // = pi d^4 / 64
-    k.polar = 2. * k.inertia;
-    k.axial = youngModulus * k.area / restLength;
-    k.bending = 2. * youngModulus * k.inertia / restLength;
-    k.shear = 6. * youngModulus * k.inertia / (restLength * restLength);
-    k.torsion = shearModulus * k.polar / restLength;
+    k.area = s.area;
+    k.inertia = s.inertia;
+    k.polar = s.polar;
+    k.axial = youngModulus * s.area / restLength;
+    k.bending = 2. * youngModulus * s.inertia / restLength;
+    k.shear = 6. * youngModulus * s.inertia / (restLength * restLength);
+    k.torsion = shearModulus * s.polar / restLength;
     k.failureStress = failureStress;
     return k;
   }
@@ -61,60 +63,179 @@ struct BeamResponse {
   double elongation = 0.;         // L - L0
   double twist = 0.;              // theta2x - theta1x
   double axialForce = 0.;         // N, tension positive
+  double principalStress = 0.;    // sigma_I at mid-span (eqs 3.21-3.23)
 };
 
-struct BeamLaw {
+// One beam at one instant, as plain numbers: a lane of the vectorised pass, or the scalar form.
+struct BeamLane {
+  // in
+  double dx, dy, dz;             // p2 - p1
+  double w1, x1, y1, z1;         // orientation of element 1
+  double w2, x2, y2, z2;         // orientation of element 2
+  double a1x, a1y, a1z;          // rest axis of end 1, body frame of element 1
+  double m2x, m2y, m2z;          // minus the rest axis of end 2, body frame of element 2
+  double r1x, r1y, r1z;          // rest reference directions, body frames
+  double r2x, r2y, r2z;
+  double restLength, axial, bending, torsion, radius;
+  // out
+  double f1x, f1y, f1z, t1x, t1y, t1z, t2x, t2y, t2z;
+  double th1x, th1y, th1z, th2x, th2y, th2z, twist, elongation, normal, principal;
+  double sine2, cosine; // largest squared sine and smallest cosine of the three angles
+  double eTension, eBending, eTorsion;
+};
+
+// The angle-over-sine of the kinematics, theta / sin(theta) from sin^2 and cos:
+// ExactAngle for any angle, SeriesAngle (branch-free, vectorisable) while sin < 1e-2 and
+// cos > 0, where its truncation error is below 1e-20.
+struct ExactAngle {
+  static double OverSine(double sine2, double cosine) {
+    return sine2 == 0. ? 1. : RotationMath::AngleOverSine(std::sqrt(sine2), cosine);
+  }
+};
+struct SeriesAngle {
+  static constexpr double SineLimit = 1e-2;
+  static double OverSine(double s2, double) {
+    return 1. + s2 * (1. / 6. + s2 * (3. / 40. + s2 * (5. / 112. + s2 * (35. / 1152.))));
+  }
+};
+
+// The Euler-Bernoulli beam clamped at two element centres (thesis §3.2, Appendix C), registered
+// as the bond law "Beam". Its parameters are E_mu, nu_mu, the radius ratio of eq 3.5 and the
+// failure threshold sigma_mu_f (0: unbreakable).
+//
+// Kinematics (our answer to the thesis's small-angle extraction, docs/decisions.md): each end
+// stores, in its element's body frame, the bond axis and one orthogonal reference direction at
+// rest. The bending rotation of end k is the exact rotation vector taking the current chord u
+// onto the end's axis; the twist is the signed angle between the two ends' reference
+// directions once both are carried onto the plane orthogonal to u by the shortest arc. All of
+// this is invariant under any rigid motion of the pair.
+//
+// Respond is the one definition of the law: the vectorised pass runs it with SeriesAngle (and
+// recomputes the rare bonds outside the series' range with ExactAngle), Evaluate with
+// ExactAngle.
+class BeamLaw final : public BondLawBase<BeamLaw> {
+public:
+  enum ColumnId {
+    YoungModulus, PoissonRatio, Radius, FailureStress, Axial, Bending, Shear, Torsion
+  };
+  enum Parameter { ParamYoungModulus, ParamRadiusRatio, ParamPoissonRatio, ParamFailureStress };
+
+  BeamLaw();
+
+  // Always inlined: the vectorised pass needs its body in the loop.
+  template <class Angle> __attribute__((always_inline)) static inline void Respond(BeamLane& l);
+
   static BeamResponse Evaluate(const Eigen::Vector3d& p1, const Eigen::Quaterniond& q1,
                                const Eigen::Vector3d& p2, const Eigen::Quaterniond& q2,
-                               const BeamRest& rest, const BeamStiffness& k) {
-    BeamResponse r;
-    const Eigen::Vector3d d = p2 - p1;
-    const double length = d.norm();
-    const Eigen::Vector3d u = d / length; // X axis of the working frame F (SPEC §4.3)
-    const Eigen::Vector3d a1 = q1 * rest.axis1;
-    const Eigen::Vector3d a2 = -(q2 * rest.axis2); // end 2's axis, oriented from 1 towards 2
-    r.theta1 = RotationMath::RotationVectorFromTo(u, a1);
-    r.theta2 = RotationMath::RotationVectorFromTo(u, a2);
-    const Eigen::Vector3d e1 = RotationMath::TransportOrthogonal(q1 * rest.reference1, a1, u);
-    const Eigen::Vector3d e2 = RotationMath::TransportOrthogonal(q2 * rest.reference2, a2, u);
-    r.twist = RotationMath::SignedAngleAbout(e1, e2, u);
-    r.elongation = length - rest.length;
-    r.axialForce = k.axial * r.elongation;
-    // SPEC eq C.31 in vector form: the Y/Z components of (theta2 + theta1) map to the
-    // transverse force through u x (.), those of (theta2 + 2 theta1) to the bending torque.
-    // The transverse factor 6EI/L0^2 is written 6EI/(L0 L) = 3 bending / L with the current
-    // length L, so that the torques balance the force couple exactly (angular momentum is
-    // conserved to round-off); the two differ by the strain, see docs/decisions.md.
-    const Eigen::Vector3d thetaSum = r.theta1 + r.theta2;
-    r.force1 = r.axialForce * u + (3. * k.bending / length) * u.cross(thetaSum);
-    r.torque1 = (k.torsion * r.twist) * u - k.bending * (r.theta2 + 2. * r.theta1);
-    r.torque2 = (-k.torsion * r.twist) * u - k.bending * (2. * r.theta2 + r.theta1);
-    return r;
-  }
-
-  // Maximum principal stress at mid-span, SPEC eqs 3.21 and 3.23 with the GAP-7 decisions:
-  // mid-span bending moment (1/2)|M1 - M2| restricted to bending = (E I / L)|theta2 - theta1|,
-  // tau = torsional shear |Mx| r / Io, only tension can break (sigma_I >= 0 always; see docs).
-  static double PrincipalStress(const BeamResponse& r, const BeamStiffness& k) {
-    const double midMoment = 0.5 * k.bending * (r.theta2 - r.theta1).norm();
-    const double sigma = midMoment * k.radius / k.inertia + r.axialForce / k.area;
-    const double tau = std::abs(k.torsion * r.twist) * k.radius / k.polar;
+                               const BeamRest& rest, const BeamStiffness& k);
+  // Maximum principal stress at mid-span (eqs 3.21-3.23 with the decisions of
+  // docs/decisions.md): mid-span bending moment (E I / L)|theta2 - theta1|, tau the torsional
+  // shear |Mx| r / Io; only tension can break (sigma_I >= 0).
+  static double MidSpanStress(double midMoment, double normal, double torque, double radius) {
+    const BeamSection s = BeamSection::Of(radius);
+    const double sigma = midMoment * radius / s.inertia + normal / s.area;
+    const double tau = std::abs(torque) * radius / s.polar;
     return 0.5 * (sigma + std::sqrt(sigma * sigma + 4. * tau * tau));
   }
-
-  // Strain energies by mode of the linear beam (closed forms of SPEC §6.3's cross-check):
-  // tension 1/2 EA dL^2/L, torsion 1/2 G Io phi^2/L, bending (2EI/L)(t1^2 + t1.t2 + t2^2).
+  // Strain energies by mode of the linear beam (Appendix D): tension 1/2 EA dL^2/L, torsion
+  // 1/2 G Io phi^2/L, bending (2EI/L)(t1^2 + t1.t2 + t2^2).
   struct Energy {
     double tension = 0., bending = 0., torsion = 0.;
   };
-  static Energy StrainEnergy(const BeamResponse& r, const BeamStiffness& k) {
-    Energy e;
-    e.tension = 0.5 * k.axial * r.elongation * r.elongation;
-    e.torsion = 0.5 * k.torsion * r.twist * r.twist;
-    e.bending =
-        k.bending * (r.theta1.squaredNorm() + r.theta1.dot(r.theta2) + r.theta2.squaredNorm());
-    return e;
-  }
+  static Energy StrainEnergy(const BeamResponse& r, const BeamStiffness& k);
+
+  BeamStiffness StiffnessOf(const BondArrays& bonds, std::uint32_t bond) const;
+  static BeamRest RestOf(const BondArrays& bonds, std::uint32_t bond);
+
+  void CheckParameters(const std::vector<double>& parameters) const override;
+  void Assign(const ElementArrays& elements, BondArrays& bonds, std::uint32_t bond,
+              const std::vector<double>& parameters) override;
+  void Prepare(std::size_t bondCount) override { outOfSeries_.resize(bondCount); }
+  void Compute(const BondPass& pass, long begin, long end, BondEnergy& energy) override;
+  BondResponse Evaluate(const BondArrays& bonds, std::uint32_t bond, const Eigen::Vector3d& p1,
+                        const Eigen::Quaterniond& q1, const Eigen::Vector3d& p2,
+                        const Eigen::Quaterniond& q2) const override;
+  BondStiffness StableStiffness(const BondArrays& bonds, std::uint32_t bond) const override;
+
+private:
+  void ExactRecompute(const BondPass& pass, std::uint32_t bond, BondEnergy& energy) const;
+  std::vector<std::uint8_t> outOfSeries_; // per bond, written by Compute for its block
 };
+
+// v' = q v q^-1 for a unit quaternion (w, x, y, z), written out: t = 2 (q_v x v),
+// v' = v + w t + q_v x t.
+inline void RotateByQuaternion(double w, double x, double y, double z, double vx, double vy,
+                               double vz, double& ox, double& oy, double& oz) {
+  const double tx = 2. * (y * vz - z * vy);
+  const double ty = 2. * (z * vx - x * vz);
+  const double tz = 2. * (x * vy - y * vx);
+  ox = vx + w * tx + (y * tz - z * ty);
+  oy = vy + w * ty + (z * tx - x * tz);
+  oz = vz + w * tz + (x * ty - y * tx);
+}
+
+template <class Angle> __attribute__((always_inline)) inline void BeamLaw::Respond(BeamLane& l) {
+  const double length = std::sqrt(l.dx * l.dx + l.dy * l.dy + l.dz * l.dz);
+  const double invLength = 1. / length;
+  // u: X axis of the working frame (thesis §C.1.1).
+  const double ux = l.dx * invLength, uy = l.dy * invLength, uz = l.dz * invLength;
+  double a1x, a1y, a1z, a2x, a2y, a2z, e1x, e1y, e1z, e2x, e2y, e2z;
+  RotateByQuaternion(l.w1, l.x1, l.y1, l.z1, l.a1x, l.a1y, l.a1z, a1x, a1y, a1z);
+  RotateByQuaternion(l.w2, l.x2, l.y2, l.z2, l.m2x, l.m2y, l.m2z, a2x, a2y, a2z);
+  RotateByQuaternion(l.w1, l.x1, l.y1, l.z1, l.r1x, l.r1y, l.r1z, e1x, e1y, e1z);
+  RotateByQuaternion(l.w2, l.x2, l.y2, l.z2, l.r2x, l.r2y, l.r2z, e2x, e2y, e2z);
+  // Bending rotations: rotation vectors of the shortest arcs u -> a1 and u -> a2.
+  const double c1x = uy * a1z - uz * a1y, c1y = uz * a1x - ux * a1z, c1z = ux * a1y - uy * a1x;
+  const double c2x = uy * a2z - uz * a2y, c2y = uz * a2x - ux * a2z, c2z = ux * a2y - uy * a2x;
+  const double s1 = c1x * c1x + c1y * c1y + c1z * c1z, s2 = c2x * c2x + c2y * c2y + c2z * c2z;
+  const double cos1 = ux * a1x + uy * a1y + uz * a1z, cos2 = ux * a2x + uy * a2y + uz * a2z;
+  const double g1 = Angle::OverSine(s1, cos1), g2 = Angle::OverSine(s2, cos2);
+  l.th1x = c1x * g1, l.th1y = c1y * g1, l.th1z = c1z * g1;
+  l.th2x = c2x * g2, l.th2y = c2y * g2, l.th2z = c2z * g2;
+  // Twist: reference directions carried onto the plane orthogonal to u by the shortest arcs
+  // a_k -> u (R w = w - (u.w)/(1 + a.u) (a + u)), then their signed angle about u.
+  const double h1 = (ux * e1x + uy * e1y + uz * e1z) / (1. + cos1);
+  const double h2 = (ux * e2x + uy * e2y + uz * e2z) / (1. + cos2);
+  const double g1x = e1x - h1 * (a1x + ux), g1y = e1y - h1 * (a1y + uy),
+               g1z = e1z - h1 * (a1z + uz);
+  const double g2x = e2x - h2 * (a2x + ux), g2y = e2y - h2 * (a2y + uy),
+               g2z = e2z - h2 * (a2z + uz);
+  const double sinTwist = ux * (g1y * g2z - g1z * g2y) + uy * (g1z * g2x - g1x * g2z) +
+                          uz * (g1x * g2y - g1y * g2x);
+  const double cosTwist = g1x * g2x + g1y * g2y + g1z * g2z;
+  const double twist2 = sinTwist * sinTwist;
+  l.twist = sinTwist * Angle::OverSine(twist2, cosTwist);
+  // max/min vectorise; a chain of || does not.
+  l.sine2 = std::max(std::max(s1, s2), twist2);
+  l.cosine = std::min(std::min(cos1, cos2), cosTwist);
+  // Reactions, eq C.31 in vector form: the Y/Z components of (theta2 + theta1) map to the
+  // transverse force through u x (.), those of (theta2 + 2 theta1) to the bending torque.
+  // The transverse factor 6EI/L0^2 is written 6EI/(L0 L) = 3 bending / L with the current
+  // length L, so that the torques balance the force couple exactly (angular momentum is
+  // conserved to round-off); the two differ by the strain, see docs/decisions.md.
+  l.elongation = length - l.restLength;
+  l.normal = l.axial * l.elongation;
+  const double kb = l.bending, kt = l.torsion;
+  const double shear = 3. * kb * invLength;
+  const double sx = l.th1x + l.th2x, sy = l.th1y + l.th2y, sz = l.th1z + l.th2z;
+  l.f1x = l.normal * ux + shear * (uy * sz - uz * sy);
+  l.f1y = l.normal * uy + shear * (uz * sx - ux * sz);
+  l.f1z = l.normal * uz + shear * (ux * sy - uy * sx);
+  const double mt = kt * l.twist;
+  l.t1x = mt * ux - kb * (l.th2x + 2. * l.th1x);
+  l.t1y = mt * uy - kb * (l.th2y + 2. * l.th1y);
+  l.t1z = mt * uz - kb * (l.th2z + 2. * l.th1z);
+  l.t2x = -mt * ux - kb * (2. * l.th2x + l.th1x);
+  l.t2y = -mt * uy - kb * (2. * l.th2y + l.th1y);
+  l.t2z = -mt * uz - kb * (2. * l.th2z + l.th1z);
+  const double dtx = l.th2x - l.th1x, dty = l.th2y - l.th1y, dtz = l.th2z - l.th1z;
+  const double midMoment = 0.5 * kb * std::sqrt(dtx * dtx + dty * dty + dtz * dtz);
+  l.principal = MidSpanStress(midMoment, l.normal, mt, l.radius);
+  l.eTension = 0.5 * l.normal * l.elongation;
+  l.eTorsion = 0.5 * mt * l.twist;
+  l.eBending = kb * (l.th1x * l.th1x + l.th1y * l.th1y + l.th1z * l.th1z + l.th1x * l.th2x +
+                     l.th1y * l.th2y + l.th1z * l.th2z + l.th2x * l.th2x + l.th2y * l.th2y +
+                     l.th2z * l.th2z);
+}
 
 } // namespace DEM

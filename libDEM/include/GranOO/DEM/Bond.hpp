@@ -9,14 +9,15 @@
 
 namespace DEM {
 
-// Handle over one bond of a DiscreteDomain (SPEC §3.4). BeamBond and SpringBond add the
-// accessors of their law; the law itself runs in BondUpdate over all bonds at once.
+// Handle over one bond of a DiscreteDomain (thesis §2.4.2). BeamBond and SpringBond add the
+// accessors of their law; the laws run in BondUpdate over all bonds at once.
 class Bond {
 public:
   Bond(DiscreteDomain& domain, std::uint32_t index) : domain_(&domain), index_(index) {}
 
   std::uint32_t GetIndex() const { return index_; }
-  BondKind GetKind() const { return B().kind[index_]; }
+  // The name of the bond's law ("Plain" when it has none: the bond only records a tie).
+  const std::string& GetLawName() const { return B().LawName(index_); }
   std::uint32_t GetFirst() const { return B().first[index_]; }
   std::uint32_t GetSecond() const { return B().second[index_]; }
   std::uint32_t GetOtherElement(std::uint32_t element) const;

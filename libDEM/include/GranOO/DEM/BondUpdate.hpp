@@ -1,12 +1,12 @@
 #pragma once
 
-#include "GranOO/DEM/BeamLaw.hpp"
 #include "GranOO/DEM/DiscreteDomain.hpp"
 
 namespace DEM {
 
-// Computes the reaction of every intact bond from the current placement of its two elements,
-// breaks the beams whose maximum principal stress reaches their threshold (SPEC eqs 3.21-3.23),
+// Computes the reaction of every intact bond from the current placement of its two elements
+// (each law's pass, BondLaw::Compute), breaks the bonds whose stress ratio reaches 1 (beams:
+// thesis eqs 3.21-3.23),
 // and adds the reactions to the elements' force and torque accumulators.
 //
 // Two passes, both parallel and deterministic for a fixed thread count: one over bonds writes
@@ -18,9 +18,6 @@ struct BondUpdate {
     bool allowFailure = true;   // break beams that reach their failure stress
   };
   static void Apply(DiscreteDomain& domain, const Options& options);
-  // The stiffness and rest geometry of beam i as the law sees them (also used by StaticSolver).
-  static BeamStiffness StiffnessOf(const BondArrays& bonds, std::size_t i);
-  static BeamRest RestOf(const BondArrays& bonds, std::size_t i);
 };
 
 } // namespace DEM

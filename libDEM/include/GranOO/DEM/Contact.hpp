@@ -7,15 +7,15 @@
 
 namespace DEM {
 
-// Handle over one contact found by the last detection (SPEC §3.4 Interaction/Contact). The law
-// (ContactKind::LinearSpring or ContactKind::Hertz, ContactLaw) runs in ContactUpdate over all
-// contacts at once; a handle is valid until the next detection.
+// Handle over one contact found by the last detection (thesis §2.4.2 Interaction/Contact). The
+// contact law (ContactLaw) runs in ContactUpdate over all contacts at once; a handle is valid
+// until the next detection.
 class Contact {
 public:
   Contact(DiscreteDomain& domain, std::uint32_t index) : domain_(&domain), index_(index) {}
 
   std::uint32_t GetIndex() const { return index_; }
-  ContactKind GetKind() const { return C().kind[index_]; }
+  const std::string& GetLawName() const { return C().lawNames[C().law[index_]]; }
   std::uint32_t GetFirst() const { return C().first[index_]; }
   std::uint32_t GetSecond() const { return C().second[index_]; }
   double GetOverlap() const { return C().overlap[index_]; }

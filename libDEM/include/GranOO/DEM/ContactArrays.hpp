@@ -3,28 +3,30 @@
 #include "GranOO/DEM/Vec3Array.hpp"
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace DEM {
 
-// Normal contact law between two unbonded (or debonded) elements.
-enum class ContactKind : std::uint8_t { LinearSpring = 0, Hertz = 1 };
-
 // The contacts found by the last detection (structure of arrays), rebuilt every detection:
-// elements first/second overlap by `overlap` (> 0) along `normal` (unit, from first to second).
-// `stiffness` is the law's constant: k [N/m] for LinearSpring, (4/3) E* sqrt(R*) [N/m^1.5]
-// for Hertz (SPEC eqs 4.5-4.7 with the GAP-1 correction); `damping` a normal viscous
-// coefficient [N s/m]. normalForce > 0 is repulsive.
+// elements first/second overlap by `overlap` (> 0) along `normal` (unit, from first to second),
+// under the contact law lawNames[law] (ContactLaw, registered by name). `stiffness` is the
+// law's constant for the pair (LinearSpring: k [N/m]; Hertz: (4/3) E* sqrt(R*) [N/m^1.5]),
+// `damping` a normal viscous coefficient [N s/m], `tangent` the law's dF/d(overlap) at the
+// last evaluation [N/m] (for the time step). normalForce > 0 is repulsive.
 struct ContactArrays {
   std::vector<std::uint32_t> first, second;
-  std::vector<ContactKind> kind;
-  std::vector<double> overlap, stiffness, damping, normalForce;
+  std::vector<std::uint8_t> law;
+  std::vector<double> overlap, stiffness, damping, normalForce, tangent;
   Vec3Array normal;
+  std::vector<std::string> lawNames; // kept by Clear
 
   std::size_t Size() const { return first.size(); }
+  // The id of a law name, added when absent.
+  std::uint8_t LawId(const std::string& name);
   void Clear() {
-    first.clear(), second.clear(), kind.clear(), overlap.clear(), stiffness.clear();
-    damping.clear(), normalForce.clear();
+    first.clear(), second.clear(), law.clear(), overlap.clear(), stiffness.clear();
+    damping.clear(), normalForce.clear(), tangent.clear();
     normal.x.clear(), normal.y.clear(), normal.z.clear();
   }
 };

@@ -1,28 +1,106 @@
 #pragma once
 
+#include "GranOO/DEM/ContactArrays.hpp"
+#include "GranOO/DEM/ElementArrays.hpp"
+#include "GranOO/DEM/LawParameterError.hpp"
+#include "GranOO/Util/AttributeSpec.hpp"
+#include "GranOO/Util/Factory.hpp"
+
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <memory>
+#include <vector>
 
 namespace DEM {
 
-// Normal contact laws, pure functions of the overlap delta > 0 and its rate (SPEC §7.4).
-struct ContactLaw {
+// One pass of a contact law over the contacts that carry it (contacts.law[k] == law).
+struct ContactPass {
+  const ElementArrays& elements;
+  ContactArrays& contacts;
+  std::uint8_t law;
+};
+
+// A normal contact law between unbonded elements: the extension point for new contact laws,
+// registered by name with GRANOO_REGISTER_CONTACT_LAW together with its attributes (which
+// ApplyContactLoad then accepts when Law names it, and `granoo plugins` lists).
+//
+// A law is configured once from its parameters (the values of its declared attributes, in
+// order), gives each detected pair its constant (PairConstant, stored in contacts.stiffness),
+// and evaluates the elastic normal force and its tangent stiffness as exact scalar functions of
+// the overlap (Force, Stiffness). Compute runs the law over its contacts; ContactLawBase
+// provides it as one loop with the derived class's force inlined (no virtual call per contact).
+class ContactLaw {
+public:
+  using ParameterError = LawParameterError;
+
+  virtual ~ContactLaw() = default;
+  virtual void CheckParameters(const std::vector<double>& parameters) const { (void)parameters; }
+  virtual void Configure(const std::vector<double>& parameters) = 0;
+  virtual double PairConstant(const ElementArrays& elements, std::uint32_t i,
+                              std::uint32_t j) const = 0;
+  virtual double Force(double constant, double overlap) const = 0;     // > 0 repulsive, N
+  virtual double Stiffness(double constant, double overlap) const = 0; // dF/d(overlap), N/m
+  // Writes normalForce = max(0, F(overlap) + damping * d(overlap)/dt) (a contact never
+  // attracts) and the tangent stiffness of the law's contacts [begin, end).
+  virtual void Compute(const ContactPass& pass, long begin, long end) const = 0;
+
   // Effective modulus of two elastic bodies: 1/E* = (1 - nu1^2)/E1 + (1 - nu2^2)/E2 (the
-  // standard Hertz form; SPEC eq 4.6 prints its inverse, GAP-1).
+  // standard Hertz form; thesis eq 4.6 prints its inverse, docs/decisions.md).
   static double EffectiveModulus(double e1, double nu1, double e2, double nu2) {
     return 1. / ((1. - nu1 * nu1) / e1 + (1. - nu2 * nu2) / e2);
   }
-  // Effective radius: 1/R* = 1/R1 + 1/R2 (a plane has R = infinity: R* = R1).
+  // Effective radius: 1/R* = 1/R1 + 1/R2 (a plane has R = infinity: R* = R1), eq 4.7.
   static double EffectiveRadius(double r1, double r2) { return r1 * r2 / (r1 + r2); }
-  // Hertz constant (4/3) E* sqrt(R*): F = HertzConstant * delta^1.5.
+  // Hertz constant (4/3) E* sqrt(R*): F = HertzConstant * delta^1.5 (eq 4.5).
   static double HertzConstant(double effectiveModulus, double effectiveRadius) {
     return 4. / 3. * effectiveModulus * std::sqrt(effectiveRadius);
   }
-  static double LinearForce(double k, double delta) { return k * delta; }
-  static double HertzForce(double constant, double delta) { return constant * delta * std::sqrt(delta); }
-  // Tangent stiffness dF/d(delta), for the time step: 3/2 constant sqrt(delta).
-  static double HertzStiffness(double constant, double delta) {
-    return 1.5 * constant * std::sqrt(delta);
+};
+
+// Compute for a law whose Derived::ForceOf(constant, overlap) and Derived::StiffnessOf are
+// inline and vectorisable.
+template <class Derived> class ContactLawBase : public ContactLaw {
+public:
+  double Force(double constant, double overlap) const final {
+    return Derived::ForceOf(constant, overlap);
+  }
+  double Stiffness(double constant, double overlap) const final {
+    return Derived::StiffnessOf(constant, overlap);
+  }
+  void Compute(const ContactPass& pass, long begin, long end) const final {
+    const ElementArrays& e = pass.elements;
+    ContactArrays& c = pass.contacts;
+    for (long k = begin; k < end; ++k) {
+      if (c.law[k] != pass.law) continue;
+      const std::uint32_t i = c.first[k], j = c.second[k];
+      const double closing = // d(overlap)/dt
+          (e.velocity.x[i] - e.velocity.x[j]) * c.normal.x[k] +
+          (e.velocity.y[i] - e.velocity.y[j]) * c.normal.y[k] +
+          (e.velocity.z[i] - e.velocity.z[j]) * c.normal.z[k];
+      const double elastic = Derived::ForceOf(c.stiffness[k], c.overlap[k]);
+      c.normalForce[k] = std::max(0., elastic + c.damping[k] * closing);
+      c.tangent[k] = Derived::StiffnessOf(c.stiffness[k], c.overlap[k]);
+    }
   }
 };
 
+using ContactLawFactory = Util::Factory<ContactLaw>;
+
+// Registers a contact law in ContactLawFactory ("contact law" in messages).
+struct ContactLawRegistration {
+  explicit ContactLawRegistration(ContactLawFactory::Entry law);
+};
+
 } // namespace DEM
+
+#define GRANOO_CONTACT_LAW_CONCAT_(a, b) a##b
+#define GRANOO_CONTACT_LAW_CONCAT(a, b) GRANOO_CONTACT_LAW_CONCAT_(a, b)
+// GRANOO_REGISTER_CONTACT_LAW(HertzContact, "Hertz", "doc", (attributes))
+#define GRANOO_REGISTER_CONTACT_LAW(Class, Name, Doc, Attributes)                                  \
+  namespace {                                                                                      \
+  const ::DEM::ContactLawRegistration GRANOO_CONTACT_LAW_CONCAT(granooContactLawRegistration_,    \
+                                                                __LINE__)(                         \
+      {Name, {}, Doc, std::vector<::Util::AttributeSpec> Attributes,                               \
+       ::DEM::ContactLawFactory::CreatorOf<Class>()});                                             \
+  }

@@ -1,27 +1,33 @@
 #pragma once
 
-#include "GranOO/DEM/ContactArrays.hpp"
+#include "GranOO/DEM/ContactLaw.hpp"
 #include "GranOO/DEM/DiscreteDomain.hpp"
 #include "GranOO/DEM/NeighbourGrid.hpp"
+
+#include <memory>
+#include <string>
+#include <vector>
 
 namespace DEM {
 
 // Detects the overlapping pairs of spheres that are not tied by an intact bond (crack closure
-// included: a broken bond's pair can touch again, SPEC §4.1) with an O(N) cell grid, fills
-// domain.Contacts() and adds the normal repulsion (and its viscous damping) to both elements.
-// Contacts are unilateral: separated pairs exert nothing.
+// included: a broken bond's pair can touch again, thesis §3.1) with an O(N) cell grid, fills
+// domain.Contacts() and adds the normal repulsion of its contact law (and a viscous damping)
+// to both elements. Contacts are unilateral: separated pairs exert nothing.
 class ContactUpdate {
 public:
-  struct Law {
-    ContactKind kind = ContactKind::Hertz;
-    double stiffness = 0.;   // LinearSpring: k [N/m]
-    double youngModulus = 0.; // Hertz: the elements' material (one material per run)
-    double poissonRatio = 0.;
-    double damping = 0.;     // normal viscous coefficient [N s/m]
-  };
-  void Apply(DiscreteDomain& domain, const Law& law);
+  // The registered contact law `law` (ContactLawFactory) with the values of its declared
+  // attributes, in order; `damping` a normal viscous coefficient [N s/m]. Throws Util::Error
+  // for an unknown law or a non-physical parameter.
+  ContactUpdate(const std::string& law, const std::vector<double>& parameters,
+                double damping = 0.);
+  void Apply(DiscreteDomain& domain);
+  const ContactLaw& Law() const { return *law_; }
 
 private:
+  std::string name_;
+  std::unique_ptr<ContactLaw> law_;
+  double damping_ = 0.;
   NeighbourGrid grid_;
 };
 

@@ -56,10 +56,22 @@ public:
   Bond GetBond(std::uint32_t index);
   BondArrays& Bonds() { return bonds_; }
   const BondArrays& Bonds() const { return bonds_; }
+  // Gives a bond a registered law (BondLawFactory) with the values of the law's declared
+  // attributes, in order; the law is added to the domain on first use. Throws Util::Error for
+  // an unknown law or a non-physical parameter.
+  void SetBondLaw(std::uint32_t bond, const std::string& law,
+                  const std::vector<double>& parameters);
+  // The two standard laws: SetBondLaw(bond, "Beam", {E, radiusRatio, nu, sigma_f}) and
+  // SetBondLaw(bond, "Spring", {k}).
   void MakeBeam(std::uint32_t bond, double youngModulus, double poissonRatio, double radiusRatio,
                 double failureStress);
   void MakeSpring(std::uint32_t bond, double stiffness);
+  // The domain's law of a given class, nullptr when no bond has ever carried it.
+  template <class Law> Law* FindBondLaw() { return bonds_.laws.As<Law>(); }
+  template <class Law> const Law* FindBondLaw() const { return bonds_.laws.As<Law>(); }
   void Break(std::uint32_t bond);
+  // How many bonds carry each law id (Plain included), recounted after bonds or laws change.
+  const std::vector<std::size_t>& BondLawCounts();
 
   // Element -> incident bonds (compressed rows), rebuilt lazily after bonds change.
   struct Adjacency {
@@ -101,7 +113,7 @@ public:
   bool operator==(const DiscreteDomain& other) const;
 
 private:
-  void InvalidateAdjacency() { adjacencyValid_ = false; }
+  void InvalidateAdjacency() { adjacencyValid_ = lawCountsValid_ = false; }
 
   ElementArrays elements_;
   BondArrays bonds_;
@@ -110,6 +122,8 @@ private:
   std::map<std::string, BondSet> bondSets_;
   Adjacency adjacency_;
   bool adjacencyValid_ = false;
+  std::vector<std::size_t> lawCounts_;
+  bool lawCountsValid_ = false;
 
   friend class DomainFile;
 };

@@ -22,6 +22,12 @@ public:
   // declaration before this is called. Throw Util::Error(…, element.Where(attr), hint) for a
   // non-physical value.
   virtual void ReadXml(const Util::XmlElement& element) { (void)element; }
+  // Attributes accepted besides the declared ones, which depend on the element itself (the
+  // parameters of the law an attribute names); checked like the declared ones.
+  virtual std::vector<Util::AttributeSpec> ExtraAttributes(const Util::XmlElement& element) const {
+    (void)element;
+    return {};
+  }
   // Called once, after the sample is loaded and all plugins are read, before any sequence runs.
   virtual void Init(ComputeProblem& problem) { (void)problem; }
   virtual void Run(ComputeProblem& problem) = 0;

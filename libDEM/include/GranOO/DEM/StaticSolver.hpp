@@ -1,6 +1,5 @@
 #pragma once
 
-#include "GranOO/DEM/BeamLaw.hpp"
 #include "GranOO/DEM/DiscreteDomain.hpp"
 
 #include <Eigen/Geometry>
@@ -12,13 +11,13 @@
 namespace DEM {
 
 // Static equilibrium of a bonded sample (our alternative to dynamic relaxation for the
-// quasi-static tests of SPEC §6.1, see docs/decisions.md "Static solver"): finds the placement
-// where the exact beam reactions (BondUpdate, i.e. BeamLaw / SPEC eq C.31) balance the external
-// forces, with some elements' placements imposed.
+// quasi-static tests of thesis §3.4.1, see docs/decisions.md "Static solver"): finds the
+// placement where the exact bond reactions (BondUpdate, i.e. each law's exact form; beams:
+// thesis eq C.31) balance the external forces, with some elements' placements imposed.
 //
 // Newton iterations, 6 DOF per element (displacement, small rotation vector applied on the
-// left: q <- exp(dtheta) q). The tangent of each beam is its 12x12 block obtained by central
-// finite differences of BeamLaw::Evaluate with respect to the two ends' DOFs, assembled into
+// left: q <- exp(dtheta) q). The tangent of each bond is its 12x12 block obtained by central
+// finite differences of BondLaw::Evaluate with respect to the two ends' DOFs, assembled into
 // an Eigen sparse matrix over the free DOFs (prescribed DOFs are eliminated) and symmetrised;
 // the rotational DOFs are scaled by the mean element radius so that the matrix is well
 // conditioned. The linear systems are solved by preconditioned CG (or SimplicialLDLT). The residual is
@@ -27,8 +26,10 @@ namespace DEM {
 // unbonded "rattlers" of a cooked sample) keep their placement; a load on such a cluster is not
 // transmitted (in a dynamic run it would drift away with its load) and is counted in Result.
 //
-// Only beam bonds carry load here (plain bonds are ignored; spring bonds are rejected), and
-// contacts are not computed, as in the thesis's calibration tests (SPEC §5.4).
+// Every bond with a law carries load through its law's exact form (BondLaw::Evaluate; plain
+// bonds are ignored); an element's rotation is free only where one of its bonds resists
+// rotation (a spring does not). Contacts are not computed, as in the thesis's calibration
+// tests (thesis §3.3.5).
 class StaticSolver {
 public:
   enum class LinearSolver { ConjugateGradient, Direct };
@@ -87,14 +88,14 @@ public:
   // linear solver cannot resolve); at 1e-4 the spring changes the reactions by ~1e-4.
   static constexpr double SlideStiffnessRatio = 1e-4;
 
-  // Tangent stiffness K = -dR/dx of one beam, R = (force 1, torque 1, force 2, torque 2) and
+  // Tangent stiffness K = -dR/dx of bond i, R = (force 1, torque 1, force 2, torque 2) and
   // x = (displacement 1, rotation 1, displacement 2, rotation 2), rotations applied on the
-  // left, by central differences of BeamLaw::Evaluate with steps hTranslation [m] and
-  // hRotation [rad].
+  // left, by central differences of its law's exact form (BondLaw::Evaluate) with steps
+  // hTranslation [m] and hRotation [rad].
   using Matrix12 = Eigen::Matrix<double, 12, 12>;
-  static Matrix12 BeamTangent(const Eigen::Vector3d& p1, const Eigen::Quaterniond& q1,
-                              const Eigen::Vector3d& p2, const Eigen::Quaterniond& q2,
-                              const BeamRest& rest, const BeamStiffness& k, double hTranslation,
+  static Matrix12 BondTangent(const BondArrays& bonds, std::uint32_t i, const Eigen::Vector3d& p1,
+                              const Eigen::Quaterniond& q1, const Eigen::Vector3d& p2,
+                              const Eigen::Quaterniond& q2, double hTranslation,
                               double hRotation);
 
 private:

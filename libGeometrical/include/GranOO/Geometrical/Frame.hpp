@@ -9,7 +9,7 @@
 #include <immintrin.h>
 #endif
 
-// libGeometrical (SPEC §3.3, thesis §2.4.1): frame-aware points, vectors, quaternions and
+// libGeometrical (thesis §2.4.1): frame-aware points, vectors, quaternions and
 // matrices, and the shapes built on them. Every coordinate object stores its components and a
 // pointer to the Frame they are expressed in. Binary operations require both operands to share
 // the frame (a contract); changes of frame are explicit constructors, e.g. Vector(v, frame).
@@ -33,7 +33,7 @@ inline void RequireSameFrame([[maybe_unused]] const void* a, [[maybe_unused]] co
   GRANOO_REQUIRE(a == b, kMixingFramesMessage);
 }
 
-// Rotation of v by the unit quaternion q: v' = q • (0, v) • q̄ (SPEC eq A.20), expanded as
+// Rotation of v by the unit quaternion q: v' = q • (0, v) • q̄ (thesis eq A.20), expanded as
 // t = 2 q⃗ ∧ v, v' = v + q0 t + q⃗ ∧ t (equal to A.20 when ||q|| = 1).
 inline Eigen::Vector3d RotateRaw(const Eigen::Quaterniond& q, const Eigen::Vector3d& v) {
   const Eigen::Vector3d u = q.vec();
@@ -48,7 +48,7 @@ inline Eigen::Vector3d UnRotateRaw(const Eigen::Quaterniond& q, const Eigen::Vec
   return v + q.w() * t + u.cross(t);
 }
 
-// Hamilton product (SPEC eq A.4): Q1 • Q2 = (q1 q2 - q⃗1 · q⃗2, q1 q⃗2 + q2 q⃗1 + q⃗1 ∧ q⃗2),
+// Hamilton product (thesis eq A.4): Q1 • Q2 = (q1 q2 - q⃗1 · q⃗2, q1 q⃗2 + q2 q⃗1 + q⃗1 ∧ q⃗2),
 // written component by component.
 inline Eigen::Quaterniond HamiltonScalar(const Eigen::Quaterniond& a,
                                          const Eigen::Quaterniond& b) {
@@ -115,7 +115,7 @@ public:
   // Placement given directly in global coordinates (orientation normalised).
   Frame(const Eigen::Vector3d& globalOrigin, const Eigen::Quaterniond& globalOrientation);
 
-  // The global frame (SPEC §3.3 "Frame<_3D>::Global"). Immutable.
+  // The global frame ("Frame<_3D>::Global" of thesis §2.4.1). Immutable.
   static const Frame& Global() {
     static const Frame global;
     return global;

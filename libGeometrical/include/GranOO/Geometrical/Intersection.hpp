@@ -8,12 +8,12 @@
 
 namespace Geom {
 
-// Intersection tests between shapes (SPEC §3.3 "intersection test with another volume"). All
-// shapes are closed sets: TOUCHING COUNTS AS INTERSECTING (a distance exactly equal to the sum of
-// the radii, a shared face, edge or vertex). The sphere tests compare squared distances, so exact
-// tangency with exactly representable data is reported as intersecting. BoxBox is conservative
-// by a rounding margin: boxes within about 1e-15 (relative to their size and distance) of
-// touching are reported as intersecting.
+// Intersection tests between shapes (thesis §2.4.1: a volume tests its intersection with another).
+// All shapes are closed sets: TOUCHING COUNTS AS INTERSECTING (a distance exactly equal to the sum
+// of the radii, a shared face, edge or vertex). The sphere tests compare squared distances, so
+// exact tangency with exactly representable data is reported as intersecting. BoxBox is
+// conservative by a rounding margin: boxes within about 1e-15 (relative to their size and
+// distance) of touching are reported as intersecting.
 class Intersection {
 public:
   // ||c1 - c2|| <= r1 + r2.

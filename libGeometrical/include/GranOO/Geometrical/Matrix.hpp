@@ -12,7 +12,7 @@
 namespace Geom {
 
 // A 3x3 matrix (a linear map or second-order tensor such as an inertia tensor) expressed in a
-// Frame (SPEC §3.3). Products with vectors and matrices require a shared frame (contract). The
+// Frame (thesis §2.4.1). Products with vectors and matrices require a shared frame (contract). The
 // Frame must outlive the matrix.
 class Matrix {
 public:
@@ -37,7 +37,7 @@ public:
   static Matrix Diagonal(double a, double b, double c, const Frame& frame = Frame::Global()) {
     return Matrix(Eigen::Vector3d(a, b, c).asDiagonal().toDenseMatrix(), frame);
   }
-  // Inertia tensor of a homogeneous solid sphere about its centre: (2/5) m r^2 Id (SPEC §2.2).
+  // Inertia tensor of a homogeneous solid sphere about its centre: (2/5) m r^2 Id (thesis §2.1.2).
   static Matrix SphereInertia(double mass, double radius, const Frame& frame = Frame::Global()) {
     return Diagonal(0.4 * mass * radius * radius, 0.4 * mass * radius * radius,
                     0.4 * mass * radius * radius, frame);

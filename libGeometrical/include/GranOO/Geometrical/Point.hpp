@@ -13,7 +13,7 @@
 
 namespace Geom {
 
-// A point: Cartesian coordinates (Eigen::Vector3d) expressed in a Frame (SPEC §3.3). Changing
+// A point: Cartesian coordinates (Eigen::Vector3d) expressed in a Frame (thesis §2.4.1). Changing
 // the frame of a point applies the rotations and the origin translations. Binary operations
 // require a shared frame (contract). The Frame must outlive the point.
 //

@@ -13,11 +13,11 @@
 
 namespace Geom {
 
-// A quaternion Q = (q0, q⃗) = q0 + q1 i + q2 j + q3 k (SPEC §2.4, eq A.2) expressed in a Frame.
+// A quaternion Q = (q0, q⃗) = q0 + q1 i + q2 j + q3 k (thesis eq A.2) expressed in a Frame.
 // A unit quaternion represents an orientation (a rotation) relative to its frame.
 //
 // Component order:
-//  * constructor Quaternion(w, x, y, z): SCALAR FIRST, as in SPEC eq A.2 and Eigen;
+//  * constructor Quaternion(w, x, y, z): SCALAR FIRST, as in thesis eq A.2 and Eigen;
 //  * operator[]: 0, 1, 2 are the vector part x, y, z and 3 is the scalar (real) part, as in the
 //    thesis code (`Q1_F[0]*2.` is the x component of the vector part).
 //
@@ -31,7 +31,7 @@ public:
   Quaternion(double w, double x, double y, double z, const Frame& frame = Frame::Global())
       : q_(w, x, y, z), frame_(&frame) {}
   // Rotation of `angle` (radians) about `axis` (normalised here; precondition: not null), in the
-  // axis's frame: Q = (cos(θ/2), sin(θ/2) u) (SPEC eq A.20).
+  // axis's frame: Q = (cos(θ/2), sin(θ/2) u) (thesis eq A.20).
   Quaternion(const Vector& axis, double angle);
   // Re-expression of the orientation q in another frame:
   // q_target = conj(R_target) • R_source • q, with R the frame orientations relative to global.
@@ -59,11 +59,11 @@ public:
   Eigen::Quaterniond& GetEigen() { return q_; }
   const Frame& GetFrame() const { return *frame_; }
 
-  // Q̄ = (q, -q⃗) (SPEC eq A.5).
+  // Q̄ = (q, -q⃗) (thesis eq A.5).
   Quaternion Conjugate() const { return Quaternion(q_.conjugate(), *frame_); }
-  // Q^-1 = Q̄ / ||Q||^2 (SPEC eq A.8; precondition: Q ≠ 0).
+  // Q^-1 = Q̄ / ||Q||^2 (thesis eq A.8; precondition: Q ≠ 0).
   Quaternion Inverse() const;
-  // ||Q|| = sqrt(q^2 + ||q⃗||^2) (SPEC eq A.7).
+  // ||Q|| = sqrt(q^2 + ||q⃗||^2) (thesis eq A.7).
   double GetNorm() const { return q_.norm(); }
   double GetSquaredNorm() const { return q_.squaredNorm(); }
   // Divide by the norm, in place (precondition: Q ≠ 0).
@@ -96,7 +96,7 @@ public:
   // and b are opposite, the axis is an arbitrary unit vector orthogonal to a (angle π).
   Quaternion& SetVecFromTo(const Vector& a, const Vector& b);
 
-  // v' = Q • v • Q̄ (SPEC eq A.20), for a unit quaternion (precondition under contracts).
+  // v' = Q • v • Q̄ (thesis eq A.20), for a unit quaternion (precondition under contracts).
   Vector Rotate(const Vector& v) const {
     Detail::RequireSameFrame(frame_, &v.GetFrame());
     RequireUnit();
@@ -123,7 +123,7 @@ public:
     return Vector(Detail::UnRotateRaw(q_, v.GetEigen()), *frame_);
 #endif
   }
-  // Matrix of v -> Q • v • Q̄, SPEC eq A.21 with the corrected (1,1) entry (GAP-15); for a
+  // Matrix of v -> Q • v • Q̄, thesis eq A.21 with the corrected (1,1) entry (GAP-15); for a
   // unit quaternion, the rotation matrix. Expressed in the quaternion's frame.
   Matrix ToMatrix() const;
   // The unit quaternion of a rotation matrix (Shepperd's method: robust for any angle;
@@ -131,7 +131,7 @@ public:
   // chosen with a non-negative scalar part, so FromMatrix(ToMatrix(q)) is q or -q.
   static Quaternion FromMatrix(const Matrix& m);
   // Time derivative of the orientation for the angular velocity omega expressed in the fixed
-  // frame of the quaternion: Q̇ = (1/2) (0, ω) • Q (SPEC eq A.24).
+  // frame of the quaternion: Q̇ = (1/2) (0, ω) • Q (thesis eq A.24).
   Quaternion Derivative(const Vector& omega) const {
     Detail::RequireSameFrame(frame_, &omega.GetFrame());
     const Eigen::Quaterniond w(0., 0.5 * omega.X(), 0.5 * omega.Y(), 0.5 * omega.Z());
@@ -182,12 +182,12 @@ private:
   const Frame* frame_;
 };
 
-// Hamilton product Q1 • Q2 (SPEC eq A.4); for rotations, Q1 • Q2 applies Q2 then Q1.
+// Hamilton product Q1 • Q2 (thesis eq A.4); for rotations, Q1 • Q2 applies Q2 then Q1.
 inline Quaternion operator*(const Quaternion& a, const Quaternion& b) {
   Detail::RequireSameFrame(&a.GetFrame(), &b.GetFrame());
   return Quaternion(Detail::HamiltonRaw(a.GetEigen(), b.GetEigen()), a.GetFrame());
 }
-// Q1 + Q2 (SPEC eq A.3) and the other component-wise operations (used by the integrator).
+// Q1 + Q2 (thesis eq A.3) and the other component-wise operations (used by the integrator).
 inline Quaternion operator+(const Quaternion& a, const Quaternion& b) {
   Detail::RequireSameFrame(&a.GetFrame(), &b.GetFrame());
   return Quaternion(Eigen::Quaterniond(a.GetEigen().coeffs() + b.GetEigen().coeffs()),

@@ -9,7 +9,7 @@
 
 namespace Geom {
 
-// Abstract shape (SPEC §3.3, Fig 2.8). A shape owns a Frame that places and orients it: the
+// Abstract shape (thesis §2.4.1, Fig 2.8). A shape owns a Frame that places and orients it: the
 // shape is described in that local frame (e.g. the axis of a Cylinder is the local x axis). The
 // placement is copied in at construction; coordinates may be expressed in GetFrame() as long as
 // the shape lives.

@@ -5,7 +5,7 @@
 
 namespace Geom {
 
-// A surface of zero thickness (SPEC Fig 2.8): Rectangle, Disk, Plane. Contains() accepts points
+// A surface of zero thickness (thesis Fig 2.8): Rectangle, Disk, Plane. Contains() accepts points
 // within GetTolerance() (an absolute distance, default 1e-12 length units) of the surface, so that
 // the rounding of a change of frame does not reject points lying on it.
 class SurfaceShape : public Shape {

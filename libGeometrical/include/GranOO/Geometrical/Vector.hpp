@@ -116,7 +116,7 @@ inline __m256d RecordNeg(__m256d a) { return _mm256_xor_pd(a, _mm256_set_pd(0., 
 class Vector;
 inline Vector operator/(const Vector& v, double s);
 
-// A free 3D vector: Cartesian components (Eigen::Vector3d) expressed in a Frame (SPEC §3.3).
+// A free 3D vector: Cartesian components (Eigen::Vector3d) expressed in a Frame (thesis §2.4.1).
 // Binary operations require both operands to be expressed in the same frame (contract
 // "mixing coordinates of different frames"); convert first with Vector(v, frame). Changing the
 // frame of a vector applies the rotations only. The Frame must outlive the vector.
@@ -162,7 +162,7 @@ public:
   double& X() { return v_.x(); }
   double& Y() { return v_.y(); }
   double& Z() { return v_.z(); }
-  // Component i in {0, 1, 2} (checked: a 3D vector has no 4th component, SPEC §3.3).
+  // Component i in {0, 1, 2} (checked: a 3D vector has no 4th component, thesis §2.4.1).
   double operator[](int i) const {
     RequireIndex(i);
     return v_[i];

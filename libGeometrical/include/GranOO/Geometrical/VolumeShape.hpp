@@ -4,7 +4,7 @@
 
 namespace Geom {
 
-// A solid (SPEC Fig 2.8): Sphere, Box, Cylinder, Cone.
+// A solid (thesis Fig 2.8): Sphere, Box, Cylinder, Cone.
 class VolumeShape : public Shape {
 public:
   virtual double Volume() const = 0;

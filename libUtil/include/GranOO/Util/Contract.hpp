@@ -4,7 +4,7 @@
 
 #include <string>
 
-// Design-by-contract checks (SPEC §3.3 "Robustness"). Compiled in when GRANOO_CONTRACTS is
+// Design-by-contract checks (thesis §2.4.1, robustness). Compiled in when GRANOO_CONTRACTS is
 // defined (the CMake option of the same name, on in Debug builds), compiled out otherwise so
 // the hot paths pay nothing. A violation throws Util::ContractViolation, whose message names
 // the condition, the source position and the explanation.

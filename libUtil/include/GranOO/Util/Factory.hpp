@@ -16,7 +16,7 @@
 namespace Util {
 
 // A run-time selection table: name (or alias) -> creator of a Base-derived object, with the
-// entry's documentation and declared attributes (SPEC §3.6, PlugInManager).
+// entry's documentation and declared attributes (thesis §2.4.2, PlugInManager).
 //
 // Factory<Base>::Instance() is the one table per Base. Entries are normally added before main()
 // by a static FactoryRegistration<Base> in each implementation's .cpp (libraries are shared, so

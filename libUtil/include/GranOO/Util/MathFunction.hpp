@@ -8,7 +8,7 @@ namespace Util {
 
 class XmlElement;
 
-// A scalar function of one variable, the iteration number or the time (SPEC §3.9, B.6), used
+// A scalar function of one variable, the iteration number or the time (thesis Appendix B.6), used
 // for loads and boundary conditions. In the input:
 //
 //   <MathFunction Id="TensionRamp">

@@ -6,7 +6,7 @@
 
 namespace Util {
 
-// "An affine function, then a constant" (SPEC §3.9, B.6, meaning [INFERRED]):
+// "An affine function, then a constant" (thesis Appendix B.6; meaning inferred from the name):
 //   f(x) = Constant · x / Limit   for x < Limit,
 //   f(x) = Constant               for x >= Limit.     Limit must be > 0.
 // XML: <RampAndConstant Limit="1000." Constant="1.e9" [VariableRef="Iteration|Time"]/>

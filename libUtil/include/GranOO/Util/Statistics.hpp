@@ -32,7 +32,7 @@ public:
   // Ordinary least squares y = intercept + slope·x; needs two distinct x.
   static LinearFitResult LinearFit(const std::vector<double>& x, const std::vector<double>& y);
 
-  // Least squares y = a·exp(−b·x) (SPEC eq 4.20, subsurface-damage depth profiles). Starts from
+  // Least squares y = a·exp(−b·x) (thesis eq 4.20, subsurface-damage depth profiles). Starts from
   // the straight-line fit of ln y, then minimises the unweighted Σ(y − a·exp(−b·x))² by
   // Gauss–Newton with step halving. Every y must be > 0 (for the logarithm); drop empty
   // histogram bins first. b is not constrained to be >= 0.

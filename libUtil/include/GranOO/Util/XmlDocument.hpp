@@ -12,7 +12,7 @@ namespace Util {
 
 struct XmlDocumentData;
 
-// A parsed XML input file (SPEC §3.9) with ${name} parameters.
+// A parsed XML input file (thesis §2.7, Appendix B) with ${name} parameters.
 //
 // Parameters: any attribute value may contain ${name}. Its value is the override given at load
 // time (the command line's -D name=value) if any, else the default declared by a
