@@ -2,7 +2,7 @@
 //
 //   f_i += m_i g d          (g = Acceleration in m/s^2, d = the unit vector of Direction)
 //
-// Its work is added to the external work of the energy account (SPEC eq D.3), which the Energy
+// Its work is added to the external work of the energy account (thesis eq D.3), which the Energy
 // sensor and the Check plugin read: the weight is constant, so the work between two runs is
 // exactly g d . sum_i m_i (x_i,n - x_i,n-1).
 //

@@ -1,4 +1,4 @@
-// my-granoo: the thesis's Main.cpp pattern (SPEC §3.8). main() only hands the command line
+// my-granoo: the thesis's Main.cpp pattern (thesis §2.6.3). main() only hands the command line
 // (FILE.inp [-D name=value]... [--threads N] [--quiet]) to DEM::ComputeProblem, which reads the
 // input, loads the sample and runs the plugin sequences. The standard plugins (libGranOOPlugins)
 // and the plugins compiled into this executable (ApplyGravity.cpp) register themselves when the

@@ -169,6 +169,11 @@ void DiscreteDomain::SetBondLaw(std::uint32_t bond, const std::string& law,
                                 const std::vector<double>& parameters) {
   GRANOO_REQUIRE(bond < BondCount(), "bond index out of range");
   BondArrays& b = bonds_;
+  lawCountsValid_ = false;
+  if (law == BondLawTable::PlainName) {
+    b.law[bond] = BondLawTable::Plain;
+    return;
+  }
   const std::uint8_t id = b.laws.Require(law, b.Size());
   BondLaw& target = b.laws.Get(id);
   try {
@@ -180,7 +185,6 @@ void DiscreteDomain::SetBondLaw(std::uint32_t bond, const std::string& law,
   }
   b.law[bond] = id;
   target.Assign(elements_, b, bond, parameters);
-  lawCountsValid_ = false;
 }
 
 const std::vector<std::size_t>& DiscreteDomain::BondLawCounts() {

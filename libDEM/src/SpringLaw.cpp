@@ -29,9 +29,7 @@ void SpringLaw::CheckParameters(const std::vector<double>& p) const {
 void SpringLaw::Assign(const ElementArrays&, BondArrays& b, std::uint32_t i,
                        const std::vector<double>& p) {
   Column(Stiffness)[i] = p[0];
-  b.torque1.Set(i, Eigen::Vector3d::Zero()); // a spring applies no torque
-  b.torque2.Set(i, Eigen::Vector3d::Zero());
-  b.stressRatio[i] = 0.;
+  b.stressRatio[i] = 0.; // never breaks
 }
 
 void SpringLaw::Compute(const BondPass& pass, long begin, long end, BondEnergy& energy) {
@@ -44,6 +42,8 @@ void SpringLaw::Compute(const BondPass& pass, long begin, long end, BondEnergy& 
     const BondResponse r = Evaluate(b, i, e.position.Get(i1), e.orientation.Get(i1),
                                     e.position.Get(i2), e.orientation.Get(i2));
     b.force1.Set(i, r.force1);
+    b.torque1.Set(i, r.torque1);
+    b.torque2.Set(i, r.torque2);
     b.axialForce[i] = r.axialForce;
     if (pass.energy) energy.spring += 0.5 * r.axialForce * r.axialForce / Column(Stiffness)[i];
   }

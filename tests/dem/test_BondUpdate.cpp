@@ -88,6 +88,41 @@ TEST(BondUpdate, LargeRotationsFallBackToTheExactLaw) {
   ExpectMatchesReferenceLaw(d);
 }
 
+TEST(BondUpdate, MixedLawsEachBondFollowsItsOwnLaw) {
+  // Every third bond a spring, one plain: the beam pass masks its stores (not every bond is a
+  // beam) and must leave the other laws' slots alone; each bond matches its law's exact form.
+  DiscreteDomain d = Lattice(4);
+  for (std::uint32_t b = 0; b < d.BondCount(); b += 3) d.MakeSpring(b, 1e5);
+  const std::uint32_t untied = 1;
+  d.SetBondLaw(untied, "Plain", {}); // a bare tie: no law, no response
+  Perturb(d, 1e-3, 1e-3, 4);
+  d.Bonds().force1.Fill(7.); // what a stale slot would show
+  d.Bonds().torque1.Fill(7.);
+  d.Bonds().torque2.Fill(7.);
+  BondUpdate::Apply(d, {});
+  const auto& e = d.Elements();
+  const auto& b = d.Bonds();
+  std::size_t springs = 0;
+  for (std::uint32_t i = 0; i < b.Size(); ++i) {
+    if (i == untied) {
+      EXPECT_EQ(b.force1.Get(i), Vector3d::Constant(7.)); // untouched
+      continue;
+    }
+    const std::uint32_t i1 = b.first[i], i2 = b.second[i];
+    const DEM::BondResponse r = b.laws.Get(b.law[i]).Evaluate(
+        b, i, e.position.Get(i1), e.orientation.Get(i1), e.position.Get(i2), e.orientation.Get(i2));
+    const double scale = r.force1.norm() + 1e-300;
+    EXPECT_LT((b.force1.Get(i) - r.force1).norm(), 1e-12 * scale + 1e-9) << "bond " << i;
+    EXPECT_LT((b.torque1.Get(i) - r.torque1).norm(), 1e-12 * scale * R + 1e-12) << "bond " << i;
+    springs += b.LawName(i) == "Spring";
+    if (b.LawName(i) == "Spring") {
+      EXPECT_EQ(b.torque1.Get(i), Vector3d::Zero());
+      EXPECT_EQ(b.torque2.Get(i), Vector3d::Zero());
+    }
+  }
+  EXPECT_GT(springs, 10u);
+}
+
 TEST(BondUpdate, GatherAppliesEachBondToBothEndsAndConservesMomentum) {
   DiscreteDomain d = Lattice(3);
   Perturb(d, 1e-4, 1e-4, 3);

@@ -1,6 +1,7 @@
 # Builds examples/custom-plugin (its own CMake project: my-granoo = the thesis's Main.cpp + the
-# user plugin ApplyGravity + GranOO's standard plugins) against a GranOO build tree, then runs
-# its Gravity.inp on a chain and checks the plugin's physical effect:
+# user plugin ApplyGravity + the user bond law HardeningSpring + GranOO's standard plugins)
+# against a GranOO build tree, then runs its Gravity.inp on a chain and checks the plugin's and
+# the law's physical effect:
 #   cmake -DGRANOO_DIR=<GranOO build dir> -DSOURCE=<examples/custom-plugin> -DCOOKER=<cooker>
 #         -DWORK=<dir> [-DGENERATOR=<generator>] [-DCXX=<compiler>] [-DINSTALL=ON]
 #         -P RunCustomPlugin.cmake
@@ -45,22 +46,46 @@ endif()
 
 granoo_run("cooking the chain" ${COOKER} chain --count 5 --radius 1e-3
            --out ${WORK}/run/chain.gdd)
-execute_process(COMMAND ${program} ${SOURCE}/Gravity.inp -D sample=${WORK}/run/chain.gdd
-                        -D out=${WORK}/run/Results --threads 1
-                WORKING_DIRECTORY ${WORK}/run
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT rc STREQUAL "0")
-  granoo_fail("my-granoo Gravity.inp failed (exit ${rc}):\n${out}${err}")
-endif()
+# Runs Gravity.inp with the given hardening h [1/m^2] into WORK/run/<name>; sets the last
+# free-end displacement, support force, spring energy and work of the weight in the caller.
+function(run_chain name hardening)
+  execute_process(COMMAND ${program} ${SOURCE}/Gravity.inp -D sample=${WORK}/run/chain.gdd
+                          -D out=${WORK}/run/${name} -D hardening=${hardening} --threads 1
+                  WORKING_DIRECTORY ${WORK}/run
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc STREQUAL "0")
+    granoo_fail("my-granoo Gravity.inp (hardening ${hardening}) failed (exit ${rc}):\n${out}${err}")
+  endif()
+  set(sensors ${WORK}/run/${name}/Sensors.txt)
+  granoo_sensor_last(${sensors} "xMin_DisplacementX[m]" value)
+  set(delta ${value} PARENT_SCOPE)
+  granoo_sensor_last(${sensors} "Support_ForceX[N]" value)
+  set(support ${value} PARENT_SCOPE)
+  granoo_sensor_last(${sensors} "Energy_Spring[J]" value)
+  set(spring ${value} PARENT_SCOPE)
+  granoo_sensor_last(${sensors} "Energy_ExternalWork[J]" value)
+  set(work ${value} PARENT_SCOPE)
+endfunction()
 
-set(sensors ${WORK}/run/Results/Sensors.txt)
-granoo_sensor_last(${sensors} "xMin_DisplacementX[m]" delta)
-granoo_sensor_last(${sensors} "Support_ForceX[N]" support)
-granoo_sensor_last(${sensors} "Energy_Spring[J]" spring)
-granoo_sensor_last(${sensors} "Energy_ExternalWork[J]" work)
+# Linear springs (hardening 0).
+run_chain(Results 0)
 granoo_check_close("free-end displacement [m] vs -10 m g / k" ${delta} -9.044356223160885e-07
                    1e-6)
 granoo_check_close("force on the clamped sphere [N] vs -5 m g" ${support}
                    -4.5221781115804425e-04 1e-6)
 granoo_check_close("spring energy [J] vs 30 (m g)^2 / (2 k)" ${spring} 1.2270056923714e-10 1e-6)
 granoo_check_close("work of the weight [J] vs 2 U" ${work} 2.4540113847428e-10 1e-6)
+
+# The user bond law with h = 1e14 /m^2: spring j carries j m g at the stretch s_j, the root of
+# k s (1 + h s^2) = j m g (Newton to round-off: s_j sqrt(h) = 0.64103, 0.95040, 1.15849,
+# 1.31964). The free end sinks by s_1 + ... + s_4 = 4.0695649494017e-07 m; the springs store
+# sum (k s_j^2 / 2 + k h s_j^4 / 4) = 3.6535344487395e-11 J; the weight works
+# m g sum_j j s_j = 1.0216395696813e-10 J (no longer 2 U: the law is not linear).
+run_chain(Results-hardening 1e14)
+granoo_check_close("hardening: free-end displacement [m] vs -sum s_j" ${delta}
+                   -4.0695649494017e-07 1e-6)
+granoo_check_close("hardening: force on the clamped sphere [N] vs -5 m g" ${support}
+                   -4.5221781115804425e-04 1e-6)
+granoo_check_close("hardening: spring energy [J]" ${spring} 3.6535344487395e-11 1e-6)
+granoo_check_close("hardening: work of the weight [J] vs m g sum j s_j" ${work}
+                   1.0216395696813e-10 1e-6)

@@ -58,7 +58,7 @@ public:
   const BondArrays& Bonds() const { return bonds_; }
   // Gives a bond a registered law (BondLawFactory) with the values of the law's declared
   // attributes, in order; the law is added to the domain on first use. Throws Util::Error for
-  // an unknown law or a non-physical parameter.
+  // an unknown law or a non-physical parameter. "Plain" removes the bond's law.
   void SetBondLaw(std::uint32_t bond, const std::string& law,
                   const std::vector<double>& parameters);
   // The two standard laws: SetBondLaw(bond, "Beam", {E, radiusRatio, nu, sigma_f}) and
