@@ -7,6 +7,7 @@ granoo_add_library(granoo_dem DEM
     src/HertzContact.cpp
     src/LinearSpringContact.cpp
     src/ContactUpdate.cpp
+    src/ContinuousContact.cpp
     src/ComputeProblem.cpp
     src/CriticalTimeStep.cpp
     src/DiscreteDomain.cpp

@@ -21,6 +21,8 @@ const std::vector<Util::AttributeSpec> attributeSpecs = {
     {"FailureStress", "double", "0", "Pa",
      "failure threshold sigma_mu_f on the maximum principal stress (eqs 3.21-3.23); "
      "0 = the beams never break"},
+    {"DampingRatio", "double", "0", "",
+     "damping ratio alpha of the axial and bending modes, eq 4.8 (thesis: 0.01), in [0, 1)"},
 };
 
 // Pointers to the arrays the pass reads and writes, restrict-qualified for vectorisation.
@@ -40,7 +42,40 @@ struct BeamColumns {
   double* __restrict t2x, * __restrict t2y, * __restrict t2z;
   double* __restrict axialForce, * __restrict stressRatio;
   std::uint8_t* __restrict outOfSeries;
+  // damping only
+  const double* __restrict vx, * __restrict vy, * __restrict vz;
+  const double* __restrict ax, * __restrict ay, * __restrict az;
+  const double* __restrict wx, * __restrict wy, * __restrict wz;
+  const double* __restrict bx, * __restrict by, * __restrict bz; // angular accelerations
+  const double* __restrict mass, * __restrict inertia, * __restrict dampingRatio;
+  double halfStep;
 };
+
+// The damping of bond i at the half-step velocities v + (dt/2) a of its two ends.
+__attribute__((always_inline)) inline BeamDamping DampingLane(const BeamColumns& c, long i,
+                                                             double live, const BeamLane& l) {
+  const std::uint32_t i1 = c.first[i], i2 = c.second[i];
+  const double h = c.halfStep;
+  BeamDamping d;
+  d.alpha = live * c.dampingRatio[i], d.axial = c.axial[i], d.bending = c.bending[i];
+  d.m1 = c.mass[i1], d.m2 = c.mass[i2], d.i1 = c.inertia[i1], d.i2 = c.inertia[i2];
+  d.ux = l.ux, d.uy = l.uy, d.uz = l.uz;
+  d.dvx = (c.vx[i2] + h * c.ax[i2]) - (c.vx[i1] + h * c.ax[i1]);
+  d.dvy = (c.vy[i2] + h * c.ay[i2]) - (c.vy[i1] + h * c.ay[i1]);
+  d.dvz = (c.vz[i2] + h * c.az[i2]) - (c.vz[i1] + h * c.az[i1]);
+  d.dwx = (c.wx[i2] + h * c.bx[i2]) - (c.wx[i1] + h * c.bx[i1]);
+  d.dwy = (c.wy[i2] + h * c.by[i2]) - (c.wy[i1] + h * c.by[i1]);
+  d.dwz = (c.wz[i2] + h * c.bz[i2]) - (c.wz[i1] + h * c.bz[i1]);
+  d.Apply();
+  return d;
+}
+
+// Adds the damping to the lane's reactions.
+__attribute__((always_inline)) inline void AddDamping(const BeamDamping& d, BeamLane& l) {
+  l.f1x += d.fx, l.f1y += d.fy, l.f1z += d.fz;
+  l.t1x += d.tx, l.t1y += d.ty, l.t1z += d.tz;
+  l.t2x -= d.tx, l.t2y -= d.ty, l.t2z -= d.tz;
+}
 
 // Bond i through BeamLaw::Respond<SeriesAngle>. A separate function so that the lane is a
 // local of an inlined callee, which the compiler keeps in registers, rather than a local of
@@ -67,7 +102,7 @@ __attribute__((always_inline)) inline BeamLane SeriesLane(const BeamColumns& c, 
 // The law's bonds of [begin, end) through BeamLaw::Respond<SeriesAngle>, one vectorisable loop.
 // Exclusive: every bond is a beam, so the stores need no mask; otherwise the other laws'
 // slots keep their values.
-template <bool Exclusive, bool Energy>
+template <bool Exclusive, bool Energy, bool Damped>
 void SeriesPass(const BeamColumns& c, std::uint8_t id, long begin, long end, BondEnergy& sum) {
   double eTension = 0., eBending = 0., eTorsion = 0.;
   const double limit2 = SeriesAngle::SineLimit * SeriesAngle::SineLimit;
@@ -75,7 +110,8 @@ void SeriesPass(const BeamColumns& c, std::uint8_t id, long begin, long end, Bon
   for (long i = begin; i < end; ++i) {
     const bool mine = Exclusive || c.law[i] == id;
     const double live = (mine && !c.broken[i]) ? 1. : 0.;
-    const BeamLane l = SeriesLane(c, i, live);
+    BeamLane l = SeriesLane(c, i, live);
+    if constexpr (Damped) AddDamping(DampingLane(c, i, live, l), l);
     const double out = (l.sine2 >= limit2 || l.cosine <= 0.) ? live : 0.;
     const double threshold = c.failureStress[i]; // <= 0: unbreakable
     const double ratio = (live > 0. && threshold > 0.) ? l.principal / threshold : 0.;
@@ -131,7 +167,16 @@ GRANOO_REGISTER_BOND_LAW(BeamLaw, "Beam", ({"ConvertBondToBeam3D"}),
 
 BeamLaw::BeamLaw()
     : BondLawBase<BeamLaw>({"youngModulus", "poissonRatio", "beamRadius", "failureStress", "axial",
-                          "bending", "shear", "torsion"}) {}
+                           "bending", "shear", "torsion", "dampingRatio"}) {}
+
+void BeamLaw::Prepare(std::size_t bondCount) {
+  outOfSeries_.resize(bondCount);
+  const double* alpha = Column(DampingRatio).data();
+  double largest = 0.; // a max reduction: vectorised, no early exit
+#pragma omp simd reduction(max : largest)
+  for (std::size_t i = 0; i < bondCount; ++i) largest = std::max(largest, alpha[i]);
+  damped_ = largest > 0.;
+}
 
 BeamResponse BeamLaw::Evaluate(const Eigen::Vector3d& p1, const Eigen::Quaterniond& q1,
                                const Eigen::Vector3d& p2, const Eigen::Quaterniond& q2,
@@ -198,6 +243,11 @@ void BeamLaw::CheckParameters(const std::vector<double>& p) const {
                          "the Poisson's ratio must lie in (-1, 0.5], not " +
                              StringConversion::ToText(p[ParamPoissonRatio]),
                          "the thesis fixes nu_mu = 0.3 (thesis §3.4.2)");
+  if (!(p[ParamDampingRatio] >= 0. && p[ParamDampingRatio] < 1.))
+    throw ParameterError("DampingRatio",
+                         "the damping ratio must lie in [0, 1), not " +
+                             StringConversion::ToText(p[ParamDampingRatio]),
+                         "a fraction of the critical damping: the thesis uses 0.01 for beams");
   if (!(p[ParamFailureStress] >= 0.))
     throw ParameterError("FailureStress",
                          "the failure stress cannot be negative, not " +
@@ -220,58 +270,65 @@ void BeamLaw::Assign(const ElementArrays& e, BondArrays& b, std::uint32_t i,
   Column(Bending)[i] = k.bending;
   Column(Shear)[i] = k.shear;
   Column(Torsion)[i] = k.torsion;
+  Column(DampingRatio)[i] = p[ParamDampingRatio];
 }
 
-void BeamLaw::Compute(const BondPass& pass, long begin, long end, BondEnergy& energy) {
+namespace {
+
+BeamColumns ColumnsOf(const BondPass& pass, const BeamLaw& law, std::uint8_t* outOfSeries) {
   const ElementArrays& e = pass.elements;
   BondArrays& b = pass.bonds;
-  const BeamColumns c{e.position.x.data(),
-                      e.position.y.data(),
-                      e.position.z.data(),
-                      e.orientation.w.data(),
-                      e.orientation.x.data(),
-                      e.orientation.y.data(),
-                      e.orientation.z.data(),
-                      b.first.data(),
-                      b.second.data(),
-                      b.law.data(),
-                      b.broken.data(),
-                      b.axis1.x.data(),
-                      b.axis1.y.data(),
-                      b.axis1.z.data(),
-                      b.axis2.x.data(),
-                      b.axis2.y.data(),
-                      b.axis2.z.data(),
-                      b.reference1.x.data(),
-                      b.reference1.y.data(),
-                      b.reference1.z.data(),
-                      b.reference2.x.data(),
-                      b.reference2.y.data(),
-                      b.reference2.z.data(),
-                      b.restLength.data(),
-                      Column(Axial).data(),
-                      Column(Bending).data(),
-                      Column(Torsion).data(),
-                      Column(Radius).data(),
-                      Column(FailureStress).data(),
-                      b.force1.x.data(),
-                      b.force1.y.data(),
-                      b.force1.z.data(),
-                      b.torque1.x.data(),
-                      b.torque1.y.data(),
-                      b.torque1.z.data(),
-                      b.torque2.x.data(),
-                      b.torque2.y.data(),
-                      b.torque2.z.data(),
-                      b.axialForce.data(),
-                      b.stressRatio.data(),
-                      outOfSeries_.data()};
-  if (pass.exclusive)
-    pass.energy ? SeriesPass<true, true>(c, pass.law, begin, end, energy)
-                : SeriesPass<true, false>(c, pass.law, begin, end, energy);
-  else
-    pass.energy ? SeriesPass<false, true>(c, pass.law, begin, end, energy)
-                : SeriesPass<false, false>(c, pass.law, begin, end, energy);
+  BeamColumns c;
+  c.px = e.position.x.data(), c.py = e.position.y.data(), c.pz = e.position.z.data();
+  c.qw = e.orientation.w.data(), c.qx = e.orientation.x.data();
+  c.qy = e.orientation.y.data(), c.qz = e.orientation.z.data();
+  c.first = b.first.data(), c.second = b.second.data();
+  c.law = b.law.data(), c.broken = b.broken.data();
+  c.a1x = b.axis1.x.data(), c.a1y = b.axis1.y.data(), c.a1z = b.axis1.z.data();
+  c.a2x = b.axis2.x.data(), c.a2y = b.axis2.y.data(), c.a2z = b.axis2.z.data();
+  c.r1x = b.reference1.x.data(), c.r1y = b.reference1.y.data(), c.r1z = b.reference1.z.data();
+  c.r2x = b.reference2.x.data(), c.r2y = b.reference2.y.data(), c.r2z = b.reference2.z.data();
+  c.restLength = b.restLength.data();
+  c.axial = law.Column(BeamLaw::Axial).data(), c.bending = law.Column(BeamLaw::Bending).data();
+  c.torsion = law.Column(BeamLaw::Torsion).data(), c.radius = law.Column(BeamLaw::Radius).data();
+  c.failureStress = law.Column(BeamLaw::FailureStress).data();
+  c.f1x = b.force1.x.data(), c.f1y = b.force1.y.data(), c.f1z = b.force1.z.data();
+  c.t1x = b.torque1.x.data(), c.t1y = b.torque1.y.data(), c.t1z = b.torque1.z.data();
+  c.t2x = b.torque2.x.data(), c.t2y = b.torque2.y.data(), c.t2z = b.torque2.z.data();
+  c.axialForce = b.axialForce.data(), c.stressRatio = b.stressRatio.data();
+  c.outOfSeries = outOfSeries;
+  c.vx = e.velocity.x.data(), c.vy = e.velocity.y.data(), c.vz = e.velocity.z.data();
+  c.ax = e.acceleration.x.data(), c.ay = e.acceleration.y.data(), c.az = e.acceleration.z.data();
+  c.wx = e.angularVelocity.x.data(), c.wy = e.angularVelocity.y.data();
+  c.wz = e.angularVelocity.z.data();
+  c.bx = e.angularAcceleration.x.data(), c.by = e.angularAcceleration.y.data();
+  c.bz = e.angularAcceleration.z.data();
+  c.mass = e.mass.data(), c.inertia = e.inertia.data();
+  c.dampingRatio = law.Column(BeamLaw::DampingRatio).data();
+  c.halfStep = pass.halfStep;
+  return c;
+}
+
+// SeriesPass with its three flags known at run time.
+template <bool... Flags>
+void Dispatch(const BeamColumns& c, std::uint8_t id, long begin, long end, BondEnergy& sum,
+              bool exclusive, bool energy, bool damped) {
+  if constexpr (sizeof...(Flags) == 3) {
+    SeriesPass<Flags...>(c, id, begin, end, sum);
+  } else {
+    const bool next = sizeof...(Flags) == 0 ? exclusive : sizeof...(Flags) == 1 ? energy : damped;
+    if (next)
+      Dispatch<Flags..., true>(c, id, begin, end, sum, exclusive, energy, damped);
+    else
+      Dispatch<Flags..., false>(c, id, begin, end, sum, exclusive, energy, damped);
+  }
+}
+
+} // namespace
+
+void BeamLaw::Compute(const BondPass& pass, long begin, long end, BondEnergy& energy) {
+  const BeamColumns c = ColumnsOf(pass, *this, outOfSeries_.data());
+  Dispatch<>(c, pass.law, begin, end, energy, pass.exclusive, pass.energy, damped_);
   for (long i = begin; i < end; ++i)
     if (outOfSeries_[i]) ExactRecompute(pass, static_cast<std::uint32_t>(i), energy);
 }
@@ -290,9 +347,18 @@ void BeamLaw::ExactRecompute(const BondPass& pass, std::uint32_t i, BondEnergy& 
     energy.bending += en.bending;
     energy.torsion += en.torsion;
   }
-  b.force1.Set(i, r.force1);
-  b.torque1.Set(i, r.torque1);
-  b.torque2.Set(i, r.torque2);
+  BeamLane l;
+  l.f1x = r.force1.x(), l.f1y = r.force1.y(), l.f1z = r.force1.z();
+  l.t1x = r.torque1.x(), l.t1y = r.torque1.y(), l.t1z = r.torque1.z();
+  l.t2x = r.torque2.x(), l.t2y = r.torque2.y(), l.t2z = r.torque2.z();
+  if (damped_) {
+    const Eigen::Vector3d u = (e.position.Get(i2) - e.position.Get(i1)).normalized();
+    l.ux = u.x(), l.uy = u.y(), l.uz = u.z();
+    AddDamping(DampingLane(ColumnsOf(pass, *this, nullptr), i, 1., l), l);
+  }
+  b.force1.Set(i, {l.f1x, l.f1y, l.f1z});
+  b.torque1.Set(i, {l.t1x, l.t1y, l.t1z});
+  b.torque2.Set(i, {l.t2x, l.t2y, l.t2z});
   b.axialForce[i] = r.axialForce;
   b.stressRatio[i] = k.failureStress > 0. ? r.principalStress / k.failureStress : 0.;
 }

@@ -30,9 +30,13 @@ std::uint8_t ContactArrays::LawId(const std::string& name) {
 }
 
 ContactUpdate::ContactUpdate(const std::string& law, const std::vector<double>& parameters,
-                             double damping)
+                             double dampingRatio, bool limitForce)
     : name_(ContactLawFactory::Instance().Get(law).name),
-      law_(ContactLawFactory::Instance().Create(law)), damping_(damping) {
+      law_(ContactLawFactory::Instance().Create(law)), dampingRatio_(dampingRatio),
+      limitForce_(limitForce) {
+  if (!(dampingRatio >= 0. && dampingRatio < 1.))
+    throw Util::Error("contact law " + name_ + ": the damping ratio must lie in [0, 1), not " +
+                      std::to_string(dampingRatio));
   if (parameters.size() != ContactLawFactory::Instance().Get(law).attributes.size())
     throw Util::Error("contact law " + name_ + ": " + std::to_string(parameters.size()) +
                       " parameters given, " +
@@ -65,12 +69,11 @@ void ContactUpdate::Apply(DiscreteDomain& domain) {
                       c.law.push_back(id);
                       c.overlap.push_back(overlap);
                       c.normal.PushBack(d / distance);
-                      c.damping.push_back(damping_);
                       c.stiffness.push_back(law_->PairConstant(e, i, j));
                     });
-  c.normalForce.assign(c.Size(), 0.);
-  c.tangent.assign(c.Size(), 0.);
-  law_->Compute({e, c, id}, 0, static_cast<long>(c.Size()));
+  for (auto* column : {&c.damping, &c.normalForce, &c.tangent}) column->assign(c.Size(), 0.);
+  law_->Compute({e, c, id, dampingRatio_, 0.5 * domain.timeStep, limitForce_}, 0,
+                static_cast<long>(c.Size()));
   for (std::size_t k = 0; k < c.Size(); ++k) {
     const Eigen::Vector3d f = c.normalForce[k] * c.normal.Get(k);
     e.force.Add(c.first[k], -f);

@@ -5,6 +5,7 @@
 #include "GranOO/DEM/DiscreteElement.hpp"
 #include "GranOO/Util/Contract.hpp"
 #include "GranOO/Util/Error.hpp"
+#include "GranOO/Util/StringConversion.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -165,6 +166,26 @@ Bond DiscreteDomain::GetBond(std::uint32_t index) {
   return Bond(*this, index);
 }
 
+namespace {
+
+// The parameters of a registered law completed by the defaults of its trailing optional
+// attributes; too many, or a missing required one, is an error.
+std::vector<double> WithDefaults(const std::string& law, const std::vector<double>& given) {
+  const std::vector<Util::AttributeSpec>& specs = BondLawFactory::Instance().Get(law).attributes;
+  if (given.size() > specs.size())
+    throw Util::Error("bond law " + law + " takes " + std::to_string(specs.size()) +
+                      " parameters, not " + std::to_string(given.size()));
+  std::vector<double> full = given;
+  for (std::size_t k = given.size(); k < specs.size(); ++k) {
+    if (specs[k].IsRequired())
+      throw Util::Error("bond law " + law + ": parameter " + specs[k].name + " is missing");
+    full.push_back(*Util::StringConversion::ToDouble(*specs[k].defaultValue));
+  }
+  return full;
+}
+
+} // namespace
+
 void DiscreteDomain::SetBondLaw(std::uint32_t bond, const std::string& law,
                                 const std::vector<double>& parameters) {
   GRANOO_REQUIRE(bond < BondCount(), "bond index out of range");
@@ -176,15 +197,16 @@ void DiscreteDomain::SetBondLaw(std::uint32_t bond, const std::string& law,
   }
   const std::uint8_t id = b.laws.Require(law, b.Size());
   BondLaw& target = b.laws.Get(id);
+  const std::vector<double> full = WithDefaults(law, parameters);
   try {
-    target.CheckParameters(parameters);
+    target.CheckParameters(full);
   } catch (const BondLaw::ParameterError& e) {
     throw Util::Error("bond " + std::to_string(bond) + ", law " + law + ": " + e.attribute +
                           ": " + e.what(),
                       {}, e.hint);
   }
   b.law[bond] = id;
-  target.Assign(elements_, b, bond, parameters);
+  target.Assign(elements_, b, bond, full);
 }
 
 const std::vector<std::size_t>& DiscreteDomain::BondLawCounts() {

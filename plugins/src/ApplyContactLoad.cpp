@@ -1,6 +1,7 @@
 // ApplyContactLoad: detects the contacts between elements not tied by an intact bond (crack
 // closure included) with an O(N) cell grid and applies the normal repulsion of a registered
-// contact law (DEM::ContactUpdate, DEM::ContactLaw), with an optional normal viscous damping.
+// contact law (DEM::ContactUpdate, DEM::ContactLaw), with the optional viscous damping of
+// eq 4.8.
 // Place it with the force plugins (after ResetLoad).
 
 #include "PlugInSupport.hpp"
@@ -18,7 +19,12 @@ namespace {
 const std::vector<Util::AttributeSpec> attributeSpecs = {
     {"Law", "string", "Hertz", "",
      "contact law (granoo plugins lists them); its own attributes are accepted too"},
-    {"Damping", "double", "0", "N s/m", "normal viscous damping coefficient (>= 0)"},
+    {"DampingRatio", "double", "0", "",
+     "damping ratio alpha of eq 4.8, c = 2 alpha sqrt(K* m1 m2 / (m1 + m2)) (thesis: 0.1), in "
+     "[0, 1)"},
+    {"LimitForce", "bool", "no", "",
+     "never let the damped force attract (the restitution then exceeds "
+     "exp(-pi alpha / sqrt(1 - alpha^2)))"},
 };
 
 const DEM::ContactLawFactory::Entry& LawOf(const Util::XmlElement& element) {
@@ -34,13 +40,15 @@ public:
 
   void ReadXml(const Util::XmlElement& element) override {
     const DEM::ContactLawFactory::Entry& law = LawOf(element);
-    const double damping = ReadDouble(element, attributeSpecs, "Damping");
-    Require(damping >= 0., element, "Damping", "Damping cannot be negative, not " + Text(damping),
-            "in N s/m; 0 for none");
+    const double damping = ReadDouble(element, attributeSpecs, "DampingRatio");
+    Require(damping >= 0. && damping < 1., element, "DampingRatio",
+            "DampingRatio must lie in [0, 1), not " + Text(damping),
+            "a fraction of the critical damping; 0 for none");
     const std::unique_ptr<DEM::ContactLaw> check = law.creator();
     const std::vector<double> parameters = DEM::ReadLawParameters(
         element, law.attributes, [&](const std::vector<double>& p) { check->CheckParameters(p); });
-    update_ = std::make_unique<DEM::ContactUpdate>(law.name, parameters, damping);
+    update_ = std::make_unique<DEM::ContactUpdate>(law.name, parameters, damping,
+                                                   ReadBool(element, attributeSpecs, "LimitForce"));
   }
 
   void Run(DEM::ComputeProblem& problem) override { update_->Apply(problem.Domain()); }

@@ -152,3 +152,121 @@ TEST(ContactUpdate, ContactHandleViewsTheLastDetection) {
 }
 
 } // namespace
+
+namespace {
+
+// Two identical spheres of radius r meet head-on at relative speed v under `update`, with a
+// time step dt: the time in contact, the largest overlap and the restitution coefficient
+// (separation speed over approach speed).
+struct Impact {
+  double contactTime = 0., maxOverlap = 0., restitution = 0.;
+};
+
+Impact HeadOn(ContactUpdate& update, double r, double v, double dt) {
+  DiscreteDomain d;
+  d.AddSphere(Vector3d(-r - 1e-9, 0, 0), r, 2500.);
+  d.AddSphere(Vector3d(r + 1e-9, 0, 0), r, 2500.);
+  d.Elements().velocity.Set(0, Vector3d(0.5 * v, 0, 0));
+  d.Elements().velocity.Set(1, Vector3d(-0.5 * v, 0, 0));
+  d.timeStep = dt;
+  Impact out;
+  int inContact = 0;
+  bool touched = false;
+  for (int s = 0; s < 1000000; ++s) {
+    d.Elements().force.Fill(0.);
+    update.Apply(d);
+    const bool touching = d.ContactCount() > 0;
+    if (touching) out.maxOverlap = std::max(out.maxOverlap, d.Contacts().overlap[0]);
+    inContact += touching ? 1 : 0;
+    if (touched && !touching) break;
+    touched = touched || touching;
+    DEM::VelocityVerlet::IntegrateLinear(d);
+  }
+  out.contactTime = inContact * dt;
+  out.restitution = (d.Elements().velocity.x[1] - d.Elements().velocity.x[0]) / v;
+  return out;
+}
+
+constexpr double ImpactRadius = 1e-3, ImpactSpeed = 1., ImpactE = 70e9, ImpactNu = 0.2;
+
+double ImpactMass() { return 2500. * 4. / 3. * M_PI * std::pow(ImpactRadius, 3); }
+
+TEST(ContactImpact, ContinuousContactHalfPeriodAndRestitution) {
+  // K = 4 E R1 R2 / (R1 + R2) = 2 E r; m* = m / 2. Undamped: in contact for half a period
+  // pi sqrt(m* / K), elastic rebound. Damped at alpha: restitution exp(-pi a / sqrt(1 - a^2)).
+  const double k = 2. * ImpactE * ImpactRadius, mStar = 0.5 * ImpactMass();
+  const double halfPeriod = M_PI * std::sqrt(mStar / k);
+  ContactUpdate elastic("Continuous", {ImpactE});
+  const Impact free = HeadOn(elastic, ImpactRadius, ImpactSpeed, halfPeriod / 1000.);
+  EXPECT_NEAR(free.contactTime, halfPeriod, 0.01 * halfPeriod);
+  EXPECT_NEAR(free.restitution, 1., 1e-4);
+  EXPECT_NEAR(free.maxOverlap, ImpactSpeed * std::sqrt(mStar / k), 1e-3 * free.maxOverlap);
+  const double alpha = 0.1, expected = std::exp(-M_PI * alpha / std::sqrt(1. - alpha * alpha));
+  ASSERT_NEAR(expected, 0.729, 5e-4);
+  ContactUpdate damped("Continuous", {ImpactE}, alpha);
+  const Impact lossy = HeadOn(damped, ImpactRadius, ImpactSpeed, halfPeriod / 1000.);
+  EXPECT_NEAR(lossy.restitution, expected, 0.01 * expected) << lossy.restitution;
+  // Never attractive: the pair leaves when the force vanishes, before the overlap does, at
+  // e = exp(-a / sqrt(1 - a^2) (pi - atan(2 a sqrt(1 - a^2) / (1 - 2 a^2)))) (Schwager and
+  // Poeschel, Phys. Rev. E 2007), 0.7441 at a = 0.1.
+  const double w = std::sqrt(1. - alpha * alpha);
+  const double limited =
+      std::exp(-alpha / w * (M_PI - std::atan(2. * alpha * w / (1. - 2. * alpha * alpha))));
+  ContactUpdate repulsive("Continuous", {ImpactE}, alpha, true);
+  const Impact kept = HeadOn(repulsive, ImpactRadius, ImpactSpeed, halfPeriod / 1000.);
+  EXPECT_NEAR(kept.restitution, limited, 0.01 * limited) << kept.restitution;
+  EXPECT_GT(kept.restitution, lossy.restitution + 0.01);
+}
+
+TEST(ContactImpact, HertzMaximumOverlap) {
+  // delta_max = (15 m* v^2 / (16 E* sqrt(R*)))^(2/5) (Johnson, Contact Mechanics, §11.4).
+  const double mStar = 0.5 * ImpactMass(), rStar = 0.5 * ImpactRadius;
+  const double eStar = ImpactE / (2. * (1. - ImpactNu * ImpactNu));
+  const double deltaMax =
+      std::pow(15. * mStar * ImpactSpeed * ImpactSpeed / (16. * eStar * std::sqrt(rStar)), 0.4);
+  const double contactTime = 2.8683 * std::pow(mStar * mStar / (rStar * eStar * eStar), 0.2);
+  ContactUpdate hertz("Hertz", {ImpactE, ImpactNu});
+  const Impact impact = HeadOn(hertz, ImpactRadius, ImpactSpeed, contactTime / 2000.);
+  EXPECT_NEAR(impact.maxOverlap, deltaMax, 0.005 * deltaMax);
+  EXPECT_NEAR(impact.contactTime, contactTime, 0.005 * contactTime);
+  EXPECT_NEAR(impact.restitution, 1., 1e-4);
+}
+
+// The damped Hertz impact as an independent ODE, m* x'' = -(C x^1.5 + c(x) x') with
+// c(x) = 2 alpha sqrt(C sqrt(x) m*) and x(0) = 0, x'(0) = v, by classical Runge-Kutta with a
+// step far below the contact time; returns the restitution -x'(end) / v.
+double HertzRestitutionOde(double constant, double mStar, double alpha, double v, double h) {
+  const auto accel = [&](double x, double u) {
+    if (x <= 0.) return 0.;
+    const double c = 2. * alpha * std::sqrt(constant * std::sqrt(x) * mStar);
+    return -(constant * x * std::sqrt(x) + c * u) / mStar;
+  };
+  double x = 0., u = v;
+  for (int s = 0; s < 100000000; ++s) {
+    const double k1x = u, k1u = accel(x, u);
+    const double k2x = u + 0.5 * h * k1u, k2u = accel(x + 0.5 * h * k1x, u + 0.5 * h * k1u);
+    const double k3x = u + 0.5 * h * k2u, k3u = accel(x + 0.5 * h * k2x, u + 0.5 * h * k2u);
+    const double k4x = u + h * k3u, k4u = accel(x + h * k3x, u + h * k3u);
+    x += h / 6. * (k1x + 2. * k2x + 2. * k3x + k4x);
+    u += h / 6. * (k1u + 2. * k2u + 2. * k3u + k4u);
+    if (x < 0. && u < 0.) break; // separated
+  }
+  return -u / v;
+}
+
+TEST(ContactImpact, DampedHertzMatchesAnIndependentOdeIntegration) {
+  const double mStar = 0.5 * ImpactMass(), rStar = 0.5 * ImpactRadius;
+  const double eStar = ImpactE / (2. * (1. - ImpactNu * ImpactNu));
+  const double constant = 4. / 3. * eStar * std::sqrt(rStar);
+  const double contactTime = 2.8683 * std::pow(mStar * mStar / (rStar * eStar * eStar), 0.2);
+  for (const double alpha : {0.05, 0.1, 0.3}) {
+    ContactUpdate hertz("Hertz", {ImpactE, ImpactNu}, alpha);
+    const Impact impact = HeadOn(hertz, ImpactRadius, ImpactSpeed, contactTime / 4000.);
+    const double reference =
+        HertzRestitutionOde(constant, mStar, alpha, ImpactSpeed, contactTime / 1e5);
+    EXPECT_LT(reference, 1. - alpha); // damped: well below an elastic rebound
+    EXPECT_NEAR(impact.restitution, reference, 0.005 * reference) << "alpha " << alpha;
+  }
+}
+
+} // namespace

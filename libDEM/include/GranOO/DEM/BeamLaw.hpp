@@ -80,6 +80,7 @@ struct BeamLane {
   // out
   double f1x, f1y, f1z, t1x, t1y, t1z, t2x, t2y, t2z;
   double th1x, th1y, th1z, th2x, th2y, th2z, twist, elongation, normal, principal;
+  double ux, uy, uz;     // unit chord from element 1 to element 2
   double sine2, cosine; // largest squared sine and smallest cosine of the three angles
   double eTension, eBending, eTorsion;
 };
@@ -116,9 +117,13 @@ struct SeriesAngle {
 class BeamLaw final : public BondLawBase<BeamLaw> {
 public:
   enum ColumnId {
-    YoungModulus, PoissonRatio, Radius, FailureStress, Axial, Bending, Shear, Torsion
+    YoungModulus, PoissonRatio, Radius, FailureStress, Axial, Bending, Shear, Torsion,
+    DampingRatio
   };
-  enum Parameter { ParamYoungModulus, ParamRadiusRatio, ParamPoissonRatio, ParamFailureStress };
+  enum Parameter {
+    ParamYoungModulus, ParamRadiusRatio, ParamPoissonRatio, ParamFailureStress,
+    ParamDampingRatio
+  };
 
   BeamLaw();
 
@@ -150,7 +155,7 @@ public:
   void CheckParameters(const std::vector<double>& parameters) const override;
   void Assign(const ElementArrays& elements, BondArrays& bonds, std::uint32_t bond,
               const std::vector<double>& parameters) override;
-  void Prepare(std::size_t bondCount) override { outOfSeries_.resize(bondCount); }
+  void Prepare(std::size_t bondCount) override;
   void Compute(const BondPass& pass, long begin, long end, BondEnergy& energy) override;
   BondResponse Evaluate(const BondArrays& bonds, std::uint32_t bond, const Eigen::Vector3d& p1,
                         const Eigen::Quaterniond& q1, const Eigen::Vector3d& p2,
@@ -160,6 +165,29 @@ public:
 private:
   void ExactRecompute(const BondPass& pass, std::uint32_t bond, BondEnergy& energy) const;
   std::vector<std::uint8_t> outOfSeries_; // per bond, written by Compute for its block
+  bool damped_ = false;                   // some bond has a damping ratio (Prepare)
+};
+
+// The viscous damping of one beam (thesis eq 4.8, Table 4.3; docs/decisions.md "Damping"),
+// added to its reactions: on the axial mode, a force c_t (dv . u) u on element 1 with
+// c_t = 2 alpha sqrt(E S / L0 * m1 m2 / (m1 + m2)); on the relative bending rotation, a torque
+// c_b (dw - (dw . u) u) on element 1 and its opposite on element 2, with
+// c_b = 2 alpha sqrt(E I / L0 * I1 I2 / (I1 + I2)) (E I / L0 = bending / 2 is the stiffness of
+// the relative rotation, so that the mode's damping ratio is alpha). dv and dw are the
+// velocities of element 2 minus those of element 1.
+struct BeamDamping {
+  double alpha, axial, bending, m1, m2, i1, i2;
+  double ux, uy, uz, dvx, dvy, dvz, dwx, dwy, dwz;
+  double fx, fy, fz, tx, ty, tz; // out: add f to force1, t to torque1, -t to torque2
+
+  void Apply() {
+    const double ct = 2. * alpha * std::sqrt(axial * m1 * m2 / (m1 + m2));
+    const double cb = 2. * alpha * std::sqrt(0.5 * bending * i1 * i2 / (i1 + i2));
+    const double rate = dvx * ux + dvy * uy + dvz * uz;
+    fx = ct * rate * ux, fy = ct * rate * uy, fz = ct * rate * uz;
+    const double spin = dwx * ux + dwy * uy + dwz * uz;
+    tx = cb * (dwx - spin * ux), ty = cb * (dwy - spin * uy), tz = cb * (dwz - spin * uz);
+  }
 };
 
 // v' = q v q^-1 for a unit quaternion (w, x, y, z), written out: t = 2 (q_v x v),
@@ -179,6 +207,7 @@ template <class Angle> __attribute__((always_inline)) inline void BeamLaw::Respo
   const double invLength = 1. / length;
   // u: X axis of the working frame (thesis §C.1.1).
   const double ux = l.dx * invLength, uy = l.dy * invLength, uz = l.dz * invLength;
+  l.ux = ux, l.uy = uy, l.uz = uz;
   double a1x, a1y, a1z, a2x, a2y, a2z, e1x, e1y, e1z, e2x, e2y, e2z;
   RotateByQuaternion(l.w1, l.x1, l.y1, l.z1, l.a1x, l.a1y, l.a1z, a1x, a1y, a1z);
   RotateByQuaternion(l.w2, l.x2, l.y2, l.z2, l.m2x, l.m2y, l.m2z, a2x, a2y, a2z);

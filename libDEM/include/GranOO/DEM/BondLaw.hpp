@@ -42,8 +42,9 @@ struct BondPass {
   const ElementArrays& elements;
   BondArrays& bonds;
   std::uint8_t law;
-  bool exclusive; // every bond of the domain has this law (no masking needed)
-  bool energy;    // add the strain energies
+  bool exclusive;  // every bond of the domain has this law (no masking needed)
+  bool energy;     // add the strain energies
+  double halfStep; // dt / 2: velocity-dependent forces use v + (dt/2) a (docs/decisions.md)
 };
 
 // An interaction law carried by bonds: the extension point for new cohesive laws. A law is one

@@ -12,8 +12,9 @@ namespace DEM {
 // elements first/second overlap by `overlap` (> 0) along `normal` (unit, from first to second),
 // under the contact law lawNames[law] (ContactLaw, registered by name). `stiffness` is the
 // law's constant for the pair (LinearSpring: k [N/m]; Hertz: (4/3) E* sqrt(R*) [N/m^1.5]),
-// `damping` a normal viscous coefficient [N s/m], `tangent` the law's dF/d(overlap) at the
-// last evaluation [N/m] (for the time step). normalForce > 0 is repulsive.
+// `damping` the viscous coefficient of eq 4.8 at the last evaluation [N s/m], `tangent` the law's dF/d(overlap) at the
+// last evaluation [N/m] (for the time step). normalForce > 0 is repulsive (a damped contact may attract as it opens,
+// unless its update limits the force).
 struct ContactArrays {
   std::vector<std::uint32_t> first, second;
   std::vector<std::uint8_t> law;

@@ -19,6 +19,9 @@ struct ContactPass {
   const ElementArrays& elements;
   ContactArrays& contacts;
   std::uint8_t law;
+  double dampingRatio; // alpha of eq 4.8
+  double halfStep;     // dt / 2: the overlap rate uses v + (dt/2) a (docs/decisions.md)
+  bool limitForce;     // the total force is never attractive (docs/decisions.md "Damping")
 };
 
 // A normal contact law between unbonded elements: the extension point for new contact laws,
@@ -41,8 +44,10 @@ public:
                               std::uint32_t j) const = 0;
   virtual double Force(double constant, double overlap) const = 0;     // > 0 repulsive, N
   virtual double Stiffness(double constant, double overlap) const = 0; // dF/d(overlap), N/m
-  // Writes normalForce = max(0, F(overlap) + damping * d(overlap)/dt) (a contact never
-  // attracts) and the tangent stiffness of the law's contacts [begin, end).
+  // Writes, for the law's contacts [begin, end), the damping coefficient of eq 4.8
+  // c = 2 alpha sqrt(K* M) with Table 4.3's K* = F / overlap (the secant stiffness) and
+  // M = m1 m2 / (m1 + m2), normalForce = F + c d(overlap)/dt (with limitForce, at least 0)
+  // and the tangent stiffness.
   virtual void Compute(const ContactPass& pass, long begin, long end) const = 0;
 
   // Effective modulus of two elastic bodies: 1/E* = (1 - nu1^2)/E1 + (1 - nu2^2)/E2 (the
@@ -71,15 +76,24 @@ public:
   void Compute(const ContactPass& pass, long begin, long end) const final {
     const ElementArrays& e = pass.elements;
     ContactArrays& c = pass.contacts;
+    const double h = pass.halfStep, alpha = pass.dampingRatio;
     for (long k = begin; k < end; ++k) {
       if (c.law[k] != pass.law) continue;
       const std::uint32_t i = c.first[k], j = c.second[k];
+      const auto rate = [&](const Vec3Array& v, const Vec3Array& a, int axis) {
+        const std::vector<double>& vc = v.Component(axis);
+        const std::vector<double>& ac = a.Component(axis);
+        return (vc[i] + h * ac[i]) - (vc[j] + h * ac[j]);
+      };
       const double closing = // d(overlap)/dt
-          (e.velocity.x[i] - e.velocity.x[j]) * c.normal.x[k] +
-          (e.velocity.y[i] - e.velocity.y[j]) * c.normal.y[k] +
-          (e.velocity.z[i] - e.velocity.z[j]) * c.normal.z[k];
+          rate(e.velocity, e.acceleration, 0) * c.normal.x[k] +
+          rate(e.velocity, e.acceleration, 1) * c.normal.y[k] +
+          rate(e.velocity, e.acceleration, 2) * c.normal.z[k];
       const double elastic = Derived::ForceOf(c.stiffness[k], c.overlap[k]);
-      c.normalForce[k] = std::max(0., elastic + c.damping[k] * closing);
+      const double reducedMass = e.mass[i] * e.mass[j] / (e.mass[i] + e.mass[j]);
+      c.damping[k] = 2. * alpha * std::sqrt(elastic / c.overlap[k] * reducedMass);
+      const double force = elastic + c.damping[k] * closing;
+      c.normalForce[k] = pass.limitForce ? std::max(0., force) : force;
       c.tangent[k] = Derived::StiffnessOf(c.stiffness[k], c.overlap[k]);
     }
   }

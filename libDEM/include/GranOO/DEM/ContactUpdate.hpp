@@ -17,17 +17,19 @@ namespace DEM {
 class ContactUpdate {
 public:
   // The registered contact law `law` (ContactLawFactory) with the values of its declared
-  // attributes, in order; `damping` a normal viscous coefficient [N s/m]. Throws Util::Error
-  // for an unknown law or a non-physical parameter.
+  // attributes, in order, and the damping ratio of eq 4.8 (in [0, 1)); limitForce forbids an
+  // attractive total force at the end of a damped contact. Throws Util::Error for an unknown
+  // law or a non-physical parameter.
   ContactUpdate(const std::string& law, const std::vector<double>& parameters,
-                double damping = 0.);
+                double dampingRatio = 0., bool limitForce = false);
   void Apply(DiscreteDomain& domain);
   const ContactLaw& Law() const { return *law_; }
 
 private:
   std::string name_;
   std::unique_ptr<ContactLaw> law_;
-  double damping_ = 0.;
+  double dampingRatio_ = 0.;
+  bool limitForce_ = false;
   NeighbourGrid grid_;
 };
 

@@ -57,7 +57,8 @@ public:
   BondArrays& Bonds() { return bonds_; }
   const BondArrays& Bonds() const { return bonds_; }
   // Gives a bond a registered law (BondLawFactory) with the values of the law's declared
-  // attributes, in order; the law is added to the domain on first use. Throws Util::Error for
+  // attributes, in order (trailing optional ones may be left out: their defaults apply); the
+  // law is added to the domain on first use. Throws Util::Error for
   // an unknown law or a non-physical parameter. "Plain" removes the bond's law.
   void SetBondLaw(std::uint32_t bond, const std::string& law,
                   const std::vector<double>& parameters);
