@@ -146,7 +146,7 @@ std::uint32_t DiscreteDomain::AddBond(std::uint32_t first, std::uint32_t second)
   b.reference1.PushBack(q1c * v);
   b.reference2.PushBack(q2c * v);
   b.restLength.push_back(length);
-  for (auto* a : {&b.axialForce, &b.stressRatio, &b.brokenTime})
+  for (auto* a : {&b.axialForce, &b.stressRatio, &b.brokenTime, &b.releaseLength})
     a->push_back(0.);
   for (auto* a : {&b.force1, &b.torque1, &b.torque2, &b.brokenPosition})
     a->PushBack(Eigen::Vector3d::Zero());
@@ -232,8 +232,11 @@ void DiscreteDomain::Break(std::uint32_t bond) {
   b.broken[bond] = 1;
   b.brokenIteration[bond] = iteration;
   b.brokenTime[bond] = time;
-  b.brokenPosition.Set(
-      bond, 0.5 * (elements_.position.Get(b.first[bond]) + elements_.position.Get(b.second[bond])));
+  const std::uint32_t i = b.first[bond], j = b.second[bond];
+  const Eigen::Vector3d p1 = elements_.position.Get(i), p2 = elements_.position.Get(j);
+  b.brokenPosition.Set(bond, 0.5 * (p1 + p2));
+  const double distance = (p2 - p1).norm();
+  b.releaseLength[bond] = distance < elements_.radius[i] + elements_.radius[j] ? distance : 0.;
   b.force1.Set(bond, Eigen::Vector3d::Zero());
   b.torque1.Set(bond, Eigen::Vector3d::Zero());
   b.torque2.Set(bond, Eigen::Vector3d::Zero());
@@ -305,7 +308,7 @@ void DiscreteDomain::RemoveElements(const std::vector<std::uint32_t>& indices) {
   for (Vec3Array* a : {&b.axis1, &b.axis2, &b.reference1, &b.reference2, &b.force1, &b.torque1,
                        &b.torque2, &b.brokenPosition})
     KeepIf(*a, newBond);
-  for (auto* a : {&b.restLength, &b.axialForce, &b.stressRatio, &b.brokenTime})
+  for (auto* a : {&b.restLength, &b.axialForce, &b.stressRatio, &b.brokenTime, &b.releaseLength})
     KeepIf(*a, newBond);
   KeepIf(b.broken, newBond);
   KeepIf(b.brokenIteration, newBond);
@@ -385,7 +388,7 @@ bool DiscreteDomain::operator==(const DiscreteDomain& o) const {
                          c.reference2 == d.reference2 && c.restLength == d.restLength &&
                          c.broken == d.broken &&
                          c.brokenIteration == d.brokenIteration && c.brokenTime == d.brokenTime &&
-                         c.brokenPosition == d.brokenPosition;
+                         c.brokenPosition == d.brokenPosition && c.releaseLength == d.releaseLength;
   return sameElements && sameBonds && elementSets_ == o.elementSets_ && bondSets_ == o.bondSets_ &&
          time == o.time && iteration == o.iteration && timeStep == o.timeStep &&
          contacts_.first == o.contacts_.first && contacts_.second == o.contacts_.second &&

@@ -73,7 +73,8 @@
 //      Beam law and kind 2 as the Spring law (its stiffness was the `axial` array).
 //      Contacts: `contact.kind` becomes `contact.law`, an id into the contact law names that
 //      follow the contact arrays, and `contact.tangent` (dF/d(overlap)) follows normalForce;
-//      version 2 contacts load with kind 0 as LinearSpring and 1 as Hertz.
+//      version 2 contacts load with kind 0 as LinearSpring and 1 as Hertz. The bond array
+//      `releaseLength` (progressive rupture) ends the bond arrays; older files load it as 0.
 
 namespace DEM {
 
@@ -394,6 +395,7 @@ void VisitBonds(IO& io, B& b, unsigned version, LegacyBondColumns* legacy = null
   io.Integers("brokenIteration", b.brokenIteration);
   io.Doubles("brokenTime", b.brokenTime);
   Vec3(io, "brokenPosition", b.brokenPosition);
+  if (version >= 3) io.Doubles("releaseLength", b.releaseLength);
 }
 
 // Version 3 on: the bond laws by name, each followed by its named parameter columns.
@@ -520,6 +522,7 @@ void VisitState(IO& io, D& d, unsigned version) {
     LegacyBondColumns legacy;
     VisitBonds(io, d.Bonds(), version, &legacy);
     ConvertLegacyKinds(d.Bonds(), legacy);
+    d.Bonds().releaseLength.assign(d.Bonds().Size(), 0.);
   }
   if (version >= 2) VisitContacts(io, d.Contacts(), version);
   if constexpr (!std::is_const_v<D>)

@@ -25,6 +25,9 @@ const std::vector<Util::AttributeSpec> attributeSpecs = {
     {"LimitForce", "bool", "no", "",
      "never let the damped force attract (the restitution then exceeds "
      "exp(-pi alpha / sqrt(1 - alpha^2)))"},
+    {"ProgressiveRupture", "bool", "yes", "",
+     "a beam broken while its spheres overlap leaves a spring of zero force until they part "
+     "(thesis Fig 4.7)"},
 };
 
 const DEM::ContactLawFactory::Entry& LawOf(const Util::XmlElement& element) {
@@ -47,8 +50,11 @@ public:
     const std::unique_ptr<DEM::ContactLaw> check = law.creator();
     const std::vector<double> parameters = DEM::ReadLawParameters(
         element, law.attributes, [&](const std::vector<double>& p) { check->CheckParameters(p); });
-    update_ = std::make_unique<DEM::ContactUpdate>(law.name, parameters, damping,
-                                                   ReadBool(element, attributeSpecs, "LimitForce"));
+    DEM::ContactUpdate::Options options;
+    options.dampingRatio = damping;
+    options.limitForce = ReadBool(element, attributeSpecs, "LimitForce");
+    options.progressiveRupture = ReadBool(element, attributeSpecs, "ProgressiveRupture");
+    update_ = std::make_unique<DEM::ContactUpdate>(law.name, parameters, options);
   }
 
   void Run(DEM::ComputeProblem& problem) override { update_->Apply(problem.Domain()); }

@@ -65,7 +65,11 @@ TEST(ContactUpdate, LinearSpringTouchingSeparatedAndBonded) {
   EXPECT_EQ(bonded.ContactCount(), 0u); // an intact bond replaces the contact
   bonded.Break(0);
   update.Apply(bonded);
-  EXPECT_EQ(bonded.ContactCount(), 1u); // crack closure: debonded pairs touch again
+  EXPECT_EQ(bonded.ContactCount(), 0u); // progressive rupture: no force at the break
+  bonded.Elements().position.x[1] -= 1e-7;
+  update.Apply(bonded);
+  ASSERT_EQ(bonded.ContactCount(), 1u); // crack closure: debonded pairs touch again
+  EXPECT_NEAR(bonded.Contacts().normalForce[0], 1e6 * 1e-7, 1e-9);
 }
 
 TEST(ContactUpdate, GridFindsExactlyTheOverlappingPairsOfARandomCloud) {
@@ -203,7 +207,7 @@ TEST(ContactImpact, ContinuousContactHalfPeriodAndRestitution) {
   EXPECT_NEAR(free.maxOverlap, ImpactSpeed * std::sqrt(mStar / k), 1e-3 * free.maxOverlap);
   const double alpha = 0.1, expected = std::exp(-M_PI * alpha / std::sqrt(1. - alpha * alpha));
   ASSERT_NEAR(expected, 0.729, 5e-4);
-  ContactUpdate damped("Continuous", {ImpactE}, alpha);
+  ContactUpdate damped("Continuous", {ImpactE}, {alpha});
   const Impact lossy = HeadOn(damped, ImpactRadius, ImpactSpeed, halfPeriod / 1000.);
   EXPECT_NEAR(lossy.restitution, expected, 0.01 * expected) << lossy.restitution;
   // Never attractive: the pair leaves when the force vanishes, before the overlap does, at
@@ -212,7 +216,7 @@ TEST(ContactImpact, ContinuousContactHalfPeriodAndRestitution) {
   const double w = std::sqrt(1. - alpha * alpha);
   const double limited =
       std::exp(-alpha / w * (M_PI - std::atan(2. * alpha * w / (1. - 2. * alpha * alpha))));
-  ContactUpdate repulsive("Continuous", {ImpactE}, alpha, true);
+  ContactUpdate repulsive("Continuous", {ImpactE}, {alpha, true});
   const Impact kept = HeadOn(repulsive, ImpactRadius, ImpactSpeed, halfPeriod / 1000.);
   EXPECT_NEAR(kept.restitution, limited, 0.01 * limited) << kept.restitution;
   EXPECT_GT(kept.restitution, lossy.restitution + 0.01);
@@ -260,13 +264,103 @@ TEST(ContactImpact, DampedHertzMatchesAnIndependentOdeIntegration) {
   const double constant = 4. / 3. * eStar * std::sqrt(rStar);
   const double contactTime = 2.8683 * std::pow(mStar * mStar / (rStar * eStar * eStar), 0.2);
   for (const double alpha : {0.05, 0.1, 0.3}) {
-    ContactUpdate hertz("Hertz", {ImpactE, ImpactNu}, alpha);
+    ContactUpdate hertz("Hertz", {ImpactE, ImpactNu}, {alpha});
     const Impact impact = HeadOn(hertz, ImpactRadius, ImpactSpeed, contactTime / 4000.);
     const double reference =
         HertzRestitutionOde(constant, mStar, alpha, ImpactSpeed, contactTime / 1e5);
     EXPECT_LT(reference, 1. - alpha); // damped: well below an elastic rebound
     EXPECT_NEAR(impact.restitution, reference, 0.005 * reference) << "alpha " << alpha;
   }
+}
+
+} // namespace
+
+#include "GranOO/DEM/BondUpdate.hpp"
+
+namespace {
+
+// Two spheres of radius r whose centres are `distance` apart (overlapping), tied by a beam.
+DiscreteDomain OverlappingPair(double r, double distance, double failureStress) {
+  DiscreteDomain d;
+  d.AddSphere(Vector3d::Zero(), r, 2500.);
+  d.AddSphere(Vector3d(distance, 0, 0), r, 2500.);
+  d.MakeBeam(d.AddBond(0, 1), 7e10, 0.25, 0.5, failureStress);
+  return d;
+}
+
+double NormalForce(const DiscreteDomain& d) {
+  return d.ContactCount() ? d.Contacts().normalForce[0] : 0.;
+}
+
+TEST(ProgressiveRupture, ZeroForceAtTheBreakThenTheSpringThenTheContact) {
+  const double r = 1e-3, E = 72.5e9, k = 2. * E * r; // eq 4.4 with R1 = R2 = r
+  DiscreteDomain d = OverlappingPair(r, 1.90e-3, 0.);
+  auto& x = d.Elements().position.x;
+  ContactUpdate update("Continuous", {E});
+  x[1] = 1.95e-3;
+  d.Break(0); // while the spheres overlap by 0.05 mm
+  EXPECT_EQ(d.Bonds().releaseLength[0], 1.95e-3);
+  update.Apply(d);
+  EXPECT_EQ(NormalForce(d), 0.); // the spring starts at zero force
+  x[1] = 1.94e-3;
+  update.Apply(d);
+  EXPECT_NEAR(NormalForce(d), k * 0.01e-3, 1e-9 * k * 0.01e-3); // K (l0 - d), not K (2r - d)
+  x[1] = 1.99e-3;
+  update.Apply(d);
+  EXPECT_EQ(NormalForce(d), 0.); // slack: one-sided
+  EXPECT_GT(d.Bonds().releaseLength[0], 0.); // still overlapping: the spring lives on
+  x[1] = 2.0e-3;
+  update.Apply(d);
+  EXPECT_EQ(d.Bonds().releaseLength[0], 0.); // separated: removed
+  x[1] = 1.99e-3;
+  update.Apply(d);
+  EXPECT_NEAR(NormalForce(d), k * 0.01e-3, 1e-6 * k * 0.01e-3); // now the contact law, 2r - d
+  // Without progressive rupture the broken pair is pushed apart at once by K (2r - d).
+  DiscreteDomain sudden = OverlappingPair(r, 1.95e-3, 0.);
+  sudden.Break(0);
+  ContactUpdate immediate("Continuous", {E}, {0., false, false});
+  immediate.Apply(sudden);
+  EXPECT_NEAR(NormalForce(sudden), k * 0.05e-3, 1e-6 * k * 0.05e-3);
+}
+
+// The pair flies apart at 1 m/s until its beam breaks (sigma_f = 1e-4 E); returns the kinetic
+// energy at the break and once the spheres no longer overlap.
+std::pair<double, double> KineticEnergyAcrossTheBreak(bool progressive) {
+  const double r = 1e-3;
+  DiscreteDomain d = OverlappingPair(r, 1.9e-3, 7e6);
+  d.Elements().velocity.Set(0, Vector3d(-0.5, 0, 0));
+  d.Elements().velocity.Set(1, Vector3d(0.5, 0, 0));
+  const double axial = 7e10 * M_PI * 0.25 * r * r / 1.9e-3;
+  d.timeStep = 0.01 * std::sqrt(d.Elements().mass[0] / axial);
+  ContactUpdate update("Continuous", {72.5e9}, {0., false, progressive});
+  const auto kinetic = [&] {
+    double sum = 0.;
+    for (std::uint32_t i = 0; i < 2; ++i)
+      sum += 0.5 * d.Elements().mass[i] * d.Elements().velocity.Get(i).squaredNorm();
+    return sum;
+  };
+  double atBreak = -1.;
+  for (int s = 0; s < 1000000; ++s) {
+    d.Elements().force.Fill(0.);
+    d.Elements().torque.Fill(0.);
+    DEM::BondUpdate::Apply(d, {});
+    const bool broken = d.BrokenBondCount() > 0;
+    update.Apply(d);
+    DEM::VelocityVerlet::IntegrateLinear(d);
+    DEM::VelocityVerlet::IntegrateAngular(d);
+    if (broken && atBreak < 0.) atBreak = kinetic();
+    if (d.Elements().position.x[1] - d.Elements().position.x[0] > 2. * r + 1e-6) break;
+  }
+  return {atBreak, kinetic()};
+}
+
+TEST(ProgressiveRupture, TheBreakCreatesNoEnergy) {
+  const auto [atBreak, after] = KineticEnergyAcrossTheBreak(true);
+  ASSERT_GT(atBreak, 0.);
+  EXPECT_NEAR(after, atBreak, 1e-12 * atBreak); // nothing pushes the pair once it broke
+  // A contact at once would push with K (2r - d) and add about K (2r - d)^2 / 2.
+  const auto [suddenAtBreak, suddenAfter] = KineticEnergyAcrossTheBreak(false);
+  EXPECT_GT(suddenAfter, suddenAtBreak * (1. + 1e-3));
 }
 
 } // namespace

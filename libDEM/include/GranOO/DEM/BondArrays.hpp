@@ -28,6 +28,10 @@ struct BondArrays {
   std::vector<std::int64_t> brokenIteration; // -1 while intact
   std::vector<double> brokenTime;
   Vec3Array brokenPosition; // bond mid-point when it broke
+  // Progressive rupture (thesis Fig 4.7): the centre distance at the break when the two
+  // spheres overlapped then, else 0. Until they separate, their contact counts its overlap
+  // from this length (zero force at the break); cleared once they no longer overlap.
+  std::vector<double> releaseLength;
 
   std::size_t Size() const { return first.size(); }
   const std::string& LawName(std::size_t i) const { return laws.Name(law[i]); }

@@ -14,22 +14,33 @@ namespace DEM {
 // included: a broken bond's pair can touch again, thesis §3.1) with an O(N) cell grid, fills
 // domain.Contacts() and adds the normal repulsion of its contact law (and a viscous damping)
 // to both elements. Contacts are unilateral: separated pairs exert nothing.
+//
+// Progressive rupture (thesis §4.3.2, Fig 4.7): a beam that breaks while its two spheres
+// overlap leaves a repulsive spring of zero force, whose free length is the distance at the
+// break (BondArrays::releaseLength); it lasts until the spheres no longer overlap, then the pair
+// follows its contact law. Here the spring is the contact law itself with the overlap counted
+// from that length, so that with the Continuous law it is the thesis's spring of eq 4.4, and
+// every transition starts at zero force.
+struct ContactOptions {
+  double dampingRatio = 0.;       // alpha of eq 4.8, in [0, 1)
+  bool limitForce = false;        // forbid an attractive total force as a damped contact opens
+  bool progressiveRupture = true; // Fig 4.7; false: a broken pair touches at once
+};
+
 class ContactUpdate {
 public:
+  using Options = ContactOptions;
   // The registered contact law `law` (ContactLawFactory) with the values of its declared
-  // attributes, in order, and the damping ratio of eq 4.8 (in [0, 1)); limitForce forbids an
-  // attractive total force at the end of a damped contact. Throws Util::Error for an unknown
-  // law or a non-physical parameter.
+  // attributes, in order. Throws Util::Error for an unknown law or a non-physical parameter.
   ContactUpdate(const std::string& law, const std::vector<double>& parameters,
-                double dampingRatio = 0., bool limitForce = false);
+                const Options& options = {});
   void Apply(DiscreteDomain& domain);
   const ContactLaw& Law() const { return *law_; }
 
 private:
   std::string name_;
   std::unique_ptr<ContactLaw> law_;
-  double dampingRatio_ = 0.;
-  bool limitForce_ = false;
+  Options options_;
   NeighbourGrid grid_;
 };
 
