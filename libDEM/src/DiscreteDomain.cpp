@@ -383,20 +383,21 @@ bool DiscreteDomain::operator==(const DiscreteDomain& o) const {
       a.density == b.density && a.mass == b.mass && a.inertia == b.inertia &&
       a.material == b.material && a.shape == b.shape;
   const BondArrays &c = bonds_, &d = o.bonds_;
-  const bool sameBonds = c.first == d.first && c.second == d.second && c.law == d.law && c.laws == d.laws &&
-                         c.axis1 == d.axis1 && c.axis2 == d.axis2 && c.reference1 == d.reference1 &&
-                         c.reference2 == d.reference2 && c.restLength == d.restLength &&
-                         c.broken == d.broken &&
-                         c.brokenIteration == d.brokenIteration && c.brokenTime == d.brokenTime &&
-                         c.brokenPosition == d.brokenPosition && c.releaseLength == d.releaseLength;
-  return sameElements && sameBonds && elementSets_ == o.elementSets_ && bondSets_ == o.bondSets_ &&
-         time == o.time && iteration == o.iteration && timeStep == o.timeStep &&
-         contacts_.first == o.contacts_.first && contacts_.second == o.contacts_.second &&
-         contacts_.law == o.contacts_.law && contacts_.lawNames == o.contacts_.lawNames && contacts_.overlap == o.contacts_.overlap &&
-         contacts_.stiffness == o.contacts_.stiffness && contacts_.damping == o.contacts_.damping &&
-         contacts_.normalForce == o.contacts_.normalForce && contacts_.tangent == o.contacts_.tangent &&
-         contacts_.normal == o.contacts_.normal &&
-         linearAccelerationKnown == o.linearAccelerationKnown &&
+  const bool sameBonds =
+      c.first == d.first && c.second == d.second && c.law == d.law && c.laws == d.laws &&
+      c.axis1 == d.axis1 && c.axis2 == d.axis2 && c.reference1 == d.reference1 &&
+      c.reference2 == d.reference2 && c.restLength == d.restLength && c.broken == d.broken &&
+      c.brokenIteration == d.brokenIteration && c.brokenTime == d.brokenTime &&
+      c.brokenPosition == d.brokenPosition && c.releaseLength == d.releaseLength;
+  const ContactArrays &k = contacts_, &l = o.contacts_;
+  const bool sameContacts = k.first == l.first && k.second == l.second && k.law == l.law &&
+                            k.lawNames == l.lawNames && k.overlap == l.overlap &&
+                            k.stiffness == l.stiffness && k.damping == l.damping &&
+                            k.normalForce == l.normalForce && k.tangent == l.tangent &&
+                            k.normal == l.normal;
+  return sameElements && sameBonds && sameContacts && elementSets_ == o.elementSets_ &&
+         bondSets_ == o.bondSets_ && time == o.time && iteration == o.iteration &&
+         timeStep == o.timeStep && linearAccelerationKnown == o.linearAccelerationKnown &&
          angularAccelerationKnown == o.angularAccelerationKnown;
 }
 
