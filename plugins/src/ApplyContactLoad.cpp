@@ -28,6 +28,9 @@ const std::vector<Util::AttributeSpec> attributeSpecs = {
     {"ProgressiveRupture", "bool", "yes", "",
      "a beam broken while its spheres overlap leaves a spring of zero force until they part "
      "(thesis Fig 4.7)"},
+    {"Skin", "double", "0.2", "",
+     "Verlet skin as a fraction of the mean radius: the pair list is rebuilt once an element "
+     "has moved half of it (> 0)"},
 };
 
 const DEM::ContactLawFactory::Entry& LawOf(const Util::XmlElement& element) {
@@ -54,6 +57,9 @@ public:
     options.dampingRatio = damping;
     options.limitForce = ReadBool(element, attributeSpecs, "LimitForce");
     options.progressiveRupture = ReadBool(element, attributeSpecs, "ProgressiveRupture");
+    options.skin = ReadDouble(element, attributeSpecs, "Skin");
+    Require(options.skin > 0., element, "Skin", "Skin must be positive, not " + Text(options.skin),
+            "a fraction of the mean radius, e.g. 0.2");
     update_ = std::make_unique<DEM::ContactUpdate>(law.name, parameters, options);
   }
 

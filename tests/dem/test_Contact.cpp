@@ -364,3 +364,72 @@ TEST(ProgressiveRupture, TheBreakCreatesNoEnergy) {
 }
 
 } // namespace
+
+namespace {
+
+// The overlapping pairs of a domain by brute force over all pairs.
+std::set<std::pair<std::uint32_t, std::uint32_t>> BruteForce(const DiscreteDomain& d) {
+  std::set<std::pair<std::uint32_t, std::uint32_t>> pairs;
+  const auto& e = d.Elements();
+  for (std::uint32_t i = 0; i < d.ElementCount(); ++i)
+    for (std::uint32_t j = i + 1; j < d.ElementCount(); ++j)
+      if ((e.position.Get(i) - e.position.Get(j)).norm() < e.radius[i] + e.radius[j])
+        pairs.emplace(i, j);
+  return pairs;
+}
+
+std::set<std::pair<std::uint32_t, std::uint32_t>> Found(const DiscreteDomain& d) {
+  std::set<std::pair<std::uint32_t, std::uint32_t>> pairs;
+  for (std::size_t k = 0; k < d.ContactCount(); ++k)
+    pairs.emplace(d.Contacts().first[k], d.Contacts().second[k]);
+  return pairs;
+}
+
+// 2000 spheres of radius 0.01-0.03 in a unit box, 5 % of them three times larger.
+DiscreteDomain PolydisperseCloud(unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0., 1.), radius(0.01, 0.03);
+  DiscreteDomain d;
+  for (int i = 0; i < 2000; ++i)
+    d.AddSphere(Vector3d(u(rng), u(rng), u(rng)), (i % 20 == 0 ? 3. : 1.) * radius(rng), 1000.);
+  return d;
+}
+
+TEST(ContactDetection, LargeSpheresAmongSmallOnesAreFoundLikeByBruteForce) {
+  DiscreteDomain d = PolydisperseCloud(5);
+  ContactUpdate update("LinearSpring", {1.});
+  update.Apply(d);
+  const auto expected = BruteForce(d);
+  EXPECT_GT(expected.size(), 200u);
+  EXPECT_EQ(Found(d), expected);
+}
+
+TEST(ContactDetection, AFragmentFlungFarAwayKeepsTheSearchLinear) {
+  DiscreteDomain d = PolydisperseCloud(6);
+  d.Elements().position.Set(7, Vector3d(1e6, -3e5, 2e6)); // a fragment a thousand km away
+  ContactUpdate update("LinearSpring", {1.});
+  update.Apply(d);
+  EXPECT_EQ(Found(d), BruteForce(d));
+  // A dense grid over the bounding box would need ~1e20 cells, a coarsened one puts the whole
+  // cloud in one cell: the Verlet list holds only near pairs (about twice the contacts here).
+  EXPECT_LT(update.CandidateCount(), 4 * BruteForce(d).size() + 100);
+}
+
+TEST(ContactDetection, TheVerletListFollowsAMovingCloudWithFewRebuilds) {
+  DiscreteDomain d = PolydisperseCloud(7);
+  std::mt19937 rng(8);
+  std::normal_distribution<double> g(0., 1.);
+  for (std::uint32_t i = 0; i < d.ElementCount(); ++i)
+    d.Elements().velocity.Set(i, 0.02 * Vector3d(g(rng), g(rng), g(rng)));
+  ContactUpdate update("LinearSpring", {1.});
+  const int steps = 60;
+  for (int s = 0; s < steps; ++s) { // free flight, 1e-3 of the mean radius per step
+    for (std::uint32_t i = 0; i < d.ElementCount(); ++i)
+      d.Elements().position.Add(i, 1e-3 * d.Elements().velocity.Get(i));
+    update.Apply(d);
+    ASSERT_EQ(Found(d), BruteForce(d)) << "step " << s;
+  }
+  EXPECT_LT(update.Rebuilds(), static_cast<std::size_t>(steps) / 4);
+}
+
+} // namespace

@@ -2,69 +2,105 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <cstdint>
 #include <utility>
 #include <vector>
 
 namespace DEM {
 
-// Uniform cell grid over a set of points for O(N) neighbour search (linked cells): every pair
+// Hashed cell grid over a set of points for O(N) neighbour search (linked cells): every pair
 // closer than the cell size is found by looking at the 27 cells around each point. Cells are
-// sorted into compressed rows, so building and querying allocate nothing once sized.
+// hashed into a table of about two buckets per point, so memory stays O(N) however far apart
+// the points are (one fragment flung away costs one more bucket, not a coarser grid), and the
+// points are sorted into compressed rows by bucket: building and querying allocate nothing once
+// sized. Buckets shared by two cells only add candidates that the distance test rejects.
+// Queries reuse a scratch list: one thread at a time.
 class NeighbourGrid {
 public:
-  // Builds the grid over x/y/z with cells of edge >= cellSize.
+  // Builds the grid over x/y/z with cells of edge cellSize.
   void Build(const std::vector<double>& x, const std::vector<double>& y,
              const std::vector<double>& z, double cellSize);
 
   // Calls visit(i, j) once for every pair i < j whose centres are closer than maxDistance
-  // (maxDistance <= the cell size given to Build). Pairs come in increasing (i, j) order of
-  // cells, deterministically.
+  // (maxDistance <= the cell size given to Build), in a deterministic order.
   template <class Visit>
   void ForEachPair(const std::vector<double>& x, const std::vector<double>& y,
                    const std::vector<double>& z, double maxDistance, Visit&& visit) const;
+
+  // Calls visit(j) once for every point j whose centre is closer than distance to p (any
+  // distance: the cells around p are probed as far as it reaches).
+  template <class Visit>
+  void ForEachNear(const std::vector<double>& x, const std::vector<double>& y,
+                   const std::vector<double>& z, const Eigen::Vector3d& p, double distance,
+                   Visit&& visit) const;
 
   // Pairs closer than maxDistance, as a sorted list (convenience for non-hot paths).
   std::vector<std::pair<std::uint32_t, std::uint32_t>> Pairs(const std::vector<double>& x,
                                                              const std::vector<double>& y,
                                                              const std::vector<double>& z,
                                                              double maxDistance) const;
+  std::size_t BucketCount() const { return bucketStart_.empty() ? 0 : bucketStart_.size() - 1; }
 
 private:
-  long CellOf(double x, double y, double z) const;
+  using Cell = std::array<long, 3>;
+  Cell CellOf(double x, double y, double z) const;
+  std::size_t BucketOf(const Cell& c) const;
+  // Scans the distinct buckets of the cells [lo, hi] (inclusive, per axis).
+  template <class Scan> void ForEachBucket(const Cell& lo, const Cell& hi, Scan&& scan) const;
+
   Eigen::Vector3d origin_;
   double inverseCell_ = 1.;
-  long nx_ = 1, ny_ = 1, nz_ = 1;
-  std::vector<std::uint32_t> cellStart_; // size cells+1
-  std::vector<std::uint32_t> items_;     // point indices sorted by cell
+  std::size_t mask_ = 0;
+  std::vector<std::uint32_t> bucketStart_; // size buckets+1
+  std::vector<std::uint32_t> items_;       // point indices sorted by bucket
+  mutable std::vector<std::size_t> seen_;  // buckets already scanned by one query
 };
+
+template <class Scan>
+void NeighbourGrid::ForEachBucket(const Cell& lo, const Cell& hi, Scan&& scan) const {
+  seen_.clear();
+  for (long cz = lo[2]; cz <= hi[2]; ++cz)
+    for (long cy = lo[1]; cy <= hi[1]; ++cy)
+      for (long cx = lo[0]; cx <= hi[0]; ++cx) {
+        const std::size_t bucket = BucketOf({cx, cy, cz});
+        bool repeated = false;
+        for (const std::size_t s : seen_) repeated = repeated || s == bucket;
+        if (repeated) continue;
+        seen_.push_back(bucket);
+        for (std::uint32_t b = bucketStart_[bucket]; b < bucketStart_[bucket + 1]; ++b)
+          scan(items_[b]);
+      }
+}
 
 template <class Visit>
 void NeighbourGrid::ForEachPair(const std::vector<double>& x, const std::vector<double>& y,
                                 const std::vector<double>& z, double maxDistance,
                                 Visit&& visit) const {
   const double max2 = maxDistance * maxDistance;
-  for (long cz = 0; cz < nz_; ++cz)
-    for (long cy = 0; cy < ny_; ++cy)
-      for (long cx = 0; cx < nx_; ++cx) {
-        const long c = (cz * ny_ + cy) * nx_ + cx;
-        for (std::uint32_t a = cellStart_[c]; a < cellStart_[c + 1]; ++a) {
-          const std::uint32_t i = items_[a];
-          for (long dz = -1; dz <= 1; ++dz)
-            for (long dy = -1; dy <= 1; ++dy)
-              for (long dx = -1; dx <= 1; ++dx) {
-                const long ox = cx + dx, oy = cy + dy, oz = cz + dz;
-                if (ox < 0 || oy < 0 || oz < 0 || ox >= nx_ || oy >= ny_ || oz >= nz_) continue;
-                const long o = (oz * ny_ + oy) * nx_ + ox;
-                for (std::uint32_t b = cellStart_[o]; b < cellStart_[o + 1]; ++b) {
-                  const std::uint32_t j = items_[b];
-                  if (j <= i) continue;
-                  const double ddx = x[j] - x[i], ddy = y[j] - y[i], ddz = z[j] - z[i];
-                  if (ddx * ddx + ddy * ddy + ddz * ddz < max2) visit(i, j);
-                }
-              }
-        }
-      }
+  for (std::uint32_t a = 0; a < items_.size(); ++a) {
+    const std::uint32_t i = items_[a];
+    const Cell c = CellOf(x[i], y[i], z[i]);
+    ForEachBucket({c[0] - 1, c[1] - 1, c[2] - 1}, {c[0] + 1, c[1] + 1, c[2] + 1},
+                  [&](std::uint32_t j) {
+                    if (j <= i) return;
+                    const double dx = x[j] - x[i], dy = y[j] - y[i], dz = z[j] - z[i];
+                    if (dx * dx + dy * dy + dz * dz < max2) visit(i, j);
+                  });
+  }
+}
+
+template <class Visit>
+void NeighbourGrid::ForEachNear(const std::vector<double>& x, const std::vector<double>& y,
+                                const std::vector<double>& z, const Eigen::Vector3d& p,
+                                double distance, Visit&& visit) const {
+  const double d2 = distance * distance;
+  const Cell lo = CellOf(p.x() - distance, p.y() - distance, p.z() - distance);
+  const Cell hi = CellOf(p.x() + distance, p.y() + distance, p.z() + distance);
+  ForEachBucket(lo, hi, [&](std::uint32_t j) {
+    const double dx = x[j] - p.x(), dy = y[j] - p.y(), dz = z[j] - p.z();
+    if (dx * dx + dy * dy + dz * dz < d2) visit(j);
+  });
 }
 
 } // namespace DEM
