@@ -36,8 +36,9 @@ using Util::XmlElement;
 
 namespace {
 
-// The root element. "Gran00" is the thesis's OCR misprint of "GranOO" (SPEC GAP-8), accepted
-// so that the B.8 listing reads as printed (its <!DOCTYPE> is ignored, like any DOCTYPE).
+// The root element. "Gran00" is an OCR misprint of "GranOO" in the thesis's Appendix B.8,
+// accepted so that the B.8 listing reads as printed (its <!DOCTYPE> is ignored, like any
+// DOCTYPE; docs/input-reference.md).
 const char* const RootName = "GranOO";
 const char* const MisprintedRootName = "Gran00";
 
@@ -116,7 +117,7 @@ std::string Usage(const std::string& program) {
   return "usage: " + program +
          " FILE.inp [-D name=value]... [--threads N] [--quiet] [--help]\n"
          "\n"
-         "Runs the simulation described by the input file FILE.inp (SPEC Appendix B).\n"
+         "Runs the simulation described by the input file FILE.inp (thesis Appendix B).\n"
          "\n"
          "  -D name=value   sets the parameter ${name} (overrides <Parameter Name=\"name\"/>);\n"
          "                  also written -Dname=value; may be repeated\n"

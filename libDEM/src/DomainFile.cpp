@@ -32,8 +32,8 @@
 #include <type_traits>
 #include <vector>
 
-// .gdd file layout (SPEC §3.7)
-// ----------------------------
+// .gdd file layout (thesis §2.4.2)
+// --------------------------------
 // The file is either plain or one gzip member (RFC 1952, no name, no comment, MTIME 0) of the
 // plain form; Load recognises gzip by its first two bytes (1f 8b), whatever the extension.
 // The plain form is:

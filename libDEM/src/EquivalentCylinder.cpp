@@ -62,8 +62,9 @@ EquivalentCylinder EquivalentCylinder::Compute(const DiscreteDomain& domain,
 
   EquivalentCylinder c;
   const double xMin = MeanX(p, minSet);
-  c.length = MeanX(p, maxSet) - xMin + 2. * meanRadius;                     // SPEC eq 3.8, GAP-9
-  c.radius = lateral / static_cast<double>(radiusSet.Size()) + meanRadius; // SPEC eq 3.9
+  // Eq 3.8 as corrected (GAP-9: docs/decisions.md, Sample construction) and eq 3.9.
+  c.length = MeanX(p, maxSet) - xMin + 2. * meanRadius;                     // thesis eq 3.8
+  c.radius = lateral / static_cast<double>(radiusSet.Size()) + meanRadius; // thesis eq 3.9
   c.axisOrigin = Eigen::Vector3d(xMin - meanRadius, yc, zc);
   c.volume = M_PI * c.radius * c.radius * c.length;
   return c;

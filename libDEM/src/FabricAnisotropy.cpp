@@ -29,7 +29,7 @@ double FabricAnisotropy::Value() const {
     const double p = sphere_->SolidAngle(i) / (4. * M_PI);
     sum += (f - p) * (f - p);
   }
-  return sum / static_cast<double>(n); // SPEC eq 3.7 (expected frequency p_i, see header)
+  return sum / static_cast<double>(n); // thesis eq 3.7 (expected frequency p_i, see header)
 }
 
 double FabricAnisotropy::Noise() const { return NoiseFor(contacts_, *sphere_); }

@@ -168,7 +168,7 @@ SampleMetrics SampleMetrics::Compute(const DiscreteDomain& domain) {
     return m;
   }
   m.radiusMean = radiusSum / static_cast<double>(m.elements);
-  m.dispersion = (m.radiusMax - m.radiusMin) / m.radiusMean; // SPEC eq 3.6
+  m.dispersion = (m.radiusMax - m.radiusMin) / m.radiusMean; // thesis eq 3.6
 
   // Bonds and their directions.
   const BondArrays& b = domain.Bonds();
@@ -225,7 +225,8 @@ SampleMetrics SampleMetrics::Compute(const DiscreteDomain& domain) {
     for (int a = 0; a < 3; ++a) {
       const double lo = mean(names[a][0], a), hi = mean(names[a][1], a);
       m.origin[a] = lo - m.radiusMean;
-      m.size[a] = hi - lo + 2. * m.radiusMean; // eq 3.8 (GAP-9) along each axis
+      // Eq 3.8 along each axis (GAP-9: docs/decisions.md, Sample construction).
+      m.size[a] = hi - lo + 2. * m.radiusMean;
     }
     m.volume = m.size.prod();
     const Eigen::Vector3d lo = m.origin.array() + margin;

@@ -97,7 +97,7 @@ StaticFailure::Result StaticFailure::Run(StaticSolver& solver, DiscreteDomain& d
     }
     const double ratio = LargestStressRatio(domain.Bonds());
     if (!(ratio > 0.)) break; // nothing left to load
-    // Linear prediction of the next break (SPEC eqs 3.21-3.23 scale with the load).
+    // Linear prediction of the next break (thesis eqs 3.21-3.23 scale with the load).
     const double next = std::min(factor + options.maxIncrement,
                                  std::max(factor / ratio * (1. + options.overshoot),
                                           factor * (1. + options.overshoot)));

@@ -14,8 +14,8 @@ TensionElasticity TensionElasticity::Measure(const EquivalentCylinder& initial,
   t.dr = current.radius - t.r0;
   t.youngModulus = t.poissonRatio = std::numeric_limits<double>::quiet_NaN();
   if (t.dl != 0.) {
-    t.youngModulus = force / (M_PI * t.r0 * t.r0) * (t.l0 / t.dl); // SPEC eq 3.11
-    t.poissonRatio = -(t.dr / t.r0) * (t.l0 / t.dl);              // SPEC eq 3.12
+    t.youngModulus = force / (M_PI * t.r0 * t.r0) * (t.l0 / t.dl); // thesis eq 3.11
+    t.poissonRatio = -(t.dr / t.r0) * (t.l0 / t.dl);              // thesis eq 3.12
   }
   return t;
 }

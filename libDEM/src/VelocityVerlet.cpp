@@ -62,7 +62,7 @@ void VelocityVerlet::IntegrateAngular(DiscreteDomain& domain) {
         RotationMath::FromRotationVector(dt * Eigen::Vector3d(half[0], half[1], half[2]));
     const double tw = turn.w(), tx = turn.x(), ty = turn.y(), tz = turn.z();
     const double w0 = qw[i], x0 = qx[i], y0 = qy[i], z0 = qz[i];
-    double nw = tw * w0 - tx * x0 - ty * y0 - tz * z0; // Hamilton product, SPEC eq A.4
+    double nw = tw * w0 - tx * x0 - ty * y0 - tz * z0; // Hamilton product, thesis eq A.4
     double nx = tw * x0 + tx * w0 + ty * z0 - tz * y0;
     double ny = tw * y0 - tx * z0 + ty * w0 + tz * x0;
     double nz = tw * z0 + tx * y0 - ty * x0 + tz * w0;

@@ -1,5 +1,6 @@
 // The beam law against closed-form Euler-Bernoulli cantilever solutions, its equilibrium, its
-// conservativeness and its invariance under rigid motion (SPEC §4, issue "rotations done right").
+// conservativeness and its invariance under rigid motion (thesis §3.1-3.2, Appendix C; issue
+// "rotations done right", docs/decisions.md, Beam bond).
 #include "GranOO/DEM/BeamLaw.hpp"
 
 #include <gtest/gtest.h>
@@ -186,7 +187,6 @@ TEST(BeamLaw, RigidMotionOfADeformedPairRotatesItsResponse) {
 }
 
 TEST(BeamLaw, PrincipalStressOfPureTensionAndPureTorsion) {
-  const BeamStiffness k = Stiffness();
   const double strain = 1e-4;
   BeamResponse tension = At(Vector3d(L * (1 + strain), 0, 0), Quaterniond::Identity());
   EXPECT_NEAR(tension.principalStress, E * strain, 1e-9 * E * strain); // sigma = E eps
@@ -198,7 +198,8 @@ TEST(BeamLaw, PrincipalStressOfPureTensionAndPureTorsion) {
 
 TEST(BeamLaw, PrincipalStressOfPureBendingUsesTheMidSpanMoment) {
   // Pure bending: end rotations -phi and +phi about z. Constant moment M = E I (2 phi) / L,
-  // extreme fibre stress M r / I (GAP-7: the mid-span moment, not the literal sum of the ends).
+  // extreme fibre stress M r / I (GAP-7: the mid-span moment, not the literal sum of the ends;
+  // docs/decisions.md, Failure criterion).
   const double phi = 1e-4;
   const BeamResponse r =
       BeamLaw::Evaluate(Vector3d::Zero(), Turn(Vector3d(0, 0, -phi)), Vector3d(L, 0, 0),

@@ -1,13 +1,15 @@
 // Regression of the DEM beam bond against beam theory (issue item 9a-9c), driven through the core
 // API with a step loop written here (no XML runner, no plugin):
 //   a. one beam, element 0 clamped: static tip response to the four cantilever load cases;
-//   b. the 1D chains of SPEC §6.5 (eqs 3.15-3.19, Appendix E): first-mode periods in tension,
-//      bending and torsion against the discrete chain's exact eigenfrequency and the continuum;
-//   c. the helical spring of SPEC §4.6 (Appendix C.6, Table C.1, eqs C.33-C.35).
+//   b. the 1D chains of thesis §3.5 (eqs 3.15-3.19, Appendix E): first-mode periods in
+//      tension, bending and torsion against the discrete chain's exact eigenfrequency and the
+//      continuum;
+//   c. the helical spring of thesis Appendix C.6 (Table C.1, eqs C.33-C.35).
 //
-// Step loop (SPEC §2.3's practical order): reset loads, apply the external load, bond reactions
-// (DEM::BondUpdate::Apply), Cundall local damping for the quasi-static cases, velocity Verlet
-// (DEM::VelocityVerlet), then the kinematic boundary conditions.
+// Step loop (Algorithm 1 of thesis §2.1.3 in a practical order, GAP-16: docs/decisions.md,
+// Time integration): reset loads, apply the external load, bond reactions (DEM::BondUpdate::Apply),
+// Cundall local damping for the quasi-static cases, velocity Verlet (DEM::VelocityVerlet), then the
+// kinematic boundary conditions.
 #include "GranOO/DEM/BeamBond.hpp"
 #include "GranOO/DEM/BondUpdate.hpp"
 #include "GranOO/DEM/CriticalTimeStep.hpp"
@@ -104,20 +106,20 @@ double Seconds(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-// Section properties of SPEC §4.2 for a beam of radius r.
+// Section properties of thesis §3.2 for a beam of radius r.
 struct Section {
   double S, I, Io;
   explicit Section(double r)
       : S(M_PI * r * r), I(M_PI * std::pow(r, 4) / 4.), Io(M_PI * std::pow(r, 4) / 2.) {}
 };
 
-double ShearModulus(double E, double nu) { return E / (2. * (1. + nu)); } // SPEC eq 3.13
+double ShearModulus(double E, double nu) { return E / (2. * (1. + nu)); } // thesis eq 3.13
 
 // ------------------------------------------------------------------------------------------
 // a. One beam, element 0 clamped, quasi-static tip loads.
 //
 // Two elements of different radii r1, r2 at a distance L (the rest length); the beam radius is
-// r_mu = RadiusRatio (r1 + r2)/2 (SPEC eq 3.5). A two-node Euler-Bernoulli beam under tip
+// r_mu = RadiusRatio (r1 + r2)/2 (thesis eq 3.5). A two-node Euler-Bernoulli beam under tip
 // loads is exact (cubic Hermite statics), so the static tip state equals the cantilever closed
 // forms; loads are sized for 1e-5 strains or rotations, where the geometric non-linearity of the
 // law (exact rotations, current length) is O(1e-5) relative.
@@ -249,7 +251,7 @@ TEST(BeamTheory, OneBeamCantileverMatchesTheClosedFormsOnceConverged) {
 }
 
 // ------------------------------------------------------------------------------------------
-// b. 1D chains (SPEC §6.5).
+// b. 1D chains (thesis §3.5; docs/decisions.md, 1D chains and the helical spring).
 //
 // N elements of radius R in a line, touching (centre spacing a = 2R), beams with E_mu = E_M,
 // nu_mu = nu_M, r_mu = R (eq 3.19, RadiusRatio 1). Element 0 is clamped, a step load acts on
@@ -279,19 +281,21 @@ TEST(BeamTheory, OneBeamCantileverMatchesTheClosedFormsOnceConverged) {
 //   T_torsion / T_tension is exactly sqrt((2/5) R^2 (E S)/(G Io)) = sqrt(0.8 E/G) for every N
 //   (for dt -> 0):
 //   with the mass-equivalent density the torsion period tends to sqrt(12/15) = 0.894 of eq 3.17
-//   (Appendix E, GAP-13): a sphere's axial inertia per unit length, (2/5) rho_mu (4/3) pi R^3 R^2
-//   / (2R) = (4/5) (rho_M pi R^4 / 2), is 4/5 of the cylinder's. The inertia-equivalent density
-//   of eq E.7, rho_D = (15/16) rho_M L/(N R), restores it: T_torsion/T_3.17 = T_tension/T_3.15.
+//   (Appendix E, GAP-13: docs/decisions.md, 1D chains and the helical spring): a sphere's axial
+//   inertia per unit length, (2/5) rho_mu (4/3) pi R^3 R^2 / (2R) = (4/5) (rho_M pi R^4 / 2), is
+//   4/5 of the cylinder's. The inertia-equivalent density of eq E.7,
+//   rho_D = (15/16) rho_M L/(N R), restores it: T_torsion/T_3.17 = T_tension/T_3.15.
 // * Bending, the oracle: no closed form for the discrete chain; its exact first frequency is the
 //   lowest generalised eigenvalue of the assembled Hermite beam stiffness (the standard
 //   12EI/a^3 ... element, which is the linearised C.31) with lumped masses m and rotary
 //   inertias (2/5) m R^2.
 //   The continuum reference is the clamped-free first mode T = (2 pi / 1.8751^2) L^2
 //   sqrt(rho S/(E I)). The printed eq 3.16, (2 L^2/pi) sqrt(rho S/(E I)), is the pinned-pinned
-//   period, 2.8 times shorter, and is not used (GAP-12).
+//   period, 2.8 times shorter, and is not used (GAP-12: docs/decisions.md, 1D chains and the
+//   helical spring).
 
 namespace chain {
-constexpr double E = 72.5e9, Nu = 0.17, RhoM = 2201., R = 1e-3; // silica, SPEC Table 1.3
+constexpr double E = 72.5e9, Nu = 0.17, RhoM = 2201., R = 1e-3; // silica, thesis Table 1.3
 const Section Sec(R);
 const double G = ShearModulus(E, Nu);
 constexpr double MassEquivalent = 3. / 4., InertiaEquivalent = 15. / 16.; // eqs 3.18 and E.7
@@ -497,7 +501,8 @@ double DiscreteChainPeriod(const ChainSample& c, Mode mode, double dt) {
   const int n = static_cast<int>(c.domain.ElementCount()) - 1; // free elements
   const double a = 2. * R;
   const double m = c.density * 4. / 3. * M_PI * R * R * R;
-  const double j = 0.4 * m * R * R; // sphere inertia, SPEC eq D.8 as corrected (GAP-14)
+  // Sphere inertia, thesis eq D.8 as corrected (GAP-14: docs/decisions.md, Strain energy).
+  const double j = 0.4 * m * R * R;
   if (mode != Mode::Bending) {
     const double k = mode == Mode::Tension ? E * Sec.S / a : G * Sec.Io / a;
     const double inertia = mode == Mode::Tension ? m : j;
@@ -527,7 +532,8 @@ double DiscreteChainPeriod(const ChainSample& c, Mode mode, double dt) {
 }
 
 // Continuum clamped-free first-mode periods: eqs 3.15 and 3.17, and the textbook bending
-// period (GAP-12), for the cylinder of length L with the material density rho_M.
+// period (GAP-12: docs/decisions.md, 1D chains and the helical spring), for the cylinder of
+// length L with the material density rho_M.
 double ContinuumPeriod(double L, Mode mode) {
   using namespace chain;
   switch (mode) {
@@ -611,7 +617,8 @@ TEST(BeamTheory, ChainInTorsionTendsToSqrtTwelveFifteenthsWithMassEquivalentDens
   const auto tension = ChainStudy(Mode::Tension, chain::MassEquivalent, "mass-equivalent");
   const auto mass = ChainStudy(Mode::Torsion, chain::MassEquivalent, "mass-equivalent");
   const auto inertia = ChainStudy(Mode::Torsion, chain::InertiaEquivalent, "inertia-equivalent");
-  const double limit = std::sqrt(12. / 15.); // Appendix E, eq E.8 corrected (GAP-13)
+  // Appendix E, eq E.8 corrected (GAP-13: docs/decisions.md, 1D chains and the helical spring).
+  const double limit = std::sqrt(12. / 15.);
   for (const ChainRow& r : mass) EXPECT_NEAR(r.discrete, 1., DiscreteTol) << "N = " << r.n;
   for (const ChainRow& r : inertia) EXPECT_NEAR(r.discrete, 1., DiscreteTol) << "N = " << r.n;
   // Appendix E: the constant ~10.6% deficit with the mass-equivalent density ...
@@ -630,7 +637,7 @@ TEST(BeamTheory, ChainInTorsionTendsToSqrtTwelveFifteenthsWithMassEquivalentDens
 }
 
 // ------------------------------------------------------------------------------------------
-// c. Helical spring (SPEC §4.6, Appendix C.6, Table C.1).
+// c. Helical spring (thesis Appendix C.6, Table C.1).
 //
 // Wire: beams with E = 1e9 Pa, nu = 0.3, radius R_p = 5 mm; winding radius R_e = 40 mm, 6.5
 // active coils, pitch 20 mm (not given by the thesis; helix angle 4.5 deg). The helix is a
@@ -654,10 +661,11 @@ TEST(BeamTheory, ChainInTorsionTendsToSqrtTwelveFifteenthsWithMassEquivalentDens
 // Euler-Bernoulli beam of the DEM has exactly this compliance. The guided mass sees k = [C^-1]_zz.
 // The spring mass adds to M_2 its Rayleigh share, close to M_R/3.
 //
-// What the oracle says about GAP-28: a polygon of p beams per coil inscribed in the winding
-// circle holds the wire at lever arms R_e cos(pi/p) < R_e from the axis, and chords are shorter
-// than arcs, so its torsional compliance is cos^2(pi/p) sinc(pi/p) of the helix's (plus a little
-// bending of the chords, whose ends lie off the load's lever): k(4) = 255,
+// What the oracle says about GAP-28 (docs/decisions.md, 1D chains and the helical spring): a
+// polygon of p beams per coil inscribed in the winding circle holds the wire at lever arms
+// R_e cos(pi/p) < R_e from the axis, and chords are shorter than arcs, so its torsional
+// compliance is cos^2(pi/p) sinc(pi/p) of the helix's (plus a little bending of the chords,
+// whose ends lie off the load's lever): k(4) = 255,
 // k(8) = 166, k(10) = 158.2, k(16) = 149.8, k(32) = 145.9 N/m against C.33's 144.5. Table C.1's
 // M_R = 0.0345575 kg is exactly 66 spheres of radius R_p and density 1000, i.e. 65 beams on 6.5
 // coils: 10 per coil, whose polygon gives the thesis's 158.2 N/m. The thesis's k is right for its
@@ -847,7 +855,8 @@ TEST(BeamTheory, HelicalSpringStiffnessIsIndependentOfTheEndMass) {
   // (1) Table C.2's invariance: k independent of M_2 to 0.5% (the spring-mass share M_R/(3 M_2)
   // alone makes 0.25% between n = 1 and n = 10).
   EXPECT_LT((kMax - kMin) / kMin, 5e-3);
-  // GAP-28: with 10 beams per coil the DEM spring is the thesis's ~158.2 N/m, 9.5% above C.33.
+  // GAP-28 (docs/decisions.md, 1D chains and the helical spring): with 10 beams per coil the
+  // DEM spring is the thesis's ~158.2 N/m, 9.5% above C.33.
   EXPECT_NEAR(kMax, 158.2, 0.01 * 158.2);
   std::printf("  spread %.3f%%, %ld steps, %.2f s\n", 100. * (kMax - kMin) / kMin, steps,
               Seconds(start));

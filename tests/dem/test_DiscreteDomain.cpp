@@ -1,4 +1,4 @@
-// Storage, handles and named sets of a DiscreteDomain (SPEC §3.4-3.5).
+// Storage, handles and named sets of a DiscreteDomain (thesis §2.4.2).
 #include "GranOO/DEM/BeamBond.hpp"
 #include "GranOO/DEM/DiscreteDomain.hpp"
 #include "GranOO/DEM/DiscreteElement.hpp"

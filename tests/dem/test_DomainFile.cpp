@@ -1,5 +1,5 @@
-// .gdd persistence (SPEC §3.7): round trips, byte identity, version 1 compatibility, errors on
-// missing, foreign, newer, truncated and corrupted files, and atomic writes.
+// .gdd persistence (thesis §2.4.2): round trips, byte identity, version 1 compatibility,
+// errors on missing, foreign, newer, truncated and corrupted files, and atomic writes.
 #include "GranOO/DEM/BeamLaw.hpp"
 #include "GranOO/DEM/DomainFile.hpp"
 #include "GranOO/DEM/SpringLaw.hpp"

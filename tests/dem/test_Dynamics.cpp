@@ -1,5 +1,5 @@
 // Time integration on hard cases: conservation of energy by an undamped bonded sample, exact
-// free rotation of a torque-free sphere (SPEC §2, issue item 2 and 9d).
+// free rotation of a torque-free sphere (thesis §2.1, Appendix A; issue item 2 and 9d).
 #include "GranOO/DEM/BondUpdate.hpp"
 #include "GranOO/DEM/CriticalTimeStep.hpp"
 #include "GranOO/DEM/DiscreteDomain.hpp"

@@ -175,7 +175,7 @@ TEST_F(InputErrors, SecondComputeProblem) {
 }
 
 TEST_F(InputErrors, ThesisLoadWithoutTotalForce) {
-  // SPEC GAP-8: B.8 lacks the <TotalForce> opening tag; the <Vector3D> is then misplaced.
+  // Thesis Appendix B.8 lacks the <TotalForce> opening tag; the <Vector3D> is then misplaced.
   const std::string error = ErrorFor("missing_total_force.inp");
   EXPECT_CONTAINS(error, "missing_total_force.inp:6: <Vector3D> unknown element <Vector3D> inside <Load>");
   EXPECT_CONTAINS(error, "'TotalForce'");

@@ -26,9 +26,10 @@ double Number(const std::string& text) { return std::strtod(text.c_str(), nullpt
 // Eight spheres of radius 0.1 drawn as a cylinder along x:
 //   xMin   = {0, 1}: (0, +-0.5, 0)        xMax = {2, 3}: (2, +-0.5, 0)
 //   radius = {4..7}: (1, +-1, 0), (1, 0, +-1)
-// so L0 = 2 - 0 + 2(0.1) = 2.2 and R0 = 1 + 0.1 = 1.1 (SPEC eqs 3.8-3.9, GAP-9). The current
-// placement stretches xMax by +0.01 along x, pulls the lateral elements in to a distance 0.999
-// from the axis, and translates everything by (0, 0.2, -0.3), so L = 2.21 and R = 1.099.
+// so L0 = 2 - 0 + 2(0.1) = 2.2 and R0 = 1 + 0.1 = 1.1 (thesis eqs 3.8-3.9, GAP-9:
+// docs/decisions.md, Sample construction). The current placement stretches xMax by +0.01
+// along x, pulls the lateral elements in to a distance 0.999 from the axis, and translates
+// everything by (0, 0.2, -0.3), so L = 2.21 and R = 1.099.
 // Element 4 starts turned 0.4 rad about y; all radius elements are turned by the rotation
 // vector (0, 0, 0.3). A spring (k = 1000 N/m) ties 4 and 5 (rest length 2, now 1.998) and a
 // broken bond ties 6 and 7. Element set Top = {2}.
@@ -78,7 +79,8 @@ TEST(PluginsEquivalentCylinder, InitialAndCurrentCylindersByHand) {
   EXPECT_NEAR(c0.radius, 1.1, 1e-14);
   EXPECT_LT((c0.axisOrigin - Eigen::Vector3d(-0.1, 0., 0.)).norm(), 1e-15);
   EXPECT_NEAR(c0.volume, M_PI * 1.1 * 1.1 * 2.2, 1e-13);
-  // The axis follows the translated cross-section centroid (GAP-9).
+  // The axis follows the translated cross-section centroid (GAP-9: docs/decisions.md, Sample
+  // construction).
   const DEM::EquivalentCylinder c =
       DEM::EquivalentCylinder::Compute(d, "Cylinder-xMin", "Cylinder-xMax", "radius", false);
   EXPECT_NEAR(c.length, 2.21, 1e-14);
@@ -89,7 +91,7 @@ TEST(PluginsEquivalentCylinder, InitialAndCurrentCylindersByHand) {
 
 TEST(PluginsComputeElasticProperties, YoungModulusAndPoissonRatioByHand) {
   // E_M = (F/S0)(L0/dL), nu_M = -(dR/R0)(L0/dL) with F = 500 N, L0 = 2.2, dL = 0.01,
-  // R0 = 1.1, dR = -0.001 (SPEC eqs 3.11-3.12).
+  // R0 = 1.1, dR = -0.001 (thesis eqs 3.11-3.12).
   const double expectedE = 500. / (M_PI * 1.1 * 1.1) * (2.2 / 0.01); // 28937.6 Pa
   const double expectedNu = (0.001 / 1.1) * (2.2 / 0.01);             // 0.2
   for (const char* plugin : {"<PlugIn Id=\"ComputeElasticProperties\"/>",
@@ -274,10 +276,10 @@ TEST(PluginsCalculusInfo, RecordsTheRunInformation) {
 }
 
 TEST(PluginsEndToEnd, QuasiStaticTensionOfABeamChainGivesTheSeriesModulus) {
-  // The reconstructed Tension.inp of SPEC §3.9 on a 5-sphere chain (radius 0.5, spacing 1),
-  // xMin clamped, a total force on xMax, with Cundall damping until static. By hand: each beam
-  // (E = 1e9, r_mu = 0.25, L = 1) stretches by F/(E S_mu), so dL = 4 F/(E S_mu); L0 = 4 + 2(0.5)
-  // = 5, R0 = 0 + 0.5 (every element is on the axis) and
+  // The thesis's Tension.inp (Appendix B.8), made well-formed, on a 5-sphere chain (radius 0.5,
+  // spacing 1), xMin clamped, a total force on xMax, with Cundall damping until static. By hand:
+  // each beam (E = 1e9, r_mu = 0.25, L = 1) stretches by F/(E S_mu), so dL = 4 F/(E S_mu);
+  // L0 = 4 + 2(0.5) = 5, R0 = 0 + 0.5 (every element is on the axis) and
   //   E_M = F/(pi R0^2) L0/dL = E (S_mu / pi R0^2)(5/4) = 1e9 (1/4)(5/4) = 3.125e8 Pa, nu_M = 0.
   DEM::DiscreteDomain d;
   for (int i = 0; i < 5; ++i) d.AddSphere({double(i), 0., 0.}, 0.5, 1000.);

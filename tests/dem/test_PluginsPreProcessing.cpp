@@ -132,7 +132,8 @@ TEST(PluginsSetDensity, MassAndInertiaOfASphere) {
   const double r = 0.3;
   const double mass = 1000. * 4. / 3. * M_PI * r * r * r; // 113.097 kg
   EXPECT_NEAR(e.mass[1], mass, 1e-12 * mass);
-  EXPECT_NEAR(e.inertia[1], 0.4 * mass * r * r, 1e-12 * mass * r * r); // 2/5 m r^2, GAP-14
+  // 2/5 m r^2 (GAP-14: docs/decisions.md, Strain energy).
+  EXPECT_NEAR(e.inertia[1], 0.4 * mass * r * r, 1e-12 * mass * r * r);
   EXPECT_EQ(e.density[1], 1000.);
   // The other elements keep 2500 kg/m^3.
   EXPECT_NEAR(e.mass[0], 2500. * 4. / 3. * M_PI * 0.125, 1e-9);
@@ -175,7 +176,7 @@ TEST(PluginsComputeOptimalTimeStep, RatioTimesTheCriticalStepOfATwoElementBeam) 
                          "<PlugIn Id=\"ComputeOptimalTimeStep3D\" Ratio=\"0.14\"/>"}));
   const double dt = run.Run().Domain().timeStep;
 
-  // By hand (SPEC §4.2): r_mu = 0.25, L = 1, E = 1e9, nu = 0.3.
+  // By hand (thesis §3.2): r_mu = 0.25, L = 1, E = 1e9, nu = 0.3.
   const double E = 1e9, L = 1., rb = 0.25, nu = 0.3;
   const double S = M_PI * rb * rb, I = M_PI * std::pow(rb, 4) / 4., Io = 2. * I;
   const double G = E / (2. * (1. + nu));

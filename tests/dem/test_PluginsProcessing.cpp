@@ -85,7 +85,7 @@ TEST(PluginsApplyLoad, EachElementOfTheSetGetsTheTotalForceOverN) {
    <TotalForce><Vector3D X="3" Y="-6" Z="9"/></TotalForce>
  </Load>)");
   const DEM::ElementArrays& e = run.Run().Domain().Elements();
-  for (std::uint32_t i : {1u, 2u, 3u}) // SPEC eq 3.10: F/n with n = 3
+  for (std::uint32_t i : {1u, 2u, 3u}) // thesis eq 3.10: F/n with n = 3
     EXPECT_EQ(e.force.Get(i), Eigen::Vector3d(1., -2., 3.)) << i;
   EXPECT_EQ(e.force.Get(0), Eigen::Vector3d::Zero());
 }
@@ -107,7 +107,7 @@ TEST(PluginsApplyLoad, ExternalWorkIsTheTrapezoidalRuleOnEachElementsPath) {
  </Load>)");
   const double work = run.Run().Domain().energy.externalWork;
 
-  // By hand: velocity Verlet per element (SPEC eqs 2.1-2.3) and W = sum 1/2 (f_{k-1} + f_k)
+  // By hand: velocity Verlet per element (thesis eqs 2.1-2.3) and W = sum 1/2 (f_{k-1} + f_k)
   // (x_k - x_{k-1}) with f = F/2 on each element.
   double expected = 0.;
   for (const double radius : {0.1, 0.2}) {

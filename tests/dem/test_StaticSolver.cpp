@@ -191,7 +191,7 @@ TEST(StaticSolver, BondedLatticeReactionEqualsLoadAndEnergyIsHalfTheWork) {
   d.Elements().force.Fill(0.);
   d.Elements().torque.Fill(0.);
   DEM::BondUpdate::Apply(d, {true, false});
-  EXPECT_NEAR(d.energy.Strain(), 0.5 * work, 1e-4 * work); // Clapeyron, SPEC §6.3
+  EXPECT_NEAR(d.energy.Strain(), 0.5 * work, 1e-4 * work); // Clapeyron, thesis Appendix D
 }
 
 TEST(StaticSolver, AnUnsupportedLoadedClusterStaysInPlaceAndIsCounted) {

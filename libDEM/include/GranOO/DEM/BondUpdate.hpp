@@ -14,7 +14,7 @@ namespace DEM {
 // incident bonds (no atomics, no races).
 struct BondUpdate {
   struct Options {
-    bool computeEnergy = false; // fill domain.energy strain terms (SPEC §6.3)
+    bool computeEnergy = false; // fill domain.energy strain terms (thesis Appendix D)
     bool allowFailure = true;   // break beams that reach their failure stress
   };
   static void Apply(DiscreteDomain& domain, const Options& options);

@@ -17,14 +17,14 @@
 namespace DEM {
 
 // One scalar of a <Vector3D>/<Quaternion3D>/<Rotation3D>: a number, or the Id of a
-// <MathFunction> evaluated at the current iteration or time (SPEC §3.9).
+// <MathFunction> evaluated at the current iteration or time (thesis §2.7, Appendix B).
 struct ScalarInput {
   double constant = 0.;
   const Util::MathFunction* function = nullptr;
 };
 
 // <Load Id DiscreteElement3DSetId><TotalForce><Vector3D X Y Z/></TotalForce></Load>: a total
-// force spread equally over the set's elements (SPEC §3.9, eq 3.10).
+// force spread equally over the set's elements (thesis §2.7, Appendix B; eq 3.10).
 struct LoadInput {
   std::string id, setId;
   std::array<ScalarInput, 3> totalForce;
@@ -48,12 +48,13 @@ struct BoundaryConditionInput {
   std::optional<std::array<ScalarInput, 3>> rotationVector;
 };
 
-// Runs an .inp file (SPEC §3.6, Appendix B): reads it, loads the sample, runs the
+// Runs an .inp file (thesis §2.4.2, Appendix B): reads it, loads the sample, runs the
 // PreProcessing sequence once, the Processing sequence TotIteration times (each plugin every
 // IterLoop iterations) and the PostProcessing sequence once. Errors in the input stop it before
 // any simulation, with file, line and attribute.
 //
-// Input conventions (decisions where the thesis is silent, SPEC GAP-8):
+// Input conventions (decisions where the thesis's Appendix B is silent or misprinted;
+// docs/input-reference.md):
 //  * The root is <GranOO>; the thesis's misprint <Gran00> is accepted, a DOCTYPE is ignored.
 //  * <ComputeProblem TotIteration OutDir [TimeStep]/>: OutDir is relative to the current
 //    directory. Without TimeStep the sample's stored step is kept unless a PreProcessing plugin

@@ -6,7 +6,7 @@ namespace DEM {
 
 // Time-step bounds of a bonded domain.
 struct CriticalTimeStep {
-  // SPEC eq 4.13, t_os = min_i sqrt(M_i / K_i), per element over its translational and
+  // Thesis eq 4.13, t_os = min_i sqrt(M_i / K_i), per element over its translational and
   // rotational degrees of freedom: K_i sums, over the element's intact bonds, the stiffest of
   // the axial (ES/L) and clamped transverse (12EI/L^3) stiffnesses, and the rotational K_i the
   // stiffest of bending (4EI/L) and torsion (GIo/L); contacts add their normal stiffness

@@ -18,7 +18,8 @@ class DiscreteElement;
 class Bond;
 
 // Totals refreshed by the step plugins (J). Strain energies are the closed forms of the linear
-// beam (SPEC §6.3); external work accumulates loads and boundary-condition reactions (eq D.3).
+// beam (thesis Appendix D); external work accumulates loads and boundary-condition reactions
+// (eq D.3).
 struct EnergyAccount {
   double kineticLinear = 0., kineticAngular = 0.;
   double tension = 0., bending = 0., torsion = 0., spring = 0.;
@@ -28,7 +29,7 @@ struct EnergyAccount {
 };
 
 // Owns every discrete element and bond of a simulation in contiguous arrays, the named sets,
-// the clock and the element -> bond adjacency used to gather bond reactions (SPEC §3.4, §3.7).
+// the clock and the element -> bond adjacency used to gather bond reactions (thesis §2.4.2).
 // DiscreteElement and Bond are handles (domain + index) over this storage.
 class DiscreteDomain {
 public:

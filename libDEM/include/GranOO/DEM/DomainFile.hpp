@@ -6,7 +6,7 @@
 
 namespace DEM {
 
-// .gdd files (SPEC §3.7): a versioned Boost.Serialization text archive of the full state of a
+// .gdd files (thesis §2.4.2): a versioned Boost.Serialization text archive of the full state of a
 // DiscreteDomain (elements, bonds with parameters and broken state, named sets, clock, units),
 // optionally gzip-compressed. Writes are atomic (temporary file + rename); loading detects
 // compression, checks the header and reports truncated or foreign files as Util::Error naming

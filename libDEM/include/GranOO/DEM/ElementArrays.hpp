@@ -9,17 +9,17 @@
 namespace DEM {
 
 // Shape of a discrete element. Spheres carry the bulk; a Plane element is a rigid flat body
-// (the lapping tool of SPEC §7) whose normal is its local x axis rotated by its orientation.
+// (the lapping tool of thesis ch.4) whose normal is its local x axis rotated by its orientation.
 enum class ElementShape : std::uint8_t { Sphere = 0, Plane = 1 };
 
 // State of every discrete element, one entry per element in each array (structure of arrays).
-// Positions, velocities and forces are in the global frame; angular velocity too (SPEC eq A.24).
+// Positions, velocities and forces are in the global frame; angular velocity too (thesis eq A.24).
 struct ElementArrays {
   Vec3Array position;
   QuaternionArray orientation;
   Vec3Array velocity;
   Vec3Array angularVelocity;
-  Vec3Array acceleration;        // last linear acceleration a_n (velocity Verlet, SPEC eq 2.2)
+  Vec3Array acceleration;        // last linear acceleration a_n (velocity Verlet, thesis eq 2.2)
   Vec3Array angularAcceleration; // last angular acceleration
   Vec3Array force;               // accumulators reset by ResetLoad every step
   Vec3Array torque;

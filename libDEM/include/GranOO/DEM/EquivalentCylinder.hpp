@@ -8,8 +8,8 @@
 
 namespace DEM {
 
-// The continuous cylinder equivalent to a discrete sample whose axis is along X (SPEC §6.1,
-// eqs 3.8-3.9 with the GAP-9 corrections):
+// The continuous cylinder equivalent to a discrete sample whose axis is along X (thesis §3.4.1,
+// eqs 3.8-3.9 with the GAP-9 corrections of docs/decisions.md, Sample construction):
 //
 //   L = mean_{xMax}(x) - mean_{xMin}(x) + 2 r       (eq 3.8 corrected: the xMin mean is subtracted)
 //   R = mean_{radius} sqrt((y - yc)^2 + (z - zc)^2) + r                              (eq 3.9)

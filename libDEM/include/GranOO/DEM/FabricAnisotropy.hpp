@@ -9,14 +9,15 @@
 
 namespace DEM {
 
-// Geometric anisotropy of a set of contact directions (SPEC §5.3, eq 3.7, GAP-18).
+// Geometric anisotropy of a set of contact directions (thesis §3.3.3, eq 3.7; GAP-18:
+// docs/decisions.md, Sample construction).
 //
 // Each contact (an unoriented direction, the unit vector between two centres) is counted in
 // BOTH antipodal facets of a geodesic sphere, half a count each, so the measure does not depend
 // on which element of a pair comes first. With M contacts, the frequency of facet i is
 // f_i = count_i / (2M), and
 //
-//   e = (1/N) sum_i (f_i - p_i)^2,    p_i = Omega_i / (4 pi)                   (SPEC eq 3.7)
+//   e = (1/N) sum_i (f_i - p_i)^2,    p_i = Omega_i / (4 pi)                 (thesis eq 3.7)
 //
 // where N = 320 and p_i is the facet's share of the sphere: eq 3.7 writes 1/N, which is p_i for
 // equal facets; the geodesic facets' solid angles spread by 8.6%, and with 1/N that spread

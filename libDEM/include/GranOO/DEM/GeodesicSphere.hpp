@@ -10,11 +10,11 @@ namespace DEM {
 
 // A geodesic sphere: the regular icosahedron on the unit sphere, each spherical triangle split
 // `subdivisions` times into four by the normalised mid-points of its edges (20 -> 80 -> 320
-// facets for 2 subdivisions, the "320 similar facets" of SPEC §5.3, GAP-18). The facets are
-// spherical triangles bounded by great circles that tile the sphere exactly; their solid angles
-// differ by up to about 19% (relative standard deviation 8.6% for 320 facets), so each facet
-// carries its own solid angle. The polyhedron is centrally symmetric: every facet has an
-// antipodal facet.
+// facets for 2 subdivisions, the "320 similar facets" of thesis §3.3.3; GAP-18:
+// docs/decisions.md, Sample construction). The facets are spherical triangles bounded by great
+// circles that tile the sphere exactly; their solid angles differ by up to about 19% (relative
+// standard deviation 8.6% for 320 facets), so each facet carries its own solid angle. The
+// polyhedron is centrally symmetric: every facet has an antipodal facet.
 class GeodesicSphere {
 public:
   explicit GeodesicSphere(int subdivisions = 2);

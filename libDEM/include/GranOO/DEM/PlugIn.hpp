@@ -10,7 +10,7 @@ namespace DEM {
 class ComputeProblem;
 
 // A step of a simulation, scheduled by the .inp file in the PreProcessing, Processing or
-// PostProcessing sequence (SPEC §3.6). Every plugin is registered by name in
+// PostProcessing sequence (thesis §2.4.2, Appendix B). Every plugin is registered by name in
 // Util::Factory<PlugIn> together with its declared XML attributes, so unknown attributes are
 // rejected and `granoo plugins` / docs/plugins.md are generated from the declarations.
 // `IterLoop` (run every n iterations, Processing only) is common to all plugins and handled by

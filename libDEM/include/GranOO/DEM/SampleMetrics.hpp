@@ -9,15 +9,16 @@
 
 namespace DEM {
 
-// Quality figures of a bonded sample (SPEC §5.2-5.3, §6.1), shared by `cooker` and
+// Quality figures of a bonded sample (thesis §3.3, §3.4.1), shared by `cooker` and
 // `granoo info`:
 //
 // * coordination = 2 x intact bonds / spheres (a cooked sample has one bond per contact);
-// * radius statistics and the dispersion chi = (Rmax - Rmin) / mean R (SPEC eq 3.6);
+// * radius statistics and the dispersion chi = (Rmax - Rmin) / mean R (thesis eq 3.6);
 // * the equivalent continuous shape, found from the face sets: a cylinder (sets xMin, xMax,
-//   radius; DEM::EquivalentCylinder, eqs 3.8-3.9 with GAP-9) or a box (sets xMin ... zMax; along
-//   each axis a the same rule as eq 3.8, L_a = mean_aMax(a) - mean_aMin(a) + 2 r). A sample
-//   with neither has no shape and no volume fractions;
+//   radius; DEM::EquivalentCylinder, eqs 3.8-3.9 with GAP-9: docs/decisions.md, Sample
+//   construction) or a box (sets xMin ... zMax; along each axis a the same rule as eq 3.8,
+//   L_a = mean_aMax(a) - mean_aMin(a) + 2 r). A sample with neither has no shape and no volume
+//   fractions;
 // * volume_fraction = total sphere volume / equivalent volume;
 // * interior_volume_fraction: the sphere volume inside the equivalent shape shrunk by two mean
 //   diameters (4 r) on every side, over that region's volume. Spheres cut by the region's

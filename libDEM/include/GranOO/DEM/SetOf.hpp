@@ -8,8 +8,8 @@
 namespace DEM {
 
 // A named, homogeneous set of domain objects (elements or bonds), stored as sorted indices into
-// the domain's arrays (SPEC §3.5). The domain owns every set, keeps their names unique, removes
-// destroyed objects from all of them and answers which sets hold a given object.
+// the domain's arrays (thesis §2.4.2, Fig 2.11). The domain owns every set, keeps their names
+// unique, removes destroyed objects from all of them and answers which sets hold a given object.
 template <class Tag> class SetOf {
 public:
   SetOf() = default;

@@ -9,11 +9,11 @@
 namespace DEM {
 
 // Displacement-controlled loading to fracture by successive static solutions (the quasi-static
-// rupture tests of SPEC §6.7-6.8 without dynamics, docs/decisions.md "Static solver").
+// rupture tests of thesis §3.6.2-3.6.4 without dynamics, docs/decisions.md "Static solver").
 //
 // The imposed placements are a one-parameter family prescribe(lambda). At each increment the
 // static equilibrium is solved; every beam whose maximum principal stress reaches its
-// threshold (stress ratio >= 1, SPEC eqs 3.21-3.23 as BondUpdate computes it) is broken and the
+// threshold (stress ratio >= 1, thesis eqs 3.21-3.23 as BondUpdate computes it) is broken and the
 // equilibrium re-solved at the same lambda, until none breaks. The response being linear
 // before damage, the next lambda is the one that brings the most stressed intact beam just past
 // its threshold (lambda / maxRatio, times 1 + overshoot), capped by maxIncrement, so the first

@@ -4,7 +4,7 @@
 
 namespace DEM {
 
-// Macroscopic Young's modulus and Poisson's ratio of a tension test along X (SPEC §6.1) from
+// Macroscopic Young's modulus and Poisson's ratio of a tension test along X (thesis §3.4.1) from
 // the equivalent cylinder of the reference (L0, R0) and current (L, R) positions:
 //
 //   E_M = (F / S0) (L0 / dL),   S0 = pi R0^2        (eq 3.11)

@@ -6,7 +6,7 @@ namespace DEM {
 
 // Time integration of the elements, run after the forces and torques of step n are known.
 //
-// Translation (SPEC eqs 2.1-2.3): a_n = f_n/m; v_n = v_{n-1} + dt/2 (a_{n-1} + a_n);
+// Translation (thesis eqs 2.1-2.3): a_n = f_n/m; v_n = v_{n-1} + dt/2 (a_{n-1} + a_n);
 // x_{n+1} = x_n + dt v_n + dt^2/2 a_n. After the call the arrays hold x_{n+1}, v_n, a_n.
 //
 // Rotation of spheres (isotropic inertia, no gyroscopic term): the same kick-drift-kick on the
@@ -16,7 +16,7 @@ namespace DEM {
 // omega stays constant and q turns at exactly |omega| per second with |q| = 1 (docs/decisions.md
 // explains why this replaces the thesis's second-order scheme on q, eqs 2.4-2.6).
 //
-// Both also refresh the kinetic energy of step n (SPEC eq D.8) in domain.energy.
+// Both also refresh the kinetic energy of step n (thesis eq D.8) in domain.energy.
 struct VelocityVerlet {
   static void IntegrateLinear(DiscreteDomain& domain);
   static void IntegrateAngular(DiscreteDomain& domain);
