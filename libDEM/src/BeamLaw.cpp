@@ -102,17 +102,19 @@ __attribute__((always_inline)) inline BeamLane SeriesLane(const BeamColumns& c, 
 // The law's bonds of [begin, end) through BeamLaw::Respond<SeriesAngle>, one vectorisable loop.
 // Exclusive: every bond is a beam, so the stores need no mask; otherwise the other laws'
 // slots keep their values.
+// Returns how many bonds it left out of the series' range.
 template <bool Exclusive, bool Energy, bool Damped>
-void SeriesPass(const BeamColumns& c, std::uint8_t id, long begin, long end, BondEnergy& sum) {
-  double eTension = 0., eBending = 0., eTorsion = 0.;
+double SeriesPass(const BeamColumns& c, std::uint8_t id, long begin, long end, BondEnergy& sum) {
+  double eTension = 0., eBending = 0., eTorsion = 0., flagged = 0.;
   const double limit2 = SeriesAngle::SineLimit * SeriesAngle::SineLimit;
-#pragma omp simd reduction(+ : eTension, eBending, eTorsion)
+#pragma omp simd reduction(+ : eTension, eBending, eTorsion, flagged)
   for (long i = begin; i < end; ++i) {
     const bool mine = Exclusive || c.law[i] == id;
     const double live = (mine && !c.broken[i]) ? 1. : 0.;
     BeamLane l = SeriesLane(c, i, live);
     if constexpr (Damped) AddDamping(DampingLane(c, i, live, l), l);
     const double out = (l.sine2 >= limit2 || l.cosine <= 0.) ? live : 0.;
+    flagged += out;
     const double threshold = c.failureStress[i]; // <= 0: unbreakable
     const double ratio = (live > 0. && threshold > 0.) ? l.principal / threshold : 0.;
     if (Exclusive) {
@@ -142,6 +144,7 @@ void SeriesPass(const BeamColumns& c, std::uint8_t id, long begin, long end, Bon
   sum.tension += eTension;
   sum.bending += eBending;
   sum.torsion += eTorsion;
+  return flagged;
 }
 
 BeamResponse ResponseOf(const BeamLane& l) {
@@ -311,16 +314,14 @@ BeamColumns ColumnsOf(const BondPass& pass, const BeamLaw& law, std::uint8_t* ou
 
 // SeriesPass with its three flags known at run time.
 template <bool... Flags>
-void Dispatch(const BeamColumns& c, std::uint8_t id, long begin, long end, BondEnergy& sum,
-              bool exclusive, bool energy, bool damped) {
+double Dispatch(const BeamColumns& c, std::uint8_t id, long begin, long end, BondEnergy& sum,
+                bool exclusive, bool energy, bool damped) {
   if constexpr (sizeof...(Flags) == 3) {
-    SeriesPass<Flags...>(c, id, begin, end, sum);
+    return SeriesPass<Flags...>(c, id, begin, end, sum);
   } else {
     const bool next = sizeof...(Flags) == 0 ? exclusive : sizeof...(Flags) == 1 ? energy : damped;
-    if (next)
-      Dispatch<Flags..., true>(c, id, begin, end, sum, exclusive, energy, damped);
-    else
-      Dispatch<Flags..., false>(c, id, begin, end, sum, exclusive, energy, damped);
+    return next ? Dispatch<Flags..., true>(c, id, begin, end, sum, exclusive, energy, damped)
+                : Dispatch<Flags..., false>(c, id, begin, end, sum, exclusive, energy, damped);
   }
 }
 
@@ -328,7 +329,8 @@ void Dispatch(const BeamColumns& c, std::uint8_t id, long begin, long end, BondE
 
 void BeamLaw::Compute(const BondPass& pass, long begin, long end, BondEnergy& energy) {
   const BeamColumns c = ColumnsOf(pass, *this, outOfSeries_.data());
-  Dispatch<>(c, pass.law, begin, end, energy, pass.exclusive, pass.energy, damped_);
+  if (Dispatch<>(c, pass.law, begin, end, energy, pass.exclusive, pass.energy, damped_) == 0.)
+    return; // the usual case: every rotation within the series' range
   for (long i = begin; i < end; ++i)
     if (outOfSeries_[i]) ExactRecompute(pass, static_cast<std::uint32_t>(i), energy);
 }

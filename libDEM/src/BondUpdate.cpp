@@ -36,7 +36,13 @@ void EvaluateBlock(DiscreteDomain& domain, const std::vector<BondPass>& passes,
   BondArrays& b = domain.Bonds();
   for (const BondPass& pass : passes) b.laws.Get(pass.law).Compute(pass, begin, end, sum);
   if (!options.allowFailure) return;
-  // A law that cannot break leaves its stress ratio at 0; beams: eqs 3.21-3.23.
+  // A law that cannot break leaves its stress ratio at 0; beams: eqs 3.21-3.23. A vectorised
+  // scan first: breaks are rare.
+  const double* ratio = b.stressRatio.data();
+  double largest = 0.;
+#pragma omp simd reduction(max : largest)
+  for (long l = begin; l < end; ++l) largest = std::max(largest, ratio[l]);
+  if (largest < 1.) return;
   for (long l = begin; l < end; ++l) {
     const auto i = static_cast<std::uint32_t>(l);
     if (!b.broken[i] && b.stressRatio[i] >= 1.) domain.Break(i);
