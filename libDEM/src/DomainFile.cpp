@@ -512,13 +512,10 @@ void VisitState(IO& io, D& d, unsigned version) {
     d.linearAccelerationKnown = d.angularAccelerationKnown = d.iteration > 0;
   }
   VisitElements(io, d.Elements(), version);
-  if constexpr (std::is_const_v<D>) {
+  if (version >= 3) {
     VisitBonds(io, d.Bonds(), version);
     VisitLaws(io, d.Bonds());
-  } else if (version >= 3) {
-    VisitBonds(io, d.Bonds(), version);
-    VisitLaws(io, d.Bonds());
-  } else {
+  } else if constexpr (!std::is_const_v<D>) { // only Load meets an older version
     LegacyBondColumns legacy;
     VisitBonds(io, d.Bonds(), version, &legacy);
     ConvertLegacyKinds(d.Bonds(), legacy);

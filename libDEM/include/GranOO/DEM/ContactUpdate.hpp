@@ -37,7 +37,6 @@ public:
   ContactUpdate(const std::string& law, const std::vector<double>& parameters,
                 const Options& options = {});
   void Apply(DiscreteDomain& domain);
-  const ContactLaw& Law() const { return *law_; }
   std::size_t Rebuilds() const { return rebuilds_; } // Verlet list builds so far
   std::size_t CandidateCount() const { return candidates_.size(); }
 

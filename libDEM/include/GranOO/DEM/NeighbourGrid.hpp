@@ -40,7 +40,6 @@ public:
                                                              const std::vector<double>& y,
                                                              const std::vector<double>& z,
                                                              double maxDistance) const;
-  std::size_t BucketCount() const { return bucketStart_.empty() ? 0 : bucketStart_.size() - 1; }
 
 private:
   using Cell = std::array<long, 3>;
