@@ -9,6 +9,7 @@ granoo_add_library(granoo_plugins Plugins
     src/ApplyLocalDamping.cpp
     src/CalculusInfo.cpp
     src/Check.cpp
+    src/CreatePlane.cpp
     src/ComputeElasticProperties.cpp
     src/ComputeOptimalTimeStep.cpp
     src/IntegrateAccelerationAngular.cpp
@@ -20,6 +21,7 @@ granoo_add_library(granoo_plugins Plugins
     src/SaveHDF5.cpp
     src/SaveVTK.cpp
     src/SetDensity.cpp
+    src/SetMaterial.cpp
     src/SetVelocity.cpp
     src/SolveStatic.cpp
     src/StandardPlugIns.cpp

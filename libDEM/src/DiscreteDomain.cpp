@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace DEM {
 
@@ -105,12 +106,72 @@ std::uint32_t DiscreteDomain::AddSphere(const Eigen::Vector3d& position, double 
   return index;
 }
 
+std::uint32_t DiscreteDomain::AddPlane(const Eigen::Vector3d& point,
+                                       const Eigen::Vector3d& normal) {
+  if (!point.allFinite() || !normal.allFinite() || !(normal.norm() > 0.))
+    throw Util::Error("a plane needs a finite point and a non-zero finite normal");
+  const double infinite = std::numeric_limits<double>::infinity();
+  const Eigen::Quaterniond q =
+      Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitX(), normal.normalized());
+  const std::uint32_t index = AddSphere(point, 1., 1., q);
+  ElementArrays& e = elements_;
+  e.shape[index] = ElementShape::Plane;
+  e.radius[index] = 0.;
+  e.density[index] = 0.;
+  e.mass[index] = e.inertia[index] = infinite;
+  return index;
+}
+
+std::string Material::Defect() const {
+  if (name.empty()) return "a material needs a name";
+  if (!(youngModulus > 0.) || !std::isfinite(youngModulus))
+    return "the Young's modulus must be positive and finite";
+  if (!(poissonRatio > -1. && poissonRatio <= 0.5)) return "the Poisson's ratio must lie in (-1, 0.5]";
+  if (!(density > 0.) || !std::isfinite(density)) return "the density must be positive and finite";
+  return {};
+}
+
+std::uint16_t DiscreteDomain::AddMaterial(const Material& material) {
+  if (const std::string defect = material.Defect(); !defect.empty())
+    throw Util::Error("material '" + material.name + "': " + defect);
+  std::vector<Material>& table = elements_.materials;
+  for (std::size_t k = 0; k < table.size(); ++k)
+    if (table[k].name == material.name) {
+      if (table[k] == material) return static_cast<std::uint16_t>(k + 1);
+      throw Util::Error("material '" + material.name + "' is already defined with other values",
+                        {}, "give the new material another name");
+    }
+  if (table.size() >= std::numeric_limits<std::uint16_t>::max())
+    throw Util::Error("too many materials in one domain");
+  table.push_back(material);
+  return static_cast<std::uint16_t>(table.size());
+}
+
+void DiscreteDomain::SetMaterial(std::uint32_t index, std::uint16_t id) {
+  GRANOO_REQUIRE(index < ElementCount(), "element index out of range");
+  if (id == 0 || id > elements_.materials.size())
+    throw Util::Error("no material of id " + std::to_string(id));
+  elements_.material[index] = id;
+  if (!elements_.IsPlane(index)) SetDensity(index, elements_.materials[id - 1].density);
+}
+
+const Material& ElementArrays::MaterialOf(std::uint32_t i) const {
+  if (material[i] == 0 || material[i] > materials.size())
+    throw Util::Error("element " + std::to_string(i) + " has no material", {},
+                      "give its set a material with the plugin SetMaterial, or give the contact "
+                      "law its moduli");
+  return materials[material[i] - 1];
+}
+
 DiscreteElement DiscreteDomain::Element(std::uint32_t index) {
   GRANOO_REQUIRE(index < ElementCount(), "element index out of range");
   return DiscreteElement(*this, index);
 }
 
 void DiscreteDomain::SetDensity(std::uint32_t index, double density) {
+  if (elements_.IsPlane(index))
+    throw Util::Error("element " + std::to_string(index) + " is a plane: its motion is imposed "
+                      "and it has no density");
   if (!(density > 0.) || !std::isfinite(density))
     throw Util::Error("density must be positive and finite, got " + std::to_string(density));
   const double r = elements_.radius[index];
@@ -129,6 +190,9 @@ std::uint32_t DiscreteDomain::AddBond(std::uint32_t first, std::uint32_t second)
   if (first >= ElementCount() || second >= ElementCount() || first == second)
     throw Util::Error("a bond needs two distinct existing elements, got " + std::to_string(first) +
                       " and " + std::to_string(second));
+  if (elements_.IsPlane(first) || elements_.IsPlane(second))
+    throw Util::Error("element " + std::to_string(elements_.IsPlane(first) ? first : second) +
+                      " is a plane, which cannot be bonded");
   const Eigen::Vector3d d = elements_.position.Get(second) - elements_.position.Get(first);
   const double length = d.norm();
   if (!(length > 0.)) throw Util::Error("cannot bond two coincident elements");
@@ -381,7 +445,7 @@ bool DiscreteDomain::operator==(const DiscreteDomain& o) const {
       a.angularAcceleration == b.angularAcceleration && a.initialPosition == b.initialPosition &&
       a.initialOrientation == b.initialOrientation && a.radius == b.radius &&
       a.density == b.density && a.mass == b.mass && a.inertia == b.inertia &&
-      a.material == b.material && a.shape == b.shape;
+      a.material == b.material && a.shape == b.shape && a.materials == b.materials;
   const BondArrays &c = bonds_, &d = o.bonds_;
   const bool sameBonds =
       c.first == d.first && c.second == d.second && c.law == d.law && c.laws == d.laws &&

@@ -45,6 +45,7 @@
 //     [v2] energy doubles {kineticLinear, kineticAngular, tension, bending, torsion, spring,
 //          externalWork}, then the integrator flags (1: linear, 2: angular accelerations known)
 //     element arrays (ElementArrays order; [v2] material between inertia and shape)
+//     [v4] material table
 //     bond arrays (BondArrays order)   [v3] bond law table
 //     [v2] contact arrays (ContactArrays order)
 //     element sets   [v2] bond sets      end marker "end-of-gdd"
@@ -75,6 +76,10 @@
 //      follow the contact arrays, and `contact.tangent` (dF/d(overlap)) follows normalForce;
 //      version 2 contacts load with kind 0 as LinearSpring and 1 as Hertz. The bond array
 //      `releaseLength` (progressive rupture) ends the bond arrays; older files load it as 0.
+//   4: the material table after the element arrays (material.name, material.youngModulus,
+//      material.poissonRatio, material.density; element `material` k > 0 is its row k - 1),
+//      and plane elements (shape 1: radius 0, infinite mass and inertia). Older files load
+//      with no materials.
 
 namespace DEM {
 
@@ -481,6 +486,31 @@ void VisitContacts(IO& io, C& c, unsigned version) {
   if (version >= 3) io.Texts("contact law", c.lawNames);
 }
 
+// The material table as four columns (names, E, nu, rho).
+template <class IO, class E>
+void VisitMaterials(IO& io, E& e) {
+  std::vector<std::string> names;
+  std::vector<double> young, poisson, density;
+  for (const Material& m : e.materials) {
+    names.push_back(m.name);
+    young.push_back(m.youngModulus);
+    poisson.push_back(m.poissonRatio);
+    density.push_back(m.density);
+  }
+  io.Texts("material.name", names);
+  io.Doubles("material.youngModulus", young);
+  io.Doubles("material.poissonRatio", poisson);
+  io.Doubles("material.density", density);
+  if constexpr (!std::is_const_v<E>) {
+    if (young.size() != names.size() || poisson.size() != names.size() ||
+        density.size() != names.size())
+      throw FormatError("the columns of its material table differ in length");
+    e.materials.clear();
+    for (std::size_t k = 0; k < names.size(); ++k)
+      e.materials.push_back({names[k], young[k], poisson[k], density[k]});
+  }
+}
+
 // Version 2 contacts: kind 0 was the linear spring, 1 Hertz; their tangent is recomputed.
 void ConvertLegacyContacts(ContactArrays& c) {
   c.lawNames = {"LinearSpring", "Hertz"};
@@ -512,6 +542,7 @@ void VisitState(IO& io, D& d, unsigned version) {
     d.linearAccelerationKnown = d.angularAccelerationKnown = d.iteration > 0;
   }
   VisitElements(io, d.Elements(), version);
+  if (version >= 4) VisitMaterials(io, d.Elements());
   if (version >= 3) {
     VisitBonds(io, d.Bonds(), version);
     VisitLaws(io, d.Bonds());
@@ -547,10 +578,26 @@ void Validate(const DiscreteDomain& d) {
                         law.Column(c));
   }
 
-  for (std::size_t i = 0; i < n; ++i)
+  for (std::size_t i = 0; i < n; ++i) {
     if (static_cast<unsigned>(e.shape[i]) > static_cast<unsigned>(ElementShape::Plane))
       throw FormatError("element " + std::to_string(i) + " has an unknown shape " +
-                        std::to_string(static_cast<unsigned>(e.shape[i])));
+                            std::to_string(static_cast<unsigned>(e.shape[i])),
+                        "this build simulates spheres (0) and planes (1)");
+    const double infinite = std::numeric_limits<double>::infinity();
+    if (e.shape[i] == ElementShape::Plane &&
+        !(e.radius[i] == 0. && e.mass[i] == infinite && e.inertia[i] == infinite))
+      throw FormatError("element " + std::to_string(i) + " is a plane with radius " +
+                            std::to_string(e.radius[i]) + " and a finite mass or inertia",
+                        "a plane has radius 0 and infinite mass and inertia (its motion is "
+                        "imposed): this build cannot simulate it otherwise");
+    if (e.material[i] > e.materials.size())
+      throw FormatError("element " + std::to_string(i) + " has material " +
+                        std::to_string(e.material[i]) + " but the file defines " +
+                        std::to_string(e.materials.size()) + " materials");
+  }
+  for (const Material& material : e.materials)
+    if (const std::string defect = material.Defect(); !defect.empty())
+      throw FormatError("material '" + material.name + "': " + defect);
   for (std::size_t i = 0; i < m; ++i) {
     if (b.first[i] >= n || b.second[i] >= n)
       throw FormatError("bond " + std::to_string(i) + " ties elements " +

@@ -28,7 +28,7 @@ void VelocityVerlet::IntegrateLinear(DiscreteDomain& domain) {
       a[c][i] = accel;
       v2 += vel * vel;
     }
-    return 0.5 * m[i] * v2; // eq D.8, translation
+    return KineticEnergyOf(m[i], v2); // eq D.8, translation
   });
   domain.linearAccelerationKnown = true;
 }
@@ -69,7 +69,8 @@ void VelocityVerlet::IntegrateAngular(DiscreteDomain& domain) {
     const double inverseNorm = 1. / std::sqrt(nw * nw + nx * nx + ny * ny + nz * nz);
     qw[i] = nw * inverseNorm, qx[i] = nx * inverseNorm, qy[i] = ny * inverseNorm;
     qz[i] = nz * inverseNorm;
-    return 0.5 * inertia[i] * (omega[0] * omega[0] + omega[1] * omega[1] + omega[2] * omega[2]);
+    return KineticEnergyOf(inertia[i],
+                           omega[0] * omega[0] + omega[1] * omega[1] + omega[2] * omega[2]);
   });
   domain.angularAccelerationKnown = true;
 }

@@ -2,6 +2,8 @@
 
 #include "GranOO/Util/AtomicFile.hpp"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
@@ -36,10 +38,6 @@ void Interleave(char* out, const Vec3Array& v) {
   }
 }
 
-Array Vectors(std::string name, const Vec3Array& v) {
-  return {"Float64", std::move(name), 3, v.Size(), 8, [&v](char* out) { Interleave(out, v); }};
-}
-
 // An attribute value of XML: the set names are the user's.
 std::string XmlEscaped(const std::string& text) {
   std::string out;
@@ -63,6 +61,40 @@ void AppendArrayTag(std::string& xml, const Array& a, std::uint64_t offset) {
   xml += "\" Name=\"" + XmlEscaped(a.name) + text;
 }
 
+// The corners of the square that draws each plane element: centred on the projection of the
+// spheres' bounding-box centre, half as wide as that box's diagonal (at least the largest
+// radius; 1 m without spheres), edges along the plane's local y and z axes.
+struct PlaneCorners {
+  Vec3Array points;
+  std::vector<std::uint32_t> owner; // the plane element of each corner
+};
+
+PlaneCorners CornersOfPlanes(const ElementArrays& e) {
+  PlaneCorners corners;
+  Eigen::AlignedBox3d box;
+  double largest = 0.;
+  for (std::uint32_t i = 0; i < e.Size(); ++i)
+    if (!e.IsPlane(i)) {
+      box.extend(e.position.Get(i));
+      largest = std::max(largest, e.radius[i]);
+    }
+  const double half = box.isEmpty() ? 1. : std::max(0.5 * box.diagonal().norm(), largest);
+  const Eigen::Vector3d centre =
+      box.isEmpty() ? Eigen::Vector3d::Zero().eval() : Eigen::Vector3d(box.center());
+  for (std::uint32_t p = 0; p < e.Size(); ++p) {
+    if (!e.IsPlane(p)) continue;
+    const Eigen::Quaterniond q = e.orientation.Get(p);
+    const Eigen::Vector3d n = q * Eigen::Vector3d::UnitX(), u = q * Eigen::Vector3d::UnitY(),
+                          w = q * Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d c = centre - (centre - e.position.Get(p)).dot(n) * n;
+    for (const auto& [a, b] : {std::pair{-1., -1.}, {1., -1.}, {1., 1.}, {-1., 1.}}) {
+      corners.points.PushBack(c + half * (a * u + b * w));
+      corners.owner.push_back(p);
+    }
+  }
+  return corners;
+}
+
 } // namespace
 
 void VtkFile::Save(const DiscreteDomain& domain, const std::string& path, Options options) {
@@ -70,7 +102,18 @@ void VtkFile::Save(const DiscreteDomain& domain, const std::string& path, Option
   const BondArrays& b = domain.Bonds();
   const std::size_t n = e.Size();
   const std::size_t m = options.bonds ? b.Size() : 0;
-  const std::size_t cells = n + m;
+  const PlaneCorners corners = CornersOfPlanes(e);
+  const std::size_t extra = corners.owner.size(), planes = extra / 4;
+  const std::size_t points = n + extra, cells = n + m + planes;
+  // A point array of element values, the corners taking their plane's.
+  const auto perPoint = [&](std::string name, const Vec3Array& v) {
+    return Array{"Float64", std::move(name), 3, points, 8, [&v, &corners, n](char* out) {
+                   Interleave(out, v);
+                   double* d = reinterpret_cast<double*>(out) + 3 * n;
+                   for (std::size_t k = 0; k < corners.owner.size(); ++k)
+                     for (int c = 0; c < 3; ++c) d[3 * k + c] = v.Get(corners.owner[k])[c];
+                 }};
+  };
   const double nan = std::numeric_limits<double>::quiet_NaN();
 
   std::vector<Array> field{
@@ -80,52 +123,60 @@ void VtkFile::Save(const DiscreteDomain& domain, const std::string& path, Option
        [&](char* out) { std::memcpy(out, &domain.iteration, 8); }},
   };
   std::vector<Array> point{
-      {"Float64", "Radius", 1, n, 8,
-       [&](char* out) { std::memcpy(out, e.radius.data(), 8 * n); }},
-      Vectors("Velocity", e.velocity),
-      Vectors("AngularVelocity", e.angularVelocity),
-      {"Float64", "Displacement", 3, n, 8,
+      {"Float64", "Radius", 1, points, 8,
+       [&](char* out) {
+         std::memcpy(out, e.radius.data(), 8 * n);
+         std::fill(reinterpret_cast<double*>(out) + n, reinterpret_cast<double*>(out) + points, 0.);
+       }},
+      perPoint("Velocity", e.velocity),
+      perPoint("AngularVelocity", e.angularVelocity),
+      {"Float64", "Displacement", 3, points, 8,
        [&](char* out) {
          double* d = reinterpret_cast<double*>(out);
-         for (std::size_t i = 0; i < n; ++i) {
-           d[3 * i] = e.position.x[i] - e.initialPosition.x[i];
-           d[3 * i + 1] = e.position.y[i] - e.initialPosition.y[i];
-           d[3 * i + 2] = e.position.z[i] - e.initialPosition.z[i];
+         for (std::size_t i = 0; i < points; ++i) {
+           const std::size_t j = i < n ? i : corners.owner[i - n];
+           d[3 * i] = e.position.x[j] - e.initialPosition.x[j];
+           d[3 * i + 1] = e.position.y[j] - e.initialPosition.y[j];
+           d[3 * i + 2] = e.position.z[j] - e.initialPosition.z[j];
          }
        }},
   };
   for (const auto& [id, set] : domain.ElementSets())
-    point.push_back({"UInt8", "Set_" + id, 1, n, 1, [&, s = &set](char* out) {
-                       std::memset(out, 0, n);
+    point.push_back({"UInt8", "Set_" + id, 1, points, 1, [&, s = &set](char* out) {
+                       std::memset(out, 0, points);
                        for (std::uint32_t i : s->Items()) out[i] = 1;
+                       for (std::size_t k = 0; k < extra; ++k)
+                         out[n + k] = s->Contains(corners.owner[k]) ? 1 : 0;
                      }});
+  // Bond and plane cells after the element cells: NaN (0) for what they do not carry.
+  const auto bondValues = [&](const std::vector<double>& values) {
+    return [&, v = &values](char* out) {
+      double* d = reinterpret_cast<double*>(out);
+      std::fill(d, d + cells, nan);
+      std::memcpy(d + n, v->data(), 8 * m);
+    };
+  };
   std::vector<Array> cell{
       {"UInt8", "CellKind", 1, cells, 1,
        [&](char* out) {
          std::memset(out, 0, n);
          std::memset(out + n, 1, m);
+         std::memset(out + n + m, 2, planes);
        }},
-      {"Float64", "AxialForce", 1, cells, 8,
-       [&](char* out) {
-         double* d = reinterpret_cast<double*>(out);
-         std::fill(d, d + n, nan);
-         std::memcpy(d + n, b.axialForce.data(), 8 * m);
-       }},
-      {"Float64", "StressRatio", 1, cells, 8,
-       [&](char* out) {
-         double* d = reinterpret_cast<double*>(out);
-         std::fill(d, d + n, nan);
-         std::memcpy(d + n, b.stressRatio.data(), 8 * m);
-       }},
+      {"Float64", "AxialForce", 1, cells, 8, bondValues(b.axialForce)},
+      {"Float64", "StressRatio", 1, cells, 8, bondValues(b.stressRatio)},
       {"UInt8", "Broken", 1, cells, 1,
        [&](char* out) {
-         std::memset(out, 0, n);
+         std::memset(out, 0, cells);
          std::memcpy(out + n, b.broken.data(), m);
        }},
   };
-  std::vector<Array> coordinates{Vectors("Points", e.position)};
+  std::vector<Array> coordinates{{"Float64", "Points", 3, points, 8, [&](char* out) {
+                                    Interleave(out, e.position);
+                                    Interleave(out + 24 * n, corners.points);
+                                  }}};
   std::vector<Array> topology{
-      {"Int64", "connectivity", 1, n + 2 * m, 8,
+      {"Int64", "connectivity", 1, n + 2 * m + extra, 8,
        [&](char* out) {
          std::int64_t* c = reinterpret_cast<std::int64_t*>(out);
          for (std::size_t i = 0; i < n; ++i) c[i] = static_cast<std::int64_t>(i);
@@ -133,17 +184,21 @@ void VtkFile::Save(const DiscreteDomain& domain, const std::string& path, Option
            c[n + 2 * k] = b.first[k];
            c[n + 2 * k + 1] = b.second[k];
          }
+         for (std::size_t k = 0; k < extra; ++k) c[n + 2 * m + k] = static_cast<std::int64_t>(n + k);
        }},
       {"Int64", "offsets", 1, cells, 8,
        [&](char* out) {
          std::int64_t* o = reinterpret_cast<std::int64_t*>(out);
          for (std::size_t i = 0; i < n; ++i) o[i] = static_cast<std::int64_t>(i + 1);
          for (std::size_t k = 0; k < m; ++k) o[n + k] = static_cast<std::int64_t>(n + 2 * (k + 1));
+         for (std::size_t k = 0; k < planes; ++k)
+           o[n + m + k] = static_cast<std::int64_t>(n + 2 * m + 4 * (k + 1));
        }},
       {"UInt8", "types", 1, cells, 1,
        [&](char* out) {
-         std::memset(out, 1, n);     // VTK_VERTEX
-         std::memset(out + n, 3, m); // VTK_LINE
+         std::memset(out, 1, n);              // VTK_VERTEX
+         std::memset(out + n, 3, m);          // VTK_LINE
+         std::memset(out + n + m, 9, planes); // VTK_QUAD
        }},
   };
 
@@ -162,8 +217,8 @@ void VtkFile::Save(const DiscreteDomain& domain, const std::string& path, Option
   header_ += "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" "
              "byte_order=\"LittleEndian\" header_type=\"UInt64\">\n  <UnstructuredGrid>\n";
   section("    <FieldData>\n", field, "    </FieldData>\n");
-  std::snprintf(text, sizeof text, "    <Piece NumberOfPoints=\"%zu\" NumberOfCells=\"%zu\">\n", n,
-                cells);
+  std::snprintf(text, sizeof text, "    <Piece NumberOfPoints=\"%zu\" NumberOfCells=\"%zu\">\n",
+                points, cells);
   header_ += text;
   section("      <PointData Scalars=\"Radius\" Vectors=\"Velocity\">\n", point,
           "      </PointData>\n");

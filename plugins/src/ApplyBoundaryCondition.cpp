@@ -140,7 +140,7 @@ private:
     double linear = 0.;
 #pragma omp parallel for simd schedule(static) reduction(+ : linear) if (n >= 4096)
     for (long i = 0; i < n; ++i)
-      linear += 0.5 * m[i] * (vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i]);
+      linear += DEM::KineticEnergyOf(m[i], vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i]);
     domain.energy.kineticLinear = linear;
     if (!rotates_) return;
     const double *wx = e.angularVelocity.x.data(), *wy = e.angularVelocity.y.data(),
@@ -149,7 +149,7 @@ private:
     double angular = 0.;
 #pragma omp parallel for simd schedule(static) reduction(+ : angular) if (n >= 4096)
     for (long i = 0; i < n; ++i)
-      angular += 0.5 * inertia[i] * (wx[i] * wx[i] + wy[i] * wy[i] + wz[i] * wz[i]);
+      angular += DEM::KineticEnergyOf(inertia[i], wx[i] * wx[i] + wy[i] * wy[i] + wz[i] * wz[i]);
     domain.energy.kineticAngular = angular;
   }
 

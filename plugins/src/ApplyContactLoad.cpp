@@ -1,7 +1,11 @@
 // ApplyContactLoad: detects the contacts between elements not tied by an intact bond (crack
 // closure included) with an O(N) cell grid and applies the normal repulsion of a registered
 // contact law (DEM::ContactUpdate, DEM::ContactLaw), with the optional viscous damping of
-// eq 4.8.
+// eq 4.8. <Pair> children make a pair-law table (thesis Table 4.2):
+//   <PlugIn Id="ApplyContactLoad" DampingRatio="0.1">
+//     <Pair First="Abrasive" Second="Silica" Law="Hertz"/>
+//     <Pair First="Tool" Second="Block" Law="None"/>
+//   </PlugIn>
 // Place it with the force plugins (after ResetLoad).
 
 #include "PlugInSupport.hpp"
@@ -33,26 +37,80 @@ const std::vector<Util::AttributeSpec> attributeSpecs = {
      "has moved half of it (> 0)"},
 };
 
+// The attributes of a <Pair> row besides its law's own.
+const std::vector<Util::AttributeSpec> pairSpecs = {
+    {"First", "string", std::nullopt, "", "element set of one element of the pair (Global: any)"},
+    {"Second", "string", std::nullopt, "", "element set of the other element"},
+    {"Law", "string", std::nullopt, "", "contact law, or None: these pairs do not interact"},
+    {"DampingRatio", "double", std::nullopt, "", "alpha of eq 4.8; default: the plugin's"},
+};
+
 const DEM::ContactLawFactory::Entry& LawOf(const Util::XmlElement& element) {
   return DEM::ContactLawFactory::Instance().Get(ReadString(element, attributeSpecs, "Law"),
                                                 element.Where("Law"));
 }
 
+// The law of a table row: element's Law with its declared attributes, checked.
+DEM::ContactPairLaw ReadLaw(const Util::XmlElement& element,
+                            const DEM::ContactLawFactory::Entry& law) {
+  DEM::ContactPairLaw row;
+  row.law = law.name;
+  const std::unique_ptr<DEM::ContactLaw> check = law.creator();
+  row.parameters = DEM::ReadLawParameters(
+      element, law.attributes, [&](const std::vector<double>& p) { check->CheckParameters(p); });
+  return row;
+}
+
+DEM::ContactPairLaw ReadPair(const Util::XmlElement& pair) {
+  for (const Util::AttributeSpec& spec : pairSpecs)
+    if (spec.name != "DampingRatio" && !pair.Has(spec.name))
+      throw Util::Error("a <Pair> needs " + spec.name, pair.Where(),
+                        "write <Pair First=\"SetA\" Second=\"SetB\" Law=\"Hertz\"/> (Law=\"None\" "
+                        "for no interaction)");
+  pair.CheckChildren({});
+  const std::string lawName = pair.Get<std::string>("Law");
+  std::vector<std::string> declared = Util::AttributeSpec::Names(pairSpecs);
+  DEM::ContactPairLaw row;
+  if (lawName == "None") {
+    pair.CheckAttributes(declared);
+    row.law = "None";
+  } else {
+    const DEM::ContactLawFactory::Entry& law =
+        DEM::ContactLawFactory::Instance().Get(lawName, pair.Where("Law"));
+    for (const std::string& name : Util::AttributeSpec::Names(law.attributes))
+      declared.push_back(name);
+    pair.CheckAttributes(declared);
+    row = ReadLaw(pair, law);
+  }
+  row.first = pair.Get<std::string>("First");
+  row.second = pair.Get<std::string>("Second");
+  if (pair.Has("DampingRatio")) {
+    const double damping = pair.Get<double>("DampingRatio");
+    Require(damping >= 0. && damping < 1., pair, "DampingRatio",
+            "DampingRatio must lie in [0, 1), not " + Text(damping),
+            "a fraction of the critical damping; 0 for none");
+    row.dampingRatio = damping;
+  }
+  return row;
+}
+
 class ApplyContactLoad final : public DEM::PlugIn {
 public:
   std::vector<Util::AttributeSpec> ExtraAttributes(const Util::XmlElement& element) const override {
+    if (!element.Children("Pair").empty() && !element.Has("Law")) return {};
     return LawOf(element).attributes;
   }
 
   void ReadXml(const Util::XmlElement& element) override {
-    const DEM::ContactLawFactory::Entry& law = LawOf(element);
     const double damping = ReadDouble(element, attributeSpecs, "DampingRatio");
     Require(damping >= 0. && damping < 1., element, "DampingRatio",
             "DampingRatio must lie in [0, 1), not " + Text(damping),
             "a fraction of the critical damping; 0 for none");
-    const std::unique_ptr<DEM::ContactLaw> check = law.creator();
-    const std::vector<double> parameters = DEM::ReadLawParameters(
-        element, law.attributes, [&](const std::vector<double>& p) { check->CheckParameters(p); });
+    element.CheckChildren({"Pair"});
+    std::vector<DEM::ContactPairLaw> table;
+    for (const Util::XmlElement& pair : element.Children("Pair")) table.push_back(ReadPair(pair));
+    // Without rows, Law is every pair's law; with rows, a written Law is the last row.
+    if (table.empty() || element.Has("Law")) table.push_back(ReadLaw(element, LawOf(element)));
     DEM::ContactUpdate::Options options;
     options.dampingRatio = damping;
     options.limitForce = ReadBool(element, attributeSpecs, "LimitForce");
@@ -60,20 +118,28 @@ public:
     options.skin = ReadDouble(element, attributeSpecs, "Skin");
     Require(options.skin > 0., element, "Skin", "Skin must be positive, not " + Text(options.skin),
             "a fraction of the mean radius, e.g. 0.2");
-    update_ = std::make_unique<DEM::ContactUpdate>(law.name, parameters, options);
+    update_ = std::make_unique<DEM::ContactUpdate>(std::move(table), options);
   }
 
-  void Run(DEM::ComputeProblem& problem) override { update_->Apply(problem.Domain()); }
+  void Run(DEM::ComputeProblem& problem) override {
+    if (!checked_) update_->Check(problem.Domain()); // after PreProcessing made the sets
+    checked_ = true;
+    update_->Apply(problem.Domain());
+  }
 
 private:
   std::unique_ptr<DEM::ContactUpdate> update_;
+  bool checked_ = false;
 };
 
 } // namespace
 
 GRANOO_REGISTER_PLUGIN(ApplyContactLoad, "ApplyContactLoad", ({"ApplyContactLoad3D"}),
-                       "Detects contacts between unbonded elements (cell grid) and applies the "
-                       "normal repulsion of a contact law (Law, with that law's attributes)",
+                       "Detects contacts between unbonded elements (Verlet list, cell grid) and "
+                       "applies the normal repulsion of a contact law (Law, with that law's "
+                       "attributes); <Pair First Second Law [DampingRatio] .../> children make "
+                       "a pair-law table (first matching row; Law=\"None\": no interaction; "
+                       "the plugin's Law, if written, is the last row)",
                        (attributeSpecs))
 
 } // namespace Plugins

@@ -1,4 +1,4 @@
-// SetDensity (SetDensity3D): sets the density of the elements of a set; their mass
+// SetDensity (SetDensity3D): sets the density of the spheres of a set; their mass
 // (4/3 pi r^3 rho) and inertia (2/5 m r^2; docs/decisions.md, "Strain energy") follow.
 
 #include "PlugInSupport.hpp"
@@ -28,7 +28,8 @@ public:
   void Run(DEM::ComputeProblem& problem) override {
     DEM::DiscreteDomain& domain = problem.Domain();
     const DEM::ElementSet set = domain.GetElementSet(setId_);
-    for (std::uint32_t i : set) domain.SetDensity(i, density_);
+    for (std::uint32_t i : set)
+      if (!domain.Elements().IsPlane(i)) domain.SetDensity(i, density_); // planes: no mass
     if (!problem.Quiet())
       Util::Log(Util::Logger::Level::Info) << "SetDensity: " << set.Size() << " elements of '"
                                            << setId_ << "' at " << Text(density_) << " kg/m^3";

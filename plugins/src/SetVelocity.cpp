@@ -75,8 +75,8 @@ private:
     const DEM::ElementArrays& e = domain.Elements();
     double linear = 0., angular = 0.;
     for (std::size_t i = 0; i < e.Size(); ++i) {
-      linear += 0.5 * e.mass[i] * e.velocity.Get(i).squaredNorm();
-      angular += 0.5 * e.inertia[i] * e.angularVelocity.Get(i).squaredNorm();
+      linear += DEM::KineticEnergyOf(e.mass[i], e.velocity.Get(i).squaredNorm());
+      angular += DEM::KineticEnergyOf(e.inertia[i], e.angularVelocity.Get(i).squaredNorm());
     }
     domain.energy.kineticLinear = linear;
     domain.energy.kineticAngular = angular;

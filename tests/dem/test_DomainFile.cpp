@@ -191,12 +191,14 @@ DiscreteDomain MakeRich() {
   for (auto* a : {&e.velocity, &e.angularVelocity, &e.acceleration, &e.angularAcceleration,
                   &e.force, &e.torque})
     noise.Fill(*a);
-  for (std::size_t i = 0; i < e.Size(); ++i)
-    e.material[i] = static_cast<std::uint16_t>(1000 * i + 7);
-  e.shape[3] = ElementShape::Plane;
-
   for (std::uint32_t i = 0; i < 5; ++i) d.AddBond(i, i + 1);
   d.AddBond(0, 5);
+  d.AddPlane({1e-5 * noise(), -1e-3, 0.}, {0.1, 1., 0.2});
+  for (const char* name : {"Silica", "Diamond µ", "Cast iron"})
+    d.AddMaterial({name, 1e11 + 1e9 * std::abs(noise()), 0.2 + 0.01 * std::sin(noise()),
+                   3000. + std::abs(noise())});
+  for (std::uint32_t i = 0; i < e.Size(); ++i) d.SetMaterial(i, static_cast<std::uint16_t>(1 + i % 3));
+  e.material[1] = 0;
   d.MakeBeam(0, 72.5e9, 0.17, 0.6, 1.0e8);
   d.MakeBeam(2, 70e9, 0.2, 0.55, 2.0e8);
   d.MakeSpring(1, 1.5e6);
@@ -253,6 +255,7 @@ DiscreteDomain MakeChain() {
 DiscreteDomain MakeTwelve() {
   DiscreteDomain d;
   for (int i = 0; i < 12; ++i) d.AddSphere({1e-3 * i, 0., 0.}, 0.5e-3, 2200.);
+  for (const char* name : {"A", "B", "C"}) d.AddMaterial({name, 1e9, 0.25, 2200.});
   d.Elements().material.assign(12, 3);
   d.AddBond(7, 11);
   d.CreateElementSet("xMax").Add(11);
@@ -730,6 +733,17 @@ TEST_F(DomainFileTest, ArrayLengthMismatchIsReported) {
   ExpectLoadError(path, "element array 'material' has 11 entries, expected 12");
 }
 
+TEST_F(DomainFileTest, KindsThisBuildCannotSimulateAreRejected) {
+  // Element 0's shape turned into a plane: a plane with a radius and a finite mass.
+  const std::string path =
+      SaveEdited(MakeTwelve(), " 3 3 3 12 0 0 0 ", " 3 3 3 12 1 0 0 ");
+  ExpectLoadError(path, "element 0 is a plane with radius 0.0005");
+  SaveEdited(MakeTwelve(), " 3 3 3 12 0 0 0 ", " 3 3 3 12 2 0 0 ");
+  ExpectLoadError(path, "element 0 has an unknown shape 2");
+  SaveEdited(MakeTwelve(), " 12 3 3 3 3 3 3 3 3 3 3 3 3 12 ", " 12 4 3 3 3 3 3 3 3 3 3 3 3 12 ");
+  ExpectLoadError(path, "element 0 has material 4 but the file defines 3 materials");
+}
+
 TEST_F(DomainFileTest, InvalidEnumValuesAreReported) {
   const std::string path = SaveEdited(MakeTwelve(), " 1 7 1 11 1 0 ", " 1 7 1 11 1 9 ");
   ExpectLoadError(path, "bond 0 has an unknown law id 9");
@@ -846,7 +860,7 @@ TEST_F(DomainFileTest, InconsistentDomainIsNotSaved) {
     FAIL() << "no error";
   } catch (const Util::Error& e) {
     EXPECT_EQ(e.Where().file, path);
-    EXPECT_NE(e.Message().find("'velocity.y' has 5 entries, expected 6"), std::string::npos)
+    EXPECT_NE(e.Message().find("'velocity.y' has 6 entries, expected 7"), std::string::npos)
         << e.what();
   }
   EXPECT_EQ(ReadBytes(path), old);

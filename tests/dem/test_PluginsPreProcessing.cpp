@@ -43,8 +43,10 @@ std::string Pre(const std::string& plugin) {
 TEST(PluginsRegistry, EveryStandardPlugInIsRegisteredWithItsThesisAlias) {
   const DEM::PlugInFactory& factory = DEM::PlugInFactory::Instance();
   const std::vector<std::string> names = StandardNames();
-  // The output plugins new in GranOO have no thesis counterpart, hence no "3D" alias.
-  const std::vector<std::string> withoutThesisAlias{"SaveHDF5", "SaveVTK"};
+  // The plugins new in GranOO (outputs, materials, planes) have no thesis counterpart, hence
+  // no "3D" alias.
+  const std::vector<std::string> withoutThesisAlias{"CreatePlane", "SaveHDF5", "SaveVTK",
+                                                    "SetMaterial"};
   EXPECT_EQ(names.size(), 20u + withoutThesisAlias.size());
   for (const std::string& name : names) {
     ASSERT_TRUE(factory.Has(name)) << name;

@@ -408,7 +408,8 @@ TEST(PluginsApplyContactLoad, UnknownLawsAndAttributesAreRejectedWithSuggestions
   EXPECT_TRUE(Contains(unknown, "Hertz")) << unknown;
   const std::string missing = Case(Touching(), ContactRun("Law=\"Hertz\"")).Error();
   EXPECT_TRUE(Contains(missing, "YoungModulus")) << missing;
-  EXPECT_TRUE(Contains(missing, "missing")) << missing;
+  EXPECT_TRUE(Contains(missing, "has no material")) << missing;
+  EXPECT_TRUE(Contains(missing, "SetMaterial")) << missing;
   const std::string bad =
       Case(Touching(), ContactRun("Law=\"Hertz\" YoungModulus=\"1e9\" PoissonRatio=\"0.7\""))
           .Error();

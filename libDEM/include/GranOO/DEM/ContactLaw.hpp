@@ -40,13 +40,15 @@ public:
   virtual ~ContactLaw() = default;
   virtual void CheckParameters(const std::vector<double>& parameters) const { (void)parameters; }
   virtual void Configure(const std::vector<double>& parameters) = 0;
+  // Whether the configured law reads the moduli of the elements' materials (Material).
+  virtual bool UsesMaterials() const { return false; }
   virtual double PairConstant(const ElementArrays& elements, std::uint32_t i,
                               std::uint32_t j) const = 0;
   virtual double Force(double constant, double overlap) const = 0;     // > 0 repulsive, N
   virtual double Stiffness(double constant, double overlap) const = 0; // dF/d(overlap), N/m
   // Writes, for the law's contacts [begin, end), the damping coefficient of eq 4.8
   // c = 2 alpha sqrt(K* M) with Table 4.3's K* = F / overlap (the secant stiffness) and
-  // M = m1 m2 / (m1 + m2), normalForce = F + c d(overlap)/dt (with limitForce, at least 0)
+  // M = ReducedMass, normalForce = F + c d(overlap)/dt (with limitForce, at least 0)
   // and the tangent stiffness.
   virtual void Compute(const ContactPass& pass, long begin, long end) const = 0;
 
@@ -57,6 +59,20 @@ public:
   }
   // Effective radius: 1/R* = 1/R1 + 1/R2 (a plane has R = infinity: R* = R1), eq 4.7.
   static double EffectiveRadius(double r1, double r2) { return r1 * r2 / (r1 + r2); }
+  // R* of elements i and j: EffectiveRadius, or the sphere's radius against a plane (eq 4.7).
+  static double PairRadius(const ElementArrays& e, std::uint32_t i, std::uint32_t j) {
+    if (e.IsPlane(i)) return e.radius[j];
+    if (e.IsPlane(j)) return e.radius[i];
+    return EffectiveRadius(e.radius[i], e.radius[j]);
+  }
+  // E* of the materials of elements i and j (a plane's material included); Util::Error naming
+  // the element that has none.
+  static double PairModulus(const ElementArrays& e, std::uint32_t i, std::uint32_t j) {
+    const Material &a = e.MaterialOf(i), &b = e.MaterialOf(j);
+    return EffectiveModulus(a.youngModulus, a.poissonRatio, b.youngModulus, b.poissonRatio);
+  }
+  // M of Table 4.3: m1 m2 / (m1 + m2), the sphere's mass against a plane (infinite mass).
+  static double ReducedMass(double m1, double m2) { return 1. / (1. / m1 + 1. / m2); }
   // Hertz constant (4/3) E* sqrt(R*): F = HertzConstant * delta^1.5 (eq 4.5).
   static double HertzConstant(double effectiveModulus, double effectiveRadius) {
     return 4. / 3. * effectiveModulus * std::sqrt(effectiveRadius);
@@ -90,8 +106,7 @@ public:
           rate(e.velocity, e.acceleration, 1) * c.normal.y[k] +
           rate(e.velocity, e.acceleration, 2) * c.normal.z[k];
       const double elastic = Derived::ForceOf(c.stiffness[k], c.overlap[k]);
-      const double reducedMass = e.mass[i] * e.mass[j] / (e.mass[i] + e.mass[j]);
-      c.damping[k] = 2. * alpha * std::sqrt(elastic / c.overlap[k] * reducedMass);
+      c.damping[k] = 2. * alpha * std::sqrt(elastic / c.overlap[k] * ReducedMass(e.mass[i], e.mass[j]));
       const double force = elastic + c.damping[k] * closing;
       c.normalForce[k] = pass.limitForce ? std::max(0., force) : force;
       c.tangent[k] = Derived::StiffnessOf(c.stiffness[k], c.overlap[k]);

@@ -5,22 +5,38 @@
 #include "GranOO/DEM/NeighbourGrid.hpp"
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace DEM {
 
 struct ContactOptions {
-  double dampingRatio = 0.;       // alpha of eq 4.8, in [0, 1)
+  double dampingRatio = 0.;       // alpha of eq 4.8, in [0, 1): the default of every pair law
   bool limitForce = false;        // forbid an attractive total force as a damped contact opens
   bool progressiveRupture = true; // Fig 4.7; false: a broken pair touches at once
   double skin = 0.2;              // Verlet skin, a fraction of the mean radius (> 0)
 };
 
-// Detects the overlapping pairs of spheres that are not tied by an intact bond (crack closure
-// included: a broken bond's pair can touch again, thesis §3.1) with an O(N) cell grid, fills
-// domain.Contacts() and adds the normal repulsion of its contact law (and a viscous damping)
-// to both elements. Contacts are unilateral: separated pairs exert nothing.
+// One row of the pair-law table (thesis Table 4.2): the unbonded pairs with one element in the
+// element set `first` and the other in `second` ("Global": any element) interact by the
+// registered contact law `law` with the values of its declared attributes, in order, or not at
+// all when law is "None". A row without a damping ratio takes ContactOptions::dampingRatio.
+struct ContactPairLaw {
+  std::string first = "Global", second = "Global";
+  std::string law;
+  std::vector<double> parameters;
+  std::optional<double> dampingRatio;
+};
+
+// Detects the overlapping pairs of elements that are not tied by an intact bond (crack closure
+// included: a broken bond's pair can touch again, thesis §3.1) with a Verlet list over an O(N)
+// cell grid, fills domain.Contacts() and adds the normal repulsion of the pair's contact law
+// (and a viscous damping) to both elements. Contacts are unilateral: separated pairs exert
+// nothing. Sphere/sphere pairs overlap by R1 + R2 - |O1O2|; a plane element and a sphere by
+// R - (O_s - O_p) . n (n: the plane's normal; the plane is a half-space, the contact's first
+// element and normal n). The first row of the pair-law table that matches a pair chooses its
+// law; a pair that no row matches does not interact.
 //
 // Progressive rupture (thesis §4.3.2, Fig 4.7): a beam that breaks while its two spheres
 // overlap leaves a repulsive spring of zero force, whose free length is the distance at the
@@ -28,28 +44,52 @@ struct ContactOptions {
 // follows its contact law. Here the spring is the contact law itself with the overlap counted
 // from that length, so that with the Continuous law it is the thesis's spring of eq 4.4, and
 // every transition starts at zero force.
-
 class ContactUpdate {
 public:
   using Options = ContactOptions;
-  // The registered contact law `law` (ContactLawFactory) with the values of its declared
-  // attributes, in order. Throws Util::Error for an unknown law or a non-physical parameter.
+  // One law for every pair: the registered contact law `law` (ContactLawFactory) with the
+  // values of its declared attributes, in order. Throws Util::Error for an unknown law or a
+  // non-physical parameter.
   ContactUpdate(const std::string& law, const std::vector<double>& parameters,
                 const Options& options = {});
+  // A pair-law table (checked likewise; "None" rows have no parameters).
+  ContactUpdate(std::vector<ContactPairLaw> table, const Options& options = {});
+  // Util::Error before any step when the table names a set the domain lacks (listing its
+  // sets), or when a law that reads the elements' materials may meet an element without one.
+  void Check(const DiscreteDomain& domain) const;
   void Apply(DiscreteDomain& domain);
   std::size_t Rebuilds() const { return rebuilds_; } // Verlet list builds so far
-  std::size_t CandidateCount() const { return candidates_.size(); }
+  std::size_t CandidateCount() const { return candidates_.size() + planeCandidates_.size(); }
 
 private:
-  bool NeedsRebuild(const ElementArrays& e) const;
-  void Rebuild(const ElementArrays& e);
+  struct Row {
+    std::string law; // registered name, or "None"
+    std::unique_ptr<ContactLaw> contactLaw;
+    double dampingRatio = 0.;
+    std::uint64_t first = 0, second = 0; // set bits (0: any element)
+    std::string firstSet, secondSet;
+  };
+  using Pair = std::pair<std::uint32_t, std::uint32_t>;
 
-  std::string name_;
-  std::unique_ptr<ContactLaw> law_;
+  std::uint64_t SetBit(const std::string& set);
+  void MarkSets(DiscreteDomain& domain);
+  // The row of the table that chooses the law of (i, j), or -1 when none does.
+  int RowOf(std::uint32_t i, std::uint32_t j) const;
+  bool NeedsRebuild(const ElementArrays& e);
+  void Rebuild(const ElementArrays& e);
+  void AddContact(DiscreteDomain& domain, std::uint32_t i, std::uint32_t j, double overlap,
+                  const Eigen::Vector3d& normal);
+
+  std::vector<Row> rows_;
+  std::vector<std::string> sets_; // the element sets the table names, bit k = sets_[k]
+  std::vector<std::uint64_t> membership_; // per element, the bits of its sets
   Options options_;
   NeighbourGrid grid_;
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> candidates_;
-  Vec3Array built_; // positions at the last build
+  std::vector<Pair> candidates_;      // sphere pairs (i < j)
+  std::vector<Pair> planeCandidates_; // (plane, sphere)
+  std::vector<std::uint32_t> planes_;
+  Vec3Array built_; // positions at the last build (planes: only along their normal)
+  std::vector<Eigen::Quaterniond> builtPlaneOrientation_;
   double skin_ = 0.;
   std::size_t rebuilds_ = 0;
 };

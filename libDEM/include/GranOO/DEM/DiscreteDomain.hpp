@@ -42,7 +42,15 @@ public:
   DiscreteElement Element(std::uint32_t index);
   ElementArrays& Elements() { return elements_; }
   const ElementArrays& Elements() const { return elements_; }
-  void SetDensity(std::uint32_t index, double density); // mass and inertia follow
+  // A plane element (ElementShape::Plane): the half-space behind the plane through point with
+  // outward normal `normal` (any length > 0); its orientation turns x onto the normal.
+  std::uint32_t AddPlane(const Eigen::Vector3d& point, const Eigen::Vector3d& normal);
+  void SetDensity(std::uint32_t index, double density); // mass and inertia follow (spheres)
+  // Adds a material (Util::Error when non-physical, or when a different material already has
+  // its name; the same one again returns its id) and returns its id for SetMaterial (>= 1).
+  std::uint16_t AddMaterial(const Material& material);
+  // Gives element `index` material `id`; a sphere takes the material's density.
+  void SetMaterial(std::uint32_t index, std::uint16_t id);
   // Current positions and orientations become the reference of displacements and BCs.
   void ResetReferenceState();
   // Removes elements (and the bonds touching them) from the arrays and from every set;

@@ -1,15 +1,20 @@
 #pragma once
 
+#include "GranOO/DEM/Material.hpp"
 #include "GranOO/DEM/QuaternionArray.hpp"
 #include "GranOO/DEM/Vec3Array.hpp"
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace DEM {
 
-// Shape of a discrete element. Spheres carry the bulk; a Plane element is a rigid flat body
-// (the lapping tool of thesis ch.4) whose normal is its local x axis rotated by its orientation.
+// Shape of a discrete element. Spheres carry the bulk; a Plane element is a rigid half-space
+// (the lapping tool of thesis ch.4) bounded by the plane through its position whose outward
+// normal is its local x axis rotated by its orientation. A plane's motion is imposed: it has
+// radius 0 and infinite mass and inertia, so loads never move it; SetVelocity or a boundary
+// condition moves it.
 enum class ElementShape : std::uint8_t { Sphere = 0, Plane = 1 };
 
 // State of every discrete element, one entry per element in each array (structure of arrays).
@@ -29,10 +34,24 @@ struct ElementArrays {
   std::vector<double> density;
   std::vector<double> mass;
   std::vector<double> inertia; // scalar moment of inertia; sphere: 2/5 m r^2
-  std::vector<std::uint16_t> material;
+  std::vector<std::uint16_t> material; // 0: none; k > 0: materials[k - 1]
   std::vector<ElementShape> shape;
+  std::vector<Material> materials; // the domain's materials (a table, not one per element)
 
   std::size_t Size() const { return radius.size(); }
+  // The material of element i; Util::Error naming the element when it has none.
+  const Material& MaterialOf(std::uint32_t i) const;
+  bool IsPlane(std::uint32_t i) const { return shape[i] == ElementShape::Plane; }
+  // The outward unit normal of plane element i (its orientation applied to x).
+  Eigen::Vector3d PlaneNormal(std::uint32_t i) const {
+    return orientation.Get(i) * Eigen::Vector3d::UnitX();
+  }
 };
+
+// Kinetic energy 1/2 m v^2 of one element (thesis eq D.8); 0 for an imposed-motion body
+// (infinite mass), whose energy is not the system's.
+inline double KineticEnergyOf(double mass, double squaredSpeed) {
+  return mass < std::numeric_limits<double>::infinity() ? 0.5 * mass * squaredSpeed : 0.;
+}
 
 } // namespace DEM
