@@ -8,6 +8,7 @@ granoo_add_library(granoo_dem DEM
     src/LinearSpringContact.cpp
     src/ContactUpdate.cpp
     src/ContinuousContact.cpp
+    src/CouetteDrag.cpp
     src/ComputeProblem.cpp
     src/CriticalTimeStep.cpp
     src/DiscreteDomain.cpp

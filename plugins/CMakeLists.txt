@@ -4,6 +4,7 @@ granoo_add_library(granoo_plugins Plugins
   SOURCES
     src/ApplyBondLoad.cpp
     src/ApplyContactLoad.cpp
+    src/ApplyCouetteDrag.cpp
     src/ApplyBoundaryCondition.cpp
     src/ApplyLoad.cpp
     src/ApplyLocalDamping.cpp

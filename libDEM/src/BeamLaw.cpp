@@ -48,14 +48,14 @@ struct BeamColumns {
   const double* __restrict wx, * __restrict wy, * __restrict wz;
   const double* __restrict bx, * __restrict by, * __restrict bz; // angular accelerations
   const double* __restrict mass, * __restrict inertia, * __restrict dampingRatio;
-  double halfStep;
+  double lookAhead;
 };
 
-// The damping of bond i at the half-step velocities v + (dt/2) a of its two ends.
+// The damping of bond i at the predicted velocities v + dt a of its two ends.
 __attribute__((always_inline)) inline BeamDamping DampingLane(const BeamColumns& c, long i,
                                                              double live, const BeamLane& l) {
   const std::uint32_t i1 = c.first[i], i2 = c.second[i];
-  const double h = c.halfStep;
+  const double h = c.lookAhead;
   BeamDamping d;
   d.alpha = live * c.dampingRatio[i], d.axial = c.axial[i], d.bending = c.bending[i];
   d.m1 = c.mass[i1], d.m2 = c.mass[i2], d.i1 = c.inertia[i1], d.i2 = c.inertia[i2];
@@ -308,7 +308,7 @@ BeamColumns ColumnsOf(const BondPass& pass, const BeamLaw& law, std::uint8_t* ou
   c.bz = e.angularAcceleration.z.data();
   c.mass = e.mass.data(), c.inertia = e.inertia.data();
   c.dampingRatio = law.Column(BeamLaw::DampingRatio).data();
-  c.halfStep = pass.halfStep;
+  c.lookAhead = pass.lookAhead;
   return c;
 }
 

@@ -89,7 +89,7 @@ std::vector<BondPass>& PassesOf(DiscreteDomain& domain, bool energy) {
   for (std::size_t id = 1; id < count.size(); ++id) {
     if (count[id] == 0) continue;
     const auto law = static_cast<std::uint8_t>(id);
-    passes.push_back({e, b, law, count[id] == b.Size(), energy, 0.5 * domain.timeStep});
+    passes.push_back({e, b, law, count[id] == b.Size(), energy, domain.timeStep});
     b.laws.Get(law).Prepare(b.Size());
   }
   return passes;

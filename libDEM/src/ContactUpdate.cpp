@@ -214,19 +214,6 @@ void ContactUpdate::Rebuild(const ElementArrays& e) {
   }
 }
 
-void ContactUpdate::AddContact(DiscreteDomain& domain, std::uint32_t i, std::uint32_t j,
-                               double overlap, const Eigen::Vector3d& normal) {
-  const int row = RowOf(i, j);
-  if (row < 0) return;
-  ContactArrays& c = domain.Contacts();
-  c.first.push_back(i);
-  c.second.push_back(j);
-  c.law.push_back(static_cast<std::uint8_t>(row));
-  c.overlap.push_back(overlap);
-  c.normal.PushBack(normal);
-  c.stiffness.push_back(rows_[row].contactLaw->PairConstant(domain.Elements(), i, j));
-}
-
 void ContactUpdate::Apply(DiscreteDomain& domain) {
   ElementArrays& e = domain.Elements();
   ContactArrays& c = domain.Contacts();
@@ -239,6 +226,18 @@ void ContactUpdate::Apply(DiscreteDomain& domain) {
   const std::vector<double>& release = domain.Bonds().releaseLength;
   if (NeedsRebuild(e)) Rebuild(e);
   const BondArrays& b = domain.Bonds();
+  const bool oneLaw = rows_.size() == 1 && sets_.empty();
+  const auto add = [&](std::uint32_t i, std::uint32_t j, double overlap,
+                       const Eigen::Vector3d& normal) {
+    const int row = oneLaw ? (rows_[0].contactLaw ? 0 : -1) : RowOf(i, j);
+    if (row < 0) return;
+    c.first.push_back(i);
+    c.second.push_back(j);
+    c.law.push_back(static_cast<std::uint8_t>(row));
+    c.overlap.push_back(overlap);
+    c.normal.PushBack(normal);
+    c.stiffness.push_back(rows_[row].contactLaw->PairConstant(e, i, j));
+  };
   for (const auto& [i, j] : candidates_) {
     const Eigen::Vector3d d = e.position.Get(j) - e.position.Get(i);
     const double distance = d.norm();
@@ -248,18 +247,18 @@ void ContactUpdate::Apply(DiscreteDomain& domain) {
     if (bond != NoBond && !b.broken[bond]) continue;
     if (bond != NoBond && options_.progressiveRupture && release[bond] > 0.)
       overlap = release[bond] - distance; // the spring of Fig 4.7
-    if (overlap > 0.) AddContact(domain, i, j, overlap, d / distance);
+    if (overlap > 0.) add(i, j, overlap, d / distance);
   }
   for (const auto& [p, s] : planeCandidates_) {
     const Eigen::Vector3d n = e.PlaneNormal(p);
     const double overlap = e.radius[s] - (e.position.Get(s) - e.position.Get(p)).dot(n);
-    if (overlap > 0.) AddContact(domain, p, s, overlap, n);
+    if (overlap > 0.) add(p, s, overlap, n);
   }
   for (auto* column : {&c.damping, &c.normalForce, &c.tangent}) column->assign(c.Size(), 0.);
   for (std::size_t r = 0; r < rows_.size(); ++r)
     if (rows_[r].contactLaw)
       rows_[r].contactLaw->Compute({e, c, static_cast<std::uint8_t>(r), rows_[r].dampingRatio,
-                                    0.5 * domain.timeStep, options_.limitForce},
+                                    domain.timeStep, options_.limitForce},
                                    0, static_cast<long>(c.Size()));
   for (std::size_t k = 0; k < c.Size(); ++k) {
     const Eigen::Vector3d f = c.normalForce[k] * c.normal.Get(k);

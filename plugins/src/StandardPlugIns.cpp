@@ -4,7 +4,7 @@ namespace Plugins {
 
 std::vector<std::string> StandardPlugInNames() {
   return {"ApplyBondLoad",          "ApplyBoundaryCondition",
-          "ApplyContactLoad",
+          "ApplyContactLoad",       "ApplyCouetteDrag",
           "ApplyLoad",              "ApplyLocalDamping",
           "CalculusInfo",           "Check",
           "ComputeElasticProperties", "ComputeOptimalTimeStep",

@@ -3,6 +3,7 @@
 
 #include "test_PluginsSupport.hpp"
 
+#include "GranOO/DEM/ContactLaw.hpp"
 #include "GranOO/DEM/DomainFile.hpp"
 #include "GranOO/DEM/PlugIn.hpp"
 
@@ -415,4 +416,81 @@ TEST(PluginsApplyContactLoad, UnknownLawsAndAttributesAreRejectedWithSuggestions
           .Error();
   EXPECT_TRUE(Contains(bad, "case.inp:")) << bad;
   EXPECT_TRUE(Contains(bad, "(-1, 0.5]")) << bad;
+}
+
+namespace {
+
+// Three spheres of radius 0.5 in a row, 0.99 apart (overlap 0.01), in sets Left, Middle, Right,
+// resting on a plane y = -0.49 that CreatePlane adds (overlap 0.01 each).
+DEM::DiscreteDomain ThreeInARow() {
+  DEM::DiscreteDomain d;
+  for (int i = 0; i < 3; ++i) d.AddSphere({0.99 * i, 0., 0.}, 0.5, 1000.);
+  d.CreateElementSet("Left").Add(0);
+  d.CreateElementSet("Middle").Add(1);
+  d.CreateElementSet("Right").Add(2);
+  return d;
+}
+
+std::string TableRun(const std::string& rows, const std::string& attributes = "") {
+  return General(1, 1e-6) +
+         Phase("PreProcessing",
+               {"<PlugIn Id=\"CreatePlane\" Set=\"Tool\" PointY=\"-0.49\"/>",
+                "<PlugIn Id=\"SetMaterial\" Name=\"Glass\" YoungModulus=\"7e6\" "
+                "PoissonRatio=\"0.22\" Density=\"2500\"/>",
+                "<PlugIn Id=\"SetMaterial\" Set=\"Tool\" Name=\"Steel\" YoungModulus=\"2.1e7\" "
+                "PoissonRatio=\"0.3\" Density=\"7800\"/>"}) +
+         Phase("Processing", {"<PlugIn Id=\"ResetLoad\"/>",
+                              "<PlugIn Id=\"ApplyContactLoad\" DampingRatio=\"0.1\"" +
+                                  attributes + ">" + rows +
+                                  "</PlugIn>"});
+}
+
+} // namespace
+
+TEST(PluginsApplyContactLoad, PairRowsChooseEachPairsLawWithTheMaterials) {
+  // Table 4.2 in small: sphere/plane Hertz with the two materials, Left/Middle a spring,
+  // Middle/Right nothing.
+  Case table(ThreeInARow(),
+             TableRun("<Pair First=\"Tool\" Second=\"Global\" Law=\"Hertz\" DampingRatio=\"0\"/>"
+                      "<Pair First=\"Left\" Second=\"Middle\" Law=\"LinearSpring\" "
+                      "Stiffness=\"2e3\"/>"
+                      "<Pair First=\"Middle\" Second=\"Right\" Law=\"None\"/>"));
+  const DEM::DiscreteDomain& d = table.Run().Domain();
+  const DEM::ContactArrays& c = d.Contacts();
+  ASSERT_EQ(c.Size(), 4u); // Left/Middle, then the three on the plane
+  const double eStar = DEM::ContactLaw::EffectiveModulus(7e6, 0.22, 2.1e7, 0.3);
+  const double hertz = 4. / 3. * eStar * std::sqrt(0.5) * std::pow(0.01, 1.5); // R* = R
+  EXPECT_NEAR(c.normalForce[0], 2e3 * 0.01, 1e-9);
+  for (std::size_t k = 1; k < 4; ++k) {
+    EXPECT_TRUE(d.Elements().IsPlane(c.first[k]));
+    EXPECT_NEAR(c.normalForce[k], hertz, 1e-12 * hertz);
+    EXPECT_EQ(c.damping[k], 0.); // the row's own DampingRatio
+  }
+  EXPECT_GT(c.damping[0], 0.); // the plugin's DampingRatio
+  EXPECT_EQ(d.Elements().mass[2], 2500. * 4. / 3. * M_PI * 0.125); // Glass's density
+}
+
+TEST(PluginsApplyContactLoad, BadPairRowsAreRejectedAtTheirLine) {
+  const std::string noLaw = Case(ThreeInARow(), TableRun("<Pair First=\"Left\" Second=\"Tool\"/>"))
+                                .Error();
+  EXPECT_TRUE(Contains(noLaw, "needs Law")) << noLaw;
+  const std::string foreign =
+      Case(ThreeInARow(), TableRun("<Pair First=\"Left\" Second=\"Tool\" Law=\"None\" "
+                                   "Stiffness=\"1\"/>"))
+          .Error();
+  EXPECT_TRUE(Contains(foreign, "Stiffness")) << foreign;
+  const std::string set =
+      Case(ThreeInARow(), TableRun("<Pair First=\"Lft\" Second=\"Tool\" Law=\"Hertz\"/>")).Error();
+  EXPECT_TRUE(Contains(set, "'Lft'")) << set;
+  EXPECT_TRUE(Contains(set, "Left")) << set;
+  const std::string child =
+      Case(ThreeInARow(), TableRun("<Pairs First=\"Left\" Second=\"Tool\" Law=\"Hertz\"/>"))
+          .Error();
+  EXPECT_TRUE(Contains(child, "Pairs")) << child;
+  // With rows and no Law attribute, the plugin has no law attributes of its own.
+  const std::string stray =
+      Case(ThreeInARow(), TableRun("<Pair First=\"Left\" Second=\"Tool\" Law=\"None\"/>",
+                                   " YoungModulus=\"1e9\""))
+          .Error();
+  EXPECT_TRUE(Contains(stray, "YoungModulus")) << stray;
 }

@@ -44,7 +44,8 @@ struct BondPass {
   std::uint8_t law;
   bool exclusive;  // every bond of the domain has this law (no masking needed)
   bool energy;     // add the strain energies
-  double halfStep; // dt / 2: velocity-dependent forces use v + (dt/2) a (docs/decisions.md)
+  double lookAhead; // dt: velocity-dependent forces use v + dt a, the predicted v_{n+1}
+                    // (docs/decisions.md, "Damping")
 };
 
 // An interaction law carried by bonds: the extension point for new cohesive laws. A law is one

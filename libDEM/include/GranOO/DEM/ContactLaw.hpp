@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -20,7 +21,8 @@ struct ContactPass {
   ContactArrays& contacts;
   std::uint8_t law;
   double dampingRatio; // alpha of eq 4.8
-  double halfStep;     // dt / 2: the overlap rate uses v + (dt/2) a (docs/decisions.md)
+  double lookAhead;    // dt: the overlap rate uses v + dt a, the predicted v_{n+1}
+                       // (docs/decisions.md, "Damping")
   bool limitForce;     // the total force is never attractive (docs/decisions.md "Damping")
 };
 
@@ -72,7 +74,10 @@ public:
     return EffectiveModulus(a.youngModulus, a.poissonRatio, b.youngModulus, b.poissonRatio);
   }
   // M of Table 4.3: m1 m2 / (m1 + m2), the sphere's mass against a plane (infinite mass).
-  static double ReducedMass(double m1, double m2) { return 1. / (1. / m1 + 1. / m2); }
+  static double ReducedMass(double m1, double m2) {
+    constexpr double infinite = std::numeric_limits<double>::infinity();
+    return m1 == infinite ? m2 : m2 == infinite ? m1 : m1 * m2 / (m1 + m2);
+  }
   // Hertz constant (4/3) E* sqrt(R*): F = HertzConstant * delta^1.5 (eq 4.5).
   static double HertzConstant(double effectiveModulus, double effectiveRadius) {
     return 4. / 3. * effectiveModulus * std::sqrt(effectiveRadius);
@@ -92,7 +97,7 @@ public:
   void Compute(const ContactPass& pass, long begin, long end) const final {
     const ElementArrays& e = pass.elements;
     ContactArrays& c = pass.contacts;
-    const double h = pass.halfStep, alpha = pass.dampingRatio;
+    const double h = pass.lookAhead, alpha = pass.dampingRatio;
     for (long k = begin; k < end; ++k) {
       if (c.law[k] != pass.law) continue;
       const std::uint32_t i = c.first[k], j = c.second[k];

@@ -77,8 +77,6 @@ private:
   int RowOf(std::uint32_t i, std::uint32_t j) const;
   bool NeedsRebuild(const ElementArrays& e);
   void Rebuild(const ElementArrays& e);
-  void AddContact(DiscreteDomain& domain, std::uint32_t i, std::uint32_t j, double overlap,
-                  const Eigen::Vector3d& normal);
 
   std::vector<Row> rows_;
   std::vector<std::string> sets_; // the element sets the table names, bit k = sets_[k]
