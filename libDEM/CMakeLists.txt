@@ -1,6 +1,7 @@
 granoo_add_library(granoo_dem DEM
   SOURCES
     src/BeamLaw.cpp
+    src/BondClusters.cpp
     src/BondLaw.cpp
     src/BondUpdate.cpp
     src/ContactLaw.cpp

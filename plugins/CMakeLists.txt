@@ -11,6 +11,7 @@ granoo_add_library(granoo_plugins Plugins
     src/CalculusInfo.cpp
     src/Check.cpp
     src/CreatePlane.cpp
+    src/DetectWear.cpp
     src/ComputeElasticProperties.cpp
     src/ComputeOptimalTimeStep.cpp
     src/IntegrateAccelerationAngular.cpp

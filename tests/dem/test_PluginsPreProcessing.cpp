@@ -45,8 +45,8 @@ TEST(PluginsRegistry, EveryStandardPlugInIsRegisteredWithItsThesisAlias) {
   const std::vector<std::string> names = StandardNames();
   // The plugins new in GranOO (outputs, materials, planes) have no thesis counterpart, hence
   // no "3D" alias.
-  const std::vector<std::string> withoutThesisAlias{"ApplyCouetteDrag", "CreatePlane", "SaveHDF5",
-                                                    "SaveVTK", "SetMaterial"};
+  const std::vector<std::string> withoutThesisAlias{
+      "ApplyCouetteDrag", "CreatePlane", "DetectWear", "SaveHDF5", "SaveVTK", "SetMaterial"};
   EXPECT_EQ(names.size(), 20u + withoutThesisAlias.size());
   for (const std::string& name : names) {
     ASSERT_TRUE(factory.Has(name)) << name;

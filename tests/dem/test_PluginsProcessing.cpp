@@ -494,3 +494,25 @@ TEST(PluginsApplyContactLoad, BadPairRowsAreRejectedAtTheirLine) {
           .Error();
   EXPECT_TRUE(Contains(stray, "YoungModulus")) << stray;
 }
+
+TEST(PluginsDetectWear, EveryClusterButTheBlockIsWear) {
+  // A chain of six bonded spheres in set Block plus one unbonded sphere outside it; bond 1 is
+  // broken: {0, 1} and {2..5} (the block). The outside sphere is not searched.
+  DEM::DiscreteDomain d;
+  for (int i = 0; i < 7; ++i) d.AddSphere({2. * i, 0., 0.}, 0.5, 1000.);
+  for (int i = 0; i < 5; ++i) d.AddBond(i, i + 1);
+  DEM::ElementSet& block = d.CreateElementSet("Block");
+  for (int i = 0; i < 6; ++i) block.Add(i);
+  d.Break(1);
+  Case wear(d, General(1, 1e-6) +
+                   Phase("Processing", {"<PlugIn Id=\"DetectWear\" Among=\"Block\"/>"}));
+  DEM::ComputeProblem& problem = wear.Run();
+  EXPECT_EQ(problem.Domain().GetElementSet("Wear").Items(), (std::vector<std::uint32_t>{0, 1}));
+  EXPECT_EQ(problem.Results().at("wear_elements"), "2");
+  EXPECT_EQ(problem.Results().at("wear_clusters"), "1");
+  const std::string same =
+      Case(d, General(1, 1e-6) + Phase("Processing", {"<PlugIn Id=\"DetectWear\" "
+                                                      "Among=\"Block\" Set=\"Block\"/>"}))
+          .Error();
+  EXPECT_TRUE(Contains(same, "cannot be the set searched")) << same;
+}

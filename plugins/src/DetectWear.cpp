@@ -1,0 +1,70 @@
+// DetectWear: after every step that broke bonds, the elements of a set (the silica block) are
+// grouped into the clusters that intact bonds hold together (thesis Appendix I; union-find,
+// DEM::BondClusters); the largest cluster is the block and every other one is wear: the element
+// set `Set` is made of exactly those elements (created if needed). Results: the wear elements
+// and clusters of the last detection. Place it after ApplyBondLoad (which breaks the bonds).
+
+#include "PlugInSupport.hpp"
+
+#include "GranOO/DEM/BondClusters.hpp"
+#include "GranOO/DEM/ComputeProblem.hpp"
+#include "GranOO/DEM/PlugIn.hpp"
+#include "GranOO/Util/Logger.hpp"
+
+namespace Plugins {
+namespace {
+
+const std::vector<Util::AttributeSpec> attributeSpecs = {
+    {"Among", "string", "Global", "", "Id of the element set whose clusters are found"},
+    {"Set", "string", "Wear", "", "Id of the element set that receives the wear elements"},
+};
+
+class DetectWear final : public DEM::PlugIn {
+public:
+  void ReadXml(const Util::XmlElement& element) override {
+    among_ = ReadString(element, attributeSpecs, "Among");
+    wear_ = ReadString(element, attributeSpecs, "Set");
+    Require(among_ != wear_, element, "Set", "the wear set cannot be the set searched",
+            "Among is the block's set, Set the one that receives its fragments");
+    Require(wear_ != DEM::DiscreteDomain::GlobalSetId, element, "Set",
+            "the wear set cannot be Global", "e.g. Set=\"Wear\"");
+  }
+
+  void Run(DEM::ComputeProblem& problem) override {
+    DEM::DiscreteDomain& domain = problem.Domain();
+    const std::size_t broken = domain.BrokenBondCount();
+    if (broken == lastBroken_) return; // no new break: the clusters are those of last time
+    lastBroken_ = broken;
+    const std::vector<std::uint32_t> members = ElementIndices(domain, among_);
+    const DEM::BondClusters clusters = DEM::BondClusters::Of(domain, members);
+    if (!domain.HasElementSet(wear_)) domain.CreateElementSet(wear_);
+    DEM::ElementSet& wear = domain.ElementSetRef(wear_);
+    wear = DEM::ElementSet(wear_);
+    if (!members.empty()) {
+      const std::uint32_t block = clusters.Largest();
+      for (std::size_t k = 0; k < members.size(); ++k)
+        if (clusters.label[k] != block) wear.Add(members[k]);
+    }
+    const std::size_t fragments = clusters.Count() > 0 ? clusters.Count() - 1 : 0;
+    problem.SetResult("wear_elements", static_cast<double>(wear.Size()));
+    problem.SetResult("wear_clusters", static_cast<double>(fragments));
+    if (!problem.Quiet() && wear.Size() != lastReported_)
+      Util::Log(Util::Logger::Level::Info)
+          << "DetectWear: " << wear.Size() << " elements of '" << among_ << "' in " << fragments
+          << " clusters off the block, at iteration " << domain.iteration;
+    lastReported_ = wear.Size();
+  }
+
+private:
+  std::string among_, wear_;
+  std::size_t lastBroken_ = SIZE_MAX, lastReported_ = 0;
+};
+
+} // namespace
+
+GRANOO_REGISTER_PLUGIN(DetectWear, "DetectWear", ({}),
+                       "After steps that broke bonds, puts every cluster of a set but the "
+                       "largest (the block) into a wear set (thesis Appendix I, union-find)",
+                       (attributeSpecs))
+
+} // namespace Plugins
