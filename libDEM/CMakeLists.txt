@@ -9,6 +9,7 @@ granoo_add_library(granoo_dem DEM
     src/LinearSpringContact.cpp
     src/ContactUpdate.cpp
     src/ContinuousContact.cpp
+    src/CoulombFriction.cpp
     src/CouetteDrag.cpp
     src/ComputeProblem.cpp
     src/CriticalTimeStep.cpp

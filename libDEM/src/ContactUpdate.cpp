@@ -1,5 +1,7 @@
 #include "GranOO/DEM/ContactUpdate.hpp"
 
+#include "GranOO/DEM/CoulombFriction.hpp"
+
 #include "GranOO/Util/Error.hpp"
 
 #include <algorithm>
@@ -53,6 +55,16 @@ ContactUpdate::ContactUpdate(std::vector<ContactPairLaw> table, const Options& o
                         std::to_string(alpha));
   };
   checkDamping("defaults", options.dampingRatio);
+  const auto checkFriction = [](double mu) {
+    if (!(mu >= 0.) || !std::isfinite(mu))
+      throw Util::Error("contact friction: the Coulomb coefficient must be 0 or positive, not " +
+                        std::to_string(mu));
+  };
+  checkFriction(options.friction);
+  if (!(options.tangentialStiffness > 0. && options.tangentialStiffness <= 1.))
+    throw Util::Error("contact friction: the tangential stiffness ratio must lie in (0, 1], not " +
+                          std::to_string(options.tangentialStiffness),
+                      {}, "2/7 keeps the tangential modes no faster than the normal ones");
   if (!(options.skin > 0.) || !std::isfinite(options.skin))
     throw Util::Error("contact detection: the skin must be a positive fraction of the mean "
                       "radius, not " + std::to_string(options.skin));
@@ -66,6 +78,10 @@ ContactUpdate::ContactUpdate(std::vector<ContactPairLaw> table, const Options& o
     row.firstSet = entry.first;
     row.secondSet = entry.second;
     row.dampingRatio = entry.dampingRatio.value_or(options.dampingRatio);
+    friction_.push_back(entry.friction.value_or(options.friction));
+    damping_.push_back(row.dampingRatio);
+    checkFriction(friction_.back());
+    frictional_ = frictional_ || friction_.back() > 0.;
     row.law = entry.law;
     if (entry.law != "None") {
       const ContactLawFactory::Entry& registered = ContactLawFactory::Instance().Get(entry.law);
@@ -217,6 +233,11 @@ void ContactUpdate::Rebuild(const ElementArrays& e) {
 void ContactUpdate::Apply(DiscreteDomain& domain) {
   ElementArrays& e = domain.Elements();
   ContactArrays& c = domain.Contacts();
+  if (frictional_) { // keep the last contacts' springs (the swap allocates nothing)
+    std::swap(firstBefore_, c.first);
+    std::swap(secondBefore_, c.second);
+    std::swap(shearBefore_, c.shear);
+  }
   c.Clear();
   c.lawNames.clear();
   for (const Row& row : rows_) c.lawNames.push_back(row.law);
@@ -260,6 +281,13 @@ void ContactUpdate::Apply(DiscreteDomain& domain) {
       rows_[r].contactLaw->Compute({e, c, static_cast<std::uint8_t>(r), rows_[r].dampingRatio,
                                     domain.timeStep, options_.limitForce},
                                    0, static_cast<long>(c.Size()));
+  c.shear.Resize(c.Size());
+  c.tangentialForce.Resize(c.Size());
+  if (frictional_) {
+    CoulombFriction::CarrySprings(e, firstBefore_, secondBefore_, shearBefore_, c);
+    CoulombFriction::Apply(e, c, friction_, damping_, options_.tangentialStiffness,
+                           domain.timeStep);
+  }
   for (std::size_t k = 0; k < c.Size(); ++k) {
     const Eigen::Vector3d f = c.normalForce[k] * c.normal.Get(k);
     e.force.Add(c.first[k], -f);

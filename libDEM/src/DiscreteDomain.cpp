@@ -458,7 +458,8 @@ bool DiscreteDomain::operator==(const DiscreteDomain& o) const {
                             k.lawNames == l.lawNames && k.overlap == l.overlap &&
                             k.stiffness == l.stiffness && k.damping == l.damping &&
                             k.normalForce == l.normalForce && k.tangent == l.tangent &&
-                            k.normal == l.normal;
+                            k.normal == l.normal && k.shear == l.shear &&
+                            k.tangentialForce == l.tangentialForce;
   return sameElements && sameBonds && sameContacts && elementSets_ == o.elementSets_ &&
          bondSets_ == o.bondSets_ && time == o.time && iteration == o.iteration &&
          timeStep == o.timeStep && linearAccelerationKnown == o.linearAccelerationKnown &&

@@ -78,8 +78,9 @@
 //      `releaseLength` (progressive rupture) ends the bond arrays; older files load it as 0.
 //   4: the material table after the element arrays (material.name, material.youngModulus,
 //      material.poissonRatio, material.density; element `material` k > 0 is its row k - 1),
-//      and plane elements (shape 1: radius 0, infinite mass and inertia). Older files load
-//      with no materials.
+//      plane elements (shape 1: radius 0, infinite mass and inertia), and the contacts'
+//      friction springs and forces (contact.shear, contact.tangentialForce, after
+//      contact.normal). Older files load with no materials and unstretched springs.
 
 namespace DEM {
 
@@ -483,6 +484,10 @@ void VisitContacts(IO& io, C& c, unsigned version) {
   io.Doubles("contact.normalForce", c.normalForce);
   if (version >= 3) io.Doubles("contact.tangent", c.tangent);
   Vec3(io, "contact.normal", c.normal);
+  if (version >= 4) {
+    Vec3(io, "contact.shear", c.shear);
+    Vec3(io, "contact.tangentialForce", c.tangentialForce);
+  }
   if (version >= 3) io.Texts("contact law", c.lawNames);
 }
 
@@ -553,8 +558,13 @@ void VisitState(IO& io, D& d, unsigned version) {
     d.Bonds().releaseLength.assign(d.Bonds().Size(), 0.);
   }
   if (version >= 2) VisitContacts(io, d.Contacts(), version);
-  if constexpr (!std::is_const_v<D>)
+  if constexpr (!std::is_const_v<D>) {
     if (version == 2) ConvertLegacyContacts(d.Contacts());
+    if (version < 4) { // no friction before version 4
+      d.Contacts().shear.Resize(d.Contacts().Size());
+      d.Contacts().tangentialForce.Resize(d.Contacts().Size());
+    }
+  }
 }
 
 // Everything Load must find consistent in memory (whatever the file's version), and Save

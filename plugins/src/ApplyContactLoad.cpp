@@ -15,6 +15,7 @@
 #include "GranOO/DEM/LawParameters.hpp"
 #include "GranOO/DEM/PlugIn.hpp"
 
+#include <cmath>
 #include <memory>
 
 namespace Plugins {
@@ -32,6 +33,12 @@ const std::vector<Util::AttributeSpec> attributeSpecs = {
     {"ProgressiveRupture", "bool", "yes", "",
      "a beam broken while its spheres overlap leaves a spring of zero force until they part "
      "(thesis Fig 4.7)"},
+    {"Friction", "double", "0", "",
+     "Coulomb friction coefficient mu with a tangential spring (not in the thesis, whose "
+     "contacts are frictionless); 0: none"},
+    {"TangentialStiffness", "double", "0.2857142857142857", "",
+     "stiffness of the friction spring over the normal tangent stiffness, in (0, 1] (2/7: "
+     "the tangential modes are no faster than the normal ones)"},
     {"Skin", "double", "0.2", "",
      "Verlet skin as a fraction of the mean radius: the pair list is rebuilt once an element "
      "has moved half of it (> 0)"},
@@ -43,6 +50,7 @@ const std::vector<Util::AttributeSpec> pairSpecs = {
     {"Second", "string", std::nullopt, "", "element set of the other element"},
     {"Law", "string", std::nullopt, "", "contact law, or None: these pairs do not interact"},
     {"DampingRatio", "double", std::nullopt, "", "alpha of eq 4.8; default: the plugin's"},
+    {"Friction", "double", std::nullopt, "", "Coulomb coefficient; default: the plugin's"},
 };
 
 const DEM::ContactLawFactory::Entry& LawOf(const Util::XmlElement& element) {
@@ -62,9 +70,9 @@ DEM::ContactPairLaw ReadLaw(const Util::XmlElement& element,
 }
 
 DEM::ContactPairLaw ReadPair(const Util::XmlElement& pair) {
-  for (const Util::AttributeSpec& spec : pairSpecs)
-    if (spec.name != "DampingRatio" && !pair.Has(spec.name))
-      throw Util::Error("a <Pair> needs " + spec.name, pair.Where(),
+  for (const char* name : {"First", "Second", "Law"})
+    if (!pair.Has(name))
+      throw Util::Error(std::string("a <Pair> needs ") + name, pair.Where(),
                         "write <Pair First=\"SetA\" Second=\"SetB\" Law=\"Hertz\"/> (Law=\"None\" "
                         "for no interaction)");
   pair.CheckChildren({});
@@ -91,6 +99,12 @@ DEM::ContactPairLaw ReadPair(const Util::XmlElement& pair) {
             "a fraction of the critical damping; 0 for none");
     row.dampingRatio = damping;
   }
+  if (pair.Has("Friction")) {
+    const double mu = pair.Get<double>("Friction");
+    Require(mu >= 0. && std::isfinite(mu), pair, "Friction",
+            "Friction must be 0 or positive, not " + Text(mu), "e.g. 0.3; 0 for none");
+    row.friction = mu;
+  }
   return row;
 }
 
@@ -116,6 +130,15 @@ public:
     options.limitForce = ReadBool(element, attributeSpecs, "LimitForce");
     options.progressiveRupture = ReadBool(element, attributeSpecs, "ProgressiveRupture");
     options.skin = ReadDouble(element, attributeSpecs, "Skin");
+    options.friction = ReadDouble(element, attributeSpecs, "Friction");
+    Require(options.friction >= 0. && std::isfinite(options.friction), element, "Friction",
+            "Friction must be 0 or positive, not " + Text(options.friction),
+            "e.g. 0.3; 0 for frictionless contacts");
+    options.tangentialStiffness = ReadDouble(element, attributeSpecs, "TangentialStiffness");
+    Require(options.tangentialStiffness > 0. && options.tangentialStiffness <= 1., element,
+            "TangentialStiffness",
+            "TangentialStiffness must lie in (0, 1], not " + Text(options.tangentialStiffness),
+            "2/7 = 0.2857 is the usual choice");
     Require(options.skin > 0., element, "Skin", "Skin must be positive, not " + Text(options.skin),
             "a fraction of the mean radius, e.g. 0.2");
     update_ = std::make_unique<DEM::ContactUpdate>(std::move(table), options);

@@ -493,6 +493,11 @@ TEST(PluginsApplyContactLoad, BadPairRowsAreRejectedAtTheirLine) {
                                    " YoungModulus=\"1e9\""))
           .Error();
   EXPECT_TRUE(Contains(stray, "YoungModulus")) << stray;
+  const std::string friction =
+      Case(ThreeInARow(), TableRun("<Pair First=\"Left\" Second=\"Tool\" Law=\"None\" "
+                                   "Friction=\"-0.2\"/>"))
+          .Error();
+  EXPECT_TRUE(Contains(friction, "Friction must be 0 or positive")) << friction;
 }
 
 TEST(PluginsDetectWear, EveryClusterButTheBlockIsWear) {

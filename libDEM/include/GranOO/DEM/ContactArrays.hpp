@@ -21,13 +21,16 @@ struct ContactArrays {
   std::vector<std::uint8_t> law;
   std::vector<double> overlap, stiffness, damping, normalForce, tangent;
   Vec3Array normal;
+  // Friction (CoulombFriction): the tangential spring's elongation [m], carried while the pair
+  // stays in contact, and the tangential force on the second element [N]; zero without it.
+  Vec3Array shear, tangentialForce;
   std::vector<std::string> lawNames; // kept by Clear
 
   std::size_t Size() const { return first.size(); }
   void Clear() {
     first.clear(), second.clear(), law.clear(), overlap.clear(), stiffness.clear();
     damping.clear(), normalForce.clear(), tangent.clear();
-    normal.x.clear(), normal.y.clear(), normal.z.clear();
+    for (Vec3Array* a : {&normal, &shear, &tangentialForce}) a->Resize(0);
   }
 };
 

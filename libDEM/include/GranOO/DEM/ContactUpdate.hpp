@@ -16,17 +16,21 @@ struct ContactOptions {
   bool limitForce = false;        // forbid an attractive total force as a damped contact opens
   bool progressiveRupture = true; // Fig 4.7; false: a broken pair touches at once
   double skin = 0.2;              // Verlet skin, a fraction of the mean radius (> 0)
+  double friction = 0.;           // Coulomb coefficient mu, the default of every pair law (0: none)
+  double tangentialStiffness = 2. / 7.; // k_t / k_n of the friction's spring, in (0, 1]
 };
 
 // One row of the pair-law table (thesis Table 4.2): the unbonded pairs with one element in the
 // element set `first` and the other in `second` ("Global": any element) interact by the
 // registered contact law `law` with the values of its declared attributes, in order, or not at
-// all when law is "None". A row without a damping ratio takes ContactOptions::dampingRatio.
+// all when law is "None". A row without a damping ratio (friction coefficient) takes
+// ContactOptions::dampingRatio (friction).
 struct ContactPairLaw {
   std::string first = "Global", second = "Global";
   std::string law;
   std::vector<double> parameters;
   std::optional<double> dampingRatio;
+  std::optional<double> friction; // Coulomb coefficient; default ContactOptions::friction
 };
 
 // Detects the overlapping pairs of elements that are not tied by an intact bond (crack closure
@@ -36,7 +40,8 @@ struct ContactPairLaw {
 // nothing. Sphere/sphere pairs overlap by R1 + R2 - |O1O2|; a plane element and a sphere by
 // R - (O_s - O_p) . n (n: the plane's normal; the plane is a half-space, the contact's first
 // element and normal n). The first row of the pair-law table that matches a pair chooses its
-// law; a pair that no row matches does not interact.
+// law; a pair that no row matches does not interact. Rows with a friction coefficient add
+// Coulomb friction with a tangential spring (CoulombFriction), carried from step to step.
 //
 // Progressive rupture (thesis §4.3.2, Fig 4.7): a beam that breaks while its two spheres
 // overlap leaves a repulsive spring of zero force, whose free length is the distance at the
@@ -79,6 +84,10 @@ private:
   void Rebuild(const ElementArrays& e);
 
   std::vector<Row> rows_;
+  std::vector<double> friction_, damping_; // per row, mu and alpha (CoulombFriction)
+  bool frictional_ = false;      // some row has friction
+  std::vector<std::uint32_t> firstBefore_, secondBefore_; // the last step's contacts...
+  Vec3Array shearBefore_;                                 // ... and their springs
   std::vector<std::string> sets_; // the element sets the table names, bit k = sets_[k]
   std::vector<std::uint64_t> membership_; // per element, the bits of its sets
   Options options_;

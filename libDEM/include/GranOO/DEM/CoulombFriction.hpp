@@ -1,0 +1,37 @@
+#pragma once
+
+#include "GranOO/DEM/ContactArrays.hpp"
+#include "GranOO/DEM/ElementArrays.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace DEM {
+
+// Coulomb friction with a tangential spring (the Cundall-Strack model that Yade, LIGGGHTS and
+// PFC use; the thesis has none: its contacts are frictionless). Each contact carries the
+// elongation xi of a spring in its tangent plane (ContactArrays::shear) for as long as the
+// pair stays in contact. Every step xi is turned into the current tangent plane (its length
+// kept) and grows by the tangential relative velocity v_t at the contact point times dt; the
+// force on the second element (its opposite on the first) is F_t = -k_t xi - c_t v_t, with
+// k_t = ratio * dF_n/d(delta) (ContactArrays::tangent) and c_t = 2 alpha sqrt(k_t M), the
+// contact's damping of eq 4.8 applied to the spring. Where |F_t| would exceed mu F_n the
+// contact slides: F_t is cut to mu F_n and xi set to match it. The force acts at the contact
+// point, at R - delta/2 from each centre, so it also turns the elements. docs/decisions.md,
+// "Friction".
+class CoulombFriction {
+public:
+  // Carries the springs of the contacts of `previous` that are still in contact in
+  // `contacts` (same pair; both lists in ContactUpdate's order: sphere pairs then plane
+  // pairs, each sorted by (first, second)); new contacts start unstretched.
+  static void CarrySprings(const ElementArrays& e, const std::vector<std::uint32_t>& firstBefore,
+                           const std::vector<std::uint32_t>& secondBefore,
+                           const Vec3Array& shearBefore, ContactArrays& contacts);
+  // Adds the friction of every contact whose row has friction[row] > 0 (damping ratio
+  // damping[row]) to the elements' forces and torques. Velocities are predicted at the time of
+  // the force, v + dt a.
+  static void Apply(ElementArrays& e, ContactArrays& contacts, const std::vector<double>& friction,
+                    const std::vector<double>& damping, double stiffnessRatio, double dt);
+};
+
+} // namespace DEM
