@@ -1,6 +1,7 @@
 #include "GranOO/DEM/ContactUpdate.hpp"
 
 #include "GranOO/DEM/CoulombFriction.hpp"
+#include "GranOO/DEM/ParallelSum.hpp"
 
 #include "GranOO/Util/Error.hpp"
 
@@ -15,9 +16,8 @@ namespace {
 constexpr std::uint32_t NoBond = UINT32_MAX;
 
 // The bond tying i and j, an intact one first; NoBond when there is none.
-std::uint32_t BondBetween(DiscreteDomain& domain, std::uint32_t i, std::uint32_t j) {
-  const auto& adj = domain.GetAdjacency();
-  const BondArrays& b = domain.Bonds();
+std::uint32_t BondBetween(const DiscreteDomain::Adjacency& adj, const BondArrays& b,
+                          std::uint32_t i, std::uint32_t j) {
   std::uint32_t found = NoBond;
   for (std::uint32_t k = adj.start[i]; k < adj.start[i + 1]; ++k) {
     const std::uint32_t bond = adj.bond[k];
@@ -44,7 +44,7 @@ void ReleaseSeparated(DiscreteDomain& domain) {
 
 ContactUpdate::ContactUpdate(const std::string& law, const std::vector<double>& parameters,
                              const Options& options)
-    : ContactUpdate(std::vector<ContactPairLaw>{{"Global", "Global", law, parameters, {}}},
+    : ContactUpdate(std::vector<ContactPairLaw>{{"Global", "Global", law, parameters, {}, {}}},
                     options) {}
 
 ContactUpdate::ContactUpdate(std::vector<ContactPairLaw> table, const Options& options)
@@ -230,6 +230,98 @@ void ContactUpdate::Rebuild(const ElementArrays& e) {
   }
 }
 
+void ContactUpdate::Collect(const DiscreteDomain& domain, std::size_t begin, std::size_t end,
+                            bool planes, ContactArrays& out) const {
+  const ElementArrays& e = domain.Elements();
+  const BondArrays& b = domain.Bonds();
+  const DiscreteDomain::Adjacency& adjacency = *adjacency_;
+  const bool oneLaw = rows_.size() == 1 && sets_.empty();
+  const auto add = [&](std::uint32_t i, std::uint32_t j, double overlap,
+                       const Eigen::Vector3d& normal) {
+    const int row = oneLaw ? (rows_[0].contactLaw ? 0 : -1) : RowOf(i, j);
+    if (row < 0) return;
+    out.first.push_back(i);
+    out.second.push_back(j);
+    out.law.push_back(static_cast<std::uint8_t>(row));
+    out.overlap.push_back(overlap);
+    out.normal.PushBack(normal);
+    out.stiffness.push_back(rows_[row].contactLaw->PairConstant(e, i, j));
+  };
+  for (std::size_t k = begin; k < end; ++k) {
+    const auto [i, j] = candidates_[k];
+    const Eigen::Vector3d d = e.position.Get(j) - e.position.Get(i);
+    const double distance = d.norm();
+    double overlap = e.radius[i] + e.radius[j] - distance;
+    if (overlap <= 0.) continue;
+    const std::uint32_t bond = BondBetween(adjacency, b, i, j);
+    if (bond != NoBond && !b.broken[bond]) continue;
+    if (bond != NoBond && options_.progressiveRupture && b.releaseLength[bond] > 0.)
+      overlap = b.releaseLength[bond] - distance; // the spring of Fig 4.7
+    if (overlap > 0.) add(i, j, overlap, d / distance);
+  }
+  if (!planes) return;
+  for (const auto& [p, s] : planeCandidates_) {
+    const Eigen::Vector3d n = e.PlaneNormal(p);
+    const double overlap = e.radius[s] - (e.position.Get(s) - e.position.Get(p)).dot(n);
+    if (overlap > 0.) add(p, s, overlap, n);
+  }
+}
+
+namespace {
+
+int MaxThreads() {
+#ifdef _OPENMP
+  return omp_get_max_threads();
+#else
+  return 1;
+#endif
+}
+
+int ThisThread() {
+#ifdef _OPENMP
+  return omp_get_thread_num();
+#else
+  return 0;
+#endif
+}
+
+// Static block `id` of `count` over [0, n).
+std::pair<std::size_t, std::size_t> Block(std::size_t n, int id, int count) {
+  const std::size_t chunk = (n + count - 1) / count;
+  const std::size_t begin = std::min(n, id * chunk);
+  return {begin, std::min(n, begin + chunk)};
+}
+
+// Appends part's found contacts to c at `at` (columns the detection fills).
+void CopyPart(const ContactArrays& part, std::size_t at, ContactArrays& c) {
+  std::copy(part.first.begin(), part.first.end(), c.first.begin() + at);
+  std::copy(part.second.begin(), part.second.end(), c.second.begin() + at);
+  std::copy(part.law.begin(), part.law.end(), c.law.begin() + at);
+  std::copy(part.overlap.begin(), part.overlap.end(), c.overlap.begin() + at);
+  std::copy(part.stiffness.begin(), part.stiffness.end(), c.stiffness.begin() + at);
+  for (int axis = 0; axis < 3; ++axis)
+    std::copy(part.normal.Component(axis).begin(), part.normal.Component(axis).end(),
+              c.normal.Component(axis).begin() + at);
+}
+
+void ResizeFound(ContactArrays& c, std::size_t n) {
+  c.first.resize(n), c.second.resize(n), c.law.resize(n), c.overlap.resize(n);
+  c.stiffness.resize(n), c.normal.Resize(n);
+}
+
+} // namespace
+
+void ContactUpdate::Evaluate(DiscreteDomain& domain, long begin, long end) {
+  ContactArrays& c = domain.Contacts();
+  for (std::size_t r = 0; r < rows_.size(); ++r)
+    if (rows_[r].contactLaw)
+      rows_[r].contactLaw->Compute({domain.Elements(), c, static_cast<std::uint8_t>(r),
+                                    rows_[r].dampingRatio, domain.timeStep, options_.limitForce},
+                                   begin, end);
+}
+
+// The normal forces, serially or (threads > 1) into one force buffer per thread, then added to
+// the elements in thread order: the same sums on every run for a fixed thread count.
 void ContactUpdate::Apply(DiscreteDomain& domain) {
   ElementArrays& e = domain.Elements();
   ContactArrays& c = domain.Contacts();
@@ -244,54 +336,63 @@ void ContactUpdate::Apply(DiscreteDomain& domain) {
   if (e.Size() < 2) return;
   MarkSets(domain);
   if (options_.progressiveRupture) ReleaseSeparated(domain);
-  const std::vector<double>& release = domain.Bonds().releaseLength;
   if (NeedsRebuild(e)) Rebuild(e);
-  const BondArrays& b = domain.Bonds();
-  const bool oneLaw = rows_.size() == 1 && sets_.empty();
-  const auto add = [&](std::uint32_t i, std::uint32_t j, double overlap,
-                       const Eigen::Vector3d& normal) {
-    const int row = oneLaw ? (rows_[0].contactLaw ? 0 : -1) : RowOf(i, j);
-    if (row < 0) return;
-    c.first.push_back(i);
-    c.second.push_back(j);
-    c.law.push_back(static_cast<std::uint8_t>(row));
-    c.overlap.push_back(overlap);
-    c.normal.PushBack(normal);
-    c.stiffness.push_back(rows_[row].contactLaw->PairConstant(e, i, j));
-  };
-  for (const auto& [i, j] : candidates_) {
-    const Eigen::Vector3d d = e.position.Get(j) - e.position.Get(i);
-    const double distance = d.norm();
-    double overlap = e.radius[i] + e.radius[j] - distance;
-    if (overlap <= 0.) continue;
-    const std::uint32_t bond = BondBetween(domain, i, j);
-    if (bond != NoBond && !b.broken[bond]) continue;
-    if (bond != NoBond && options_.progressiveRupture && release[bond] > 0.)
-      overlap = release[bond] - distance; // the spring of Fig 4.7
-    if (overlap > 0.) add(i, j, overlap, d / distance);
+  adjacency_ = &domain.GetAdjacency(); // built here, before any thread reads it
+  const int threads =
+      static_cast<long>(candidates_.size()) >= ParallelThreshold ? MaxThreads() : 1;
+  if (threads == 1) {
+    Collect(domain, 0, candidates_.size(), true, c);
+    for (auto* column : {&c.damping, &c.normalForce, &c.tangent}) column->assign(c.Size(), 0.);
+    Evaluate(domain, 0, static_cast<long>(c.Size()));
+    for (std::size_t k = 0; k < c.Size(); ++k) {
+      const Eigen::Vector3d f = c.normalForce[k] * c.normal.Get(k);
+      e.force.Add(c.first[k], -f);
+      e.force.Add(c.second[k], f);
+    }
+  } else {
+    parts_.resize(threads);
+    forces_.resize(threads);
+#pragma omp parallel num_threads(threads)
+    {
+      const int id = ThisThread();
+      const auto [begin, end] = Block(candidates_.size(), id, threads);
+      ContactArrays& part = parts_[id];
+      part.Clear();
+      Collect(domain, begin, end, id == threads - 1, part); // planes last, as serially
+#pragma omp barrier
+#pragma omp single
+      {
+        std::size_t total = 0;
+        for (const ContactArrays& p : parts_) total += p.Size();
+        ResizeFound(c, total);
+        for (auto* column : {&c.damping, &c.normalForce, &c.tangent}) column->assign(total, 0.);
+      }
+      std::size_t at = 0;
+      for (int t = 0; t < id; ++t) at += parts_[t].Size();
+      CopyPart(part, at, c);
+#pragma omp barrier
+      const auto [first, last] = Block(c.Size(), id, threads);
+      Evaluate(domain, static_cast<long>(first), static_cast<long>(last));
+      Vec3Array& force = forces_[id];
+      force.Resize(e.Size());
+      force.Fill(0.);
+      for (std::size_t k = first; k < last; ++k) {
+        const Eigen::Vector3d f = c.normalForce[k] * c.normal.Get(k);
+        force.Add(c.first[k], -f);
+        force.Add(c.second[k], f);
+      }
+#pragma omp barrier
+#pragma omp for schedule(static)
+      for (long i = 0; i < static_cast<long>(e.Size()); ++i)
+        for (int t = 0; t < threads; ++t) e.force.Add(i, forces_[t].Get(i));
+    }
   }
-  for (const auto& [p, s] : planeCandidates_) {
-    const Eigen::Vector3d n = e.PlaneNormal(p);
-    const double overlap = e.radius[s] - (e.position.Get(s) - e.position.Get(p)).dot(n);
-    if (overlap > 0.) add(p, s, overlap, n);
-  }
-  for (auto* column : {&c.damping, &c.normalForce, &c.tangent}) column->assign(c.Size(), 0.);
-  for (std::size_t r = 0; r < rows_.size(); ++r)
-    if (rows_[r].contactLaw)
-      rows_[r].contactLaw->Compute({e, c, static_cast<std::uint8_t>(r), rows_[r].dampingRatio,
-                                    domain.timeStep, options_.limitForce},
-                                   0, static_cast<long>(c.Size()));
   c.shear.Resize(c.Size());
   c.tangentialForce.Resize(c.Size());
   if (frictional_) {
     CoulombFriction::CarrySprings(e, firstBefore_, secondBefore_, shearBefore_, c);
     CoulombFriction::Apply(e, c, friction_, damping_, options_.tangentialStiffness,
                            domain.timeStep);
-  }
-  for (std::size_t k = 0; k < c.Size(); ++k) {
-    const Eigen::Vector3d f = c.normalForce[k] * c.normal.Get(k);
-    e.force.Add(c.first[k], -f);
-    e.force.Add(c.second[k], f);
   }
 }
 

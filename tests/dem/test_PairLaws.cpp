@@ -217,9 +217,9 @@ TEST(PairTable, TheFirstMatchingRowChoosesTheLaw) {
   // A/B: spring k1; A/Global: none (so C/A does not touch); any other pair: spring k2.
   const double k1 = 1e3, k2 = 7e3, overlap = 0.1e-3;
   std::vector<ContactPairLaw> table{
-      {"B", "A", "LinearSpring", {k1}, 0.3}, // written B/A: the order of a row's sets is free
-      {"A", "Global", "None", {}, {}},
-      {"Global", "Global", "LinearSpring", {k2}, {}},
+      {"B", "A", "LinearSpring", {k1}, 0.3, {}}, // written B/A: the order of a row's sets is free
+      {"A", "Global", "None", {}, {}, {}},
+      {"Global", "Global", "LinearSpring", {k2}, {}, {}},
   };
   DiscreteDomain d = Row();
   ContactUpdate update(table, {0.05});
@@ -241,7 +241,7 @@ TEST(PairTable, TheFirstMatchingRowChoosesTheLaw) {
 
 TEST(PairTable, UnknownSetsAndLawsAreReported) {
   DiscreteDomain d = Row();
-  ContactUpdate update(std::vector<ContactPairLaw>{{"Abrasive", "A", "LinearSpring", {1.}, {}}});
+  ContactUpdate update(std::vector<ContactPairLaw>{{"Abrasive", "A", "LinearSpring", {1.}, {}, {}}});
   try {
     update.Check(d);
     FAIL() << "no error";
@@ -249,9 +249,9 @@ TEST(PairTable, UnknownSetsAndLawsAreReported) {
     EXPECT_NE(std::string(e.what()).find("Abrasive"), std::string::npos);
     EXPECT_NE(e.Hint().find("A, B, C"), std::string::npos) << e.Hint();
   }
-  EXPECT_THROW(ContactUpdate(std::vector<ContactPairLaw>{{"A", "B", "Hurtz", {1.}, {}}}),
+  EXPECT_THROW(ContactUpdate(std::vector<ContactPairLaw>{{"A", "B", "Hurtz", {1.}, {}, {}}}),
                Util::Error);
-  EXPECT_THROW(ContactUpdate(std::vector<ContactPairLaw>{{"A", "B", "LinearSpring", {1.}, 1.5}}),
+  EXPECT_THROW(ContactUpdate(std::vector<ContactPairLaw>{{"A", "B", "LinearSpring", {1.}, 1.5, {}}}),
                Util::Error);
 }
 
@@ -321,3 +321,65 @@ TEST(PlaneElement, IsAQuadCellInTheVtkOutput) {
 }
 
 } // namespace
+
+#ifdef _OPENMP
+#include <omp.h>
+#include <random>
+
+namespace {
+
+// 6000 spheres in a box on a plane, 5 % of them three times larger, under a two-row table
+// with friction: the state after a few steps with `threads` threads.
+DiscreteDomain Crowd(int threads) {
+  DiscreteDomain d;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0., 1.);
+  const double r = std::cbrt(5.2 / (6000 * 32. / 3. * M_PI)) * 1e-2;
+  d.AddPlane(Vector3d(0, 0.2 * r, 0), Vector3d::UnitY());
+  DEM::ElementSet& big = d.CreateElementSet("Big");
+  for (int i = 0; i < 6000; ++i) {
+    const std::uint32_t k =
+        d.AddSphere(1e-2 * Vector3d(u(rng), u(rng), u(rng)), (i % 20 == 0 ? 3. : 1.) * r, 2500.);
+    d.Elements().velocity.Set(k, 0.01 * Vector3d(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5));
+    if (i % 20 == 0) big.Add(k);
+  }
+  d.timeStep = 1e-7;
+  DEM::ContactOptions options;
+  options.dampingRatio = 0.1;
+  options.friction = 0.3;
+  ContactUpdate update(std::vector<ContactPairLaw>{{"Big", "Global", "Hertz", {70e9, 0.2}, {}, {}},
+                                                   {"Global", "Global", "LinearSpring", {1e5}, 0.2,
+                                                    0.5}},
+                       options);
+  const int before = omp_get_max_threads();
+  omp_set_num_threads(threads);
+  for (int s = 0; s < 20; ++s) {
+    d.Elements().force.Fill(0.);
+    d.Elements().torque.Fill(0.);
+    update.Apply(d);
+    DEM::VelocityVerlet::IntegrateLinear(d);
+    DEM::VelocityVerlet::IntegrateAngular(d);
+  }
+  omp_set_num_threads(before);
+  return d;
+}
+
+TEST(ContactUpdate, ParallelForcesEqualTheSerialOnesAndRepeat) {
+  const DiscreteDomain serial = Crowd(1), parallel = Crowd(2), again = Crowd(2);
+  ASSERT_GT(serial.ContactCount(), 2048u); // the parallel path runs
+  EXPECT_EQ(parallel.Contacts().first, serial.Contacts().first);
+  EXPECT_EQ(parallel.Contacts().second, serial.Contacts().second);
+  EXPECT_EQ(parallel.Contacts().law, serial.Contacts().law);
+  // The same sums in another order: equal to round-off.
+  const DEM::ElementArrays &a = serial.Elements(), &b = parallel.Elements();
+  double scale = 0., worst = 0.;
+  for (std::uint32_t i = 1; i < a.Size(); ++i) {
+    scale = std::max(scale, a.force.Get(i).norm());
+    worst = std::max(worst, (a.force.Get(i) - b.force.Get(i)).norm());
+  }
+  EXPECT_LT(worst, 1e-12 * scale);
+  EXPECT_TRUE(again == parallel); // deterministic for a fixed thread count
+}
+
+} // namespace
+#endif

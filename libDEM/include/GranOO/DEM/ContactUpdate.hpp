@@ -82,6 +82,11 @@ private:
   int RowOf(std::uint32_t i, std::uint32_t j) const;
   bool NeedsRebuild(const ElementArrays& e);
   void Rebuild(const ElementArrays& e);
+  // The overlapping candidates [begin, end) (and, with planes, the plane pairs) into out.
+  void Collect(const DiscreteDomain& domain, std::size_t begin, std::size_t end, bool planes,
+               ContactArrays& out) const;
+  // Every row's law over the contacts [begin, end).
+  void Evaluate(DiscreteDomain& domain, long begin, long end);
 
   std::vector<Row> rows_;
   std::vector<double> friction_, damping_; // per row, mu and alpha (CoulombFriction)
@@ -99,6 +104,9 @@ private:
   std::vector<Eigen::Quaterniond> builtPlaneOrientation_;
   double skin_ = 0.;
   std::size_t rebuilds_ = 0;
+  const DiscreteDomain::Adjacency* adjacency_ = nullptr; // the domain's, for this Apply
+  std::vector<ContactArrays> parts_;                     // per thread: contacts found
+  std::vector<Vec3Array> forces_;                        // per thread: forces gathered
 };
 
 } // namespace DEM
