@@ -1,10 +1,15 @@
-// granoo-bench: cost of the Tension.inp processing sequence on a ~10,000-element bonded
-// cylinder (~30,000 beams), in ns per element-step and per bond-step, for 1 and 2 threads.
-// The sample is a slightly disordered simple-cubic packing cut to a cylinder (coordination ~6,
-// like a compacted sample), written to a temporary .gdd; the run goes through ComputeProblem
-// and the standard plugins exactly as `granoo run` does.
+// granoo-bench: cost of a processing sequence, in ns per element-step, for 1 and 2 threads;
+// the run goes through ComputeProblem and the standard plugins exactly as `granoo run` does.
+//  * --scene bonded (default): the Tension.inp sequence on a ~10,000-element bonded cylinder
+//    (~30,000 beams; ns per bond-step too), a slightly disordered simple-cubic packing cut to
+//    a cylinder (coordination ~6, like a compacted sample);
+//  * --scene granular: a dense box of ~10,000 unbonded spheres in Hertz contact (coordination
+//    about 5.2) between six plane walls, agitated, with ResetLoad, ApplyContactLoad and the two
+//    integrators; then the same box with 5 % of its spheres three times larger.
 #include "GranOO/DEM/ComputeProblem.hpp"
+#include "GranOO/DEM/ContactUpdate.hpp"
 #include "GranOO/DEM/DomainFile.hpp"
+#include "GranOO/DEM/VelocityVerlet.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -13,7 +18,11 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
+#include <numeric>
 #include <random>
+#include <algorithm>
+#include <stdexcept>
 #include <string>
 
 #include <unistd.h>
@@ -21,11 +30,16 @@
 namespace {
 
 const char* Usage =
-    "usage: granoo-bench [--elements N] [--steps S] [--threads T1,T2,...]\n"
-    "Runs the quasi-static tension processing sequence (Check, ResetLoad, ApplyLoad,\n"
-    "ApplyBondLoad, IntegrateAccelerationLinear/Angular, ApplyBoundaryCondition) on a bonded\n"
-    "cylinder of about N elements (default 10000) for S steps (default 2000) and prints ns per\n"
-    "element-step and per bond-step for each thread count (default 1,2).\n";
+    "usage: granoo-bench [--scene bonded|granular] [--elements N] [--steps S]\n"
+    "                    [--threads T1,T2,...]\n"
+    "bonded (default): runs the quasi-static tension processing sequence (Check, ResetLoad,\n"
+    "ApplyLoad, ApplyBondLoad, IntegrateAccelerationLinear/Angular, ApplyBoundaryCondition) on\n"
+    "a bonded cylinder of about N elements (default 10000) for S steps (default 2000) and prints\n"
+    "ns per element-step and per bond-step for each thread count (default 1,2).\n"
+    "granular: ResetLoad, ApplyContactLoad (Hertz, damped), IntegrateAccelerationLinear/Angular\n"
+    "on a dense box of about N spheres in contact (coordination about 5.2) between six plane\n"
+    "walls, then on the same box with 5 % of the spheres three times larger; prints ns per\n"
+    "particle-step and the coordination.\n";
 
 DEM::DiscreteDomain Cylinder(int target) {
   // Cylinder of length 4 diameters: N = (pi/4) (D/a)^2 (4 D/a) lattice points of spacing a.
@@ -64,6 +78,112 @@ DEM::DiscreteDomain Cylinder(int target) {
   return d;
 }
 
+// The granular box, packed here: N spheres (5 % of them three times larger with someLarge)
+// placed at random without overlap in a cube at a packing fraction of 0.25 between six plane
+// walls, then grown
+// together (radius x 1.002 every 20 steps) under Hertz contact and a strong viscous damping,
+// each growth after the forces have relaxed, until the spheres touch 5.2 others on average
+// (a just-jammed frictionless packing); the packing is then scaled so that the small spheres
+// are glass beads of 1 mm radius, and the spheres get a small agitation.
+constexpr double GrainRadius = 1e-3, GrainModulus = 70e9, GrainPoisson = 0.22;
+constexpr double GrainDensity = 2500., TargetCoordination = 5.2;
+
+// A stable step for the Hertz contact of two small grains at an overlap of 1e-3 of their
+// radius: a fifth of sqrt(m / k), k = dF/d(delta) = 2 E* sqrt(R* delta).
+double GranularTimeStep() {
+  const double r = GrainRadius, delta = 1e-3 * r;
+  const double eStar = GrainModulus / (2. * (1. - GrainPoisson * GrainPoisson));
+  const double k = 2. * eStar * std::sqrt(0.5 * r * delta);
+  return 0.2 * std::sqrt(GrainDensity * 4. / 3. * M_PI * r * r * r / k);
+}
+
+// Sphere/sphere contacts per sphere, twice (each contact has two ends).
+double Coordination(const DEM::DiscreteDomain& d, std::size_t spheres) {
+  std::size_t pairs = 0;
+  for (std::size_t k = 0; k < d.ContactCount(); ++k)
+    if (!d.Elements().IsPlane(d.Contacts().first[k])) ++pairs;
+  return 2. * static_cast<double>(pairs) / static_cast<double>(spheres);
+}
+
+DEM::DiscreteDomain GranularBox(int count, bool someLarge) {
+  const int large = someLarge ? count / 20 : 0; // placed first: the small ones fill around them
+  const auto sizeOf = [&](int i) { return i < large ? 3. : 1.; };
+  double volume = 0.; // of the spheres at the final small radius
+  for (int i = 0; i < count; ++i) volume += std::pow(sizeOf(i) * GrainRadius, 3) * 4. / 3. * M_PI;
+  const double side = std::cbrt(volume / 0.62); // about the jammed fraction
+  const double shrink = std::cbrt(0.25 / 0.62); // start at a packing fraction of 0.25
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0., 1.);
+  DEM::DiscreteDomain d;
+  for (int i = 0; i < count; ++i) { // random sequential addition: no overlap to start with
+    const double r = shrink * sizeOf(i) * GrainRadius;
+    for (bool placed = false; !placed;) {
+      const Eigen::Vector3d p(r + (side - 2. * r) * u(rng), r + (side - 2. * r) * u(rng),
+                              r + (side - 2. * r) * u(rng));
+      placed = true;
+      for (std::uint32_t j = 0; j < d.ElementCount() && placed; ++j)
+        placed = (d.Elements().position.Get(j) - p).norm() >= r + d.Elements().radius[j];
+      if (placed) d.AddSphere(p, r, GrainDensity);
+    }
+  }
+  for (int axis = 0; axis < 3; ++axis) { // the solid lies behind each wall's normal
+    d.AddPlane(Eigen::Vector3d::Zero(), Eigen::Vector3d::Unit(axis));
+    d.AddPlane(side * Eigen::Vector3d::Unit(axis), -Eigen::Vector3d::Unit(axis));
+  }
+  d.timeStep = GranularTimeStep();
+  DEM::ContactUpdate contacts("Hertz", {GrainModulus, GrainPoisson}, {0.3}); // frictionless
+  DEM::ElementArrays& e = d.Elements();
+  for (int step = 0; step < 100000; ++step) {
+    e.force.Fill(0.);
+    e.torque.Fill(0.);
+    contacts.Apply(d);
+    DEM::VelocityVerlet::IntegrateLinear(d);
+    DEM::VelocityVerlet::IntegrateAngular(d);
+    for (DEM::Vec3Array* v : {&e.velocity, &e.angularVelocity}) // relaxation, not dynamics
+      for (double* x : {v->x.data(), v->y.data(), v->z.data()})
+        for (int i = 0; i < count; ++i) x[i] *= 0.9;
+    if (step % 20 != 19) continue;
+    if (Coordination(d, count) >= TargetCoordination) break;
+    for (int i = 0; i < count; ++i) {
+      e.radius[i] *= 1.002;
+      d.SetDensity(i, GrainDensity);
+    }
+  }
+  if (Coordination(d, count) < TargetCoordination)
+    throw std::runtime_error("the granular box did not pack to coordination 5.2");
+  // Scale the packing (a Hertz packing in equilibrium stays so: every force scales alike) so
+  // that the small spheres have the radius of the beads.
+  const double scale = GrainRadius / e.radius[count - 1];
+  for (std::uint32_t i = 0; i < e.Size(); ++i) {
+    e.position.Set(i, scale * e.position.Get(i));
+    if (e.IsPlane(i)) continue;
+    e.radius[i] *= scale;
+    d.SetDensity(i, GrainDensity);
+  }
+  std::normal_distribution<double> agitation(0., 1e-3); // m/s
+  e.acceleration.Fill(0.);
+  e.angularAcceleration.Fill(0.);
+  e.angularVelocity.Fill(0.);
+  d.linearAccelerationKnown = d.angularAccelerationKnown = false;
+  for (std::uint32_t i = 0; i < static_cast<std::uint32_t>(count); ++i)
+    e.velocity.Set(i, Eigen::Vector3d(agitation(rng), agitation(rng), agitation(rng)));
+  d.ResetReferenceState();
+  return d;
+}
+
+const char* GranularInput = R"(<GranOO>
+  <ComputeProblem TotIteration="${steps}" OutDir="${out}" TimeStep="${dt}"/>
+  <SampleFile File="${sample}"/>
+  <Processing>
+    <PlugIn Id="ResetLoad"/>
+    <PlugIn Id="ApplyContactLoad" Law="Hertz" YoungModulus="${E}" PoissonRatio="${nu}"
+            DampingRatio="0.1" Friction="0.5"/>
+    <PlugIn Id="IntegrateAccelerationLinear"/>
+    <PlugIn Id="IntegrateAccelerationAngular"/>
+  </Processing>
+</GranOO>
+)";
+
 const char* Input = R"(<GranOO>
   <ComputeProblem TotIteration="${steps}" OutDir="${out}"/>
   <SampleFile File="${sample}"/>
@@ -90,16 +210,96 @@ const char* Input = R"(<GranOO>
 </GranOO>
 )";
 
+namespace fs = std::filesystem;
+
+// Wall time of Execute() for `iterations` steps of `input` on `sample`; `end`, when given,
+// receives the final domain.
+double Timed(const fs::path& dir, const std::string& input, const std::string& sample,
+             std::map<std::string, std::string> parameters, int threads, int iterations,
+             DEM::DiscreteDomain* end = nullptr) {
+  DEM::ComputeProblem::Options options;
+  options.threads = threads;
+  options.quiet = true;
+  parameters["steps"] = std::to_string(iterations);
+  parameters["out"] = (dir / "out").string();
+  parameters["sample"] = (dir / sample).string();
+  options.parameters = parameters;
+  DEM::ComputeProblem problem((dir / input).string(), options);
+  const auto start = std::chrono::steady_clock::now();
+  problem.Execute();
+  const auto stop = std::chrono::steady_clock::now();
+  if (end) *end = problem.Domain();
+  return std::chrono::duration<double, std::nano>(stop - start).count();
+}
+
+// The processing loop alone: `steps` iterations minus a run with none (reading the sample,
+// pre- and post-processing).
+double LoopTime(const fs::path& dir, const std::string& input, const std::string& sample,
+                const std::map<std::string, std::string>& parameters, int threads, int steps,
+                DEM::DiscreteDomain* end = nullptr) {
+  return Timed(dir, input, sample, parameters, threads, steps, end) -
+         Timed(dir, input, sample, parameters, threads, 0);
+}
+
+void BenchBonded(const fs::path& dir, int elements, int steps, const std::vector<int>& threads) {
+  const DEM::DiscreteDomain sample = Cylinder(elements);
+  DEM::DomainFile::Save(sample, (dir / "cylinder.gdd").string());
+  std::ofstream(dir / "bench.inp") << Input;
+  std::printf("sample: %zu elements, %zu beams, %d steps\n", sample.ElementCount(),
+              sample.BondCount(), steps);
+  double single = 0.;
+  for (int t : threads) {
+    const double ns = LoopTime(dir, "bench.inp", "cylinder.gdd", {}, t, steps);
+    if (t == threads.front()) single = ns;
+    std::printf("threads %d: %7.1f ns per element-step, %6.1f ns per bond-step, speed-up %.2f\n",
+                t, ns / (static_cast<double>(steps) * sample.ElementCount()),
+                ns / (static_cast<double>(steps) * sample.BondCount()), single / ns);
+  }
+}
+
+void BenchGranular(const fs::path& dir, int elements, int steps, const std::vector<int>& threads) {
+  std::ofstream(dir / "granular.inp") << GranularInput;
+  char dt[32];
+  std::snprintf(dt, sizeof dt, "%.17g", GranularTimeStep());
+  const std::map<std::string, std::string> parameters{
+      {"dt", dt}, {"E", std::to_string(GrainModulus)}, {"nu", std::to_string(GrainPoisson)}};
+  for (const bool someLarge : {false, true}) {
+    const DEM::DiscreteDomain sample = GranularBox(elements, someLarge);
+    const std::size_t spheres = sample.ElementCount() - 6;
+    DEM::DomainFile::Save(sample, (dir / "box.gdd").string());
+    std::printf("%s: %zu spheres, 6 walls, packed to coordination %.2f, %d steps of %s s\n",
+                someLarge ? "box with 5 % of the spheres 3x larger" : "box of equal spheres",
+                spheres, Coordination(sample, spheres), steps, dt);
+    double single = 0.;
+    for (int t : threads) {
+      DEM::DiscreteDomain end;
+      const double ns = LoopTime(dir, "granular.inp", "box.gdd", parameters, t, steps, &end);
+      if (t == threads.front()) single = ns;
+      std::printf("threads %d: %7.1f ns per particle-step, speed-up %.2f, coordination %.2f, "
+                  "%zu contacts\n",
+                  t, ns / (static_cast<double>(steps) * spheres), single / ns,
+                  Coordination(end, spheres), end.ContactCount());
+    }
+  }
+}
+
 } // namespace
 
 int main(int argc, char* argv[]) {
   int elements = 10000, steps = 2000;
   std::vector<int> threads{1, 2};
+  std::string scene = "bonded";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--help" || a == "-h") {
       std::cout << Usage;
       return 0;
+    } else if (a == "--scene" && i + 1 < argc) {
+      scene = argv[++i];
+      if (scene != "bonded" && scene != "granular") {
+        std::cerr << "granoo-bench: --scene takes bonded or granular, not '" << scene << "'\n";
+        return 1;
+      }
     } else if (a == "--elements" && i + 1 < argc) {
       elements = std::atoi(argv[++i]);
     } else if (a == "--steps" && i + 1 < argc) {
@@ -117,37 +317,10 @@ int main(int argc, char* argv[]) {
     }
   }
   try {
-    namespace fs = std::filesystem;
     const fs::path dir = fs::temp_directory_path() / ("granoo-bench-" + std::to_string(::getpid()));
     fs::create_directories(dir);
-    const DEM::DiscreteDomain sample = Cylinder(elements);
-    DEM::DomainFile::Save(sample, (dir / "cylinder.gdd").string());
-    std::ofstream(dir / "bench.inp") << Input;
-    std::printf("sample: %zu elements, %zu beams, %d steps\n", sample.ElementCount(),
-                sample.BondCount(), steps);
-    // Time of Execute() for `steps` iterations minus that of a run with none (reading the
-    // sample, pre- and post-processing): what remains is the processing loop alone.
-    auto run = [&](int threadCount, int iterations) {
-      DEM::ComputeProblem::Options options;
-      options.threads = threadCount;
-      options.quiet = true;
-      options.parameters = {{"steps", std::to_string(iterations)},
-                            {"out", (dir / "out").string()},
-                            {"sample", (dir / "cylinder.gdd").string()}};
-      DEM::ComputeProblem problem((dir / "bench.inp").string(), options);
-      const auto start = std::chrono::steady_clock::now();
-      problem.Execute();
-      return std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - start).count();
-    };
-    double single = 0.;
-    for (int t : threads) {
-      const double ns = run(t, steps) - run(t, 0);
-      const double perElement = ns / (static_cast<double>(steps) * sample.ElementCount());
-      const double perBond = ns / (static_cast<double>(steps) * sample.BondCount());
-      if (t == threads.front()) single = ns;
-      std::printf("threads %d: %7.1f ns per element-step, %6.1f ns per bond-step, speed-up %.2f\n", t,
-                  perElement, perBond, single / ns);
-    }
+    if (scene == "granular") BenchGranular(dir, elements, steps, threads);
+    else BenchBonded(dir, elements, steps, threads);
     fs::remove_all(dir);
     return 0;
   } catch (const std::exception& e) {

@@ -167,13 +167,15 @@ bool ContactUpdate::NeedsRebuild(const ElementArrays& e) {
     const Eigen::Vector3d n = e.PlaneNormal(p), moved = e.position.Get(p) - built_.Get(p);
     built_.Set(p, built_.Get(p) + moved - moved.dot(n) * n);
   }
-  double largest = 0.;
+  double largest = 0., grown = 0.;
   for (std::size_t i = 0; i < e.Size(); ++i) {
     const double dx = e.position.x[i] - built_.x[i], dy = e.position.y[i] - built_.y[i],
                  dz = e.position.z[i] - built_.z[i];
     largest = std::max(largest, dx * dx + dy * dy + dz * dz);
+    grown = std::max(grown, e.radius[i] - builtRadius_[i]);
   }
-  return !(largest <= 0.25 * skin_ * skin_); // moved more than half the skin (or NaN)
+  // Moved, or grew, by more than half the skin (or NaN).
+  return !(std::sqrt(largest) + grown <= 0.5 * skin_);
 }
 
 void ContactUpdate::Rebuild(const ElementArrays& e) {
@@ -185,6 +187,7 @@ void ContactUpdate::Rebuild(const ElementArrays& e) {
   candidates_.clear();
   planeCandidates_.clear();
   built_ = e.position;
+  builtRadius_ = e.radius;
   builtPlaneOrientation_.clear();
   for (const std::uint32_t p : planes_) builtPlaneOrientation_.push_back(e.orientation.Get(p));
   ++rebuilds_;
@@ -320,8 +323,29 @@ void ContactUpdate::Evaluate(DiscreteDomain& domain, long begin, long end) {
                                    begin, end);
 }
 
-// The normal forces, serially or (threads > 1) into one force buffer per thread, then added to
-// the elements in thread order: the same sums on every run for a fixed thread count.
+// Adds contact k's forces (normal, and tangential with its torques) to force and torque.
+void ContactUpdate::Scatter(const ElementArrays& e, const ContactArrays& c, std::size_t k,
+                            Vec3Array& force, Vec3Array* torque) const {
+  const Eigen::Vector3d normal = c.normalForce[k] * c.normal.Get(k);
+  if (!torque) {
+    force.Add(c.first[k], -normal);
+    force.Add(c.second[k], normal);
+    return;
+  }
+  const Eigen::Vector3d tangential = c.tangentialForce.Get(k);
+  force.Add(c.first[k], -normal - tangential);
+  force.Add(c.second[k], normal + tangential);
+  torque->Add(c.first[k], CoulombFriction::ArmOfFirst(e, c, k).cross(-tangential));
+  torque->Add(c.second[k], CoulombFriction::ArmOfSecond(e, c, k).cross(tangential));
+}
+
+void ContactUpdate::Frictions(DiscreteDomain& domain, std::size_t begin, std::size_t end) {
+  CoulombFriction::Compute(domain.Elements(), domain.Contacts(), friction_, damping_,
+                           options_.tangentialStiffness, domain.timeStep, begin, end);
+}
+
+// The forces, serially or (threads > 1) into one force (and torque) buffer per thread, then
+// added to the elements in thread order: the same sums on every run for a fixed thread count.
 void ContactUpdate::Apply(DiscreteDomain& domain) {
   ElementArrays& e = domain.Elements();
   ContactArrays& c = domain.Contacts();
@@ -340,59 +364,64 @@ void ContactUpdate::Apply(DiscreteDomain& domain) {
   adjacency_ = &domain.GetAdjacency(); // built here, before any thread reads it
   const int threads =
       static_cast<long>(candidates_.size()) >= ParallelThreshold ? MaxThreads() : 1;
+  const auto springs = [&] {
+    c.shear.Resize(c.Size());
+    c.tangentialForce.Resize(c.Size());
+    if (frictional_) CoulombFriction::CarrySprings(e, firstBefore_, secondBefore_, shearBefore_, c);
+  };
   if (threads == 1) {
     Collect(domain, 0, candidates_.size(), true, c);
     for (auto* column : {&c.damping, &c.normalForce, &c.tangent}) column->assign(c.Size(), 0.);
     Evaluate(domain, 0, static_cast<long>(c.Size()));
-    for (std::size_t k = 0; k < c.Size(); ++k) {
-      const Eigen::Vector3d f = c.normalForce[k] * c.normal.Get(k);
-      e.force.Add(c.first[k], -f);
-      e.force.Add(c.second[k], f);
-    }
-  } else {
-    parts_.resize(threads);
-    forces_.resize(threads);
+    springs();
+    if (frictional_) Frictions(domain, 0, c.Size());
+    for (std::size_t k = 0; k < c.Size(); ++k)
+      Scatter(e, c, k, e.force, frictional_ ? &e.torque : nullptr);
+    return;
+  }
+  parts_.resize(threads);
+  forces_.resize(threads);
+  torques_.resize(frictional_ ? threads : 0);
 #pragma omp parallel num_threads(threads)
-    {
-      const int id = ThisThread();
-      const auto [begin, end] = Block(candidates_.size(), id, threads);
-      ContactArrays& part = parts_[id];
-      part.Clear();
-      Collect(domain, begin, end, id == threads - 1, part); // planes last, as serially
+  {
+    const int id = ThisThread();
+    const auto [begin, end] = Block(candidates_.size(), id, threads);
+    ContactArrays& part = parts_[id];
+    part.Clear();
+    Collect(domain, begin, end, id == threads - 1, part); // planes last, as serially
 #pragma omp barrier
 #pragma omp single
-      {
-        std::size_t total = 0;
-        for (const ContactArrays& p : parts_) total += p.Size();
-        ResizeFound(c, total);
-        for (auto* column : {&c.damping, &c.normalForce, &c.tangent}) column->assign(total, 0.);
-      }
-      std::size_t at = 0;
-      for (int t = 0; t < id; ++t) at += parts_[t].Size();
-      CopyPart(part, at, c);
+    {
+      std::size_t total = 0;
+      for (const ContactArrays& p : parts_) total += p.Size();
+      ResizeFound(c, total);
+      for (auto* column : {&c.damping, &c.normalForce, &c.tangent}) column->assign(total, 0.);
+    }
+    std::size_t at = 0;
+    for (int t = 0; t < id; ++t) at += parts_[t].Size();
+    CopyPart(part, at, c);
 #pragma omp barrier
-      const auto [first, last] = Block(c.Size(), id, threads);
-      Evaluate(domain, static_cast<long>(first), static_cast<long>(last));
-      Vec3Array& force = forces_[id];
-      force.Resize(e.Size());
-      force.Fill(0.);
-      for (std::size_t k = first; k < last; ++k) {
-        const Eigen::Vector3d f = c.normalForce[k] * c.normal.Get(k);
-        force.Add(c.first[k], -f);
-        force.Add(c.second[k], f);
-      }
+    const auto [first, last] = Block(c.Size(), id, threads);
+    Evaluate(domain, static_cast<long>(first), static_cast<long>(last));
+#pragma omp single
+    springs(); // the merge with the last contacts, serial (implicit barrier after it)
+    if (frictional_) Frictions(domain, first, last);
+    Vec3Array& force = forces_[id];
+    Vec3Array* torque = frictional_ ? &torques_[id] : nullptr;
+    force.Resize(e.Size());
+    force.Fill(0.);
+    if (torque) {
+      torque->Resize(e.Size());
+      torque->Fill(0.);
+    }
+    for (std::size_t k = first; k < last; ++k) Scatter(e, c, k, force, torque);
 #pragma omp barrier
 #pragma omp for schedule(static)
-      for (long i = 0; i < static_cast<long>(e.Size()); ++i)
-        for (int t = 0; t < threads; ++t) e.force.Add(i, forces_[t].Get(i));
-    }
-  }
-  c.shear.Resize(c.Size());
-  c.tangentialForce.Resize(c.Size());
-  if (frictional_) {
-    CoulombFriction::CarrySprings(e, firstBefore_, secondBefore_, shearBefore_, c);
-    CoulombFriction::Apply(e, c, friction_, damping_, options_.tangentialStiffness,
-                           domain.timeStep);
+    for (long i = 0; i < static_cast<long>(e.Size()); ++i)
+      for (int t = 0; t < threads; ++t) {
+        e.force.Add(i, forces_[t].Get(i));
+        if (torque) e.torque.Add(i, torques_[t].Get(i));
+      }
   }
 }
 

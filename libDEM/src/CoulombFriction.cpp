@@ -39,9 +39,18 @@ void CoulombFriction::CarrySprings(const ElementArrays& e,
   }
 }
 
-void CoulombFriction::Apply(ElementArrays& e, ContactArrays& c, const std::vector<double>& friction,
-                            const std::vector<double>& damping, double stiffnessRatio, double dt) {
-  for (std::size_t k = 0; k < c.Size(); ++k) {
+Eigen::Vector3d CoulombFriction::ArmOfFirst(const ElementArrays& e, const ContactArrays& c,
+                                            std::size_t k) {
+  const std::uint32_t i = c.first[k], j = c.second[k];
+  if (e.IsPlane(i)) return e.position.Get(j) + ArmOfSecond(e, c, k) - e.position.Get(i);
+  return (e.radius[i] - 0.5 * c.overlap[k]) * c.normal.Get(k);
+}
+
+void CoulombFriction::Compute(const ElementArrays& e, ContactArrays& c,
+                              const std::vector<double>& friction,
+                              const std::vector<double>& damping, double stiffnessRatio, double dt,
+                              std::size_t begin, std::size_t end) {
+  for (std::size_t k = begin; k < end; ++k) {
     const double mu = friction[c.law[k]];
     if (!(mu > 0.)) {
       c.shear.Set(k, Eigen::Vector3d::Zero());
@@ -50,12 +59,8 @@ void CoulombFriction::Apply(ElementArrays& e, ContactArrays& c, const std::vecto
     }
     const std::uint32_t i = c.first[k], j = c.second[k];
     const Eigen::Vector3d n = c.normal.Get(k);
-    const double reach = e.radius[j] - 0.5 * c.overlap[k];
-    const Eigen::Vector3d armJ = -reach * n; // from j's centre to the contact point
-    const Eigen::Vector3d armI = e.IsPlane(i)
-                                     ? Eigen::Vector3d(e.position.Get(j) + armJ - e.position.Get(i))
-                                     : Eigen::Vector3d((e.radius[i] - 0.5 * c.overlap[k]) * n);
-    const Eigen::Vector3d relative = PointVelocity(e, j, armJ, dt) - PointVelocity(e, i, armI, dt);
+    const Eigen::Vector3d relative =
+        PointVelocity(e, j, ArmOfSecond(e, c, k), dt) - PointVelocity(e, i, ArmOfFirst(e, c, k), dt);
     const Eigen::Vector3d sliding = relative - relative.dot(n) * n;
     Eigen::Vector3d xi = c.shear.Get(k);
     const double length = xi.norm();
@@ -75,10 +80,6 @@ void CoulombFriction::Apply(ElementArrays& e, ContactArrays& c, const std::vecto
     }
     c.shear.Set(k, xi);
     c.tangentialForce.Set(k, force);
-    e.force.Add(j, force);
-    e.force.Add(i, -force);
-    e.torque.Add(j, armJ.cross(force));
-    e.torque.Add(i, armI.cross(-force));
   }
 }
 

@@ -213,6 +213,24 @@ DiscreteDomain Row() {
   return d;
 }
 
+TEST(ContactUpdate, GrowingSpheresMeetTheirNewNeighbours) {
+  // Two still spheres 3 radii of gap apart, far beyond the skin: no contact; grown until they
+  // overlap by 1e-6, the Verlet list must be rebuilt and find them.
+  DiscreteDomain d;
+  d.AddSphere(Vector3d::Zero(), 1e-3, 1000.);
+  d.AddSphere(Vector3d(5e-3, 0, 0), 1e-3, 1000.);
+  ContactUpdate update("LinearSpring", {1e3});
+  update.Apply(d);
+  EXPECT_EQ(d.ContactCount(), 0u);
+  for (int step = 1; step <= 100; ++step) { // a slow growth, as a packing protocol does
+    for (std::uint32_t i = 0; i < 2; ++i) d.Elements().radius[i] = 1e-3 + step * (1.5e-3 + 5e-7) / 100;
+    d.Elements().force.Fill(0.);
+    update.Apply(d);
+  }
+  ASSERT_EQ(d.ContactCount(), 1u);
+  EXPECT_NEAR(d.Contacts().overlap[0], 1e-6, 1e-15);
+}
+
 TEST(PairTable, TheFirstMatchingRowChoosesTheLaw) {
   // A/B: spring k1; A/Global: none (so C/A does not touch); any other pair: spring k2.
   const double k1 = 1e3, k2 = 7e3, overlap = 0.1e-3;
@@ -378,6 +396,13 @@ TEST(ContactUpdate, ParallelForcesEqualTheSerialOnesAndRepeat) {
     worst = std::max(worst, (a.force.Get(i) - b.force.Get(i)).norm());
   }
   EXPECT_LT(worst, 1e-12 * scale);
+  double torqueScale = 0., torqueWorst = 0.; // the friction's torques too
+  for (std::uint32_t i = 1; i < a.Size(); ++i) {
+    torqueScale = std::max(torqueScale, a.torque.Get(i).norm());
+    torqueWorst = std::max(torqueWorst, (a.torque.Get(i) - b.torque.Get(i)).norm());
+  }
+  EXPECT_GT(torqueScale, 0.);
+  EXPECT_LT(torqueWorst, 1e-12 * torqueScale);
   EXPECT_TRUE(again == parallel); // deterministic for a fixed thread count
 }
 

@@ -87,6 +87,10 @@ private:
                ContactArrays& out) const;
   // Every row's law over the contacts [begin, end).
   void Evaluate(DiscreteDomain& domain, long begin, long end);
+  // The friction of the contacts [begin, end) (CoulombFriction::Compute).
+  void Frictions(DiscreteDomain& domain, std::size_t begin, std::size_t end);
+  void Scatter(const ElementArrays& e, const ContactArrays& c, std::size_t k, Vec3Array& force,
+               Vec3Array* torque) const;
 
   std::vector<Row> rows_;
   std::vector<double> friction_, damping_; // per row, mu and alpha (CoulombFriction)
@@ -101,12 +105,13 @@ private:
   std::vector<Pair> planeCandidates_; // (plane, sphere)
   std::vector<std::uint32_t> planes_;
   Vec3Array built_; // positions at the last build (planes: only along their normal)
+  std::vector<double> builtRadius_; // radii at the last build (a growing sphere reaches farther)
   std::vector<Eigen::Quaterniond> builtPlaneOrientation_;
   double skin_ = 0.;
   std::size_t rebuilds_ = 0;
   const DiscreteDomain::Adjacency* adjacency_ = nullptr; // the domain's, for this Apply
   std::vector<ContactArrays> parts_;                     // per thread: contacts found
-  std::vector<Vec3Array> forces_;                        // per thread: forces gathered
+  std::vector<Vec3Array> forces_, torques_;              // per thread: forces gathered
 };
 
 } // namespace DEM

@@ -27,11 +27,20 @@ public:
   static void CarrySprings(const ElementArrays& e, const std::vector<std::uint32_t>& firstBefore,
                            const std::vector<std::uint32_t>& secondBefore,
                            const Vec3Array& shearBefore, ContactArrays& contacts);
-  // Adds the friction of every contact whose row has friction[row] > 0 (damping ratio
-  // damping[row]) to the elements' forces and torques. Velocities are predicted at the time of
-  // the force, v + dt a.
-  static void Apply(ElementArrays& e, ContactArrays& contacts, const std::vector<double>& friction,
-                    const std::vector<double>& damping, double stiffnessRatio, double dt);
+  // The friction of the contacts [begin, end) whose row has friction[row] > 0 (damping ratio
+  // damping[row]) into ContactArrays::tangentialForce (on the second element; zero for the
+  // others), their springs updated. Velocities are predicted at the time of the force,
+  // v + dt a. Reads the elements, writes only those contacts.
+  static void Compute(const ElementArrays& e, ContactArrays& contacts,
+                      const std::vector<double>& friction, const std::vector<double>& damping,
+                      double stiffnessRatio, double dt, std::size_t begin, std::size_t end);
+  // Where contact k's tangential force acts, from the first and the second element's centre.
+  static Eigen::Vector3d ArmOfFirst(const ElementArrays& e, const ContactArrays& c,
+                                    std::size_t k);
+  static Eigen::Vector3d ArmOfSecond(const ElementArrays& e, const ContactArrays& c,
+                                     std::size_t k) {
+    return -(e.radius[c.second[k]] - 0.5 * c.overlap[k]) * c.normal.Get(k);
+  }
 };
 
 } // namespace DEM
