@@ -15,7 +15,7 @@ auto Key(const ElementArrays& e, std::uint32_t first, std::uint32_t second) {
 }
 
 // Velocity v + dt a of element i's material point at offset `arm` from its centre.
-Eigen::Vector3d PointVelocity(const ElementArrays& e, std::uint32_t i, const Eigen::Vector3d& arm,
+[[gnu::always_inline]] inline Eigen::Vector3d PointVelocity(const ElementArrays& e, std::uint32_t i, const Eigen::Vector3d& arm,
                               double dt) {
   const Eigen::Vector3d v = e.velocity.Get(i) + dt * e.acceleration.Get(i);
   const Eigen::Vector3d w = e.angularVelocity.Get(i) + dt * e.angularAcceleration.Get(i);
@@ -37,13 +37,6 @@ void CoulombFriction::CarrySprings(const ElementArrays& e,
     const bool kept = old < firstBefore.size() && Key(e, firstBefore[old], secondBefore[old]) == key;
     c.shear.Set(k, kept ? shearBefore.Get(old) : Eigen::Vector3d::Zero());
   }
-}
-
-Eigen::Vector3d CoulombFriction::ArmOfFirst(const ElementArrays& e, const ContactArrays& c,
-                                            std::size_t k) {
-  const std::uint32_t i = c.first[k], j = c.second[k];
-  if (e.IsPlane(i)) return e.position.Get(j) + ArmOfSecond(e, c, k) - e.position.Get(i);
-  return (e.radius[i] - 0.5 * c.overlap[k]) * c.normal.Get(k);
 }
 
 void CoulombFriction::Compute(const ElementArrays& e, ContactArrays& c,

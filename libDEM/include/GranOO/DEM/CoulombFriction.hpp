@@ -35,11 +35,15 @@ public:
                       const std::vector<double>& friction, const std::vector<double>& damping,
                       double stiffnessRatio, double dt, std::size_t begin, std::size_t end);
   // Where contact k's tangential force acts, from the first and the second element's centre.
-  static Eigen::Vector3d ArmOfFirst(const ElementArrays& e, const ContactArrays& c,
-                                    std::size_t k);
   static Eigen::Vector3d ArmOfSecond(const ElementArrays& e, const ContactArrays& c,
                                      std::size_t k) {
     return -(e.radius[c.second[k]] - 0.5 * c.overlap[k]) * c.normal.Get(k);
+  }
+  static Eigen::Vector3d ArmOfFirst(const ElementArrays& e, const ContactArrays& c,
+                                    std::size_t k) {
+    const std::uint32_t i = c.first[k], j = c.second[k];
+    if (e.IsPlane(i)) return e.position.Get(j) + ArmOfSecond(e, c, k) - e.position.Get(i);
+    return (e.radius[i] - 0.5 * c.overlap[k]) * c.normal.Get(k);
   }
 };
 
