@@ -100,6 +100,7 @@ ContactUpdate::ContactUpdate(std::vector<ContactPairLaw> table, const Options& o
       }
       row.contactLaw->Configure(entry.parameters);
     }
+    lawNames_.push_back(row.law);
     rows_.push_back(std::move(row));
   }
 }
@@ -355,8 +356,7 @@ void ContactUpdate::Apply(DiscreteDomain& domain) {
     std::swap(shearBefore_, c.shear);
   }
   c.Clear();
-  c.lawNames.clear();
-  for (const Row& row : rows_) c.lawNames.push_back(row.law);
+  if (c.lawNames != lawNames_) c.lawNames = lawNames_; // no string copies per step
   if (e.Size() < 2) return;
   MarkSets(domain);
   if (options_.progressiveRupture) ReleaseSeparated(domain);

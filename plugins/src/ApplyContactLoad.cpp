@@ -69,6 +69,20 @@ DEM::ContactPairLaw ReadLaw(const Util::XmlElement& element,
   return row;
 }
 
+// The checked values of DampingRatio and Friction, which the plugin and a <Pair> both take.
+double CheckedDamping(double damping, const Util::XmlElement& element) {
+  Require(damping >= 0. && damping < 1., element, "DampingRatio",
+          "DampingRatio must lie in [0, 1), not " + Text(damping),
+          "a fraction of the critical damping; 0 for none");
+  return damping;
+}
+
+double CheckedFriction(double mu, const Util::XmlElement& element) {
+  Require(mu >= 0. && std::isfinite(mu), element, "Friction",
+          "Friction must be 0 or positive, not " + Text(mu), "e.g. 0.3; 0 for none");
+  return mu;
+}
+
 DEM::ContactPairLaw ReadPair(const Util::XmlElement& pair) {
   for (const char* name : {"First", "Second", "Law"})
     if (!pair.Has(name))
@@ -92,19 +106,9 @@ DEM::ContactPairLaw ReadPair(const Util::XmlElement& pair) {
   }
   row.first = pair.Get<std::string>("First");
   row.second = pair.Get<std::string>("Second");
-  if (pair.Has("DampingRatio")) {
-    const double damping = pair.Get<double>("DampingRatio");
-    Require(damping >= 0. && damping < 1., pair, "DampingRatio",
-            "DampingRatio must lie in [0, 1), not " + Text(damping),
-            "a fraction of the critical damping; 0 for none");
-    row.dampingRatio = damping;
-  }
-  if (pair.Has("Friction")) {
-    const double mu = pair.Get<double>("Friction");
-    Require(mu >= 0. && std::isfinite(mu), pair, "Friction",
-            "Friction must be 0 or positive, not " + Text(mu), "e.g. 0.3; 0 for none");
-    row.friction = mu;
-  }
+  if (pair.Has("DampingRatio"))
+    row.dampingRatio = CheckedDamping(pair.Get<double>("DampingRatio"), pair);
+  if (pair.Has("Friction")) row.friction = CheckedFriction(pair.Get<double>("Friction"), pair);
   return row;
 }
 
@@ -116,10 +120,8 @@ public:
   }
 
   void ReadXml(const Util::XmlElement& element) override {
-    const double damping = ReadDouble(element, attributeSpecs, "DampingRatio");
-    Require(damping >= 0. && damping < 1., element, "DampingRatio",
-            "DampingRatio must lie in [0, 1), not " + Text(damping),
-            "a fraction of the critical damping; 0 for none");
+    const double damping =
+        CheckedDamping(ReadDouble(element, attributeSpecs, "DampingRatio"), element);
     element.CheckChildren({"Pair"});
     std::vector<DEM::ContactPairLaw> table;
     for (const Util::XmlElement& pair : element.Children("Pair")) table.push_back(ReadPair(pair));
@@ -130,10 +132,7 @@ public:
     options.limitForce = ReadBool(element, attributeSpecs, "LimitForce");
     options.progressiveRupture = ReadBool(element, attributeSpecs, "ProgressiveRupture");
     options.skin = ReadDouble(element, attributeSpecs, "Skin");
-    options.friction = ReadDouble(element, attributeSpecs, "Friction");
-    Require(options.friction >= 0. && std::isfinite(options.friction), element, "Friction",
-            "Friction must be 0 or positive, not " + Text(options.friction),
-            "e.g. 0.3; 0 for frictionless contacts");
+    options.friction = CheckedFriction(ReadDouble(element, attributeSpecs, "Friction"), element);
     options.tangentialStiffness = ReadDouble(element, attributeSpecs, "TangentialStiffness");
     Require(options.tangentialStiffness > 0. && options.tangentialStiffness <= 1., element,
             "TangentialStiffness",

@@ -12,6 +12,7 @@
 #include "GranOO/DEM/PlugIn.hpp"
 
 #include <cmath>
+#include <utility>
 
 namespace Plugins {
 namespace {
@@ -50,9 +51,11 @@ public:
     Require((film_ > 0.) != !surfaceId_.empty(), element, "FilmThickness",
             "give either FilmThickness or SurfaceSet",
             "FilmThickness=\"2e-5\" for a fixed film, or SurfaceSet=\"AbradedSurface\"");
-    for (const char* name : {"ForceCoefficient", "TorqueCoefficient", "VorticityFactor"})
-      Require(ReadDouble(element, attributeSpecs, name) >= 0., element, name,
-              std::string(name) + " must not be negative", "see its default");
+    for (const auto& [name, value] : {std::pair{"ForceCoefficient", options_.forceCoefficient},
+                                      {"TorqueCoefficient", options_.torqueCoefficient},
+                                      {"VorticityFactor", options_.vorticityFactor}})
+      Require(value >= 0., element, name, std::string(name) + " must not be negative",
+              "see its default");
   }
 
   void Run(DEM::ComputeProblem& problem) override {

@@ -1,4 +1,6 @@
 // Contact detection and the normal laws against closed forms (thesis §4.3.3, eqs 4.5-4.7).
+#include "ContactImpact.hpp"
+
 #include "GranOO/DEM/ContactLaw.hpp"
 #include "GranOO/DEM/ContactUpdate.hpp"
 #include "GranOO/DEM/CriticalTimeStep.hpp"
@@ -162,9 +164,7 @@ namespace {
 // Two identical spheres of radius r meet head-on at relative speed v under `update`, with a
 // time step dt: the time in contact, the largest overlap and the restitution coefficient
 // (separation speed over approach speed).
-struct Impact {
-  double contactTime = 0., maxOverlap = 0., restitution = 0.;
-};
+using ContactTest::Impact;
 
 Impact HeadOn(ContactUpdate& update, double r, double v, double dt) {
   DiscreteDomain d;
@@ -173,20 +173,7 @@ Impact HeadOn(ContactUpdate& update, double r, double v, double dt) {
   d.Elements().velocity.Set(0, Vector3d(0.5 * v, 0, 0));
   d.Elements().velocity.Set(1, Vector3d(-0.5 * v, 0, 0));
   d.timeStep = dt;
-  Impact out;
-  int inContact = 0;
-  bool touched = false;
-  for (int s = 0; s < 1000000; ++s) {
-    d.Elements().force.Fill(0.);
-    update.Apply(d);
-    const bool touching = d.ContactCount() > 0;
-    if (touching) out.maxOverlap = std::max(out.maxOverlap, d.Contacts().overlap[0]);
-    inContact += touching ? 1 : 0;
-    if (touched && !touching) break;
-    touched = touched || touching;
-    DEM::VelocityVerlet::IntegrateLinear(d);
-  }
-  out.contactTime = inContact * dt;
+  Impact out = ContactTest::RunImpact(update, d);
   out.restitution = (d.Elements().velocity.x[1] - d.Elements().velocity.x[0]) / v;
   return out;
 }

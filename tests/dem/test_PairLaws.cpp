@@ -1,5 +1,7 @@
 // Materials, plane elements and the pair-law table of the contacts (thesis §4.3.3, Tables 4.2
 // and 4.3, eqs 4.1-4.7) against closed forms.
+#include "ContactImpact.hpp"
+
 #include "GranOO/DEM/ContactLaw.hpp"
 #include "GranOO/DEM/ContactUpdate.hpp"
 #include "GranOO/DEM/DiscreteDomain.hpp"
@@ -96,11 +98,7 @@ TEST(Materials, AreCheckedAndNamedOnce) {
 
 // A sphere of radius r dropped at speed v on a plane under `update`: the time in contact, the
 // largest overlap and the restitution.
-struct Bounce {
-  double contactTime = 0., maxOverlap = 0., restitution = 0.;
-};
-
-Bounce DropOnPlane(ContactUpdate& update, double r, double v, double dt) {
+ContactTest::Impact DropOnPlane(ContactUpdate& update, double r, double v, double dt) {
   DiscreteDomain d;
   d.AddPlane(Vector3d(0.3, 0., -0.2), Vector3d::UnitY());
   d.AddSphere(Vector3d(0., r + 1e-9, 0.), r, 1.);
@@ -108,20 +106,7 @@ Bounce DropOnPlane(ContactUpdate& update, double r, double v, double dt) {
   d.SetMaterial(1, d.AddMaterial(Glass));
   d.Elements().velocity.Set(1, Vector3d(0., -v, 0.));
   d.timeStep = dt;
-  Bounce out;
-  int inContact = 0;
-  bool touched = false;
-  for (int s = 0; s < 1000000; ++s) {
-    d.Elements().force.Fill(0.);
-    update.Apply(d);
-    const bool touching = d.ContactCount() > 0;
-    if (touching) out.maxOverlap = std::max(out.maxOverlap, d.Contacts().overlap[0]);
-    inContact += touching ? 1 : 0;
-    if (touched && !touching) break;
-    touched = touched || touching;
-    DEM::VelocityVerlet::IntegrateLinear(d);
-  }
-  out.contactTime = inContact * dt;
+  ContactTest::Impact out = ContactTest::RunImpact(update, d);
   out.restitution = d.Elements().velocity.y[1] / v;
   EXPECT_EQ(d.Elements().position.Get(0), Vector3d(0.3, 0., -0.2)); // the plane never moves
   EXPECT_TRUE(std::isfinite(d.energy.kineticLinear));
@@ -137,7 +122,7 @@ TEST(PlaneContact, HertzImpactOfASphereOnAPlane) {
   const double contactTime = 2.8683 * std::pow(m * m / (r * eStar * eStar * v), 0.2);
   const double deltaMax = std::pow(15. * m * v * v / (16. * eStar * std::sqrt(r)), 0.4);
   ContactUpdate hertz("Hertz", {0., 0.});
-  const Bounce b = DropOnPlane(hertz, r, v, contactTime / 2000.);
+  const ContactTest::Impact b = DropOnPlane(hertz, r, v, contactTime / 2000.);
   EXPECT_NEAR(b.contactTime, contactTime, 0.005 * contactTime);
   EXPECT_NEAR(b.maxOverlap, deltaMax, 0.005 * deltaMax);
   EXPECT_NEAR(b.restitution, 1., 1e-4);
@@ -149,7 +134,7 @@ TEST(PlaneContact, DampingUsesTheSpheresMass) {
   const double r = 1e-3, m = 2500. * 4. / 3. * M_PI * r * r * r, k = 4. * 70e9 * r;
   const double alpha = 0.1, expected = std::exp(-M_PI * alpha / std::sqrt(1. - alpha * alpha));
   ContactUpdate damped("Continuous", {0.}, {alpha});
-  const Bounce b = DropOnPlane(damped, r, 1., M_PI * std::sqrt(m / k) / 1000.);
+  const ContactTest::Impact b = DropOnPlane(damped, r, 1., M_PI * std::sqrt(m / k) / 1000.);
   EXPECT_NEAR(b.restitution, expected, 0.01 * expected);
   EXPECT_NEAR(b.contactTime, M_PI * std::sqrt(m / k), 0.01 * M_PI * std::sqrt(m / k));
 }

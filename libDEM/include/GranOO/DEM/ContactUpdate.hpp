@@ -93,6 +93,7 @@ private:
                Vec3Array* torque) const;
 
   std::vector<Row> rows_;
+  std::vector<std::string> lawNames_; // per row (ContactArrays::lawNames)
   std::vector<double> friction_, damping_; // per row, mu and alpha (CoulombFriction)
   bool frictional_ = false;      // some row has friction
   std::vector<std::uint32_t> firstBefore_, secondBefore_; // the last step's contacts...
