@@ -20,6 +20,7 @@ granoo_add_library(granoo_dem DEM
     src/GeodesicSphere.cpp
     src/Handles.cpp
     src/NeighbourGrid.cpp
+    src/PeriodicBox.cpp
     src/SampleMetrics.cpp
     src/LawParameters.cpp
     src/SpringLaw.cpp

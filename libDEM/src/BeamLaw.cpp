@@ -3,6 +3,7 @@
 #include "GranOO/DEM/BondArrays.hpp"
 #include "GranOO/Util/StringConversion.hpp"
 
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -49,6 +50,7 @@ struct BeamColumns {
   const double* __restrict bx, * __restrict by, * __restrict bz; // angular accelerations
   const double* __restrict mass, * __restrict inertia, * __restrict dampingRatio;
   double lookAhead;
+  double period[3], inversePeriod[3]; // periodic domains: 0 along an aperiodic axis
 };
 
 // The damping of bond i at the predicted velocities v + dt a of its two ends.
@@ -80,11 +82,17 @@ __attribute__((always_inline)) inline void AddDamping(const BeamDamping& d, Beam
 // Bond i through BeamLaw::Respond<SeriesAngle>. A separate function so that the lane is a
 // local of an inlined callee, which the compiler keeps in registers, rather than a local of
 // the simd loop, which OpenMP would privatise into memory.
+template <bool Periodic>
 __attribute__((always_inline)) inline BeamLane SeriesLane(const BeamColumns& c, long i,
                                                         double live) {
   const std::uint32_t i1 = c.first[i], i2 = c.second[i];
   BeamLane l;
   l.dx = c.px[i2] - c.px[i1], l.dy = c.py[i2] - c.py[i1], l.dz = c.pz[i2] - c.pz[i1];
+  if constexpr (Periodic) { // the nearest image (PeriodicBox::Reduce, branch-free)
+    l.dx -= c.period[0] * std::nearbyint(l.dx * c.inversePeriod[0]);
+    l.dy -= c.period[1] * std::nearbyint(l.dy * c.inversePeriod[1]);
+    l.dz -= c.period[2] * std::nearbyint(l.dz * c.inversePeriod[2]);
+  }
   l.w1 = c.qw[i1], l.x1 = c.qx[i1], l.y1 = c.qy[i1], l.z1 = c.qz[i1];
   l.w2 = c.qw[i2], l.x2 = c.qx[i2], l.y2 = c.qy[i2], l.z2 = c.qz[i2];
   l.a1x = c.a1x[i], l.a1y = c.a1y[i], l.a1z = c.a1z[i];
@@ -103,7 +111,7 @@ __attribute__((always_inline)) inline BeamLane SeriesLane(const BeamColumns& c, 
 // Exclusive: every bond is a beam, so the stores need no mask; otherwise the other laws'
 // slots keep their values.
 // Returns how many bonds it left out of the series' range.
-template <bool Exclusive, bool Energy, bool Damped>
+template <bool Exclusive, bool Energy, bool Damped, bool Periodic>
 double SeriesPass(const BeamColumns& c, std::uint8_t id, long begin, long end, BondEnergy& sum) {
   double eTension = 0., eBending = 0., eTorsion = 0., flagged = 0.;
   const double limit2 = SeriesAngle::SineLimit * SeriesAngle::SineLimit;
@@ -111,7 +119,7 @@ double SeriesPass(const BeamColumns& c, std::uint8_t id, long begin, long end, B
   for (long i = begin; i < end; ++i) {
     const bool mine = Exclusive || c.law[i] == id;
     const double live = (mine && !c.broken[i]) ? 1. : 0.;
-    BeamLane l = SeriesLane(c, i, live);
+    BeamLane l = SeriesLane<Periodic>(c, i, live);
     if constexpr (Damped) AddDamping(DampingLane(c, i, live, l), l);
     const double out = (l.sine2 >= limit2 || l.cosine <= 0.) ? live : 0.;
     flagged += out;
@@ -309,19 +317,22 @@ BeamColumns ColumnsOf(const BondPass& pass, const BeamLaw& law, std::uint8_t* ou
   c.mass = e.mass.data(), c.inertia = e.inertia.data();
   c.dampingRatio = law.Column(BeamLaw::DampingRatio).data();
   c.lookAhead = pass.lookAhead;
+  for (int a = 0; a < 3; ++a) {
+    c.period[a] = e.periodicity.Period(a);
+    c.inversePeriod[a] = e.periodicity.InversePeriod(a);
+  }
   return c;
 }
 
-// SeriesPass with its three flags known at run time.
+// SeriesPass with its four flags (exclusive, energy, damped, periodic) known at run time.
 template <bool... Flags>
 double Dispatch(const BeamColumns& c, std::uint8_t id, long begin, long end, BondEnergy& sum,
-                bool exclusive, bool energy, bool damped) {
-  if constexpr (sizeof...(Flags) == 3) {
+                const std::array<bool, 4>& flags) {
+  if constexpr (sizeof...(Flags) == 4) {
     return SeriesPass<Flags...>(c, id, begin, end, sum);
   } else {
-    const bool next = sizeof...(Flags) == 0 ? exclusive : sizeof...(Flags) == 1 ? energy : damped;
-    return next ? Dispatch<Flags..., true>(c, id, begin, end, sum, exclusive, energy, damped)
-                : Dispatch<Flags..., false>(c, id, begin, end, sum, exclusive, energy, damped);
+    return flags[sizeof...(Flags)] ? Dispatch<Flags..., true>(c, id, begin, end, sum, flags)
+                                   : Dispatch<Flags..., false>(c, id, begin, end, sum, flags);
   }
 }
 
@@ -329,7 +340,9 @@ double Dispatch(const BeamColumns& c, std::uint8_t id, long begin, long end, Bon
 
 void BeamLaw::Compute(const BondPass& pass, long begin, long end, BondEnergy& energy) {
   const BeamColumns c = ColumnsOf(pass, *this, outOfSeries_.data());
-  if (Dispatch<>(c, pass.law, begin, end, energy, pass.exclusive, pass.energy, damped_) == 0.)
+  const std::array<bool, 4> flags = {pass.exclusive, pass.energy, damped_,
+                                     pass.elements.periodicity.Any()};
+  if (Dispatch<>(c, pass.law, begin, end, energy, flags) == 0.)
     return; // the usual case: every rotation within the series' range
   for (long i = begin; i < end; ++i)
     if (outOfSeries_[i]) ExactRecompute(pass, static_cast<std::uint32_t>(i), energy);
@@ -341,8 +354,9 @@ void BeamLaw::ExactRecompute(const BondPass& pass, std::uint32_t i, BondEnergy& 
   BondArrays& b = pass.bonds;
   const std::uint32_t i1 = b.first[i], i2 = b.second[i];
   const BeamStiffness k = StiffnessOf(b, i);
-  const BeamResponse r = Evaluate(e.position.Get(i1), e.orientation.Get(i1), e.position.Get(i2),
-                                  e.orientation.Get(i2), RestOf(b, i), k);
+  const Eigen::Vector3d p1 = e.position.Get(i1), d = e.Separation(i1, i2);
+  const BeamResponse r =
+      Evaluate(p1, e.orientation.Get(i1), p1 + d, e.orientation.Get(i2), RestOf(b, i), k);
   if (pass.energy) {
     const Energy en = StrainEnergy(r, k);
     energy.tension += en.tension;
@@ -354,7 +368,7 @@ void BeamLaw::ExactRecompute(const BondPass& pass, std::uint32_t i, BondEnergy& 
   l.t1x = r.torque1.x(), l.t1y = r.torque1.y(), l.t1z = r.torque1.z();
   l.t2x = r.torque2.x(), l.t2y = r.torque2.y(), l.t2z = r.torque2.z();
   if (damped_) {
-    const Eigen::Vector3d u = (e.position.Get(i2) - e.position.Get(i1)).normalized();
+    const Eigen::Vector3d u = d.normalized();
     l.ux = u.x(), l.uy = u.y(), l.uz = u.z();
     AddDamping(DampingLane(ColumnsOf(pass, *this, nullptr), i, 1., l), l);
   }

@@ -35,7 +35,7 @@ void ReleaseSeparated(DiscreteDomain& domain) {
   for (std::size_t k = 0; k < b.Size(); ++k) {
     if (b.releaseLength[k] == 0.) continue;
     const std::uint32_t i = b.first[k], j = b.second[k];
-    if ((e.position.Get(j) - e.position.Get(i)).norm() >= e.radius[i] + e.radius[j])
+    if (e.Separation(i, j).norm() >= e.radius[i] + e.radius[j])
       b.releaseLength[k] = 0.;
   }
 }
@@ -179,6 +179,18 @@ bool ContactUpdate::NeedsRebuild(const ElementArrays& e) {
   return !(std::sqrt(largest) + grown <= 0.5 * skin_);
 }
 
+// A pair must reach no farther than half a period: one image of each neighbour only.
+void ContactUpdate::CheckPeriods(const ElementArrays& e, double reach) {
+  for (int a = 0; a < 3; ++a)
+    if (e.periodicity.periodic[a] && !(2. * reach <= e.periodicity.length[a]))
+      throw Util::Error("contact detection: the period along " +
+                            std::string(1, static_cast<char>('x' + a)) + " (" +
+                            std::to_string(e.periodicity.length[a]) +
+                            " m) is shorter than twice the reach of a contact (" +
+                            std::to_string(reach) + " m)",
+                        {}, "make the periodic box larger, or the Verlet skin smaller");
+}
+
 void ContactUpdate::Rebuild(const ElementArrays& e) {
   planes_.clear();
   std::vector<double> sorted;
@@ -205,14 +217,15 @@ void ContactUpdate::Rebuild(const ElementArrays& e) {
     else ordinary = std::max(ordinary, e.radius[i]);
   }
   skin_ = options_.skin * meanRadius;
+  CheckPeriods(e, 2. * *std::max_element(sorted.begin(), sorted.end()) + skin_);
   const auto ordinarySphere = [&](std::uint32_t i) { return !e.IsPlane(i) && !(e.radius[i] > large); };
   const auto keep = [&](std::uint32_t i, std::uint32_t j) {
     const double reach = e.radius[i] + e.radius[j] + skin_;
-    if ((e.position.Get(j) - e.position.Get(i)).squaredNorm() < reach * reach)
+    if (e.Separation(i, j).squaredNorm() < reach * reach)
       candidates_.emplace_back(std::min(i, j), std::max(i, j));
   };
   const double cell = 2. * ordinary + skin_;
-  grid_.Build(e.position.x, e.position.y, e.position.z, cell);
+  grid_.Build(e.position.x, e.position.y, e.position.z, cell, e.periodicity);
   grid_.ForEachPair(e.position.x, e.position.y, e.position.z, cell,
                     [&](std::uint32_t i, std::uint32_t j) {
                       if (ordinarySphere(i) && ordinarySphere(j)) keep(i, j);
@@ -253,7 +266,7 @@ void ContactUpdate::Collect(const DiscreteDomain& domain, std::size_t begin, std
   };
   for (std::size_t k = begin; k < end; ++k) {
     const auto [i, j] = candidates_[k];
-    const Eigen::Vector3d d = e.position.Get(j) - e.position.Get(i);
+    const Eigen::Vector3d d = e.Separation(i, j);
     const double distance = d.norm();
     double overlap = e.radius[i] + e.radius[j] - distance;
     if (overlap <= 0.) continue;

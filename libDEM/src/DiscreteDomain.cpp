@@ -119,7 +119,53 @@ std::uint32_t DiscreteDomain::AddPlane(const Eigen::Vector3d& point,
   e.radius[index] = 0.;
   e.density[index] = 0.;
   e.mass[index] = e.inertia[index] = infinite;
+  CheckPlaneAcrossPeriods(index);
   return index;
+}
+
+// A half-space is periodic only along the axes its boundary contains.
+void DiscreteDomain::CheckPlaneAcrossPeriods(std::uint32_t plane) const {
+  const PeriodicBox& box = elements_.periodicity;
+  const Eigen::Vector3d n = elements_.PlaneNormal(plane);
+  for (int a = 0; a < 3; ++a)
+    if (box.periodic[a] && std::abs(n[a]) > 1e-12)
+      throw Util::Error("plane element " + std::to_string(plane) + " is not periodic along " +
+                            std::string(1, static_cast<char>('x' + a)) +
+                            ": its normal has a component along that periodic axis",
+                        {}, "a tool or wall of a periodic domain has its normal along a "
+                            "non-periodic axis");
+}
+
+void DiscreteDomain::SetPeriodicity(const PeriodicBox& box) {
+  if (const std::string defect = box.Defect(); !defect.empty())
+    throw Util::Error("periodic domain: " + defect);
+  const ElementArrays& e = elements_;
+  const PeriodicBox previous = e.periodicity;
+  elements_.periodicity = box;
+  try {
+    double largest = 0.;
+    for (std::uint32_t i = 0; i < e.Size(); ++i) {
+      if (e.IsPlane(i)) CheckPlaneAcrossPeriods(i);
+      else largest = std::max(largest, e.radius[i]);
+    }
+    double longest = 0.;
+    for (std::size_t k = 0; k < bonds_.Size(); ++k)
+      if (!bonds_.broken[k])
+        longest = std::max(longest, e.Separation(bonds_.first[k], bonds_.second[k]).norm());
+    for (int a = 0; a < 3; ++a)
+      if (box.periodic[a] && !(box.length[a] > std::max(2. * longest, 4. * largest)))
+        throw Util::Error("periodic domain: the period along " +
+                              std::string(1, static_cast<char>('x' + a)) + " (" +
+                              Util::StringConversion::ToText(box.length[a]) +
+                              " m) must exceed twice the longest bond and four times the "
+                              "largest radius (" +
+                              Util::StringConversion::ToText(std::max(2. * longest,
+                                                                      4. * largest)) + " m)",
+                          {}, "an element would meet two images of the same neighbour");
+  } catch (...) {
+    elements_.periodicity = previous;
+    throw;
+  }
 }
 
 std::string Material::Defect() const {
@@ -193,7 +239,7 @@ std::uint32_t DiscreteDomain::AddBond(std::uint32_t first, std::uint32_t second)
   if (elements_.IsPlane(first) || elements_.IsPlane(second))
     throw Util::Error("element " + std::to_string(elements_.IsPlane(first) ? first : second) +
                       " is a plane, which cannot be bonded");
-  const Eigen::Vector3d d = elements_.position.Get(second) - elements_.position.Get(first);
+  const Eigen::Vector3d d = elements_.Separation(first, second);
   const double length = d.norm();
   if (!(length > 0.)) throw Util::Error("cannot bond two coincident elements");
   const Eigen::Vector3d u = d / length;
@@ -297,9 +343,9 @@ void DiscreteDomain::Break(std::uint32_t bond) {
   b.brokenIteration[bond] = iteration;
   b.brokenTime[bond] = time;
   const std::uint32_t i = b.first[bond], j = b.second[bond];
-  const Eigen::Vector3d p1 = elements_.position.Get(i), p2 = elements_.position.Get(j);
-  b.brokenPosition.Set(bond, 0.5 * (p1 + p2));
-  const double distance = (p2 - p1).norm();
+  const Eigen::Vector3d d = elements_.Separation(i, j);
+  b.brokenPosition.Set(bond, elements_.position.Get(i) + 0.5 * d);
+  const double distance = d.norm();
   b.releaseLength[bond] = distance < elements_.radius[i] + elements_.radius[j] ? distance : 0.;
   b.force1.Set(bond, Eigen::Vector3d::Zero());
   b.torque1.Set(bond, Eigen::Vector3d::Zero());
@@ -445,7 +491,8 @@ bool DiscreteDomain::operator==(const DiscreteDomain& o) const {
       a.angularAcceleration == b.angularAcceleration && a.initialPosition == b.initialPosition &&
       a.initialOrientation == b.initialOrientation && a.radius == b.radius &&
       a.density == b.density && a.mass == b.mass && a.inertia == b.inertia &&
-      a.material == b.material && a.shape == b.shape && a.materials == b.materials;
+      a.material == b.material && a.shape == b.shape && a.materials == b.materials &&
+      a.periodicity == b.periodicity;
   const BondArrays &c = bonds_, &d = o.bonds_;
   const bool sameBonds =
       c.first == d.first && c.second == d.second && c.law == d.law && c.laws == d.laws &&

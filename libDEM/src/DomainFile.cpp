@@ -45,7 +45,7 @@
 //     [v2] energy doubles {kineticLinear, kineticAngular, tension, bending, torsion, spring,
 //          externalWork}, then the integrator flags (1: linear, 2: angular accelerations known)
 //     element arrays (ElementArrays order; [v2] material between inertia and shape)
-//     [v4] material table
+//     [v4] material table   [v5] periodicity
 //     bond arrays (BondArrays order)   [v3] bond law table
 //     [v2] contact arrays (ContactArrays order)
 //     element sets   [v2] bond sets      end marker "end-of-gdd"
@@ -81,6 +81,8 @@
 //      plane elements (shape 1: radius 0, infinite mass and inertia), and the contacts'
 //      friction springs and forces (contact.shear, contact.tangentialForce, after
 //      contact.normal). Older files load with no materials and unstretched springs.
+//   5: the periodicity after the material table: `periodic` (three 0/1 flags, x y z) and
+//      `periodic.box` (the lower corner, then the three periods). Older files load aperiodic.
 
 namespace DEM {
 
@@ -516,6 +518,28 @@ void VisitMaterials(IO& io, E& e) {
   }
 }
 
+// The periodic axes as three flags, and the box as its lower corner then its periods.
+template <class IO, class E>
+void VisitPeriodicity(IO& io, E& e) {
+  std::vector<std::uint8_t> axes;
+  std::vector<double> box;
+  for (int a = 0; a < 3; ++a) axes.push_back(e.periodicity.periodic[a] ? 1 : 0);
+  for (int a = 0; a < 3; ++a) box.push_back(e.periodicity.lower[a]);
+  for (int a = 0; a < 3; ++a) box.push_back(e.periodicity.length[a]);
+  io.Integers("periodic", axes);
+  io.Doubles("periodic.box", box);
+  if constexpr (!std::is_const_v<E>) {
+    if (axes.size() != 3 || box.size() != 6)
+      throw FormatError("its periodicity needs 3 flags and 6 box values");
+    for (int a = 0; a < 3; ++a) {
+      if (axes[a] > 1) throw FormatError("its periodic flags must be 0 or 1");
+      e.periodicity.periodic[a] = axes[a] == 1;
+      e.periodicity.lower[a] = box[a];
+      e.periodicity.length[a] = box[3 + a];
+    }
+  }
+}
+
 // Version 2 contacts: kind 0 was the linear spring, 1 Hertz; their tangent is recomputed.
 void ConvertLegacyContacts(ContactArrays& c) {
   c.lawNames = {"LinearSpring", "Hertz"};
@@ -548,6 +572,7 @@ void VisitState(IO& io, D& d, unsigned version) {
   }
   VisitElements(io, d.Elements(), version);
   if (version >= 4) VisitMaterials(io, d.Elements());
+  if (version >= 5) VisitPeriodicity(io, d.Elements());
   if (version >= 3) {
     VisitBonds(io, d.Bonds(), version);
     VisitLaws(io, d.Bonds());
@@ -608,6 +633,8 @@ void Validate(const DiscreteDomain& d) {
   for (const Material& material : e.materials)
     if (const std::string defect = material.Defect(); !defect.empty())
       throw FormatError("material '" + material.name + "': " + defect);
+  if (const std::string defect = e.periodicity.Defect(); !defect.empty())
+    throw FormatError("its periodicity is not usable: " + defect);
   for (std::size_t i = 0; i < m; ++i) {
     if (b.first[i] >= n || b.second[i] >= n)
       throw FormatError("bond " + std::to_string(i) + " ties elements " +

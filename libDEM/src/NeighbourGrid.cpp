@@ -4,11 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace DEM {
 
 void NeighbourGrid::Build(const std::vector<double>& x, const std::vector<double>& y,
-                          const std::vector<double>& z, double cellSize) {
+                          const std::vector<double>& z, double cellSize, const PeriodicBox& box) {
   if (!(cellSize > 0.) || !std::isfinite(cellSize))
     throw Util::Error("neighbour grid cell size must be positive and finite");
   const std::size_t n = x.size();
@@ -16,7 +17,19 @@ void NeighbourGrid::Build(const std::vector<double>& x, const std::vector<double
   if (n > 0)
     origin_ = {*std::min_element(x.begin(), x.end()), *std::min_element(y.begin(), y.end()),
                *std::min_element(z.begin(), z.end())};
-  inverseCell_ = 1. / cellSize;
+  box_ = box;
+  for (int a = 0; a < 3; ++a) {
+    cells_[a] = 0;
+    inverseCell_[a] = 1. / cellSize;
+    if (!box.periodic[a]) continue;
+    if (!(2. * cellSize <= box.length[a]))
+      throw Util::Error("neighbour search: the period along " +
+                        std::string(1, static_cast<char>('x' + a)) +
+                        " is shorter than twice the search distance");
+    cells_[a] = static_cast<long>(std::floor(box.length[a] / cellSize));
+    inverseCell_[a] = static_cast<double>(cells_[a]) / box.length[a];
+    origin_[a] = box.lower[a];
+  }
   std::size_t buckets = 1;
   while (buckets < 2 * n) buckets <<= 1; // about two buckets per point, a power of two
   mask_ = buckets - 1;
@@ -30,10 +43,18 @@ void NeighbourGrid::Build(const std::vector<double>& x, const std::vector<double
     items_[next[BucketOf(CellOf(x[i], y[i], z[i]))]++] = static_cast<std::uint32_t>(i);
 }
 
+NeighbourGrid::Cell NeighbourGrid::UnwrappedCellOf(const Eigen::Vector3d& p) const {
+  Cell c;
+  for (int a = 0; a < 3; ++a)
+    c[a] = static_cast<long>(std::floor((p[a] - origin_[a]) * inverseCell_[a]));
+  return c;
+}
+
 NeighbourGrid::Cell NeighbourGrid::CellOf(double x, double y, double z) const {
-  return {static_cast<long>(std::floor((x - origin_.x()) * inverseCell_)),
-          static_cast<long>(std::floor((y - origin_.y()) * inverseCell_)),
-          static_cast<long>(std::floor((z - origin_.z()) * inverseCell_))};
+  Cell c = UnwrappedCellOf({x, y, z});
+  for (int a = 0; a < 3; ++a)
+    if (cells_[a] > 0) c[a] = ((c[a] % cells_[a]) + cells_[a]) % cells_[a];
+  return c;
 }
 
 // Three large primes mixed by xor (Teschner et al. 2003), folded into the table.

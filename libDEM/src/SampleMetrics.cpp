@@ -178,7 +178,7 @@ SampleMetrics SampleMetrics::Compute(const DiscreteDomain& domain) {
     if (b.broken[k] || e.shape[i] != ElementShape::Sphere || e.shape[j] != ElementShape::Sphere)
       continue;
     ++m.bonds;
-    const Eigen::Vector3d d = e.position.Get(j) - e.position.Get(i);
+    const Eigen::Vector3d d = e.Separation(i, j);
     if (d.squaredNorm() > 0.) fabric.Add(d);
   }
   m.coordination = 2. * static_cast<double>(m.bonds) / static_cast<double>(m.elements);

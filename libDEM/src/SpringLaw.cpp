@@ -39,8 +39,9 @@ void SpringLaw::Compute(const BondPass& pass, long begin, long end, BondEnergy& 
     const auto i = static_cast<std::uint32_t>(l);
     if (b.law[i] != pass.law || b.broken[i]) continue;
     const std::uint32_t i1 = b.first[i], i2 = b.second[i];
-    const BondResponse r = Evaluate(b, i, e.position.Get(i1), e.orientation.Get(i1),
-                                    e.position.Get(i2), e.orientation.Get(i2));
+    const Eigen::Vector3d p1 = e.position.Get(i1);
+    const BondResponse r = Evaluate(b, i, p1, e.orientation.Get(i1), p1 + e.Separation(i1, i2),
+                                    e.orientation.Get(i2));
     b.force1.Set(i, r.force1);
     b.torque1.Set(i, r.torque1);
     b.torque2.Set(i, r.torque2);

@@ -345,8 +345,9 @@ bool StaticSolver::ForEachTangentEntry(std::size_t i, const Options& options,
     any = any || index[j] >= 0;
   }
   if (!any) return false;
-  const Matrix12 k = BondTangent(b, static_cast<std::uint32_t>(i), e.position.Get(i1),
-                                 e.orientation.Get(i1), e.position.Get(i2), e.orientation.Get(i2),
+  const Eigen::Vector3d p1 = e.position.Get(i1);
+  const Matrix12 k = BondTangent(b, static_cast<std::uint32_t>(i), p1, e.orientation.Get(i1),
+                                 p1 + e.Separation(i1, i2), e.orientation.Get(i2),
                                  options.translationStep * meanRadius_, options.rotationStep);
   for (int r = 0; r < 12; ++r) {
     if (index[r] < 0) continue;

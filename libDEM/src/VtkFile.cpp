@@ -171,8 +171,24 @@ void VtkFile::Save(const DiscreteDomain& domain, const std::string& path, Option
          std::memcpy(out + n, b.broken.data(), m);
        }},
   };
+  // A periodic domain draws its elements inside the base box, with their wrap counts.
+  const PeriodicBox& box = e.periodicity;
+  Vec3Array wrapped;
+  if (box.Any()) {
+    wrapped = e.position;
+    for (std::size_t i = 0; i < n; ++i) wrapped.Set(i, box.Wrapped(e.position.Get(i)));
+    point.push_back({"Int32", "WrapCount", 3, points, 4, [&](char* out) {
+                       std::int32_t* w = reinterpret_cast<std::int32_t*>(out);
+                       for (std::size_t i = 0; i < points; ++i) {
+                         const std::size_t j = i < n ? i : corners.owner[i - n];
+                         for (int a = 0; a < 3; ++a)
+                           w[3 * i + a] = static_cast<std::int32_t>(
+                               box.WrapCount(a, e.position.Get(j)[a]));
+                       }
+                     }});
+  }
   std::vector<Array> coordinates{{"Float64", "Points", 3, points, 8, [&](char* out) {
-                                    Interleave(out, e.position);
+                                    Interleave(out, box.Any() ? wrapped : e.position);
                                     Interleave(out + 24 * n, corners.points);
                                   }}};
   std::vector<Array> topology{

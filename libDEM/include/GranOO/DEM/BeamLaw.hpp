@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 
 namespace DEM {
@@ -156,6 +157,10 @@ public:
   void Assign(const ElementArrays& elements, BondArrays& bonds, std::uint32_t bond,
               const std::vector<double>& parameters) override;
   void Prepare(std::size_t bondCount) override;
+  // How many bonds the last pass computed by the exact form (rotations beyond the series).
+  std::size_t OutOfSeriesCount() const {
+    return static_cast<std::size_t>(std::count(outOfSeries_.begin(), outOfSeries_.end(), 1));
+  }
   void Compute(const BondPass& pass, long begin, long end, BondEnergy& energy) override;
   BondResponse Evaluate(const BondArrays& bonds, std::uint32_t bond, const Eigen::Vector3d& p1,
                         const Eigen::Quaterniond& q1, const Eigen::Vector3d& p2,

@@ -81,6 +81,7 @@ private:
   // The row of the table that chooses the law of (i, j), or -1 when none does.
   int RowOf(std::uint32_t i, std::uint32_t j) const;
   bool NeedsRebuild(const ElementArrays& e);
+  static void CheckPeriods(const ElementArrays& e, double reach);
   void Rebuild(const ElementArrays& e);
   // The overlapping candidates [begin, end) (and, with planes, the plane pairs) into out.
   void Collect(const DiscreteDomain& domain, std::size_t begin, std::size_t end, bool planes,

@@ -42,7 +42,7 @@ public:
   static Eigen::Vector3d ArmOfFirst(const ElementArrays& e, const ContactArrays& c,
                                     std::size_t k) {
     const std::uint32_t i = c.first[k], j = c.second[k];
-    if (e.IsPlane(i)) return e.position.Get(j) + ArmOfSecond(e, c, k) - e.position.Get(i);
+    if (e.IsPlane(i)) return e.Separation(i, j) + ArmOfSecond(e, c, k);
     return (e.radius[i] - 0.5 * c.overlap[k]) * c.normal.Get(k);
   }
 };

@@ -51,6 +51,13 @@ public:
   std::uint16_t AddMaterial(const Material& material);
   // Gives element `index` material `id`; a sphere takes the material's density.
   void SetMaterial(std::uint32_t index, std::uint16_t id);
+  // Makes the domain periodic along box.periodic (docs/model.md, "Periodic domains"); a box
+  // with no periodic axis makes it aperiodic again. Util::Error for a non-physical box, a
+  // period shorter than twice the longest bond or than four times the largest radius (a pair
+  // would meet two images of itself), or a plane whose normal is not perpendicular to every
+  // periodic axis.
+  void SetPeriodicity(const PeriodicBox& box);
+  const PeriodicBox& Periodicity() const { return elements_.periodicity; }
   // Current positions and orientations become the reference of displacements and BCs.
   void ResetReferenceState();
   // Removes elements (and the bonds touching them) from the arrays and from every set;
@@ -123,6 +130,7 @@ public:
   bool operator==(const DiscreteDomain& other) const;
 
 private:
+  void CheckPlaneAcrossPeriods(std::uint32_t plane) const;
   void InvalidateAdjacency() { adjacencyValid_ = lawCountsValid_ = false; }
 
   ElementArrays elements_;

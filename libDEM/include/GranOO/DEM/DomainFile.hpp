@@ -14,7 +14,7 @@ namespace DEM {
 class DomainFile {
 public:
   enum class Compression { None, Gzip };
-  static constexpr unsigned CurrentVersion = 4;
+  static constexpr unsigned CurrentVersion = 5;
 
   static void Save(const DiscreteDomain& domain, const std::string& path,
                    Compression compression = Compression::None);

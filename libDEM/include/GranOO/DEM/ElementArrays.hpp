@@ -1,6 +1,7 @@
 #pragma once
 
 #include "GranOO/DEM/Material.hpp"
+#include "GranOO/DEM/PeriodicBox.hpp"
 #include "GranOO/DEM/QuaternionArray.hpp"
 #include "GranOO/DEM/Vec3Array.hpp"
 
@@ -37,8 +38,15 @@ struct ElementArrays {
   std::vector<std::uint16_t> material; // 0: none; k > 0: materials[k - 1]
   std::vector<ElementShape> shape;
   std::vector<Material> materials; // the domain's materials (a table, not one per element)
+  // The space the positions live in: pairs interact through their nearest image along its
+  // periodic axes (DiscreteDomain::SetPeriodicity).
+  PeriodicBox periodicity;
 
   std::size_t Size() const { return radius.size(); }
+  // The vector from element i to the nearest image of element j.
+  Eigen::Vector3d Separation(std::uint32_t i, std::uint32_t j) const {
+    return periodicity.Separation(position.Get(i), position.Get(j));
+  }
   // The material of element i; Util::Error naming the element when it has none.
   const Material& MaterialOf(std::uint32_t i) const;
   bool IsPlane(std::uint32_t i) const { return shape[i] == ElementShape::Plane; }

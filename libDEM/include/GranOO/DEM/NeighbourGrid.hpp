@@ -1,7 +1,10 @@
 #pragma once
 
+#include "GranOO/DEM/PeriodicBox.hpp"
+
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <utility>
@@ -16,11 +19,14 @@ namespace DEM {
 // points are sorted into compressed rows by bucket: building and querying allocate nothing once
 // sized. Buckets shared by two cells only add candidates that the distance test rejects.
 // Queries reuse a scratch list: one thread at a time.
+// In a periodic box the cells tile each period (their edge stretched to divide it), the cell
+// indices wrap around, and distances are those of the nearest image; the cell size must then be
+// at most half the period, so that a pair is near through one image only.
 class NeighbourGrid {
 public:
-  // Builds the grid over x/y/z with cells of edge cellSize.
+  // Builds the grid over x/y/z with cells of edge at least cellSize.
   void Build(const std::vector<double>& x, const std::vector<double>& y,
-             const std::vector<double>& z, double cellSize);
+             const std::vector<double>& z, double cellSize, const PeriodicBox& box = {});
 
   // Calls visit(i, j) once for every pair i < j whose centres are closer than maxDistance
   // (maxDistance <= the cell size given to Build), in a deterministic order.
@@ -43,13 +49,16 @@ public:
 
 private:
   using Cell = std::array<long, 3>;
-  Cell CellOf(double x, double y, double z) const;
+  Cell UnwrappedCellOf(const Eigen::Vector3d& p) const;
+  Cell CellOf(double x, double y, double z) const; // wrapped into the period
   std::size_t BucketOf(const Cell& c) const;
   // Scans the distinct buckets of the cells [lo, hi] (inclusive, per axis).
   template <class Scan> void ForEachBucket(const Cell& lo, const Cell& hi, Scan&& scan) const;
 
   Eigen::Vector3d origin_;
-  double inverseCell_ = 1.;
+  Eigen::Vector3d inverseCell_ = Eigen::Vector3d::Ones();
+  Cell cells_ = {0, 0, 0}; // cells per period along each periodic axis (0: aperiodic)
+  PeriodicBox box_;
   std::size_t mask_ = 0;
   std::vector<std::uint32_t> bucketStart_; // size buckets+1
   std::vector<std::uint32_t> items_;       // point indices sorted by bucket
@@ -59,10 +68,16 @@ private:
 template <class Scan>
 void NeighbourGrid::ForEachBucket(const Cell& lo, const Cell& hi, Scan&& scan) const {
   seen_.clear();
-  for (long cz = lo[2]; cz <= hi[2]; ++cz)
-    for (long cy = lo[1]; cy <= hi[1]; ++cy)
-      for (long cx = lo[0]; cx <= hi[0]; ++cx) {
-        const std::size_t bucket = BucketOf({cx, cy, cz});
+  Cell last = hi; // along a periodic axis, at most one period of cells
+  for (int a = 0; a < 3; ++a)
+    if (cells_[a] > 0) last[a] = std::min(hi[a], lo[a] + cells_[a] - 1);
+  const auto wrap = [&](long c, int a) {
+    return cells_[a] > 0 ? ((c % cells_[a]) + cells_[a]) % cells_[a] : c;
+  };
+  for (long cz = lo[2]; cz <= last[2]; ++cz)
+    for (long cy = lo[1]; cy <= last[1]; ++cy)
+      for (long cx = lo[0]; cx <= last[0]; ++cx) {
+        const std::size_t bucket = BucketOf({wrap(cx, 0), wrap(cy, 1), wrap(cz, 2)});
         bool repeated = false;
         for (const std::size_t s : seen_) repeated = repeated || s == bucket;
         if (repeated) continue;
@@ -83,7 +98,9 @@ void NeighbourGrid::ForEachPair(const std::vector<double>& x, const std::vector<
     ForEachBucket({c[0] - 1, c[1] - 1, c[2] - 1}, {c[0] + 1, c[1] + 1, c[2] + 1},
                   [&](std::uint32_t j) {
                     if (j <= i) return;
-                    const double dx = x[j] - x[i], dy = y[j] - y[i], dz = z[j] - z[i];
+                    const double dx = box_.Reduce(0, x[j] - x[i]);
+                    const double dy = box_.Reduce(1, y[j] - y[i]);
+                    const double dz = box_.Reduce(2, z[j] - z[i]);
                     if (dx * dx + dy * dy + dz * dz < max2) visit(i, j);
                   });
   }
@@ -94,10 +111,11 @@ void NeighbourGrid::ForEachNear(const std::vector<double>& x, const std::vector<
                                 const std::vector<double>& z, const Eigen::Vector3d& p,
                                 double distance, Visit&& visit) const {
   const double d2 = distance * distance;
-  const Cell lo = CellOf(p.x() - distance, p.y() - distance, p.z() - distance);
-  const Cell hi = CellOf(p.x() + distance, p.y() + distance, p.z() + distance);
+  const Cell lo = UnwrappedCellOf(p - Eigen::Vector3d::Constant(distance));
+  const Cell hi = UnwrappedCellOf(p + Eigen::Vector3d::Constant(distance));
   ForEachBucket(lo, hi, [&](std::uint32_t j) {
-    const double dx = x[j] - p.x(), dy = y[j] - p.y(), dz = z[j] - p.z();
+    const double dx = box_.Reduce(0, x[j] - p.x()), dy = box_.Reduce(1, y[j] - p.y());
+    const double dz = box_.Reduce(2, z[j] - p.z());
     if (dx * dx + dy * dy + dz * dz < d2) visit(j);
   });
 }

@@ -1,0 +1,53 @@
+#pragma once
+
+#include <Eigen/Core>
+
+#include <array>
+#include <cmath>
+#include <string>
+
+namespace DEM {
+
+// The periodicity of a domain along any subset of X, Y, Z (docs/model.md, "Periodic domains").
+// Along a periodic axis the domain repeats with period `length` from `lower`: every pair of
+// elements interacts through its nearest image (bonds and contacts alike). Positions are kept
+// unwrapped, continuous in time, so displacements, sensors and boundary conditions see the
+// real motion; the wrapped position (inside [lower, lower + length)) and the wrap count of an
+// element are derived from it (Wrap) for output and for the neighbour search.
+struct PeriodicBox {
+  std::array<bool, 3> periodic = {false, false, false};
+  Eigen::Vector3d lower = Eigen::Vector3d::Zero();
+  Eigen::Vector3d length = Eigen::Vector3d::Zero(); // the periods (periodic axes only)
+
+  bool Any() const { return periodic[0] || periodic[1] || periodic[2]; }
+  // The period along each axis, 0 along the others (the kernels' branch-free form).
+  double Period(int axis) const { return periodic[axis] ? length[axis] : 0.; }
+  double InversePeriod(int axis) const { return periodic[axis] ? 1. / length[axis] : 0.; }
+  // Component d of a separation reduced to its nearest image along axis.
+  double Reduce(int axis, double d) const {
+    return periodic[axis] ? d - length[axis] * std::nearbyint(d / length[axis]) : d;
+  }
+  // The vector from `from` to the nearest image of `to`.
+  Eigen::Vector3d Separation(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const {
+    const Eigen::Vector3d d = to - from;
+    return {Reduce(0, d.x()), Reduce(1, d.y()), Reduce(2, d.z())};
+  }
+  // How many periods x lies above the base box along axis (0 along a non-periodic axis).
+  long WrapCount(int axis, double x) const {
+    return periodic[axis] ? static_cast<long>(std::floor((x - lower[axis]) / length[axis])) : 0;
+  }
+  Eigen::Vector3d Wrapped(const Eigen::Vector3d& x) const {
+    Eigen::Vector3d w = x;
+    for (int a = 0; a < 3; ++a) w[a] -= static_cast<double>(WrapCount(a, x[a])) * Period(a);
+    return w;
+  }
+  // "xz"-style name of the periodic axes ("" when none).
+  std::string Axes() const;
+  // Empty when the box is usable (every period finite and positive), else what is wrong.
+  std::string Defect() const;
+  bool operator==(const PeriodicBox& o) const {
+    return periodic == o.periodic && lower == o.lower && length == o.length;
+  }
+};
+
+} // namespace DEM

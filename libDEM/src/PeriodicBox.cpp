@@ -1,0 +1,26 @@
+#include "GranOO/DEM/PeriodicBox.hpp"
+
+#include "GranOO/Util/StringConversion.hpp"
+
+namespace DEM {
+
+std::string PeriodicBox::Axes() const {
+  std::string axes;
+  for (int a = 0; a < 3; ++a)
+    if (periodic[a]) axes += static_cast<char>('x' + a);
+  return axes;
+}
+
+std::string PeriodicBox::Defect() const {
+  for (int a = 0; a < 3; ++a) {
+    const std::string axis(1, static_cast<char>('x' + a));
+    if (!std::isfinite(lower[a]))
+      return "the lower corner along " + axis + " must be finite";
+    if (periodic[a] && !(length[a] > 0. && std::isfinite(length[a])))
+      return "the period along " + axis + " must be positive and finite, not " +
+             Util::StringConversion::ToText(length[a]);
+  }
+  return {};
+}
+
+} // namespace DEM
