@@ -24,6 +24,7 @@ granoo_add_library(granoo_plugins Plugins
     src/SaveVTK.cpp
     src/SetDensity.cpp
     src/SetMaterial.cpp
+    src/SetPeriodicity.cpp
     src/SetVelocity.cpp
     src/SolveStatic.cpp
     src/StandardPlugIns.cpp

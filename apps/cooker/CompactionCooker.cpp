@@ -37,9 +37,13 @@ double Volume(const CookOptions& o) {
                                               : o.size.prod();
 }
 
+// The walls' area over the volume (a periodic box has no walls across its periodic axes).
 double SurfaceOverVolume(const CookOptions& o) {
-  return o.shape == Container::Kind::Cylinder ? 2. / o.length + 2. / o.radius
-                                              : 2. * (1. / o.size.x() + 1. / o.size.y() + 1. / o.size.z());
+  if (o.shape == Container::Kind::Cylinder) return 2. / o.length + 2. / o.radius;
+  double sum = 0.;
+  for (int a = 0; a < 3; ++a)
+    if (!o.periodic[a]) sum += 2. / o.size[a];
+  return sum;
 }
 
 double Narrowest(const CookOptions& o) {
@@ -73,6 +77,13 @@ void CompactionCooker::Check(const CookOptions& o) {
     for (int a = 0; a < 3; ++a) CheckPositive(o.size[a], "--size");
   }
   CheckPositive(o.density, "--density");
+  if (o.periodic[0] || o.periodic[1] || o.periodic[2]) {
+    if (o.shape != Container::Kind::Box)
+      throw Util::Error("--periodic needs a box", {}, "cooker box --size LX LY LZ --periodic xz");
+    if (o.method != CookOptions::Method::Growth || o.surface != CookOptions::Surface::Walls)
+      throw Util::Error("--periodic compacts by radius growth between walls on the other axes",
+                        {}, "add --method growth --surface walls");
+  }
   if (o.count < 2) throw Util::Error("--count must be at least 2, got " + std::to_string(o.count));
   if (o.count > 50'000'000) throw Util::Error("--count " + std::to_string(o.count) + " is too large");
   if (!(o.dispersion >= 0. && o.dispersion <= 1.))
@@ -113,6 +124,7 @@ Container Target(const CookOptions& o, double unit, double margin) {
     c.xLo = -margin, c.xHi = o.size.x() / unit + margin;
     c.yHi = 0.5 * o.size.y() / unit + margin, c.yLo = -c.yHi;
     c.zHi = 0.5 * o.size.z() / unit + margin, c.zLo = -c.zHi;
+    c.periodic = o.periodic;
   }
   return c;
 }

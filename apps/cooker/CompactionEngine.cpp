@@ -63,15 +63,29 @@ double CompactionEngine::ForceResidual() const {
 }
 
 double CompactionEngine::WallPressure() const {
-  const double area = 2. * c_.EndArea() + c_.LateralArea();
-  return (last_.forceLo + last_.forceHi + last_.forceLateral) / area;
+  const double area = c_.WallArea();
+  return area > 0. ? (last_.forceLo + last_.forceHi + last_.forceLateral) / area : 0.;
 }
 
 double CompactionEngine::VirialPressure() const { return last_.virial / (3. * c_.Volume()); }
 
+// Along a periodic axis, brings every element back into the box (between two builds the
+// list's displacements are then continuous).
+void CompactionEngine::Wrap() {
+  const double lower[3] = {c_.xLo, c_.yLo, c_.zLo};
+  std::vector<double>* axis[3] = {&p_.x, &p_.y, &p_.z};
+  for (int a = 0; a < 3; ++a) {
+    if (!c_.periodic[a]) continue;
+    const double period = c_.Period(a);
+    for (double& v : *axis[a]) v -= period * std::floor((v - lower[a]) / period);
+  }
+}
+
 void CompactionEngine::Rebuild() {
   const auto start = std::chrono::steady_clock::now();
-  list_.Build(p_.x, p_.y, p_.z, p_.radius, par_.skin);
+  Wrap();
+  list_.Build(p_.x, p_.y, p_.z, p_.radius, par_.skin,
+              {c_.Period(0), c_.Period(1), c_.Period(2)}, {c_.xLo, c_.yLo, c_.zLo});
   buildScale_ = scale_;
   rebuild_ = false;
   detectionSeconds_ += Seconds(start);
@@ -137,6 +151,11 @@ void CompactionEngine::ComputeForces() {
   double* fzOut = p_.fz.data();
   const Container c = c_;
   const bool cylinder = c.kind == Container::Kind::Cylinder;
+  // The nearest image along the periodic axes (0: aperiodic, the reduction does nothing).
+  const double period[3] = {c.Period(0), c.Period(1), c.Period(2)};
+  const double inverse[3] = {period[0] > 0. ? 1. / period[0] : 0.,
+                             period[1] > 0. ? 1. / period[1] : 0.,
+                             period[2] > 0. ? 1. / period[2] : 0.};
 
 #pragma omp parallel for schedule(static) if (n >= DEM::ParallelThreshold)
   for (long chunk = 0; chunk < chunks; ++chunk) {
@@ -155,7 +174,10 @@ void CompactionEngine::ComputeForces() {
       double potential = 0., virial = 0., contacts = 0., overlapSum = 0., maxOverlap = 0.;
       for (std::uint32_t a = 0; a < count; ++a) {
         const std::uint32_t j = row[a];
-        const double dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
+        double dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
+        dx -= period[0] * std::nearbyint(dx * inverse[0]);
+        dy -= period[1] * std::nearbyint(dy * inverse[1]);
+        dz -= period[2] * std::nearbyint(dz * inverse[2]);
         const double sum = ri + r[j];
         const double d2 = dx * dx + dy * dy + dz * dz;
         const double touching = d2 < sum * sum ? 1. : 0.;
@@ -179,7 +201,7 @@ void CompactionEngine::ComputeForces() {
       s.potential += potential, s.virial += virial, s.contacts += contacts;
       s.overlapSum += overlapSum, s.maxOverlap = std::max(s.maxOverlap, maxOverlap);
       // shear wall x = xLo (normal +x)
-      {
+      if (!c.periodic[0]) {
         const double delta = ri - (xi - c.xLo);
         if (delta > 0.) {
           const double f = std::max(0., k * delta - viscous * cw[i] * vx[i]);
@@ -197,7 +219,7 @@ void CompactionEngine::ComputeForces() {
         }
       }
       // pressure wall x = xHi (normal -x)
-      {
+      if (!c.periodic[0]) {
         const double delta = ri - (c.xHi - xi);
         if (delta > 0.) {
           const double f = std::max(0., k * delta + viscous * cw[i] * (vx[i] - c.wallVelocity));
@@ -231,10 +253,14 @@ void CompactionEngine::ComputeForces() {
           s.potential += 0.5 * k * delta * delta;
         };
         double fyLo = 0., fyHi = 0., fzLo = 0., fzHi = 0.;
-        plane(ri - (yi - c.yLo), -vy[i], fyLo);
-        plane(ri - (c.yHi - yi), vy[i], fyHi);
-        plane(ri - (zi - c.zLo), -vz[i], fzLo);
-        plane(ri - (c.zHi - zi), vz[i], fzHi);
+        if (!c.periodic[1]) {
+          plane(ri - (yi - c.yLo), -vy[i], fyLo);
+          plane(ri - (c.yHi - yi), vy[i], fyHi);
+        }
+        if (!c.periodic[2]) {
+          plane(ri - (zi - c.zLo), -vz[i], fzLo);
+          plane(ri - (c.zHi - zi), vz[i], fzHi);
+        }
         fy += fyLo - fyHi;
         fz += fzLo - fzHi;
       }

@@ -84,6 +84,7 @@ public:
   double ForceSeconds() const { return forceSeconds_; }
 
 private:
+  void Wrap();
   void Rebuild();
   void ComputeForces();
   void Integrate();

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <cstdint>
 
 // What `cooker cylinder` and `cooker box` are asked for (SI units).
@@ -17,6 +18,7 @@ struct CookOptions {
   Container::Kind shape = Container::Kind::Cylinder;
   double length = 0., radius = 0.;                    // cylinder, axis x
   Eigen::Vector3d size = Eigen::Vector3d::Zero();     // box edges
+  std::array<bool, 3> periodic = {false, false, false}; // box: periodic axes (growth, walls)
   long count = 0;
   double dispersion = 0.25;                           // chi, thesis eq 3.6
   std::uint64_t seed = 1;

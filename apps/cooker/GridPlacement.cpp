@@ -11,6 +11,15 @@ struct Site {
   double x, y, z;
 };
 
+// How many sites `spacing` apart fit along an edge, at least `margin` from its walls; along a
+// periodic axis there are no walls, and the first and last sites are at least `spacing` apart
+// across the face. (shift: the rows' offset, below.)
+long SitesAlong(double edge, bool periodic, double spacing, double margin, double shift) {
+  if (periodic) return static_cast<long>(std::floor(edge / spacing - 2. * shift));
+  const double room = edge - 2. * margin;
+  return room < 0. ? 0 : static_cast<long>(std::floor(room / spacing - 2. * shift)) + 1;
+}
+
 // Grid sites of a cross-section (y, z) of the container, at least `margin` from its lateral
 // walls, in row order.
 // `shift` (0 or 1/2) offsets the rows by that fraction of the spacing (the centred layers of a
@@ -27,10 +36,8 @@ std::vector<Site> Section(const Container& c, double spacing, double margin, dou
         if (std::hypot(y, z) <= limit) sites.push_back({0., y, z});
       }
   } else {
-    const double ly = c.yHi - c.yLo - 2. * margin, lz = c.zHi - c.zLo - 2. * margin;
-    if (ly < 0. || lz < 0.) return sites;
-    const long ny = static_cast<long>(std::floor(ly / spacing - 2. * shift)) + 1;
-    const long nz = static_cast<long>(std::floor(lz / spacing - 2. * shift)) + 1;
+    const long ny = SitesAlong(c.yHi - c.yLo, c.periodic[1], spacing, margin, shift);
+    const long nz = SitesAlong(c.zHi - c.zLo, c.periodic[2], spacing, margin, shift);
     if (ny < 1 || nz < 1) return sites;
     const double y0 = 0.5 * (c.yLo + c.yHi) - 0.5 * (ny - 1) * spacing;
     const double z0 = 0.5 * (c.zLo + c.zHi) - 0.5 * (nz - 1) * spacing;
@@ -97,9 +104,8 @@ double GridPlacement::Fill(Packing& p, const Container& c, const std::vector<dou
   const std::size_t n = radii.size();
   auto sites = [&](double spacing) {
     std::vector<Site> all;
-    const double length = c.xHi - c.xLo - 2. * rMax;
-    if (length < 0.) return all;
-    const long layers = static_cast<long>(std::floor(length / spacing)) + 1;
+    const long layers = SitesAlong(c.xHi - c.xLo, c.periodic[0], spacing, rMax, 0.);
+    if (layers < 1) return all;
     const double x0 = 0.5 * (c.xLo + c.xHi) - 0.5 * (layers - 1) * spacing;
     const std::vector<Site> section = Section(c, spacing, rMax);
     for (long l = 0; l < layers; ++l)

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -11,10 +12,15 @@
 //
 // The list stays valid while no element has moved more than (skin - 2 x radius growth) / 2
 // since the build; NeedsRebuild() answers from the displacements the integrator tracks.
+// Along an axis of positive `period` the cells tile the period from `lower` (the elements
+// must lie in it), wrap around, and pairs are listed through their nearest image; the period
+// must span at least two cells (2 x the largest cut-off).
 class NeighbourList {
 public:
   void Build(const std::vector<double>& x, const std::vector<double>& y,
-             const std::vector<double>& z, const std::vector<double>& radius, double skin);
+             const std::vector<double>& z, const std::vector<double>& radius, double skin,
+             const std::array<double, 3>& period = {0., 0., 0.},
+             const std::array<double, 3>& lower = {0., 0., 0.});
 
   std::uint32_t Count(std::size_t i) const { return count_[i]; }
   const std::uint32_t* Row(std::size_t i) const { return neighbour_.data() + i * capacity_; }
@@ -37,7 +43,8 @@ private:
   std::uint32_t capacity_ = 24;
   std::vector<std::uint32_t> neighbour_, count_;
   // cell grid (counting sort of the elements by cell)
-  double ox_ = 0., oy_ = 0., oz_ = 0., inverseCell_ = 1.;
+  double ox_ = 0., oy_ = 0., oz_ = 0.;
+  std::array<double, 3> inverseCell_ = {1., 1., 1.}, period_ = {0., 0., 0.};
   long nx_ = 1, ny_ = 1, nz_ = 1;
   std::vector<std::uint32_t> cellStart_, cellFill_, items_, cellOf_;
   std::vector<double> bx_, by_, bz_;

@@ -19,6 +19,9 @@
 //   a packing) belongs to no face: a load or a boundary condition on it would act on a loose
 //   grain (a pulled rattler flies off), not on the material. It stays in the sample (its mass
 //   and volume are part of the packing's).
+// A box periodic along some axes gives a periodic domain (DiscreteDomain::SetPeriodicity): the
+// elements wrapped into the box, the pairs that touch across its periodic faces bonded, and
+// no face sets across those axes.
 struct SampleBuilder {
   struct FaceRule {
     double radiusWeight = 1., band = 0.5;

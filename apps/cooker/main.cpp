@@ -9,6 +9,7 @@
 #include "LatticeCooker.hpp"
 
 #include "GranOO/DEM/DomainFile.hpp"
+#include "GranOO/DEM/PeriodicBox.hpp"
 #include "GranOO/DEM/SampleMetrics.hpp"
 #include "GranOO/Util/Error.hpp"
 #include "GranOO/Util/StringConversion.hpp"
@@ -64,6 +65,10 @@ const char* Usage =
     "  --target-coordination C stop the compaction as soon as the contact coordination\n"
     "                          reaches C, in (0, 12), unstabilised: the badly compacted\n"
     "                          samples of thesis §3.6.6 (C = 5); needs --method growth\n"
+    "  --periodic AXES         box: periodic along AXES (e.g. xz): compacted by growth\n"
+    "                          (the default then) between walls on the other axes only, bonded\n"
+    "                          across the periodic faces, no face sets across them; the .gdd\n"
+    "                          keeps the periodic box\n"
     "  --json                  print the metrics as one JSON object on stdout\n"
     "  --verbose               print the compaction's progress on stderr\n"
     "Printed at the end: element and bond counts, coordination 2 bonds / elements, volume\n"
@@ -207,9 +212,16 @@ CookOptions ParseCook(const std::string& shape, const Arguments& a) {
     o.radius = a.Number("--radius");
   } else {
     o.shape = Container::Kind::Box;
-    allowed.push_back("--size");
+    allowed.insert(allowed.end(), {"--size", "--periodic"});
     a.Allow(allowed);
     o.size = Eigen::Vector3d(a.Number("--size", {}, 0), a.Number("--size", {}, 1), a.Number("--size", {}, 2));
+    if (a.Has("--periodic")) {
+      const auto axes = DEM::PeriodicBox::ParseAxes(a.Text("--periodic"));
+      if (!axes || !(*axes)[0] && !(*axes)[1] && !(*axes)[2])
+        throw Util::Error("--periodic '" + a.Text("--periodic") + "' does not name axes", {},
+                          "the letters x, y and z, each once: --periodic xz");
+      o.periodic = *axes;
+    }
   }
   if (!a.positional.empty())
     throw Util::Error("unexpected argument '" + a.positional[0] + "'", {}, "run 'cooker --help'");
@@ -228,7 +240,8 @@ CookOptions ParseCook(const std::string& shape, const Arguments& a) {
                         {}, "the thesis's badly compacted samples stop at 5 (thesis §3.6.6); a "
                             "fully compacted sample reaches about 6");
   }
-  const std::string method = a.Text("--method", std::string("dynamic"));
+  const bool periodic = o.periodic[0] || o.periodic[1] || o.periodic[2];
+  const std::string method = a.Text("--method", std::string(periodic ? "growth" : "dynamic"));
   if (method == "dynamic") o.method = CookOptions::Method::Dynamic;
   else if (method == "growth") o.method = CookOptions::Method::Growth;
   else throw Util::Error("unknown --method '" + method + "'", {}, "methods: dynamic, growth");
@@ -236,7 +249,7 @@ CookOptions ParseCook(const std::string& shape, const Arguments& a) {
     throw Util::Error("--target-coordination needs --method growth", {},
                       "the radius growth fills the target's walls from the start, so it can "
                       "stop early and keep the shape; add --method growth");
-  const std::string surface = a.Text("--surface", std::string("cut"));
+  const std::string surface = a.Text("--surface", std::string(periodic ? "walls" : "cut"));
   if (surface == "cut") o.surface = CookOptions::Surface::Cut;
   else if (surface == "walls") o.surface = CookOptions::Surface::Walls;
   else throw Util::Error("unknown --surface '" + surface + "'", {}, "surfaces: cut, walls");

@@ -11,6 +11,16 @@ std::string PeriodicBox::Axes() const {
   return axes;
 }
 
+std::optional<std::array<bool, 3>> PeriodicBox::ParseAxes(const std::string& axes) {
+  std::array<bool, 3> periodic = {false, false, false};
+  for (const char c : axes) {
+    const int a = (c | 0x20) - 'x'; // lower case
+    if (a < 0 || a > 2 || periodic[a]) return std::nullopt;
+    periodic[a] = true;
+  }
+  return periodic;
+}
+
 std::string PeriodicBox::Defect() const {
   for (int a = 0; a < 3; ++a) {
     const std::string axis(1, static_cast<char>('x' + a));

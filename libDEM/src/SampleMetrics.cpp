@@ -147,6 +147,19 @@ double SampleMetrics::SphereInBox(const Eigen::Vector3d& c, double r, const Eige
                           });
 }
 
+namespace {
+
+// A box sample: both face sets of every aperiodic axis (a periodic axis has none).
+template <class Has> bool BoxFaces(const DiscreteDomain& domain, const Has& has) {
+  const char* names[3][2] = {{"xMin", "xMax"}, {"yMin", "yMax"}, {"zMin", "zMax"}};
+  for (int a = 0; a < 3; ++a)
+    if (!domain.Periodicity().periodic[a] && !(has(names[a][0]) && has(names[a][1])))
+      return false;
+  return true;
+}
+
+} // namespace
+
 SampleMetrics SampleMetrics::Compute(const DiscreteDomain& domain) {
   SampleMetrics m;
   const ElementArrays& e = domain.Elements();
@@ -218,21 +231,31 @@ SampleMetrics SampleMetrics::Compute(const DiscreteDomain& domain) {
                                      c.axisOrigin.z(), rc);
       m.interiorVolumeFraction = inside / m.interiorVolume;
     }
-  } else if (has("xMin") && has("xMax") && has("yMin") && has("yMax") && has("zMin") &&
-             has("zMax")) {
+  } else if (BoxFaces(domain, has)) {
     m.shape = Shape::Box;
+    const PeriodicBox& cell = e.periodicity;
     const char* names[3][2] = {{"xMin", "xMax"}, {"yMin", "yMax"}, {"zMin", "zMax"}};
     for (int a = 0; a < 3; ++a) {
+      if (cell.periodic[a]) { // the period, and no wall layer across it
+        m.origin[a] = cell.lower[a];
+        m.size[a] = cell.length[a];
+        continue;
+      }
       const double lo = mean(names[a][0], a), hi = mean(names[a][1], a);
       m.origin[a] = lo - m.radiusMean;
       // Eq 3.8 along each axis (GAP-9: docs/decisions.md, Sample construction).
       m.size[a] = hi - lo + 2. * m.radiusMean;
     }
     m.volume = m.size.prod();
-    const Eigen::Vector3d lo = m.origin.array() + margin;
-    const Eigen::Vector3d hi = (m.origin + m.size).array() - margin;
+    Eigen::Vector3d lo = m.origin.array() + margin;
+    Eigen::Vector3d hi = (m.origin + m.size).array() - margin;
+    for (int a = 0; a < 3; ++a)
+      if (cell.periodic[a]) lo[a] = m.origin[a], hi[a] = m.origin[a] + m.size[a];
     if (((hi - lo).array() > 0.).all()) {
       m.interiorVolume = (hi - lo).prod();
+      // Along a periodic axis a sphere counts whole: the parts beyond the cell are its images.
+      for (int a = 0; a < 3; ++a)
+        if (cell.periodic[a]) lo[a] -= m.radiusMax, hi[a] += m.radiusMax;
       double inside = 0.;
       for (std::size_t i = 0; i < n; ++i)
         if (e.shape[i] == ElementShape::Sphere)

@@ -14,6 +14,7 @@ std::vector<std::string> StandardPlugInNames() {
           "ResetLoad",              "SaveDomain",
           "SaveHDF5",               "SaveVTK",
           "SetDensity",             "SetMaterial",
+          "SetPeriodicity",
           "SetVelocity",
           "SolveStatic",
           "UpdateDiscreteShape",

@@ -132,3 +132,56 @@ TEST(CookedSample, MonodisperseSamplesAreClearlyMoreAnisotropic) {
     EXPECT_DOUBLE_EQ(ordered.dispersion, 0.);
   }
 }
+
+namespace {
+
+// Bonds that cross the plane x = at of a domain, through their nearest image.
+std::size_t BondsCrossing(const DEM::DiscreteDomain& d, double at) {
+  const DEM::ElementArrays& e = d.Elements();
+  std::size_t count = 0;
+  for (std::size_t b = 0; b < d.BondCount(); ++b) {
+    const std::uint32_t i = d.Bonds().first[b], j = d.Bonds().second[b];
+    const double x1 = e.position.x[i], x2 = x1 + e.Separation(i, j).x();
+    count += (std::min(x1, x2) < at) != (std::max(x1, x2) < at);
+  }
+  return count;
+}
+
+} // namespace
+
+TEST(CookedSample, PeriodicBoxIsBondedAcrossItsFacesAsInsideIt) {
+  // cooker box --periodic xz: a 10 mm cube of 3000 elements, walls on y only. A periodic face
+  // is no boundary: as many bonds cross it as cross any plane inside (each count ~370, Poisson
+  // sigma ~5%: within 20%), and the packing is as dense as the bounded samples' interior.
+  CookOptions o = Options(Container::Kind::Box, CookOptions::Method::Growth, 0.25);
+  o.periodic = {true, false, true};
+  o.surface = CookOptions::Surface::Walls;
+  const CompactionCooker::Result r = CompactionCooker::Cook(o);
+  const DEM::DiscreteDomain& d = r.domain;
+  ASSERT_EQ(d.Periodicity().Axes(), "xz");
+  EXPECT_NEAR(d.Periodicity().length.x(), 0.01, 1e-15);
+  EXPECT_NEAR(d.Periodicity().length.z(), 0.01, 1e-15);
+  EXPECT_FALSE(d.HasElementSet("xMin"));
+  EXPECT_TRUE(d.HasElementSet("yMin") && d.HasElementSet("yMax"));
+  const double lower = d.Periodicity().lower.x();
+  double inside = 0.;
+  for (const double f : {0.25, 0.5, 0.75}) inside += BondsCrossing(d, lower + f * 0.01) / 3.;
+  // The face is x = lower and, seen from the other side, x = lower + period.
+  const double face =
+      static_cast<double>(BondsCrossing(d, lower) + BondsCrossing(d, lower + 0.01));
+  EXPECT_GT(inside, 150.);
+  EXPECT_NEAR(face / inside, 1., 0.2) << face << " bonds cross the face, " << inside << " inside";
+  const DEM::SampleMetrics m = DEM::SampleMetrics::Compute(d);
+  ASSERT_EQ(m.shape, DEM::SampleMetrics::Shape::Box);
+  EXPECT_NEAR(m.size.y() / 0.01, 1., 0.02);
+  // Fewer surface elements than a bounded box (5.9 - 6.5): its bulk's coordination, the
+  // isostatic 6 of jammed frictionless spheres plus the near contacts the tolerance bonds.
+  EXPECT_GE(m.coordination, 5.9);
+  EXPECT_LE(m.coordination, 6.8);
+  EXPECT_GE(m.interiorVolumeFraction, 0.62);
+  EXPECT_LE(m.interiorVolumeFraction, 0.66);
+  std::printf("[ metrics  ] periodic xz: coordination %.3f, interior fraction %.4f, e/e_noise "
+              "%.2f, bonds across the x face %.0f, across inner planes %.1f\n",
+              m.coordination, m.interiorVolumeFraction, m.anisotropy / m.anisotropyNoise, face,
+              inside);
+}

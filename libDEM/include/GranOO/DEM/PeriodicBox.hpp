@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cmath>
+#include <optional>
 #include <string>
 
 namespace DEM {
@@ -43,6 +44,9 @@ struct PeriodicBox {
   }
   // "xz"-style name of the periodic axes ("" when none).
   std::string Axes() const;
+  // The axes named by such a text (letters x, y, z, each at most once, any case); nullopt when
+  // it names anything else.
+  static std::optional<std::array<bool, 3>> ParseAxes(const std::string& axes);
   // Empty when the box is usable (every period finite and positive), else what is wrong.
   std::string Defect() const;
   bool operator==(const PeriodicBox& o) const {
