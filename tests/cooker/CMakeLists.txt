@@ -13,3 +13,6 @@ if(TARGET granoo)
   target_compile_definitions(test_CookerCommand PRIVATE GRANOO_PATH="$<TARGET_FILE:granoo>")
   add_dependencies(test_CookerCommand granoo)
 endif()
+# A periodic block under uniaxial strain against the oedometric modulus of a bounded box's
+# E_M and nu_M (two cooked samples of ~5000 elements and two static solutions).
+granoo_add_test(test_Oedometric SOURCES test_Oedometric.cpp DEPENDS granoo_cooker_core)
