@@ -39,6 +39,7 @@ struct Summary {
   double time = 0.;
   long long iteration = 0;
   DEM::SampleMetrics metrics;
+  DEM::PeriodicBox periodicity;
 };
 
 Summary Summarise(const DEM::DiscreteDomain& domain) {
@@ -71,6 +72,7 @@ Summary Summarise(const DEM::DiscreteDomain& domain) {
     ++s.spheres;
   }
   if (s.spheres > 0) s.radiusMean = radiusSum / static_cast<double>(s.spheres);
+  s.periodicity = domain.Periodicity();
   s.time = domain.time;
   s.iteration = static_cast<long long>(domain.iteration);
   s.metrics = DEM::SampleMetrics::Compute(domain);
@@ -101,6 +103,12 @@ void PrintJson(const std::string& file, const Summary& s) {
       << "  \"contacts\": " << s.contacts << ",\n"
       << "  \"sets\": " << JsonSizes(s.elementSets) << ",\n"
       << "  \"bond_sets\": " << JsonSizes(s.bondSets) << ",\n";
+  if (s.periodicity.Any())
+    out << "  \"periodic\": {\"axes\": " << JsonString(s.periodicity.Axes())
+        << ", \"lower\": " << JsonVector(s.periodicity.lower)
+        << ", \"length\": " << JsonVector(s.periodicity.length) << "},\n";
+  else
+    out << "  \"periodic\": null,\n";
   if (s.spheres > 0) {
     out << "  \"bounding_box\": {\"min\": " << JsonVector(s.min) << ", \"max\": "
         << JsonVector(s.max) << "},\n"
@@ -156,6 +164,10 @@ void PrintText(const std::string& file, const Summary& s) {
       << "contacts:     " << s.contacts << "\n"
       << "time:         " << NumberText(s.time) << " s\n"
       << "iteration:    " << s.iteration << "\n";
+  if (s.periodicity.Any())
+    out << "periodic:     " << s.periodicity.Axes() << ", cell from "
+        << TextVector(s.periodicity.lower) << ", periods " << TextVector(s.periodicity.length)
+        << " m (0: aperiodic axis)\n";
   if (s.spheres > 0) {
     out << "bounding box: " << TextVector(s.min) << " to " << TextVector(s.max) << " m\n"
         << "radius:       mean " << NumberText(s.radiusMean) << ", min "

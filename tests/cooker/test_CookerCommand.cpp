@@ -86,6 +86,12 @@ TEST(CookerCommand, BadArgumentsGiveClearErrors) {
        "'x' is not a number"},
       {"box --size 0.01 0.01 0.01 --count 1000 --target-coordination 5 --out x.gdd",
        "--target-coordination needs --method growth"},
+      {"box --size 0.01 0.01 0.01 --count 1000 --periodic xw --out x.gdd",
+       "--periodic 'xw' does not name axes"},
+      {"box --size 0.01 0.01 0.01 --count 1000 --periodic xz --method dynamic --out x.gdd",
+       "--periodic compacts by radius growth"},
+      {"cylinder --length 0.01 --radius 0.0025 --count 1000 --periodic x --out x.gdd",
+       "unknown option --periodic"},
   };
   for (const Bad& b : cases) {
     const Outcome r = Execute(b.arguments);
@@ -155,6 +161,21 @@ TEST(CookerCommand, JsonHasTheMetricsAndGranooInfoAgrees) {
                 1e-9 * std::abs(JsonValue(r.out, key)))
         << key;
   EXPECT_NE(info.out.find("\"shape\": \"box\""), std::string::npos) << info.out;
+#endif
+}
+
+TEST(CookerCommand, PeriodicBoxKeepsItsCellAndGranooInfoShowsIt) {
+  const Outcome r = Execute(SmallBox + "--periodic xz --json --out periodic.gdd");
+  ASSERT_EQ(r.rc, 0) << r.out;
+  EXPECT_NE(r.out.find("\"yMin\": "), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("\"xMin\": "), std::string::npos) << r.out; // no face across a period
+#ifdef GRANOO_PATH
+  const Outcome info = Execute("info periodic.gdd", GRANOO_PATH);
+  ASSERT_EQ(info.rc, 0) << info.out;
+  EXPECT_TRUE(std::regex_search(info.out, std::regex("periodic: +xz, cell from \\(-0.005, "
+                                                     "-0.005, -0.005\\), periods \\(0.01, 0, "
+                                                     "0.01\\)")))
+      << info.out;
 #endif
 }
 
