@@ -11,6 +11,7 @@ granoo_add_library(granoo_plugins Plugins
     src/CalculusInfo.cpp
     src/Check.cpp
     src/CreatePlane.cpp
+    src/DetectSurface.cpp
     src/DetectWear.cpp
     src/ComputeElasticProperties.cpp
     src/ComputeOptimalTimeStep.cpp

@@ -8,7 +8,7 @@ std::vector<std::string> StandardPlugInNames() {
           "ApplyLoad",              "ApplyLocalDamping",
           "CalculusInfo",           "Check",
           "ComputeElasticProperties", "ComputeOptimalTimeStep",
-          "CreatePlane",            "DetectWear",
+          "CreatePlane",            "DetectSurface",          "DetectWear",
           "ConvertBondToBeam",      "ConvertBondToSpring",
           "IntegrateAccelerationAngular", "IntegrateAccelerationLinear",
           "ResetLoad",              "SaveDomain",

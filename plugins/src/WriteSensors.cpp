@@ -16,7 +16,11 @@
 // UpdateDiscreteShape, else computed from the sets xMin/xMax/radius when the sample has them,
 // else NaN), ElasticProperties (E_M in Pa and nu_M of eqs 3.11-3.12 so far, the thesis's
 // Fig 3.12, for a tension along X pulled by the <Load> of attribute Load, default the first,
-// between the sets xMin/xMax/radius; NaN while dL = 0). Id prefixes the columns; by default it
+// between the sets xMin/xMax/radius; NaN while dL = 0), and, for sets that may change during
+// the run (read at every row; empty or absent: 0, or NaN for a mean), MeanPosition (mean
+// centre, m: the height of a surface), SetSize (element count: the wear count of a Wear set)
+// and ContactForce (over the contacts with an element in the set: the sum and the largest of
+// their normal forces, N, and their count; Set="Global": every contact). Id prefixes the columns; by default it
 // is the Set ("Global" for BrokenBonds without one), "Energy" for Energy, "Cylinder" for the
 // equivalent cylinder and "Tension" for ElasticProperties. The first two columns
 // are always Iteration[-] and Time[s].
@@ -63,10 +67,15 @@ enum class Kind {
   BrokenBonds,
   EquivalentLength,
   EquivalentRadius,
-  ElasticProperties
+  ElasticProperties,
+  MeanPosition,
+  SetSize,
+  ContactForce
 };
 
-enum class SetUse { Elements, Bonds, None };
+// Elements: read once at Init (not empty); LiveElements: read at every row (the set may
+// change, be empty or not exist yet: a Wear or AbradedSurface set that a detection fills).
+enum class SetUse { Elements, LiveElements, Bonds, None };
 
 struct KindInfo {
   const char* name;
@@ -100,6 +109,11 @@ const std::vector<KindInfo>& Kinds() {
        {{"EquivalentRadius", "m"}}},
       {"ElasticProperties", Kind::ElasticProperties, SetUse::None, "Tension",
        {{"YoungModulus", "Pa"}, {"PoissonRatio", "-"}}},
+      {"MeanPosition", Kind::MeanPosition, SetUse::LiveElements, nullptr,
+       {{"PositionX", "m"}, {"PositionY", "m"}, {"PositionZ", "m"}}},
+      {"SetSize", Kind::SetSize, SetUse::LiveElements, nullptr, {{"Elements", "-"}}},
+      {"ContactForce", Kind::ContactForce, SetUse::LiveElements, nullptr,
+       {{"NormalForce", "N"}, {"LargestNormalForce", "N"}, {"Contacts", "-"}}},
   };
   return kinds;
 }
@@ -139,7 +153,7 @@ public:
                               "the types are " + Util::StringDistance::QuotedList(kindNames));
       }
       const SetUse use = sensor.info->set;
-      if (use == SetUse::Elements && !child.Has("Set"))
+      if ((use == SetUse::Elements || use == SetUse::LiveElements) && !child.Has("Set"))
         throw Util::Error("a " + type + " sensor needs the element set it measures",
                           child.Where("Set"), "add Set=\"xMax\" (an element set of the sample)");
       if (use == SetUse::None && child.Has("Set"))
@@ -303,6 +317,34 @@ private:
       Append(t.poissonRatio);
       return;
     }
+    case Kind::MeanPosition: {
+      const std::vector<std::uint32_t>& items = LiveItems(domain, sensor.setId);
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      for (std::uint32_t i : items) sum += e.position.Get(i);
+      Append(items.empty() ? Eigen::Vector3d::Constant(std::nan("")).eval()
+                           : Eigen::Vector3d(sum / static_cast<double>(items.size())));
+      return;
+    }
+    case Kind::SetSize:
+      Append(static_cast<double>(LiveItems(domain, sensor.setId).size()));
+      return;
+    case Kind::ContactForce: {
+      const std::vector<std::uint32_t>& items = LiveItems(domain, sensor.setId);
+      member_.assign(e.Size(), 0);
+      for (std::uint32_t i : items) member_[i] = 1;
+      const DEM::ContactArrays& c = domain.Contacts();
+      double total = 0., largest = 0., count = 0.;
+      for (std::size_t k = 0; k < c.Size(); ++k) {
+        if (!member_[c.first[k]] && !member_[c.second[k]]) continue;
+        total += c.normalForce[k];
+        largest = std::max(largest, c.normalForce[k]);
+        count += 1.;
+      }
+      Append(total);
+      Append(largest);
+      Append(count);
+      return;
+    }
     case Kind::EquivalentLength:
     case Kind::EquivalentRadius: {
       const DEM::EquivalentCylinder* cylinder = Cylinder(problem, domain);
@@ -313,6 +355,19 @@ private:
       return;
     }
     }
+  }
+
+  // The current members of a set read at every row: none while the set does not exist.
+  const std::vector<std::uint32_t>& LiveItems(const DEM::DiscreteDomain& domain,
+                                              const std::string& id) {
+    if (id == DEM::DiscreteDomain::GlobalSetId) {
+      all_.resize(domain.ElementCount());
+      for (std::uint32_t i = 0; i < all_.size(); ++i) all_[i] = i;
+      return all_;
+    }
+    const auto it = domain.ElementSets().find(id);
+    static const std::vector<std::uint32_t> none;
+    return it == domain.ElementSets().end() ? none : it->second.Items();
   }
 
   // The cylinder of the last UpdateDiscreteShape, else one computed now from the default face
@@ -334,6 +389,8 @@ private:
   };
 
   std::string fileName_, header_, row_;
+  std::vector<std::uint32_t> all_;     // LiveItems of Global
+  std::vector<std::uint8_t> member_;   // ContactForce: per element, in the set
   std::vector<Sensor> sensors_;
   std::unique_ptr<std::FILE, FileCloser> file_;
   bool fallbackShape_ = false;

@@ -91,6 +91,7 @@ granoo_add_test(test_CouetteDrag SOURCES test_CouetteDrag.cpp DEPENDS GranOO::DE
 granoo_add_test(test_BondClusters SOURCES test_BondClusters.cpp DEPENDS GranOO::DEM)
 granoo_add_test(test_Friction SOURCES test_Friction.cpp DEPENDS GranOO::DEM)
 granoo_add_test(test_Periodicity SOURCES test_Periodicity.cpp DEPENDS GranOO::DEM)
+granoo_add_test(test_ExternalSurface SOURCES test_ExternalSurface.cpp DEPENDS GranOO::DEM)
 granoo_add_test(test_DiscreteDomain SOURCES test_DiscreteDomain.cpp DEPENDS GranOO::DEM)
 granoo_add_test(test_Stability SOURCES test_Stability.cpp DEPENDS GranOO::Plugins)
 # Regression against beam theory (cantilever statics, 1D chain periods, helical spring):

@@ -46,7 +46,8 @@ TEST(PluginsRegistry, EveryStandardPlugInIsRegisteredWithItsThesisAlias) {
   // The plugins new in GranOO (outputs, materials, planes) have no thesis counterpart, hence
   // no "3D" alias.
   const std::vector<std::string> withoutThesisAlias{
-      "ApplyCouetteDrag", "CreatePlane", "DetectWear", "SaveHDF5", "SaveVTK", "SetMaterial",
+      "ApplyCouetteDrag", "CreatePlane", "DetectSurface", "DetectWear", "SaveHDF5", "SaveVTK",
+      "SetMaterial",
       "SetPeriodicity"};
   EXPECT_EQ(names.size(), 20u + withoutThesisAlias.size());
   for (const std::string& name : names) {

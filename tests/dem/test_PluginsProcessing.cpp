@@ -521,3 +521,79 @@ TEST(PluginsDetectWear, EveryClusterButTheBlockIsWear) {
           .Error();
   EXPECT_TRUE(Contains(same, "cannot be the set searched")) << same;
 }
+
+TEST(PluginsDetectSurface, TheLowestLayerFacingTheToolAndItsSensors) {
+  // Two layers of 3 x 3 unit spheres (y = 0 and y = 2) with one sphere missing from the lower
+  // layer: seen along -y, the surface is the 8 lower spheres and the upper one above the hole.
+  // The sensors read the set DetectSurface fills after their Init: its size (9), its mean
+  // height ((8 x 0 + 2) / 9) and the contacts with an element in it (none: the spheres are
+  // 2 radii apart and bonded, so the ContactForce sensor counts 0).
+  DEM::DiscreteDomain d;
+  std::uint32_t above = 0;
+  for (int j = 0; j < 2; ++j)
+    for (int i = 0; i < 3; ++i)
+      for (int k = 0; k < 3; ++k) {
+        if (j == 0 && i == 1 && k == 1) continue; // the hole
+        const std::uint32_t e = d.AddSphere({2. * i, 2. * j, 2. * k}, 1., 1000.);
+        if (j == 1 && i == 1 && k == 1) above = e;
+      }
+  Case surface(d, General(1, 1e-6) +
+                      Phase("Processing",
+                            {"<PlugIn Id=\"DetectSurface\" Spacing=\"0.6\"/>",
+                             "<PlugIn Id=\"WriteSensors\"><Sensor Type=\"SetSize\" "
+                             "Set=\"AbradedSurface\" Id=\"S\"/><Sensor Type=\"MeanPosition\" "
+                             "Set=\"AbradedSurface\" Id=\"S\"/><Sensor Type=\"ContactForce\" "
+                             "Set=\"Global\"/></PlugIn>"}));
+  DEM::ComputeProblem& problem = surface.Run();
+  const std::vector<std::uint32_t> found = problem.Domain().GetElementSet("AbradedSurface").Items();
+  ASSERT_EQ(found.size(), 9u);
+  EXPECT_TRUE(std::binary_search(found.begin(), found.end(), above));
+  EXPECT_EQ(problem.Results().at("surface_elements"), "9");
+  const std::vector<std::string> lines = Lines(ReadText(surface.OutDir() + "/Sensors.txt"));
+  ASSERT_EQ(lines.size(), 2u);
+  const std::vector<std::string> header = Fields(lines[0]), row = Fields(lines[1]);
+  ASSERT_EQ(header.size(), row.size());
+  const auto column = [&](const std::string& name) {
+    const auto at = std::find(header.begin(), header.end(), name);
+    EXPECT_NE(at, header.end()) << name;
+    return std::stod(row[at - header.begin()]);
+  };
+  EXPECT_EQ(column("S_Elements[-]"), 9.);
+  EXPECT_NEAR(column("S_PositionY[m]"), 2. / 9., 1e-15);
+  EXPECT_NEAR(column("S_PositionX[m]"), 2., 1e-15);
+  EXPECT_EQ(column("Global_Contacts[-]"), 0.);
+  const std::string along =
+      Case(d, General(1, 1e-6) + Phase("Processing", {"<PlugIn Id=\"DetectSurface\" "
+                                                      "DirectionY=\"0\"/>"}))
+          .Error();
+  EXPECT_TRUE(Contains(along, "the direction is zero")) << along;
+}
+
+TEST(PluginsWriteSensors, ContactForceSumsTheNormalForcesOfASetsContacts) {
+  // Three unit spheres along x overlapping by 0.01 and 0.02, a linear spring k = 1000 N/m:
+  // contact forces 10 N and 20 N. Set A = {0}: one contact of 10 N; Global: 30 N, largest 20 N.
+  DEM::DiscreteDomain d;
+  d.AddSphere({0., 0., 0.}, 1., 1000.);
+  d.AddSphere({1.99, 0., 0.}, 1., 1000.);
+  d.AddSphere({3.97, 0., 0.}, 1., 1000.);
+  d.CreateElementSet("A").Add(0);
+  Case contacts(d, General(1, 1e-6) +
+                       Phase("Processing",
+                             {"<PlugIn Id=\"ResetLoad\"/>",
+                              "<PlugIn Id=\"ApplyContactLoad\" Law=\"LinearSpring\" "
+                              "Stiffness=\"1000\"/>",
+                              "<PlugIn Id=\"WriteSensors\"><Sensor Type=\"ContactForce\" "
+                              "Set=\"A\"/><Sensor Type=\"ContactForce\" Set=\"Global\"/>"
+                              "</PlugIn>"}));
+  contacts.Run();
+  const std::vector<std::string> lines = Lines(ReadText(contacts.OutDir() + "/Sensors.txt"));
+  ASSERT_EQ(lines.size(), 2u);
+  const std::vector<std::string> row = Fields(lines[1]);
+  ASSERT_EQ(row.size(), 8u); // iteration, time, 3 + 3 columns
+  EXPECT_NEAR(std::stod(row[2]), 10., 1e-9);
+  EXPECT_NEAR(std::stod(row[3]), 10., 1e-9);
+  EXPECT_EQ(std::stod(row[4]), 1.);
+  EXPECT_NEAR(std::stod(row[5]), 30., 1e-9);
+  EXPECT_NEAR(std::stod(row[6]), 20., 1e-9);
+  EXPECT_EQ(std::stod(row[7]), 2.);
+}
