@@ -30,6 +30,7 @@ granoo_add_library(granoo_plugins Plugins
     src/SolveStatic.cpp
     src/StandardPlugIns.cpp
     src/UpdateDiscreteShape.cpp
+    src/WriteBrokenBonds.cpp
     src/WriteSensors.cpp
   PUBLIC_DEPENDS
     GranOO::DEM

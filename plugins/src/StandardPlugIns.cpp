@@ -18,6 +18,7 @@ std::vector<std::string> StandardPlugInNames() {
           "SetVelocity",
           "SolveStatic",
           "UpdateDiscreteShape",
+          "WriteBrokenBonds",
           "WriteSensors"};
 }
 

@@ -47,7 +47,7 @@ TEST(PluginsRegistry, EveryStandardPlugInIsRegisteredWithItsThesisAlias) {
   // no "3D" alias.
   const std::vector<std::string> withoutThesisAlias{
       "ApplyCouetteDrag", "CreatePlane", "DetectSurface", "DetectWear", "SaveHDF5", "SaveVTK",
-      "SetMaterial",
+      "SetMaterial", "WriteBrokenBonds",
       "SetPeriodicity"};
   EXPECT_EQ(names.size(), 20u + withoutThesisAlias.size());
   for (const std::string& name : names) {

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <regex>
+#include <set>
 
 #include <cmath>
 #include <filesystem>
@@ -596,4 +597,57 @@ TEST(PluginsWriteSensors, ContactForceSumsTheNormalForcesOfASetsContacts) {
   EXPECT_NEAR(std::stod(row[5]), 30., 1e-9);
   EXPECT_NEAR(std::stod(row[6]), 20., 1e-9);
   EXPECT_EQ(std::stod(row[7]), 2.);
+}
+
+TEST(PluginsWriteBrokenBonds, EveryBrokenBondOnceWithItsRupture) {
+  // A chain of four unit spheres tied by beams, one bond broken before the run; the first
+  // element clamped and a force on the last one above the beams' strength: the beams break
+  // during the run. Every broken bond appears once, with the iteration, time and position the
+  // domain recorded at its rupture (mid-point of its elements, x between theirs).
+  DEM::DiscreteDomain d;
+  for (int i = 0; i < 4; ++i) d.AddSphere({2. * i, 0., 0.}, 1., 1000.);
+  for (std::uint32_t i = 0; i < 3; ++i) d.AddBond(i, i + 1);
+  d.Break(2);
+  d.CreateElementSet("xMin").Add(0);
+  d.CreateElementSet("xMax").Add(2);
+  Case run(d, General(400, 2e-3) + // stable step ~0.1 sqrt(m/k) = 3e-3 s
+                  Phase("PreProcessing",
+                        {"<PlugIn Id=\"ConvertBondToBeam\" Bond3DSet=\"Global\" "
+                         "YoungModulus=\"1e7\" RadiusRatio=\"0.5\" PoissonRatio=\"0.3\" "
+                         "FailureStress=\"1e4\"/>"}) +
+                  Phase("Processing",
+                        {"<PlugIn Id=\"ResetLoad\"/>", "<PlugIn Id=\"ApplyLoad\"/>",
+                         "<PlugIn Id=\"ApplyBondLoad\"/>", "<PlugIn Id=\"WriteBrokenBonds\"/>",
+                         "<PlugIn Id=\"IntegrateAccelerationLinear\"/>",
+                         "<PlugIn Id=\"IntegrateAccelerationAngular\"/>",
+                         "<PlugIn Id=\"ApplyBoundaryCondition\"/>"}) +
+                  R"(
+ <Load Id="Pull" DiscreteElement3DSetId="xMax">
+   <TotalForce><Vector3D X="1e4" Y="0." Z="0."/></TotalForce>
+ </Load>
+ <BoundaryCondition Id="Fix" DiscreteElement3DSetId="xMin">
+   <Displacement><Vector3D X="0." Y="0." Z="0."/></Displacement>
+ </BoundaryCondition>)");
+  const DEM::DiscreteDomain& end = run.Run().Domain();
+  const DEM::BondArrays& b = end.Bonds();
+  ASSERT_GE(end.BrokenBondCount(), 2u); // the pre-broken one and at least one more
+  const std::vector<std::string> lines = Lines(ReadText(run.OutDir() + "/BrokenBonds.txt"));
+  ASSERT_EQ(lines.size(), 1 + end.BrokenBondCount());
+  EXPECT_EQ(Fields(lines[0])[0], "Iteration[-]");
+  EXPECT_EQ(Fields(lines[1])[2], "2"); // logged at the first call
+  std::set<std::size_t> seen;
+  for (std::size_t l = 1; l < lines.size(); ++l) {
+    const std::vector<std::string> f = Fields(lines[l]);
+    ASSERT_EQ(f.size(), 8u);
+    const std::size_t k = std::stoul(f[2]);
+    EXPECT_TRUE(seen.insert(k).second) << "bond " << k << " twice";
+    ASSERT_TRUE(b.broken[k]);
+    EXPECT_EQ(std::stoll(f[0]), b.brokenIteration[k]);
+    EXPECT_EQ(std::stod(f[1]), b.brokenTime[k]);
+    EXPECT_EQ(std::stoul(f[3]), b.first[k]);
+    const double x = std::stod(f[5]);
+    EXPECT_EQ(x, b.brokenPosition.x[k]);
+    EXPECT_GT(x, 2. * b.first[k]);
+    if (l > 1) EXPECT_GT(std::stoll(f[0]), 0); // broke during the run
+  }
 }
