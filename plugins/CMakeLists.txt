@@ -5,6 +5,7 @@ granoo_add_library(granoo_plugins Plugins
     src/ApplyBondLoad.cpp
     src/ApplyContactLoad.cpp
     src/ApplyCouetteDrag.cpp
+    src/ApplyTopWall.cpp
     src/ApplyBoundaryCondition.cpp
     src/ApplyLoad.cpp
     src/ApplyLocalDamping.cpp
@@ -12,6 +13,7 @@ granoo_add_library(granoo_plugins Plugins
     src/Check.cpp
     src/CreatePlane.cpp
     src/DetectSurface.cpp
+    src/DriveAbrasives.cpp
     src/DetectWear.cpp
     src/ComputeElasticProperties.cpp
     src/ComputeOptimalTimeStep.cpp

@@ -88,6 +88,17 @@ std::vector<std::uint32_t> ElementIndices(const DEM::DiscreteDomain& domain,
   return domain.GetElementSet(id).Items();
 }
 
+void SumKineticEnergy(DEM::DiscreteDomain& domain) {
+  const DEM::ElementArrays& e = domain.Elements();
+  double linear = 0., angular = 0.;
+  for (std::size_t i = 0; i < e.Size(); ++i) {
+    linear += DEM::KineticEnergyOf(e.mass[i], e.velocity.Get(i).squaredNorm());
+    angular += DEM::KineticEnergyOf(e.inertia[i], e.angularVelocity.Get(i).squaredNorm());
+  }
+  domain.energy.kineticLinear = linear;
+  domain.energy.kineticAngular = angular;
+}
+
 Eigen::Vector3d RotationVector(const Eigen::Quaterniond& quaternion) {
   Eigen::Quaterniond q = quaternion.normalized();
   if (q.w() < 0.) q.coeffs() = -q.coeffs(); // same rotation, angle in [0, pi]

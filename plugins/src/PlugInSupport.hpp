@@ -50,6 +50,9 @@ std::string ReadFilePrefix(const Util::XmlElement& element,
 // The indices of an element set of the domain (Util::Error listing the known sets otherwise).
 std::vector<std::uint32_t> ElementIndices(const DEM::DiscreteDomain& domain, const std::string& id);
 
+// Sums the domain's kinetic energy again (thesis eq D.8) after a plugin imposed velocities.
+void SumKineticEnergy(DEM::DiscreteDomain& domain);
+
 // Rotation vector (axis * angle, angle in [0, pi]) of a unit quaternion: the inverse of
 // DEM::RotationMath::FromRotationVector.
 Eigen::Vector3d RotationVector(const Eigen::Quaterniond& q);

@@ -70,18 +70,6 @@ public:
   }
 
 private:
-  // Thesis eq D.8 over the whole domain.
-  static void SumKineticEnergy(DEM::DiscreteDomain& domain) {
-    const DEM::ElementArrays& e = domain.Elements();
-    double linear = 0., angular = 0.;
-    for (std::size_t i = 0; i < e.Size(); ++i) {
-      linear += DEM::KineticEnergyOf(e.mass[i], e.velocity.Get(i).squaredNorm());
-      angular += DEM::KineticEnergyOf(e.inertia[i], e.angularVelocity.Get(i).squaredNorm());
-    }
-    domain.energy.kineticLinear = linear;
-    domain.energy.kineticAngular = angular;
-  }
-
   std::string setId_;
   Util::SourceLocation setWhere_;
   Eigen::Vector3d velocity_ = Eigen::Vector3d::Zero();

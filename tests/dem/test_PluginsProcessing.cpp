@@ -651,3 +651,115 @@ TEST(PluginsWriteBrokenBonds, EveryBrokenBondOnceWithItsRupture) {
     if (l > 1) EXPECT_GT(std::stoll(f[0]), 0); // broke during the run
   }
 }
+
+namespace {
+
+// A tool plane (normal +y, moving along x at 0.24 m/s, the thesis's reference speed) and one
+// abrasive above it pushed by a constant force (0, 5, 2) N, driven `mode` for 100 steps of 1 ms.
+DEM::DiscreteDomain DrivenAbrasive(const std::string& mode) {
+  DEM::DiscreteDomain d;
+  d.CreateElementSet("Tool").Add(d.AddPlane({0., 0., 0.}, {0., 1., 0.}));
+  d.CreateElementSet("Abrasive").Add(d.AddSphere({1., 2., 3.}, 1., 1000.));
+  Case run(d, General(100, 1e-3) +
+                  Phase("PreProcessing", {"<PlugIn Id=\"SetVelocity\" Set=\"Tool\" "
+                                          "VelocityX=\"0.24\"/>"}) +
+                  Phase("Processing",
+                        {"<PlugIn Id=\"ResetLoad\"/>", "<PlugIn Id=\"ApplyLoad\"/>",
+                         "<PlugIn Id=\"IntegrateAccelerationLinear\"/>",
+                         "<PlugIn Id=\"IntegrateAccelerationAngular\"/>",
+                         "<PlugIn Id=\"DriveAbrasives\" Set=\"Abrasive\" Tool=\"Tool\" Mode=\"" +
+                             mode + "\"/>"}) +
+                  R"(
+ <Load Id="Push" DiscreteElement3DSetId="Abrasive">
+   <TotalForce><Vector3D X="0." Y="5." Z="2."/></TotalForce>
+ </Load>)");
+  return run.Run().Domain();
+}
+
+} // namespace
+
+TEST(PluginsDriveAbrasives, SemiFreeFollowsTheToolHoldsItsHeightAndIsFreeAcross) {
+  // Velocity Verlet is exact for a constant force: a free component moves by F t^2 / (2 m).
+  const double t = 0.1, m = 1000. * 4. / 3. * M_PI, tool = 0.24 * t;
+  const DEM::DiscreteDomain semi = DrivenAbrasive("SemiFree");
+  const Eigen::Vector3d p = semi.Elements().position.Get(1);
+  EXPECT_NEAR(semi.Elements().position.x[0], tool, 1e-15);
+  EXPECT_NEAR(p.x(), 1. + tool, 1e-14);                       // with the tool
+  EXPECT_EQ(p.y(), 2.);                                        // held, whatever the load
+  EXPECT_NEAR(p.z() - 3., 2. * t * t / (2. * m), 1e-9 * 2. * t * t / (2. * m)); // free
+  EXPECT_NEAR(semi.Elements().velocity.x[1], 0.24, 1e-15);
+  EXPECT_EQ(semi.Elements().velocity.y[1], 0.);
+  const DEM::DiscreteDomain bound = DrivenAbrasive("Bound");
+  EXPECT_NEAR((bound.Elements().position.Get(1) - Eigen::Vector3d(1. + tool, 2., 3.)).norm(), 0.,
+              1e-14);
+  const DEM::DiscreteDomain loose = DrivenAbrasive("Free");
+  EXPECT_NEAR(loose.Elements().position.x[1], 1., 1e-15); // nothing drags it
+  EXPECT_NEAR(loose.Elements().position.y[1] - 2., 5. * t * t / (2. * m), 1e-9);
+}
+
+namespace {
+
+// A wall element of mass M on a linear spring k (a bonded sphere held in place below it), pushed
+// down by a preload F along -y, for `steps` steps; returns the wall's displacement history.
+std::vector<double> WallOnSpring(const std::string& mode, double preload, long steps, double dt) {
+  DEM::DiscreteDomain d;
+  d.AddSphere({0., 0., 0.}, 1., 1000.);
+  d.AddSphere({0., 2., 0.}, 1., 1000.);
+  d.AddBond(0, 1);
+  d.CreateElementSet("Base").Add(0);
+  d.CreateElementSet("Top").Add(1);
+  Case run(d, General(steps, dt) +
+                  Phase("PreProcessing", {"<PlugIn Id=\"ConvertBondToSpring\" "
+                                          "Bond3DSet=\"Global\" Stiffness=\"1e6\"/>"}) +
+                  Phase("Processing",
+                        {"<PlugIn Id=\"ResetLoad\"/>", "<PlugIn Id=\"ApplyBondLoad\"/>",
+                         "<PlugIn Id=\"WriteSensors\"><Sensor Type=\"MeanDisplacement\" "
+                         "Set=\"Top\"/></PlugIn>",
+                         "<PlugIn Id=\"IntegrateAccelerationLinear\"/>",
+                         "<PlugIn Id=\"IntegrateAccelerationAngular\"/>",
+                         "<PlugIn Id=\"ApplyTopWall\" Set=\"Top\" Mode=\"" + mode +
+                             "\" Preload=\"" + std::to_string(preload) + "\"/>",
+                         "<PlugIn Id=\"ApplyBoundaryCondition\"/>"}) +
+                  R"(
+ <BoundaryCondition Id="Fix" DiscreteElement3DSetId="Base">
+   <Displacement><Vector3D X="0." Y="0." Z="0."/></Displacement>
+ </BoundaryCondition>)");
+  run.Run();
+  std::vector<double> y;
+  const std::vector<std::string> lines = Lines(ReadText(run.OutDir() + "/Sensors.txt"));
+  for (std::size_t l = 1; l < lines.size(); ++l) y.push_back(std::stod(Fields(lines[l])[3]));
+  return y;
+}
+
+} // namespace
+
+TEST(PluginsApplyTopWall, UnidirectionalWallStopsAtTheLargestCompression) {
+  // m x'' = -F - k x from rest: x oscillates between 0 and -2F/k (period 2 pi sqrt(m/k)). The
+  // constant-force wall does; the unidirectional one descends to -2F/k, where the spring pushes
+  // back with 2F > F, and stays there. m = 4188.8 kg, k = 1e6 N/m: period 0.407 s; 2000 steps of
+  // 0.5 ms cover 2.5 periods. Tolerances: the step's discretisation, (dt / period)^2 ~ 2e-6,
+  // and the 0.5 ms sampling of the turning point (1e-4 of the amplitude).
+  const double F = 1e3, k = 1e6, bottom = -2. * F / k;
+  const std::vector<double> both = WallOnSpring("ConstantForce", F, 2000, 5e-4);
+  const std::vector<double> down = WallOnSpring("Unidirectional", F, 2000, 5e-4);
+  ASSERT_EQ(both.size(), 2000u);
+  EXPECT_NEAR(*std::min_element(both.begin(), both.end()), bottom, 1e-4 * -bottom);
+  EXPECT_NEAR(*std::max_element(both.begin() + 1000, both.end()), 0., 1e-4 * -bottom); // back up
+  EXPECT_NEAR(down.back(), bottom, 1e-4 * -bottom);
+  for (std::size_t s = 1; s < down.size(); ++s) EXPECT_LE(down[s], down[s - 1]) << s; // never up
+  // Eq 4.16 with the thesis's reference (Table 4.4): M_pr = 1.6 kg on a sample of radius
+  // R_s = 25.2 mm gives p = M g / (pi R_s^2) = 7.86 kPa, F_pr = p L_X L_Z = 1.8e-4 N on the
+  // 150 um block (thesis: 1.8e-4 N).
+  DEM::DiscreteDomain block;
+  DEM::PeriodicBox box;
+  box.periodic = {true, false, true};
+  box.length = Eigen::Vector3d(150e-6, 0., 150e-6);
+  block.SetPeriodicity(box);
+  block.CreateElementSet("Top").Add(block.AddSphere({0., 0., 0.}, 5e-6, 2201.));
+  Case weighted(block, General(1, 1e-10) +
+                           Phase("Processing", {"<PlugIn Id=\"ApplyTopWall\" Set=\"Top\" "
+                                                "PreloadMass=\"1.6\" SampleRadius=\"0.0252\"/>"}));
+  const double preload = std::stod(weighted.Run().Results().at("top_wall_preload"));
+  EXPECT_NEAR(preload, 1.6 * 9.81 * 150e-6 * 150e-6 / (M_PI * 0.0252 * 0.0252), 1e-18);
+  EXPECT_NEAR(preload, 1.8e-4, 0.05e-4);
+}

@@ -1,0 +1,119 @@
+// DriveAbrasives: the motion of the lapping abrasives (thesis §4.3.4), imposed after the
+// integrators on the elements of a set, from the motion of a tool (a plane element's set):
+//   SemiFree (the thesis's model): along DriveAxis the abrasives follow the tool's
+//            displacement, along HeldAxis they keep their height (no bouncing on load peaks),
+//            along the third axis and in rotation they are free;
+//   Bound:   embedded in the tool: they translate with it and do not turn (grinding);
+//   Free:    nothing is imposed (loose abrasives, lapping): the contacts alone move them.
+// The imposed components get the tool's velocity (or zero) and zero acceleration; the kinetic
+// energy is summed again. The supports' work is not counted in the external work.
+
+#include "PlugInSupport.hpp"
+
+#include "GranOO/DEM/ComputeProblem.hpp"
+#include "GranOO/DEM/PlugIn.hpp"
+
+#include <cmath>
+
+namespace Plugins {
+namespace {
+
+const std::vector<Util::AttributeSpec> attributeSpecs = {
+    {"Set", "string", std::nullopt, "", "Id of the element set of the abrasives"},
+    {"Tool", "string", std::nullopt, "", "Id of the element set holding the tool (a plane)"},
+    {"Mode", "string", "SemiFree", "", "SemiFree, Bound or Free (thesis §4.3.4)"},
+    {"DriveAxis", "string", "X", "", "SemiFree: the axis along which the abrasives follow the tool"},
+    {"HeldAxis", "string", "Y", "", "SemiFree: the axis along which they keep their height"},
+};
+
+enum class Mode { SemiFree, Bound, Free };
+
+int AxisOf(const Util::XmlElement& element, const std::string& name) {
+  const std::string text = ReadString(element, attributeSpecs, name);
+  const int axis = text.size() == 1 ? (text[0] | 0x20) - 'x' : -1;
+  Require(axis >= 0 && axis <= 2, element, name, "'" + text + "' is not an axis", "X, Y or Z");
+  return axis;
+}
+
+class DriveAbrasives final : public DEM::PlugIn {
+public:
+  void ReadXml(const Util::XmlElement& element) override {
+    setId_ = ReadString(element, attributeSpecs, "Set");
+    toolId_ = ReadString(element, attributeSpecs, "Tool");
+    const std::string mode = ReadString(element, attributeSpecs, "Mode");
+    Require(mode == "SemiFree" || mode == "Bound" || mode == "Free", element, "Mode",
+            "unknown mode '" + mode + "'", "SemiFree, Bound or Free");
+    mode_ = mode == "SemiFree" ? Mode::SemiFree : mode == "Bound" ? Mode::Bound : Mode::Free;
+    drive_ = AxisOf(element, "DriveAxis");
+    held_ = AxisOf(element, "HeldAxis");
+    Require(drive_ != held_, element, "HeldAxis", "the held axis is the drive axis",
+            "the thesis drives X and holds Y");
+    where_ = element.Where("Tool");
+  }
+
+  void Init(DEM::ComputeProblem& problem) override {
+    const DEM::DiscreteDomain& domain = problem.Domain();
+    const DEM::ElementArrays& e = domain.Elements();
+    abrasives_ = ElementIndices(domain, setId_);
+    const std::vector<std::uint32_t> tool = ElementIndices(domain, toolId_);
+    if (tool.size() != 1 || !e.IsPlane(tool[0]))
+      throw Util::Error("the tool set '" + toolId_ + "' must hold one plane element", where_,
+                        "create it with CreatePlane");
+    tool_ = tool[0];
+    toolStart_ = e.position.Get(tool_);
+    start_.clear();
+    for (const std::uint32_t i : abrasives_) {
+      if (e.IsPlane(i))
+        throw Util::Error("abrasive " + std::to_string(i) + " of set '" + setId_ +
+                              "' is a plane", where_, "the abrasives are spheres");
+      start_.push_back(e.position.Get(i));
+    }
+  }
+
+  void Run(DEM::ComputeProblem& problem) override {
+    if (mode_ == Mode::Free) return;
+    DEM::DiscreteDomain& domain = problem.Domain();
+    DEM::ElementArrays& e = domain.Elements();
+    const Eigen::Vector3d moved = e.position.Get(tool_) - toolStart_;
+    const Eigen::Vector3d velocity = e.velocity.Get(tool_);
+    Eigen::Vector3d imposed = Eigen::Vector3d::Ones(); // Bound: every component
+    if (mode_ == Mode::SemiFree) imposed = Eigen::Vector3d::Unit(drive_) + Eigen::Vector3d::Unit(held_);
+    const Eigen::Vector3d free = Eigen::Vector3d::Ones() - imposed;
+    // SemiFree holds the height: the tool's motion along the held axis is not followed.
+    const Eigen::Vector3d follow =
+        mode_ == Mode::SemiFree ? Eigen::Vector3d(Eigen::Vector3d::Unit(drive_))
+                                : Eigen::Vector3d(Eigen::Vector3d::Ones());
+    for (std::size_t k = 0; k < abrasives_.size(); ++k) {
+      const std::uint32_t i = abrasives_[k];
+      const Eigen::Vector3d target = start_[k] + moved.cwiseProduct(follow);
+      e.position.Set(i, target.cwiseProduct(imposed) + e.position.Get(i).cwiseProduct(free));
+      e.velocity.Set(i, velocity.cwiseProduct(follow) + e.velocity.Get(i).cwiseProduct(free));
+      e.acceleration.Set(i, e.acceleration.Get(i).cwiseProduct(free));
+      if (mode_ == Mode::Bound) {
+        e.angularVelocity.Set(i, Eigen::Vector3d::Zero());
+        e.angularAcceleration.Set(i, Eigen::Vector3d::Zero());
+        e.orientation.Set(i, e.initialOrientation.Get(i));
+      }
+    }
+    SumKineticEnergy(domain);
+  }
+
+private:
+  std::string setId_, toolId_;
+  Mode mode_ = Mode::SemiFree;
+  int drive_ = 0, held_ = 1;
+  Util::SourceLocation where_;
+  std::vector<std::uint32_t> abrasives_;
+  std::vector<Eigen::Vector3d> start_;
+  std::uint32_t tool_ = 0;
+  Eigen::Vector3d toolStart_ = Eigen::Vector3d::Zero();
+};
+
+} // namespace
+
+GRANOO_REGISTER_PLUGIN(DriveAbrasives, "DriveAbrasives", ({}),
+                       "Imposes the abrasives' motion from the tool's: semi-free (the thesis's: "
+                       "X with the tool, Y held, Z free), bound or free (thesis §4.3.4)",
+                       (attributeSpecs))
+
+} // namespace Plugins
