@@ -24,6 +24,7 @@ granoo_add_library(granoo_plugins Plugins
     src/ResetLoad.cpp
     src/SaveDomain.cpp
     src/SaveHDF5.cpp
+    src/SaveOnEvent.cpp
     src/SaveVTK.cpp
     src/SetDensity.cpp
     src/SetMaterial.cpp

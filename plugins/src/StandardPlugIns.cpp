@@ -14,7 +14,7 @@ std::vector<std::string> StandardPlugInNames() {
           "ConvertBondToBeam",      "ConvertBondToSpring",
           "IntegrateAccelerationAngular", "IntegrateAccelerationLinear",
           "ResetLoad",              "SaveDomain",
-          "SaveHDF5",               "SaveVTK",
+          "SaveHDF5",               "SaveOnEvent",            "SaveVTK",
           "SetDensity",             "SetMaterial",
           "SetPeriodicity",
           "SetVelocity",

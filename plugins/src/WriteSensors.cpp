@@ -20,9 +20,11 @@
 // the run (read at every row; empty or absent: 0, or NaN for a mean), MeanPosition (mean
 // centre, m: the height of a surface), SetSize (element count: the wear count of a Wear set)
 // and ContactForce (over the contacts with an element in the set: the sum and the largest of
-// their normal forces, N, and their count; Set="Global": every contact). Id prefixes the columns; by default it
+// their normal forces, N, and their count; Set="Global": every contact), and
+// LargestStressRatio (of the intact bonds: 1 breaks). Id prefixes the columns; by default it
 // is the Set ("Global" for BrokenBonds without one), "Energy" for Energy, "Cylinder" for the
-// equivalent cylinder and "Tension" for ElasticProperties. The first two columns
+// equivalent cylinder, "Tension" for ElasticProperties and "Bonds" for LargestStressRatio. The
+// first two columns
 // are always Iteration[-] and Time[s].
 //
 // Placement: right after the force plugins (ApplyBondLoad, ApplyLoad) and before
@@ -70,7 +72,8 @@ enum class Kind {
   ElasticProperties,
   MeanPosition,
   SetSize,
-  ContactForce
+  ContactForce,
+  LargestStressRatio
 };
 
 // Elements: read once at Init (not empty); LiveElements: read at every row (the set may
@@ -114,6 +117,8 @@ const std::vector<KindInfo>& Kinds() {
       {"SetSize", Kind::SetSize, SetUse::LiveElements, nullptr, {{"Elements", "-"}}},
       {"ContactForce", Kind::ContactForce, SetUse::LiveElements, nullptr,
        {{"NormalForce", "N"}, {"LargestNormalForce", "N"}, {"Contacts", "-"}}},
+      {"LargestStressRatio", Kind::LargestStressRatio, SetUse::None, "Bonds",
+       {{"LargestStressRatio", "-"}}},
   };
   return kinds;
 }
@@ -343,6 +348,14 @@ private:
       Append(total);
       Append(largest);
       Append(count);
+      return;
+    }
+    case Kind::LargestStressRatio: {
+      const DEM::BondArrays& b = domain.Bonds();
+      double largest = 0.;
+      for (std::size_t k = 0; k < b.Size(); ++k)
+        if (!b.broken[k]) largest = std::max(largest, b.stressRatio[k]);
+      Append(largest);
       return;
     }
     case Kind::EquivalentLength:

@@ -46,9 +46,9 @@ TEST(PluginsRegistry, EveryStandardPlugInIsRegisteredWithItsThesisAlias) {
   // The plugins new in GranOO (outputs, materials, planes) have no thesis counterpart, hence
   // no "3D" alias.
   const std::vector<std::string> withoutThesisAlias{
-      "ApplyCouetteDrag", "ApplyTopWall",    "CreatePlane", "DetectSurface", "DetectWear",
-      "DriveAbrasives",   "SaveHDF5",        "SaveVTK",     "SetMaterial",   "SetPeriodicity",
-      "WriteBrokenBonds"};
+      "ApplyCouetteDrag", "ApplyTopWall", "CreatePlane",    "DetectSurface",
+      "DetectWear",       "DriveAbrasives", "SaveHDF5",     "SaveOnEvent",
+      "SaveVTK",          "SetMaterial",  "SetPeriodicity", "WriteBrokenBonds"};
   EXPECT_EQ(names.size(), 20u + withoutThesisAlias.size());
   for (const std::string& name : names) {
     ASSERT_TRUE(factory.Has(name)) << name;

@@ -763,3 +763,62 @@ TEST(PluginsApplyTopWall, UnidirectionalWallStopsAtTheLargestCompression) {
   EXPECT_NEAR(preload, 1.6 * 9.81 * 150e-6 * 150e-6 / (M_PI * 0.0252 * 0.0252), 1e-18);
   EXPECT_NEAR(preload, 1.8e-4, 0.05e-4);
 }
+
+TEST(PluginsSaveOnEvent, SnapshotsExactlyWhenABondNearsItsStrengthSpacedOut) {
+  // One beam, its first sphere clamped, a suddenly applied force of 48 % of its strength on the
+  // other: undamped, the stress ratio oscillates between 0 and 0.96 (twice the static 0.48,
+  // period 0.21 s = 104 steps), above the threshold 0.9 for a few steps each period. The
+  // snapshots must be those the rule gives from the ratio sensor of every step: ratio >= 0.9
+  // and at least MinSpacing = 30 iterations since the last one.
+  DEM::DiscreteDomain d;
+  d.AddSphere({0., 0., 0.}, 1., 1000.);
+  d.AddSphere({2., 0., 0.}, 1., 1000.);
+  d.AddBond(0, 1);
+  d.CreateElementSet("xMin").Add(0);
+  d.CreateElementSet("xMax").Add(1);
+  const double force = 0.48 * M_PI * 0.25 * 1e4; // 0.48 x area x failure stress
+  Case run(d, General(500, 2e-3) +
+                  Phase("PreProcessing",
+                        {"<PlugIn Id=\"ConvertBondToBeam\" Bond3DSet=\"Global\" "
+                         "YoungModulus=\"1e7\" RadiusRatio=\"0.5\" PoissonRatio=\"0.3\" "
+                         "FailureStress=\"1e4\"/>"}) +
+                  Phase("Processing",
+                        {"<PlugIn Id=\"ResetLoad\"/>", "<PlugIn Id=\"ApplyLoad\"/>",
+                         "<PlugIn Id=\"ApplyBondLoad\"/>",
+                         "<PlugIn Id=\"WriteSensors\"><Sensor Type=\"LargestStressRatio\"/>"
+                         "</PlugIn>",
+                         "<PlugIn Id=\"SaveOnEvent\" MinSpacing=\"30\" Format=\"gdd\"/>",
+                         "<PlugIn Id=\"IntegrateAccelerationLinear\"/>",
+                         "<PlugIn Id=\"IntegrateAccelerationAngular\"/>",
+                         "<PlugIn Id=\"ApplyBoundaryCondition\"/>"}) +
+                  R"(
+ <Load Id="Pull" DiscreteElement3DSetId="xMax">
+   <TotalForce><Vector3D X=")" + std::to_string(force) + R"(" Y="0." Z="0."/></TotalForce>
+ </Load>
+ <BoundaryCondition Id="Fix" DiscreteElement3DSetId="xMin">
+   <Displacement><Vector3D X="0." Y="0." Z="0."/></Displacement>
+ </BoundaryCondition>)");
+  run.Run();
+  const std::vector<std::string> rows = Lines(ReadText(run.OutDir() + "/Sensors.txt"));
+  std::vector<long> expected;
+  double peak = 0.;
+  for (std::size_t l = 1; l < rows.size(); ++l) {
+    const std::vector<std::string> f = Fields(rows[l]);
+    const long iteration = std::stol(f[0]);
+    const double ratio = std::stod(f[2]);
+    peak = std::max(peak, ratio);
+    if (ratio >= 0.9 && (expected.empty() || iteration - expected.back() >= 30))
+      expected.push_back(iteration);
+  }
+  EXPECT_NEAR(peak, 0.96, 0.01); // the dynamic overshoot of a step load
+  ASSERT_GE(expected.size(), 4u);
+  std::vector<long> written;
+  const std::vector<std::string> log = Lines(ReadText(run.OutDir() + "/Event.txt"));
+  for (std::size_t l = 1; l < log.size(); ++l) written.push_back(std::stol(Fields(log[l])[0]));
+  EXPECT_EQ(written, expected);
+  for (const long iteration : written) {
+    char name[32];
+    std::snprintf(name, sizeof name, "/Event_%08ld.gdd", iteration);
+    EXPECT_TRUE(std::filesystem::exists(run.OutDir() + name)) << name;
+  }
+}
