@@ -533,7 +533,11 @@ void ComputeProblem::RunSequence(std::vector<ScheduledPlugIn>& sequence, bool ev
   for (ScheduledPlugIn& scheduled : sequence) {
     if (everyIterLoop && domain_.iteration % scheduled.iterLoop != 0) continue;
     try {
+      const std::uint64_t removals = domain_.Removals();
       scheduled.plugin->Run(*this);
+      if (domain_.Removals() != removals) // every plugin follows the renumbering
+        for (auto* phase : {&preProcessing_, &processing_, &postProcessing_})
+          for (ScheduledPlugIn& other : *phase) other.plugin->ElementsRemoved(*this);
     } catch (const Error& failure) {
       if (!failure.Where().file.empty()) throw;
       throw Error("plugin '" + scheduled.name + "' failed at iteration " +

@@ -159,8 +159,12 @@ int ContactUpdate::RowOf(std::uint32_t i, std::uint32_t j) const {
   return -1;
 }
 
-bool ContactUpdate::NeedsRebuild(const ElementArrays& e) {
-  if (built_.Size() != e.Size() || rebuilds_ == 0) return true;
+bool ContactUpdate::NeedsRebuild(const DiscreteDomain& domain) {
+  const ElementArrays& e = domain.Elements();
+  if (built_.Size() != e.Size() || rebuilds_ == 0 || domain.Removals() != removals_) {
+    removals_ = domain.Removals(); // the candidates' indices are stale
+    return true;
+  }
   for (std::size_t k = 0; k < planes_.size(); ++k) {
     const std::uint32_t p = planes_[k];
     if (!(e.orientation.Get(p).coeffs() == builtPlaneOrientation_[k].coeffs())) return true;
@@ -373,7 +377,7 @@ void ContactUpdate::Apply(DiscreteDomain& domain) {
   if (e.Size() < 2) return;
   MarkSets(domain);
   if (options_.progressiveRupture) ReleaseSeparated(domain);
-  if (NeedsRebuild(e)) Rebuild(e);
+  if (NeedsRebuild(domain)) Rebuild(e);
   adjacency_ = &domain.GetAdjacency(); // built here, before any thread reads it
   const int threads =
       static_cast<long>(candidates_.size()) >= ParallelThreshold ? MaxThreads() : 1;

@@ -423,12 +423,31 @@ void DiscreteDomain::RemoveElements(const std::vector<std::uint32_t>& indices) {
   KeepIf(b.broken, newBond);
   KeepIf(b.brokenIteration, newBond);
 
-  contacts_.Clear(); // indices changed: the next detection rebuilds them
+  // The contacts between remaining elements stay, renumbered (their friction springs with
+  // them); the next detection refreshes the rest.
+  ContactArrays& c = contacts_;
+  std::vector<std::uint32_t> newContact(c.Size());
+  next = 0;
+  for (std::size_t k = 0; k < c.Size(); ++k) {
+    const bool gone = newElement[c.first[k]] == UINT32_MAX || newElement[c.second[k]] == UINT32_MAX;
+    newContact[k] = gone ? UINT32_MAX : next++;
+  }
+  KeepIf(c.first, newContact);
+  KeepIf(c.second, newContact);
+  for (auto* ends : {&c.first, &c.second})
+    for (auto& i : *ends) i = newElement[i];
+  KeepIf(c.law, newContact);
+  for (auto* a : {&c.overlap, &c.stiffness, &c.damping, &c.normalForce, &c.tangent})
+    KeepIf(*a, newContact);
+  for (Vec3Array* a : {&c.normal, &c.shear, &c.tangentialForce}) KeepIf(*a, newContact);
   for (auto& [id, set] : elementSets_)
     set.Renumber(newElement);
   for (auto& [id, set] : bondSets_)
     set.Renumber(newBond);
   InvalidateAdjacency();
+  newElement_ = std::move(newElement);
+  newBond_ = std::move(newBond);
+  ++removals_;
 }
 
 ElementSet& DiscreteDomain::CreateElementSet(const std::string& id) {

@@ -129,6 +129,14 @@ public:
     if (!conditions_.empty()) RefreshKineticEnergy(domain);
   }
 
+  void ElementsRemoved(DEM::ComputeProblem& problem) override {
+    const std::vector<std::uint32_t>& renumbered = problem.Domain().LastElementRenumbering();
+    for (Condition& c : conditions_)
+      KeepRenumbered(c.elements, renumbered, [](Prescribed& p) -> std::uint32_t& {
+        return p.index;
+      }); // c0 stays the reference centroid of the set as it was
+  }
+
 private:
   // Thesis eq D.8 over the final velocities; the angular part only changes where a rotation is
   // imposed.

@@ -53,6 +53,16 @@ public:
     }
   }
 
+  void ElementsRemoved(DEM::ComputeProblem& problem) override {
+    for (Applied& load : loads_) {
+      KeepRenumbered(load.elements, problem.Domain().LastElementRenumbering());
+      if (load.elements.empty())
+        throw CannotFollowRemoval("ApplyLoad", "every element of the set '" +
+                                                   load.input->setId + "' of Load '" +
+                                                   load.input->id + "' was removed");
+    }
+  }
+
 private:
   struct Applied {
     const DEM::LoadInput* input = nullptr;

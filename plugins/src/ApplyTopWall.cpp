@@ -66,8 +66,8 @@ public:
   void Init(DEM::ComputeProblem& problem) override {
     const DEM::DiscreteDomain& domain = problem.Domain();
     const DEM::ElementArrays& e = domain.Elements();
-    wall_ = ElementIndices(domain, setId_);
-    if (wall_.empty())
+    const std::vector<std::uint32_t> wall = ElementIndices(domain, setId_);
+    if (wall.empty())
       throw Util::Error("the wall set '" + setId_ + "' is empty", where_, "give the top layer");
     if (mass_ > 0.) {
       const DEM::PeriodicBox& box = domain.Periodicity();
@@ -79,12 +79,9 @@ public:
       preload_ = mass_ * Gravity * box.length[a] * box.length[b] /
                  (M_PI * sampleRadius_ * sampleRadius_); // eq 4.16
     }
-    wallMass_ = 0.;
-    start_.clear();
-    for (const std::uint32_t i : wall_) {
-      wallMass_ += e.mass[i];
-      start_.push_back(e.position.Get(i));
-    }
+    wall_.clear();
+    for (const std::uint32_t i : wall) wall_.push_back({i, e.position.Get(i)});
+    wallMass_ = WallMass(domain);
     offset_ = velocity_ = acceleration_ = 0.;
     started_ = false;
     problem.SetResult("top_wall_preload", preload_);
@@ -95,7 +92,7 @@ public:
     DEM::ElementArrays& e = domain.Elements();
     const double dt = domain.timeStep;
     double force = -preload_; // each element's share f_pr = F_pr / N (eq 4.14), summed
-    for (const std::uint32_t i : wall_) force += e.force.Get(i)[axis_];
+    for (const Member& m : wall_) force += e.force.Get(m.index)[axis_];
     // Velocity Verlet (thesis eqs 2.1-2.3), F_n at the wall's current placement s_n:
     // v_n = v_{n-1} + dt (a_{n-1} + a_n) / 2 (no kick on the first step), then
     // s_{n+1} = s_n + dt v_n + dt^2 a_n / 2.
@@ -109,9 +106,9 @@ public:
     offset_ += step;
     domain.energy.externalWork += -preload_ * step;
     const Eigen::Vector3d unit = Eigen::Vector3d::Unit(axis_);
-    for (std::size_t k = 0; k < wall_.size(); ++k) {
-      const std::uint32_t i = wall_[k];
-      e.position.Set(i, start_[k] + offset_ * unit);
+    for (const Member& m : wall_) {
+      const std::uint32_t i = m.index;
+      e.position.Set(i, m.start + offset_ * unit);
       e.velocity.Set(i, velocity_ * unit);
       e.acceleration.Set(i, Eigen::Vector3d::Zero());
       e.angularVelocity.Set(i, Eigen::Vector3d::Zero());
@@ -122,14 +119,30 @@ public:
     problem.SetResult("top_wall_displacement", offset_);
   }
 
+  void ElementsRemoved(DEM::ComputeProblem& problem) override {
+    KeepRenumbered(wall_, problem.Domain().LastElementRenumbering(),
+                   [](Member& m) -> std::uint32_t& { return m.index; });
+    if (wall_.empty()) throw CannotFollowRemoval("ApplyTopWall", "its whole wall was removed");
+    wallMass_ = WallMass(problem.Domain());
+  }
+
 private:
+  struct Member {
+    std::uint32_t index;
+    Eigen::Vector3d start; // its position at Init
+  };
+  double WallMass(const DEM::DiscreteDomain& domain) const {
+    double mass = 0.;
+    for (const Member& m : wall_) mass += domain.Elements().mass[m.index];
+    return mass;
+  }
+
   std::string setId_;
   bool unidirectional_ = true;
   int axis_ = 1;
   double preload_ = 0., mass_ = 0., sampleRadius_ = 0.;
   Util::SourceLocation where_;
-  std::vector<std::uint32_t> wall_;
-  std::vector<Eigen::Vector3d> start_;
+  std::vector<Member> wall_;
   double wallMass_ = 0., offset_ = 0., velocity_ = 0., acceleration_ = 0.;
   bool started_ = false;
 };

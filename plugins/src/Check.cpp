@@ -101,6 +101,14 @@ public:
       lastGood_ = domain; // O(size) copy, once every SnapshotEvery iterations
   }
 
+  void ElementsRemoved(DEM::ComputeProblem& problem) override {
+    const std::vector<std::uint32_t>& renumbered = problem.Domain().LastElementRenumbering();
+    std::vector<std::uint8_t> kept(problem.Domain().ElementCount(), 0);
+    for (std::size_t i = 0; i < imposed_.size() && i < renumbered.size(); ++i)
+      if (renumbered[i] != UINT32_MAX) kept[renumbered[i]] = imposed_[i];
+    imposed_ = std::move(kept); // the last good state stays that of before the removal
+  }
+
 private:
   // A fast pass (branch-free, vectorisable) tells whether anything is wrong; only then the
   // detailed pass finds the first culprit and words the message.

@@ -71,6 +71,10 @@ public:
           << " N: E_M = " << Text(youngModulus) << " Pa, nu_M = " << Text(poissonRatio);
   }
 
+  void ElementsRemoved(DEM::ComputeProblem&) override {
+    throw CannotFollowRemoval("ComputeElasticProperties", "its tension test keeps its faces");
+  }
+
 private:
   std::string loadId_, reactionId_, minSet_, maxSet_, radiusSet_;
   std::optional<TensionTest> test_;

@@ -3,6 +3,10 @@
 // DEM::BondClusters); the largest cluster is the block and every other one is wear: the element
 // set `Set` is made of exactly those elements (created if needed). Results: the wear elements
 // and clusters of the last detection. Place it after ApplyBondLoad (which breaks the bonds).
+// With Remove="yes", the wear elements that have left the periodic cell (their centre crossed
+// a periodic face since the start: a wrap count other than at their reference position) are
+// deleted at every call (thesis §4.3.2: evacuated through the tool's grooves, where abrasives
+// recirculate); every plugin follows the renumbering (PlugIn::ElementsRemoved).
 
 #include "PlugInSupport.hpp"
 
@@ -17,6 +21,7 @@ namespace {
 const std::vector<Util::AttributeSpec> attributeSpecs = {
     {"Among", "string", "Global", "", "Id of the element set whose clusters are found"},
     {"Set", "string", "Wear", "", "Id of the element set that receives the wear elements"},
+    {"Remove", "bool", "no", "", "delete the wear elements that leave the periodic cell"},
 };
 
 class DetectWear final : public DEM::PlugIn {
@@ -28,9 +33,51 @@ public:
             "Among is the block's set, Set the one that receives its fragments");
     Require(wear_ != DEM::DiscreteDomain::GlobalSetId, element, "Set",
             "the wear set cannot be Global", "e.g. Set=\"Wear\"");
+    remove_ = ReadBool(element, attributeSpecs, "Remove");
+    where_ = element.Where("Remove");
+  }
+
+  void Init(DEM::ComputeProblem& problem) override {
+    if (remove_ && !problem.Domain().Periodicity().Any())
+      throw Util::Error("Remove deletes the wear that leaves the periodic cell, but the domain "
+                        "is not periodic", where_, "make it periodic (SetPeriodicity, cooker "
+                        "box --periodic) or remove Remove");
+    removed_ = 0;
   }
 
   void Run(DEM::ComputeProblem& problem) override {
+    Detect(problem);
+    if (remove_) RemoveEscaped(problem);
+  }
+
+  void ElementsRemoved(DEM::ComputeProblem& problem) override {
+    lastBroken_ = problem.Domain().BrokenBondCount(); // the sets were renumbered with it
+  }
+
+private:
+  // The wear elements whose centre has crossed a periodic face since the reference state.
+  void RemoveEscaped(DEM::ComputeProblem& problem) {
+    DEM::DiscreteDomain& domain = problem.Domain();
+    const DEM::ElementArrays& e = domain.Elements();
+    const DEM::PeriodicBox& box = domain.Periodicity();
+    std::vector<std::uint32_t> escaped;
+    for (const std::uint32_t i : domain.ElementSetRef(wear_))
+      for (int a = 0; a < 3; ++a)
+        if (box.WrapCount(a, e.position.Get(i)[a]) != box.WrapCount(a, e.initialPosition.Get(i)[a])) {
+          escaped.push_back(i);
+          break;
+        }
+    if (escaped.empty()) return;
+    domain.RemoveElements(escaped);
+    removed_ += escaped.size();
+    problem.SetResult("wear_removed", static_cast<double>(removed_));
+    if (!problem.Quiet())
+      Util::Log(Util::Logger::Level::Info) << "DetectWear: " << escaped.size()
+                                           << " wear elements left the cell at iteration "
+                                           << domain.iteration << " and were removed";
+  }
+
+  void Detect(DEM::ComputeProblem& problem) {
     DEM::DiscreteDomain& domain = problem.Domain();
     const std::size_t broken = domain.BrokenBondCount();
     if (broken == lastBroken_) return; // no new break: the clusters are those of last time
@@ -55,8 +102,10 @@ public:
     lastReported_ = wear.Size();
   }
 
-private:
   std::string among_, wear_;
+  bool remove_ = false;
+  Util::SourceLocation where_;
+  std::size_t removed_ = 0;
   std::size_t lastBroken_ = SIZE_MAX, lastReported_ = 0;
 };
 

@@ -54,19 +54,19 @@ public:
   void Init(DEM::ComputeProblem& problem) override {
     const DEM::DiscreteDomain& domain = problem.Domain();
     const DEM::ElementArrays& e = domain.Elements();
-    abrasives_ = ElementIndices(domain, setId_);
+    const std::vector<std::uint32_t> abrasives = ElementIndices(domain, setId_);
     const std::vector<std::uint32_t> tool = ElementIndices(domain, toolId_);
     if (tool.size() != 1 || !e.IsPlane(tool[0]))
       throw Util::Error("the tool set '" + toolId_ + "' must hold one plane element", where_,
                         "create it with CreatePlane");
     tool_ = tool[0];
     toolStart_ = e.position.Get(tool_);
-    start_.clear();
-    for (const std::uint32_t i : abrasives_) {
+    abrasives_.clear();
+    for (const std::uint32_t i : abrasives) {
       if (e.IsPlane(i))
         throw Util::Error("abrasive " + std::to_string(i) + " of set '" + setId_ +
                               "' is a plane", where_, "the abrasives are spheres");
-      start_.push_back(e.position.Get(i));
+      abrasives_.push_back({i, e.position.Get(i)});
     }
   }
 
@@ -83,9 +83,9 @@ public:
     const Eigen::Vector3d follow =
         mode_ == Mode::SemiFree ? Eigen::Vector3d(Eigen::Vector3d::Unit(drive_))
                                 : Eigen::Vector3d(Eigen::Vector3d::Ones());
-    for (std::size_t k = 0; k < abrasives_.size(); ++k) {
-      const std::uint32_t i = abrasives_[k];
-      const Eigen::Vector3d target = start_[k] + moved.cwiseProduct(follow);
+    for (const Abrasive& abrasive : abrasives_) {
+      const std::uint32_t i = abrasive.index;
+      const Eigen::Vector3d target = abrasive.start + moved.cwiseProduct(follow);
       e.position.Set(i, target.cwiseProduct(imposed) + e.position.Get(i).cwiseProduct(free));
       e.velocity.Set(i, velocity.cwiseProduct(follow) + e.velocity.Get(i).cwiseProduct(free));
       e.acceleration.Set(i, e.acceleration.Get(i).cwiseProduct(free));
@@ -98,13 +98,24 @@ public:
     SumKineticEnergy(domain);
   }
 
+  void ElementsRemoved(DEM::ComputeProblem& problem) override {
+    const std::vector<std::uint32_t>& renumbered = problem.Domain().LastElementRenumbering();
+    if (renumbered[tool_] == UINT32_MAX)
+      throw CannotFollowRemoval("DriveAbrasives", "its tool was removed");
+    tool_ = renumbered[tool_];
+    KeepRenumbered(abrasives_, renumbered, [](Abrasive& a) -> std::uint32_t& { return a.index; });
+  }
+
 private:
+  struct Abrasive {
+    std::uint32_t index;
+    Eigen::Vector3d start; // its position at Init
+  };
   std::string setId_, toolId_;
   Mode mode_ = Mode::SemiFree;
   int drive_ = 0, held_ = 1;
   Util::SourceLocation where_;
-  std::vector<std::uint32_t> abrasives_;
-  std::vector<Eigen::Vector3d> start_;
+  std::vector<Abrasive> abrasives_;
   std::uint32_t tool_ = 0;
   Eigen::Vector3d toolStart_ = Eigen::Vector3d::Zero();
 };

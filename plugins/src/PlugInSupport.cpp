@@ -88,6 +88,11 @@ std::vector<std::uint32_t> ElementIndices(const DEM::DiscreteDomain& domain,
   return domain.GetElementSet(id).Items();
 }
 
+Util::Error CannotFollowRemoval(const std::string& plugin, const std::string& why) {
+  return Util::Error(plugin + " cannot follow the removal of elements: " + why, {},
+                     "remove the deletion (DetectWear RemoveAxis) or this plugin from the run");
+}
+
 void SumKineticEnergy(DEM::DiscreteDomain& domain) {
   const DEM::ElementArrays& e = domain.Elements();
   double linear = 0., angular = 0.;

@@ -50,6 +50,28 @@ std::string ReadFilePrefix(const Util::XmlElement& element,
 // The indices of an element set of the domain (Util::Error listing the known sets otherwise).
 std::vector<std::uint32_t> ElementIndices(const DEM::DiscreteDomain& domain, const std::string& id);
 
+// After a removal (DiscreteDomain::RemoveElements), the items whose index (indexOf(item), a
+// reference) survives, renumbered by newIndex, in order; the others are dropped.
+template <class Item, class IndexOf>
+void KeepRenumbered(std::vector<Item>& items, const std::vector<std::uint32_t>& newIndex,
+                    IndexOf indexOf) {
+  std::size_t kept = 0;
+  for (std::size_t k = 0; k < items.size(); ++k) {
+    const std::uint32_t renumbered = newIndex[indexOf(items[k])];
+    if (renumbered == UINT32_MAX) continue;
+    indexOf(items[k]) = renumbered;
+    if (kept != k) items[kept] = std::move(items[k]);
+    ++kept;
+  }
+  items.resize(kept);
+}
+inline void KeepRenumbered(std::vector<std::uint32_t>& indices,
+                           const std::vector<std::uint32_t>& newIndex) {
+  KeepRenumbered(indices, newIndex, [](std::uint32_t& i) -> std::uint32_t& { return i; });
+}
+// The Util::Error of a plugin that cannot follow a removal of elements.
+Util::Error CannotFollowRemoval(const std::string& plugin, const std::string& why);
+
 // Sums the domain's kinetic energy again (thesis eq D.8) after a plugin imposed velocities.
 void SumKineticEnergy(DEM::DiscreteDomain& domain);
 

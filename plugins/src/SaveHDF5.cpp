@@ -220,6 +220,11 @@ public:
     Check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "flush the file");
   }
 
+  void ElementsRemoved(DEM::ComputeProblem&) override {
+    throw CannotFollowRemoval("SaveHDF5", "its datasets have one row per element; use SaveVTK "
+                                          "or SaveDomain");
+  }
+
 private:
   hid_t Group(const char* name) {
     return Check(H5Gcreate2(file_, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),

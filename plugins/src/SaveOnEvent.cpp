@@ -89,6 +89,10 @@ public:
     std::fflush(log_.get());
   }
 
+  void ElementsRemoved(DEM::ComputeProblem& problem) override {
+    broken_ = problem.Domain().BrokenBondCount(); // removed bonds are no break
+  }
+
 private:
   struct FileCloser {
     void operator()(std::FILE* file) const { std::fclose(file); }

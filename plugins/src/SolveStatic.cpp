@@ -161,6 +161,10 @@ public:
     WriteCurve(problem, r);
   }
 
+  void ElementsRemoved(DEM::ComputeProblem&) override {
+    throw CannotFollowRemoval("SolveStatic", "its supports keep their elements");
+  }
+
 private:
   struct Load {
     const DEM::LoadInput* input;

@@ -60,6 +60,15 @@ public:
     std::fflush(file_.get());
   }
 
+  void ElementsRemoved(DEM::ComputeProblem& problem) override {
+    const std::vector<std::uint32_t>& renumbered = problem.Domain().LastBondRenumbering();
+    std::vector<std::uint8_t> kept(problem.Domain().BondCount(), 0);
+    for (std::size_t k = 0; k < logged_.size() && k < renumbered.size(); ++k)
+      if (renumbered[k] != UINT32_MAX) kept[renumbered[k]] = logged_[k];
+    logged_ = std::move(kept);
+    count_ = problem.Domain().BrokenBondCount();
+  }
+
 private:
   struct FileCloser {
     void operator()(std::FILE* file) const { std::fclose(file); }

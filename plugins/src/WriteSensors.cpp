@@ -244,6 +244,23 @@ public:
     std::fflush(file_.get());
   }
 
+  void ElementsRemoved(DEM::ComputeProblem& problem) override {
+    const DEM::DiscreteDomain& domain = problem.Domain();
+    for (Sensor& sensor : sensors_) {
+      if (sensor.tension)
+        throw CannotFollowRemoval("WriteSensors", "an ElasticProperties sensor keeps its faces");
+      if (sensor.info->set == SetUse::Elements)
+        KeepRenumbered(sensor.items, domain.LastElementRenumbering());
+      if (sensor.info->set == SetUse::Bonds && !sensor.allBonds)
+        KeepRenumbered(sensor.items, domain.LastBondRenumbering());
+    }
+    if (fallbackShape_) {
+      xMin_ = domain.GetElementSet("xMin");
+      xMax_ = domain.GetElementSet("xMax");
+      radius_ = domain.GetElementSet("radius");
+    }
+  }
+
 private:
   void Append(double value, bool first = false) {
     char text[32];

@@ -102,3 +102,25 @@ TEST(DiscreteDomain, BondRestGeometryMakesARelaxedBond) {
 }
 
 } // namespace
+
+TEST(DiscreteDomainRemoval, ContactsBetweenRemainingElementsStayRenumbered) {
+  // Three spheres in a row touching 0-1 and 1-2; removing element 0 drops contact 0-1 and
+  // keeps 1-2 as 0-1 with its state (overlap, friction spring); the renumbering is published.
+  DEM::DiscreteDomain d;
+  for (int i = 0; i < 3; ++i) d.AddSphere({1.9 * i, 0., 0.}, 1., 1000.);
+  DEM::ContactArrays& c = d.Contacts();
+  c.first = {0, 1}, c.second = {1, 2}, c.law = {0, 0};
+  c.overlap = {0.1, 0.2}, c.stiffness = {1., 1.}, c.damping = {0., 0.};
+  c.normalForce = {1., 2.}, c.tangent = {1., 1.};
+  for (auto* a : {&c.normal, &c.shear, &c.tangentialForce}) a->Resize(2);
+  c.shear.Set(1, {0., 3e-6, 0.});
+  const std::uint64_t before = d.Removals();
+  d.RemoveElements({0});
+  EXPECT_EQ(d.Removals(), before + 1);
+  EXPECT_EQ(d.LastElementRenumbering(), (std::vector<std::uint32_t>{UINT32_MAX, 0, 1}));
+  ASSERT_EQ(d.ContactCount(), 1u);
+  EXPECT_EQ(c.first[0], 0u);
+  EXPECT_EQ(c.second[0], 1u);
+  EXPECT_EQ(c.overlap[0], 0.2);
+  EXPECT_EQ(c.shear.Get(0), Eigen::Vector3d(0., 3e-6, 0.));
+}

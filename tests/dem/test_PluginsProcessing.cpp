@@ -822,3 +822,68 @@ TEST(PluginsSaveOnEvent, SnapshotsExactlyWhenABondNearsItsStrengthSpacedOut) {
     EXPECT_TRUE(std::filesystem::exists(run.OutDir() + name)) << name;
   }
 }
+
+TEST(PluginsDetectWear, WearLeavingThePeriodicCellIsRemovedAndThePluginsFollow) {
+  // Cell periodic along x, L = 40 mm. A bonded pair of wear (elements 0, 1, not tied to the
+  // block: a 5-sphere chain, elements 2-6) moves at 1 m/s towards x = L; each element is
+  // removed once its own centre crosses the face: element 0 after 1.55 mm (155 steps of
+  // 10 us), element 1 after 3.55 mm (355 steps). The plugins that keep indices follow the
+  // renumbering: the boundary condition still holds element 6 (then 4) at its place, and the
+  // sensor of element 7 (then 5), moving at 1 m/s along y, sees no jump.
+  const double R = 1e-3, v = 1.;
+  DEM::DiscreteDomain d;
+  DEM::PeriodicBox box;
+  box.periodic = {true, false, false};
+  box.length = Eigen::Vector3d(40 * R, 0., 0.);
+  d.SetPeriodicity(box);
+  d.AddSphere({40 * R - 1.55 * R, 0., 0.}, R, 1000.);
+  d.AddSphere({40 * R - 3.55 * R, 0., 0.}, R, 1000.);
+  for (int i = 0; i < 5; ++i) d.AddSphere({(10. + 2. * i) * R, 0., 0.}, R, 1000.);
+  d.AddSphere({25 * R, 5 * R, 0.}, R, 1000.);
+  d.AddBond(0, 1);
+  for (std::uint32_t i = 2; i < 6; ++i) d.AddBond(i, i + 1);
+  DEM::ElementSet& block = d.CreateElementSet("Block");
+  for (std::uint32_t i = 0; i < 7; ++i) block.Add(i);
+  d.CreateElementSet("Fixed").Add(6);
+  d.CreateElementSet("Mover").Add(7);
+  d.Elements().velocity.Set(0, {v, 0., 0.});
+  d.Elements().velocity.Set(1, {v, 0., 0.});
+  d.Elements().velocity.Set(7, {0., v, 0.});
+  d.Break(3); // a broken bond in the chain (the block stays the largest cluster) starts DetectWear
+  Case run(d, General(500, 1e-5) +
+                  Phase("PreProcessing", {"<PlugIn Id=\"ConvertBondToSpring\" "
+                                          "Bond3DSet=\"Global\" Stiffness=\"1e3\"/>"}) +
+                  Phase("Processing",
+                        {"<PlugIn Id=\"ResetLoad\"/>", "<PlugIn Id=\"ApplyBondLoad\"/>",
+                         "<PlugIn Id=\"DetectWear\" Among=\"Block\" Remove=\"yes\"/>",
+                         "<PlugIn Id=\"WriteSensors\"><Sensor Type=\"MeanDisplacement\" "
+                         "Set=\"Mover\"/><Sensor Type=\"SetSize\" Set=\"Global\"/></PlugIn>",
+                         "<PlugIn Id=\"IntegrateAccelerationLinear\"/>",
+                         "<PlugIn Id=\"IntegrateAccelerationAngular\"/>",
+                         "<PlugIn Id=\"ApplyBoundaryCondition\"/>"}) +
+                  R"(
+ <BoundaryCondition Id="Hold" DiscreteElement3DSetId="Fixed">
+   <Displacement><Vector3D X="0." Y="0." Z="0."/></Displacement>
+ </BoundaryCondition>)");
+  DEM::ComputeProblem& problem = run.Run();
+  const DEM::DiscreteDomain& end = problem.Domain();
+  ASSERT_EQ(end.ElementCount(), 6u);
+  EXPECT_EQ(problem.Results().at("wear_removed"), "2");
+  EXPECT_EQ(end.GetElementSet("Fixed").Items(), (std::vector<std::uint32_t>{4}));
+  EXPECT_EQ(end.Elements().position.Get(4), Eigen::Vector3d(18 * R, 0., 0.));
+  EXPECT_NEAR(end.Elements().position.y[5], 5 * R + v * 500 * 1e-5, 1e-15);
+  const std::vector<std::string> rows = Lines(ReadText(run.OutDir() + "/Sensors.txt"));
+  ASSERT_EQ(rows.size(), 501u);
+  long firstGone = -1, secondGone = -1;
+  for (std::size_t l = 1; l < rows.size(); ++l) {
+    const std::vector<std::string> f = Fields(rows[l]);
+    const long iteration = std::stol(f[0]);
+    EXPECT_NEAR(std::stod(f[3]), v * iteration * 1e-5, 1e-15) << iteration; // no jump
+    const double count = std::stod(f[5]);
+    if (count < 8. && firstGone < 0) firstGone = iteration;
+    if (count < 7. && secondGone < 0) secondGone = iteration;
+  }
+  // At iteration n (before the integration) a centre is at x0 + v n dt: past L from n = 155.
+  EXPECT_EQ(firstGone, 155);
+  EXPECT_EQ(secondGone, 355);
+}

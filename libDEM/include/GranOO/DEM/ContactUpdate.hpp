@@ -80,7 +80,7 @@ private:
   void MarkSets(DiscreteDomain& domain);
   // The row of the table that chooses the law of (i, j), or -1 when none does.
   int RowOf(std::uint32_t i, std::uint32_t j) const;
-  bool NeedsRebuild(const ElementArrays& e);
+  bool NeedsRebuild(const DiscreteDomain& domain);
   static void CheckPeriods(const ElementArrays& e, double reach);
   void Rebuild(const ElementArrays& e);
   // The overlapping candidates [begin, end) (and, with planes, the plane pairs) into out.
@@ -111,6 +111,7 @@ private:
   std::vector<Eigen::Quaterniond> builtPlaneOrientation_;
   double skin_ = 0.;
   std::size_t rebuilds_ = 0;
+  std::uint64_t removals_ = 0; // DiscreteDomain::Removals() at the last build
   const DiscreteDomain::Adjacency* adjacency_ = nullptr; // the domain's, for this Apply
   std::vector<ContactArrays> parts_;                     // per thread: contacts found
   std::vector<Vec3Array> forces_, torques_;              // per thread: forces gathered

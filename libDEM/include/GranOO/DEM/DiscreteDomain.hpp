@@ -61,8 +61,13 @@ public:
   // Current positions and orientations become the reference of displacements and BCs.
   void ResetReferenceState();
   // Removes elements (and the bonds touching them) from the arrays and from every set;
-  // remaining indices are renumbered, preserving order.
+  // remaining indices are renumbered, preserving order. Whoever keeps indices follows with
+  // the renumbering of the last removal (new index of each old one, UINT32_MAX: removed);
+  // Removals() counts them (ComputeProblem tells its plugins, PlugIn::ElementsRemoved).
   void RemoveElements(const std::vector<std::uint32_t>& indices);
+  std::uint64_t Removals() const { return removals_; }
+  const std::vector<std::uint32_t>& LastElementRenumbering() const { return newElement_; }
+  const std::vector<std::uint32_t>& LastBondRenumbering() const { return newBond_; }
 
   // --- bonds
   // Ties two elements with a Plain bond whose rest geometry is their current placement.
@@ -142,6 +147,8 @@ private:
   bool adjacencyValid_ = false;
   std::vector<std::size_t> lawCounts_;
   bool lawCountsValid_ = false;
+  std::uint64_t removals_ = 0;
+  std::vector<std::uint32_t> newElement_, newBond_; // the last removal's renumbering
 
   friend class DomainFile;
 };

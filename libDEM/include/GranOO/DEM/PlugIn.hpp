@@ -31,6 +31,10 @@ public:
   // Called once, after the sample is loaded and all plugins are read, before any sequence runs.
   virtual void Init(ComputeProblem& problem) { (void)problem; }
   virtual void Run(ComputeProblem& problem) = 0;
+  // Called on every plugin after a plugin removed elements (DiscreteDomain::RemoveElements):
+  // one that keeps element or bond indices renumbers them with the domain's
+  // LastElementRenumbering / LastBondRenumbering, or throws Util::Error when it cannot follow.
+  virtual void ElementsRemoved(ComputeProblem& problem) { (void)problem; }
 };
 
 using PlugInFactory = Util::Factory<PlugIn>;
