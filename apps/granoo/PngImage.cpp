@@ -1,5 +1,7 @@
 #include "PngImage.hpp"
 
+#include <cmath>
+
 #include "GranOO/Util/AtomicFile.hpp"
 #include "GranOO/Util/Error.hpp"
 
@@ -28,6 +30,14 @@ void PngImage::Set(int x, int y, Rgb colour) {
   const std::size_t at = 3 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) +
                               static_cast<std::size_t>(x));
   for (int c = 0; c < 3; ++c) pixels_[at + static_cast<std::size_t>(c)] = colour[c];
+}
+
+void PngImage::Blend(int x, int y, Rgb colour, double weight) {
+  const Rgb under = Get(x, y);
+  Rgb mixed;
+  for (int c = 0; c < 3; ++c)
+    mixed[c] = static_cast<std::uint8_t>(std::lround(weight * colour[c] + (1. - weight) * under[c]));
+  Set(x, y, mixed);
 }
 
 PngImage::Rgb PngImage::Get(int x, int y) const {

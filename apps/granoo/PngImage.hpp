@@ -16,6 +16,8 @@ public:
   int Width() const { return width_; }
   int Height() const { return height_; }
   void Set(int x, int y, Rgb colour); // outside the picture: ignored
+  // weight x colour + (1 - weight) x the pixel's (inside the picture).
+  void Blend(int x, int y, Rgb colour, double weight);
   Rgb Get(int x, int y) const;
   // Writes the picture to path atomically (temporary file + rename); Util::Error on failure.
   void Save(const std::string& path) const;

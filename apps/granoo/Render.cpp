@@ -14,7 +14,8 @@ const char* const RenderUsage =
     "                     [--size WxH] [--broken-bonds]\n"
     "\n"
     "Draws the spheres of a .gdd sample or frame (orthographic, shaded) into a PNG picture, no\n"
-    "ParaView needed. FIELD colours the spheres with a colour map (dark blue = lowest, yellow =\n"
+    "ParaView needed; a plane element (the tool) is its plane, translucent blue over what lies\n"
+    "behind it, or a dark line seen edge-on. FIELD colours the spheres with a colour map (dark blue = lowest, yellow =\n"
     "highest; the range is written at the ends of the bar below):\n"
     "  radius        the element radius [m]\n"
     "  displacement  |x - x0|, the distance from the initial position [m]\n"
@@ -115,6 +116,8 @@ int RenderCommand(const std::vector<std::string>& arguments) {
       shown.push_back(i);
       scene.centres.push_back(e.position.Get(i));
       scene.radii.push_back(e.radius[i]);
+    } else {
+      scene.planes.push_back({e.position.Get(i), e.PlaneNormal(i)});
     }
   ColourBy(domain, field, scene, shown);
   if (brokenBonds) {

@@ -152,6 +152,26 @@ PngImage SphereRenderer::Render(const Scene& scene) const {
         image.Set(x, y, ToRgb((0.3 + 0.7 * diffuse) * base + Eigen::Vector3d::Constant(0.35 * specular)));
       }
   }
+  // Planes: along each pixel's line of sight the plane's depth; where it is in front of the
+  // spheres (or of nothing), half its colour over the pixel. Edge-on: a line one pixel wide.
+  for (const Scene::Plane& plane : scene.planes) {
+    const Eigen::Vector3d n = plane.normal.normalized();
+    const double facing = n.dot(towardViewer_), level = n.dot(plane.point);
+    for (int y = 0; y < plotHeight; ++y)
+      for (int x = 0; x < width_; ++x) {
+        const double sx = (x + 0.5 - offsetX) / scale, sy = (offsetY - y - 0.5) / scale;
+        const double off = sx * n.dot(right_) + sy * n.dot(up_) - level;
+        if (std::abs(facing) < 1e-9) {
+          if (std::abs(off) * scale < 0.5) image.Set(x, y, {60, 60, 70});
+          continue;
+        }
+        const double z = -scale * off / facing;
+        if (z <= depth[static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) +
+                       static_cast<std::size_t>(x)])
+          continue;
+        image.Blend(x, y, {90, 120, 170}, 0.5);
+      }
+  }
   // Markers on top of the spheres: red squares of 1 % of the picture width.
   const int half = std::max(1, width_ / 200);
   for (const Eigen::Vector3d& m : scene.markers) {

@@ -372,6 +372,35 @@ def step_render(args):
     columns = np.nonzero(orange.any(axis=0))[0]
     if len(columns) == 0 or columns.max() > width / 4:
         fail("set:xMin is not drawn in orange at the left end (columns %s)" % columns[:5])
+    # A tool plane 0.1 mm below the sample (normal +y), seen edge-on along z: a dark line across
+    # the picture at its projected height; seen from (1,-1,1), from below, it tints the picture.
+    plane_dir = os.path.join(args.work, "plane")
+    inp = os.path.join(args.work, "plane.inp")
+    below = low_y - 1e-4
+    with open(inp, "w") as f:
+        f.write('<GranOO Version="1.0">\n <SampleFile File="%s"/>\n'
+                ' <ComputeProblem TotIteration="1" OutDir="%s" TimeStep="1e-9"/>\n'
+                ' <PreProcessing><PlugIn Id="CreatePlane" Set="Tool" PointY="%.17g" '
+                'NormalY="1"/></PreProcessing>\n'
+                ' <Processing><PlugIn Id="SaveDomain" Name="Plane"/></Processing>\n</GranOO>\n'
+                % (sample, plane_dir, below))
+    run([args.granoo, "run", inp, "--quiet"])
+    framed = os.path.join(plane_dir, "Plane_00000000.gdd")
+    run([args.granoo, "render", framed, "--out", png, "--view", "z", "--size",
+         "%dx%d" % (width, height)])
+    image = pixels(png)
+    row = int(height / 2 - scale * (below - (low_y + high_y) / 2))
+    dark = (image.max(axis=2) < 0.35)
+    rows = np.nonzero(dark.mean(axis=1) > 0.95)[0]
+    if len(rows) == 0 or abs(rows.mean() - row) > 1:
+        fail("the edge-on plane is not the line at row %d (dark rows %s)" % (row, rows[:5]))
+    run([args.granoo, "render", framed, "--out", png, "--view", "iso", "--size",
+         "%dx%d" % (width, height)])
+    corner = pixels(png)[2, 2]
+    if not (corner[2] > corner[0] + 0.1):
+        fail("seen from below, the plane does not tint the background blue: %s" % corner)
+    print("render: the tool plane is the line at row %d edge-on and tints the view from below"
+          % row)
 
 
 def main():
