@@ -266,15 +266,21 @@ void ContactUpdate::Collect(const DiscreteDomain& domain, std::size_t begin, std
     out.law.push_back(static_cast<std::uint8_t>(row));
     out.overlap.push_back(overlap);
     out.normal.PushBack(normal);
-    out.stiffness.push_back(rows_[row].contactLaw->PairConstant(e, i, j));
+    out.stiffness.push_back(0.); // the law's Compute sets the pair's constant
   };
+  const double *x = e.position.x.data(), *y = e.position.y.data(), *z = e.position.z.data();
+  const double* radius = e.radius.data();
+  const PeriodicBox& box = e.periodicity;
+  const bool periodic = box.Any(), bonded = b.Size() > 0;
   for (std::size_t k = begin; k < end; ++k) {
     const auto [i, j] = candidates_[k];
-    const Eigen::Vector3d d = e.Separation(i, j);
-    const double distance = d.norm();
-    double overlap = e.radius[i] + e.radius[j] - distance;
-    if (overlap <= 0.) continue;
-    const std::uint32_t bond = BondBetween(adjacency, b, i, j);
+    Eigen::Vector3d d(x[j] - x[i], y[j] - y[i], z[j] - z[i]);
+    if (periodic) d = box.Separation(Eigen::Vector3d::Zero(), d);
+    const double reach = radius[i] + radius[j], squared = d.squaredNorm();
+    if (!(squared < reach * reach)) continue; // apart (a release length is shorter still)
+    const double distance = std::sqrt(squared);
+    double overlap = reach - distance;
+    const std::uint32_t bond = bonded ? BondBetween(adjacency, b, i, j) : NoBond;
     if (bond != NoBond && !b.broken[bond]) continue;
     if (bond != NoBond && options_.progressiveRupture && b.releaseLength[bond] > 0.)
       overlap = b.releaseLength[bond] - distance; // the spring of Fig 4.7

@@ -94,27 +94,48 @@ public:
   double Stiffness(double constant, double overlap) const final {
     return Derived::StiffnessOf(constant, overlap);
   }
+  // The pair constants first (Derived::PairConstant, inlined: no virtual call per contact),
+  // then one vectorisable loop; the other laws' contacts keep their values.
   void Compute(const ContactPass& pass, long begin, long end) const final {
     const ElementArrays& e = pass.elements;
     ContactArrays& c = pass.contacts;
+    const Derived& law = static_cast<const Derived&>(*this);
+    for (long k = begin; k < end; ++k)
+      if (c.law[k] == pass.law) c.stiffness[k] = law.Derived::PairConstant(e, c.first[k], c.second[k]);
     const double h = pass.lookAhead, alpha = pass.dampingRatio;
+    const std::uint8_t id = pass.law;
+    const bool limit = pass.limitForce;
+    const std::uint32_t *__restrict first = c.first.data(), *__restrict second = c.second.data();
+    const std::uint8_t* __restrict laws = c.law.data();
+    const double *__restrict vx = e.velocity.x.data(), *__restrict vy = e.velocity.y.data(),
+                 *__restrict vz = e.velocity.z.data();
+    const double *__restrict ax = e.acceleration.x.data(),
+                 *__restrict ay = e.acceleration.y.data(),
+                 *__restrict az = e.acceleration.z.data();
+    const double *__restrict nx = c.normal.x.data(), *__restrict ny = c.normal.y.data(),
+                 *__restrict nz = c.normal.z.data();
+    const double *__restrict constant = c.stiffness.data(), *__restrict overlap = c.overlap.data();
+    const double* __restrict mass = e.mass.data();
+    double *__restrict damping = c.damping.data(), *__restrict normalForce = c.normalForce.data(),
+           *__restrict tangent = c.tangent.data();
+    constexpr double infinite = std::numeric_limits<double>::infinity();
+#pragma omp simd
     for (long k = begin; k < end; ++k) {
-      if (c.law[k] != pass.law) continue;
-      const std::uint32_t i = c.first[k], j = c.second[k];
-      const auto rate = [&](const Vec3Array& v, const Vec3Array& a, int axis) {
-        const std::vector<double>& vc = v.Component(axis);
-        const std::vector<double>& ac = a.Component(axis);
-        return (vc[i] + h * ac[i]) - (vc[j] + h * ac[j]);
-      };
-      const double closing = // d(overlap)/dt
-          rate(e.velocity, e.acceleration, 0) * c.normal.x[k] +
-          rate(e.velocity, e.acceleration, 1) * c.normal.y[k] +
-          rate(e.velocity, e.acceleration, 2) * c.normal.z[k];
-      const double elastic = Derived::ForceOf(c.stiffness[k], c.overlap[k]);
-      c.damping[k] = 2. * alpha * std::sqrt(elastic / c.overlap[k] * ReducedMass(e.mass[i], e.mass[j]));
-      const double force = elastic + c.damping[k] * closing;
-      c.normalForce[k] = pass.limitForce ? std::max(0., force) : force;
-      c.tangent[k] = Derived::StiffnessOf(c.stiffness[k], c.overlap[k]);
+      const bool mine = laws[k] == id;
+      const std::uint32_t i = first[k], j = second[k];
+      const double closing = // d(overlap)/dt at the predicted velocities v + dt a
+          ((vx[i] + h * ax[i]) - (vx[j] + h * ax[j])) * nx[k] +
+          ((vy[i] + h * ay[i]) - (vy[j] + h * ay[j])) * ny[k] +
+          ((vz[i] + h * az[i]) - (vz[j] + h * az[j])) * nz[k];
+      const double delta = mine ? overlap[k] : 1., kc = mine ? constant[k] : 0.;
+      const double elastic = Derived::ForceOf(kc, delta);
+      const double mi = mass[i], mj = mass[j]; // ReducedMass, branch-free
+      const double reduced = mi == infinite ? mj : mj == infinite ? mi : mi * mj / (mi + mj);
+      const double viscous = 2. * alpha * std::sqrt(elastic / delta * reduced);
+      const double force = elastic + viscous * closing;
+      damping[k] = mine ? viscous : damping[k];
+      normalForce[k] = mine ? (limit ? std::max(0., force) : force) : normalForce[k];
+      tangent[k] = mine ? Derived::StiffnessOf(kc, delta) : tangent[k];
     }
   }
 };
