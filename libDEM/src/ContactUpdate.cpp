@@ -347,20 +347,48 @@ void ContactUpdate::Evaluate(DiscreteDomain& domain, long begin, long end) {
                                    begin, end);
 }
 
-// Adds contact k's forces (normal, and tangential with its torques) to force and torque.
-void ContactUpdate::Scatter(const ElementArrays& e, const ContactArrays& c, std::size_t k,
-                            Vec3Array& force, Vec3Array* torque) const {
-  const Eigen::Vector3d normal = c.normalForce[k] * c.normal.Get(k);
+// Adds the forces of contacts [begin, end) (normal, and tangential with their torques) to
+// force and torque. The sphere pairs come first, their lever arms along the normal (R - delta/2
+// from each centre); the plane pairs last, through CoulombFriction's arms.
+void ContactUpdate::Scatter(const ElementArrays& e, const ContactArrays& c, std::size_t begin,
+                            std::size_t end, Vec3Array& force, Vec3Array* torque) const {
+  double *fx = force.x.data(), *fy = force.y.data(), *fz = force.z.data();
+  const double *nx = c.normal.x.data(), *ny = c.normal.y.data(), *nz = c.normal.z.data();
+  const double* normalForce = c.normalForce.data();
+  std::size_t k = begin;
   if (!torque) {
-    force.Add(c.first[k], -normal);
-    force.Add(c.second[k], normal);
+    for (; k < end; ++k) {
+      const std::uint32_t i = c.first[k], j = c.second[k];
+      const double f = normalForce[k];
+      fx[i] -= f * nx[k], fy[i] -= f * ny[k], fz[i] -= f * nz[k];
+      fx[j] += f * nx[k], fy[j] += f * ny[k], fz[j] += f * nz[k];
+    }
     return;
   }
-  const Eigen::Vector3d tangential = c.tangentialForce.Get(k);
-  force.Add(c.first[k], -normal - tangential);
-  force.Add(c.second[k], normal + tangential);
-  torque->Add(c.first[k], CoulombFriction::ArmOfFirst(e, c, k).cross(-tangential));
-  torque->Add(c.second[k], CoulombFriction::ArmOfSecond(e, c, k).cross(tangential));
+  double *tx = torque->x.data(), *ty = torque->y.data(), *tz = torque->z.data();
+  const double *gx = c.tangentialForce.x.data(), *gy = c.tangentialForce.y.data(),
+               *gz = c.tangentialForce.z.data();
+  for (; k < end && !e.IsPlane(c.first[k]); ++k) {
+    const std::uint32_t i = c.first[k], j = c.second[k];
+    const double f = normalForce[k], n[3] = {nx[k], ny[k], nz[k]};
+    const double t[3] = {gx[k], gy[k], gz[k]}; // on the second element
+    fx[i] -= f * n[0] + t[0], fy[i] -= f * n[1] + t[1], fz[i] -= f * n[2] + t[2];
+    fx[j] += f * n[0] + t[0], fy[j] += f * n[1] + t[1], fz[j] += f * n[2] + t[2];
+    // arm_i = a_i n with the force -t, arm_j = -a_j n with +t: both torques are -a (n x t).
+    const double ai = e.radius[i] - 0.5 * c.overlap[k], aj = e.radius[j] - 0.5 * c.overlap[k];
+    const double cx = n[1] * t[2] - n[2] * t[1], cy = n[2] * t[0] - n[0] * t[2],
+                 cz = n[0] * t[1] - n[1] * t[0];
+    tx[i] -= ai * cx, ty[i] -= ai * cy, tz[i] -= ai * cz;
+    tx[j] -= aj * cx, ty[j] -= aj * cy, tz[j] -= aj * cz;
+  }
+  for (; k < end; ++k) { // plane pairs
+    const Eigen::Vector3d normal = c.normalForce[k] * c.normal.Get(k);
+    const Eigen::Vector3d tangential = c.tangentialForce.Get(k);
+    force.Add(c.first[k], -normal - tangential);
+    force.Add(c.second[k], normal + tangential);
+    torque->Add(c.first[k], CoulombFriction::ArmOfFirst(e, c, k).cross(-tangential));
+    torque->Add(c.second[k], CoulombFriction::ArmOfSecond(e, c, k).cross(tangential));
+  }
 }
 
 void ContactUpdate::Frictions(DiscreteDomain& domain, std::size_t begin, std::size_t end) {
@@ -398,8 +426,7 @@ void ContactUpdate::Apply(DiscreteDomain& domain) {
     Evaluate(domain, 0, static_cast<long>(c.Size()));
     springs();
     if (frictional_) Frictions(domain, 0, c.Size());
-    for (std::size_t k = 0; k < c.Size(); ++k)
-      Scatter(e, c, k, e.force, frictional_ ? &e.torque : nullptr);
+    Scatter(e, c, 0, c.Size(), e.force, frictional_ ? &e.torque : nullptr);
     return;
   }
   parts_.resize(threads);
@@ -437,7 +464,7 @@ void ContactUpdate::Apply(DiscreteDomain& domain) {
       torque->Resize(e.Size());
       torque->Fill(0.);
     }
-    for (std::size_t k = first; k < last; ++k) Scatter(e, c, k, force, torque);
+    Scatter(e, c, first, last, force, torque);
 #pragma omp barrier
 #pragma omp for schedule(static)
     for (long i = 0; i < static_cast<long>(e.Size()); ++i)

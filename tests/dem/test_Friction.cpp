@@ -125,3 +125,47 @@ TEST(Friction, ParametersAreChecked) {
 }
 
 } // namespace
+
+namespace {
+
+TEST(Friction, AnObliqueSpinningImpactConservesAngularMomentum) {
+  // Two unequal spheres, one spinning, meet off-centre (linear spring, damped, mu = 0.4):
+  // friction turns and drags them, sticking or slipping, but being internal it conserves the
+  // total linear momentum and the total angular momentum about any point, sum of I w + x m v
+  // (the tangential forces act at one contact point, R - delta/2 from both centres, so their
+  // torques balance their moments). Velocity Verlet keeps both exactly, to round-off (1e-11).
+  DiscreteDomain d;
+  d.AddSphere(Vector3d(0.1 * R, -0.2 * R, 0.3 * R), R, Rho);
+  d.AddSphere(Vector3d(2.7 * R, 0.3 * R, 0.3 * R), 1.5 * R, Rho);
+  d.Elements().angularVelocity.Set(0, Vector3d(30., -20., 50.));
+  d.Elements().velocity.Set(0, Vector3d(0.1, 0.02, -0.01));
+  d.Elements().velocity.Set(1, Vector3d(-0.1, -0.01, 0.03));
+  d.timeStep = 2. * M_PI * std::sqrt(Mass() / K) / 400.;
+  ContactUpdate update("LinearSpring", {K}, {0.1, false, true, 0.2, 0.4});
+  const auto momentum = [&](bool angular) {
+    const DEM::ElementArrays& e = d.Elements();
+    Vector3d sum = Vector3d::Zero();
+    for (std::uint32_t i = 0; i < 2; ++i)
+      sum += angular ? Vector3d(e.inertia[i] * e.angularVelocity.Get(i) +
+                                e.position.Get(i).cross(e.mass[i] * e.velocity.Get(i)))
+                     : Vector3d(e.mass[i] * e.velocity.Get(i));
+    return sum;
+  };
+  const Vector3d p0 = momentum(false), l0 = momentum(true);
+  int touching = 0;
+  for (int s = 0; s < 3000; ++s) {
+    d.Elements().force.Fill(0.);
+    d.Elements().torque.Fill(0.);
+    update.Apply(d);
+    touching += d.ContactCount() > 0 ? 1 : 0;
+    DEM::VelocityVerlet::IntegrateLinear(d);
+    DEM::VelocityVerlet::IntegrateAngular(d);
+  }
+  EXPECT_GT(touching, 50);
+  EXPECT_EQ(d.ContactCount(), 0u); // apart again
+  EXPECT_GT(d.Elements().angularVelocity.Get(1).norm(), 0.1); // friction spun the second one
+  EXPECT_LT((momentum(false) - p0).norm(), 1e-11 * p0.norm());
+  EXPECT_LT((momentum(true) - l0).norm(), 1e-11 * l0.norm());
+}
+
+} // namespace

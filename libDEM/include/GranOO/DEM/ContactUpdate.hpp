@@ -90,8 +90,8 @@ private:
   void Evaluate(DiscreteDomain& domain, long begin, long end);
   // The friction of the contacts [begin, end) (CoulombFriction::Compute).
   void Frictions(DiscreteDomain& domain, std::size_t begin, std::size_t end);
-  void Scatter(const ElementArrays& e, const ContactArrays& c, std::size_t k, Vec3Array& force,
-               Vec3Array* torque) const;
+  void Scatter(const ElementArrays& e, const ContactArrays& c, std::size_t begin,
+               std::size_t end, Vec3Array& force, Vec3Array* torque) const;
 
   std::vector<Row> rows_;
   std::vector<std::string> lawNames_; // per row (ContactArrays::lawNames)
