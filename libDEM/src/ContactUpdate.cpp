@@ -415,16 +415,17 @@ void ContactUpdate::Apply(DiscreteDomain& domain) {
   adjacency_ = &domain.GetAdjacency(); // built here, before any thread reads it
   const int threads =
       static_cast<long>(candidates_.size()) >= ParallelThreshold ? MaxThreads() : 1;
-  const auto springs = [&] {
-    c.shear.Resize(c.Size());
-    c.tangentialForce.Resize(c.Size());
-    if (frictional_) CoulombFriction::CarrySprings(e, firstBefore_, secondBefore_, shearBefore_, c);
+  const auto springs = [&](std::size_t begin, std::size_t end) {
+    if (frictional_)
+      CoulombFriction::CarrySprings(e, firstBefore_, secondBefore_, shearBefore_, c, begin, end);
   };
   if (threads == 1) {
     Collect(domain, 0, candidates_.size(), true, c);
     for (auto* column : {&c.damping, &c.normalForce, &c.tangent}) column->assign(c.Size(), 0.);
+    c.shear.Resize(c.Size());
+    c.tangentialForce.Resize(c.Size());
     Evaluate(domain, 0, static_cast<long>(c.Size()));
-    springs();
+    springs(0, c.Size());
     if (frictional_) Frictions(domain, 0, c.Size());
     Scatter(e, c, 0, c.Size(), e.force, frictional_ ? &e.torque : nullptr);
     return;
@@ -446,6 +447,8 @@ void ContactUpdate::Apply(DiscreteDomain& domain) {
       for (const ContactArrays& p : parts_) total += p.Size();
       ResizeFound(c, total);
       for (auto* column : {&c.damping, &c.normalForce, &c.tangent}) column->assign(total, 0.);
+      c.shear.Resize(total);
+      c.tangentialForce.Resize(total);
     }
     std::size_t at = 0;
     for (int t = 0; t < id; ++t) at += parts_[t].Size();
@@ -453,8 +456,7 @@ void ContactUpdate::Apply(DiscreteDomain& domain) {
 #pragma omp barrier
     const auto [first, last] = Block(c.Size(), id, threads);
     Evaluate(domain, static_cast<long>(first), static_cast<long>(last));
-#pragma omp single
-    springs(); // the merge with the last contacts, serial (implicit barrier after it)
+    springs(first, last); // each block merges with the last contacts on its own
     if (frictional_) Frictions(domain, first, last);
     Vec3Array& force = forces_[id];
     Vec3Array* torque = frictional_ ? &torques_[id] : nullptr;

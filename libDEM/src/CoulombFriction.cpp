@@ -29,12 +29,20 @@ constexpr Order End{2, 0}; // after every key
 void CoulombFriction::CarrySprings(const ElementArrays& e,
                                    const std::vector<std::uint32_t>& firstBefore,
                                    const std::vector<std::uint32_t>& secondBefore,
-                                   const Vec3Array& shearBefore, ContactArrays& c) {
-  c.shear.Resize(c.Size());
-  c.tangentialForce.Resize(c.Size());
-  std::size_t old = 0;
-  Order oldKey = firstBefore.empty() ? End : Key(e, firstBefore[0], secondBefore[0]);
-  for (std::size_t k = 0; k < c.Size(); ++k) {
+                                   const Vec3Array& shearBefore, ContactArrays& c,
+                                   std::size_t begin, std::size_t end) {
+  if (begin >= end) return;
+  // The first old contact not before the block's first key (a binary search), then a merge.
+  const Order start = Key(e, c.first[begin], c.second[begin]);
+  std::size_t lo = 0, hi = firstBefore.size();
+  while (lo < hi) {
+    const std::size_t mid = lo + (hi - lo) / 2;
+    if (Key(e, firstBefore[mid], secondBefore[mid]) < start) lo = mid + 1;
+    else hi = mid;
+  }
+  std::size_t old = lo;
+  Order oldKey = old < firstBefore.size() ? Key(e, firstBefore[old], secondBefore[old]) : End;
+  for (std::size_t k = begin; k < end; ++k) {
     const Order key = Key(e, c.first[k], c.second[k]);
     while (oldKey < key) {
       ++old;

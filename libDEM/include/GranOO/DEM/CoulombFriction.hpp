@@ -21,12 +21,14 @@ namespace DEM {
 // "Friction".
 class CoulombFriction {
 public:
-  // Carries the springs of the contacts of `previous` that are still in contact in
-  // `contacts` (same pair; both lists in ContactUpdate's order: sphere pairs then plane
-  // pairs, each sorted by (first, second)); new contacts start unstretched.
+  // Carries into the contacts [begin, end) the springs of the last step's contacts that are
+  // still in contact (same pair; both lists in ContactUpdate's order: sphere pairs then plane
+  // pairs, each sorted by (first, second)); new contacts start unstretched. Blocks run in
+  // parallel (each finds its start in the last list by a binary search).
   static void CarrySprings(const ElementArrays& e, const std::vector<std::uint32_t>& firstBefore,
                            const std::vector<std::uint32_t>& secondBefore,
-                           const Vec3Array& shearBefore, ContactArrays& contacts);
+                           const Vec3Array& shearBefore, ContactArrays& contacts,
+                           std::size_t begin, std::size_t end);
   // The friction of the contacts [begin, end) whose row has friction[row] > 0 (damping ratio
   // damping[row]) into ContactArrays::tangentialForce (on the second element; zero for the
   // others), their springs updated. Velocities are predicted at the time of the force,
