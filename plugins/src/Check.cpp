@@ -68,7 +68,8 @@ public:
 
   void Init(DEM::ComputeProblem& problem) override {
     const DEM::DiscreteDomain& domain = problem.Domain();
-    imposed_.assign(domain.ElementCount(), 0);
+    imposed_.clear();
+    MarkPlanes(domain);
     for (const DEM::BoundaryConditionInput& condition : problem.BoundaryConditions())
       for (std::uint32_t i : domain.GetElementSet(condition.setId)) imposed_[i] = 1;
     lastGood_.reset();
@@ -88,7 +89,7 @@ public:
 
   void Run(DEM::ComputeProblem& problem) override {
     DEM::DiscreteDomain& domain = problem.Domain();
-    imposed_.resize(domain.ElementCount(), 0); // in case elements were added since Init
+    MarkPlanes(domain); // in case elements were added since Init
     std::optional<std::string> failure = Scan(domain);
     const double kinetic = domain.energy.Kinetic();
     if (!previousKinetic_) // first check: the bonds have their laws (PreProcessing is over)
@@ -110,6 +111,15 @@ public:
   }
 
 private:
+  // Elements added since the last call join imposed_; a plane's motion is imposed (and its
+  // radius 0: no step fraction).
+  void MarkPlanes(const DEM::DiscreteDomain& domain) {
+    const std::size_t known = imposed_.size();
+    imposed_.resize(domain.ElementCount(), 0);
+    for (std::size_t i = known; i < imposed_.size(); ++i)
+      imposed_[i] = domain.Elements().IsPlane(static_cast<std::uint32_t>(i)) ? 1 : 0;
+  }
+
   // A fast pass (branch-free, vectorisable) tells whether anything is wrong; only then the
   // detailed pass finds the first culprit and words the message.
   std::optional<std::string> Scan(const DEM::DiscreteDomain& domain) const {

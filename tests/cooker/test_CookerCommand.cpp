@@ -8,6 +8,8 @@
 #include <fstream>
 #include <iterator>
 #include <regex>
+#include <sstream>
+#include <vector>
 #include <string>
 
 namespace {
@@ -196,3 +198,69 @@ TEST(CookerCommand, ChainAndLatticeStillWork) {
   r = Execute("lattice box --size 0.01 0.01 0.01 --count 500 --out lattice_box.gdd --json");
   EXPECT_EQ(r.rc, 0) << r.out;
 }
+
+#ifdef GRANOO_PATH
+TEST(CookerCommand, ThePeriodicLappingBlocksRunTogether) {
+  // The lapping plugins on one periodic block (cooker box --periodic xz, 10 mm cube, silica
+  // beams): a tool plane under it sliding along x, frictional Hertz contacts, the top layer
+  // (yMax) as the unidirectional wall under a preload, wear detection with deletion, the
+  // abraded surface, the sensors, the crack log and the crisis snapshots, for 600 steps. The
+  // preload presses the block onto the tool: at the end the tool carries a contact force, the
+  // wall has only gone down, and the surface facing the tool lies at the bottom of the block.
+  ASSERT_EQ(Execute(SmallBox + "--periodic xz --out lapping.gdd").rc, 0);
+  std::ofstream("lapping.inp") << R"(<GranOO Version="1.0">
+ <SampleFile File="lapping.gdd"/>
+ <ComputeProblem TotIteration="600" OutDir="lapping-out"/>
+ <PreProcessing>
+  <PlugIn Id="ConvertBondToBeam" YoungModulus="280e9" RadiusRatio="0.65" PoissonRatio="0.3"
+          FailureStress="280e6"/>
+  <PlugIn Id="CreatePlane" Set="Tool" PointY="-0.005" NormalY="1"/>
+  <PlugIn Id="SetVelocity" Set="Tool" VelocityX="0.24"/>
+  <PlugIn Id="ComputeOptimalTimeStep" Ratio="0.1"/>
+ </PreProcessing>
+ <Processing>
+  <PlugIn Id="Check"/>
+  <PlugIn Id="ResetLoad"/>
+  <PlugIn Id="ApplyBondLoad"/>
+  <PlugIn Id="ApplyContactLoad" Law="Hertz" YoungModulus="72.5e9" PoissonRatio="0.17"
+          DampingRatio="0.1" Friction="0.3"/>
+  <PlugIn Id="DetectWear" Remove="yes"/>
+  <PlugIn Id="DetectSurface"/>
+  <PlugIn Id="WriteSensors"><Sensor Type="ContactForce" Set="Tool"/>
+    <Sensor Type="MeanPosition" Set="AbradedSurface"/><Sensor Type="SetSize" Set="Wear"/>
+    <Sensor Type="LargestStressRatio"/></PlugIn>
+  <PlugIn Id="WriteBrokenBonds"/>
+  <PlugIn Id="SaveOnEvent" Format="gdd" MinSpacing="100"/>
+  <PlugIn Id="IntegrateAccelerationLinear"/>
+  <PlugIn Id="IntegrateAccelerationAngular"/>
+  <PlugIn Id="ApplyTopWall" Set="yMax" Preload="2000"/>
+ </Processing>
+</GranOO>
+)";
+  const Outcome run = Execute("run lapping.inp --threads 1", GRANOO_PATH);
+  ASSERT_EQ(run.rc, 0) << run.out;
+  std::ifstream sensors("lapping-out/Sensors.txt");
+  std::string header, line, last;
+  std::getline(sensors, header);
+  long rows = 0;
+  while (std::getline(sensors, line)) last = line, ++rows;
+  EXPECT_EQ(rows, 600);
+  EXPECT_NE(header.find("Tool_NormalForce[N]"), std::string::npos) << header;
+  std::vector<double> v;
+  std::stringstream fields(last);
+  for (std::string f; std::getline(fields, f, '\t');) v.push_back(std::stod(f));
+  ASSERT_EQ(v.size(), 2u + 3u + 3u + 1u + 1u);
+  EXPECT_GT(v[2], 0.) << "the tool carries no contact force"; // Tool_NormalForce
+  // The surface seen from the tool: the bottom layer and the grains seen through its gaps,
+  // in the lowest quarter of the block (its centres are about 0.6 mm, one radius, above it).
+  EXPECT_LT(v[6], -0.0025) << "the surface is not the bottom of the block"; // PositionY
+  EXPECT_GT(v[6], -0.005);
+  EXPECT_TRUE(std::ifstream("lapping-out/BrokenBonds.txt").good());
+  EXPECT_TRUE(std::ifstream("lapping-out/Event.txt").good());
+  EXPECT_NE(run.out.find("top_wall_displacement"), std::string::npos) << run.out;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(run.out, m, std::regex("top_wall_displacement = ([-0-9.eE+]+)")))
+      << run.out;
+  EXPECT_LE(std::stod(m[1]), 0.);
+}
+#endif
