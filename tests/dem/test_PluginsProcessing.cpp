@@ -887,3 +887,34 @@ TEST(PluginsDetectWear, WearLeavingThePeriodicCellIsRemovedAndThePluginsFollow) 
   EXPECT_EQ(firstGone, 155);
   EXPECT_EQ(secondGone, 355);
 }
+
+TEST(PluginsLapping, BadInputsOfTheLappingPluginsGiveClearErrors) {
+  // Each error names the plugin's line and says what to do, before anything runs.
+  DEM::DiscreteDomain d;
+  d.CreateElementSet("Ball").Add(d.AddSphere({0., 0., 0.}, 1., 1000.));
+  const auto error = [&](const std::string& plugin) {
+    return Case(d, General(1, 1e-6) + Phase("Processing", {plugin})).Error();
+  };
+  const struct {
+    std::string plugin, words;
+  } cases[] = {
+      {"<PlugIn Id=\"SetPeriodicity\" Axes=\"xq\" LengthX=\"10\"/>", "does not name axes"},
+      {"<PlugIn Id=\"SetPeriodicity\" Axes=\"x\"/>", "needs a positive finite period"},
+      {"<PlugIn Id=\"SetPeriodicity\" Axes=\"x\" LengthX=\"3\"/>", "four times the largest radius"},
+      {"<PlugIn Id=\"DetectWear\" Remove=\"yes\"/>", "the domain is not periodic"},
+      {"<PlugIn Id=\"DriveAbrasives\" Set=\"Ball\" Tool=\"Ball\"/>", "must hold one plane"},
+      {"<PlugIn Id=\"DriveAbrasives\" Set=\"Ball\" Tool=\"Ball\" DriveAxis=\"W\"/>",
+       "'W' is not an axis"},
+      {"<PlugIn Id=\"ApplyTopWall\" Set=\"Ball\" PreloadMass=\"1.6\"/>",
+       "PreloadMass and SampleRadius go together"},
+      {"<PlugIn Id=\"ApplyTopWall\" Set=\"Ball\" PreloadMass=\"1.6\" SampleRadius=\"0.02\"/>",
+       "eq 4.16 needs the block's section"},
+      {"<PlugIn Id=\"SaveOnEvent\" Threshold=\"1.5\"/>", "a stress ratio in (0, 1]"},
+      {"<PlugIn Id=\"DetectSurface\" Spacing=\"-1\"/>", "the spacing must be 0"},
+  };
+  for (const auto& c : cases) {
+    const std::string message = error(c.plugin);
+    EXPECT_TRUE(Contains(message, c.words)) << c.plugin << "\n" << message;
+    EXPECT_TRUE(Contains(message, "case.inp:")) << c.plugin << "\n" << message; // the line
+  }
+}
