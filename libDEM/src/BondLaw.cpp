@@ -1,5 +1,7 @@
 #include "GranOO/DEM/BondLaw.hpp"
 
+#include "GranOO/DEM/Renumbering.hpp"
+
 #include "GranOO/DEM/BondLawTable.hpp"
 #include "GranOO/DEM/ComputeProblem.hpp"
 #include "GranOO/DEM/LawParameters.hpp"
@@ -23,12 +25,7 @@ void BondLaw::Resize(std::size_t bonds) {
 }
 
 void BondLaw::KeepIf(const std::vector<std::uint32_t>& newIndex) {
-  for (NamedColumn& c : columns_) {
-    std::size_t out = 0;
-    for (std::size_t i = 0; i < c.values.size(); ++i)
-      if (newIndex[i] != UINT32_MAX) c.values[out++] = c.values[i];
-    c.values.resize(out);
-  }
+  for (NamedColumn& c : columns_) DEM::KeepIf(c.values, newIndex);
 }
 
 bool BondLaw::SameColumns(const BondLaw& other) const { return columns_ == other.columns_; }

@@ -188,7 +188,7 @@ void ContactUpdate::CheckPeriods(const ElementArrays& e, double reach) {
   for (int a = 0; a < 3; ++a)
     if (e.periodicity.periodic[a] && !(2. * reach <= e.periodicity.length[a]))
       throw Util::Error("contact detection: the period along " +
-                            std::string(1, static_cast<char>('x' + a)) + " (" +
+                            PeriodicBox::AxisName(a) + " (" +
                             std::to_string(e.periodicity.length[a]) +
                             " m) is shorter than twice the reach of a contact (" +
                             std::to_string(reach) + " m)",
@@ -275,7 +275,7 @@ void ContactUpdate::Collect(const DiscreteDomain& domain, std::size_t begin, std
   for (std::size_t k = begin; k < end; ++k) {
     const auto [i, j] = candidates_[k];
     Eigen::Vector3d d(x[j] - x[i], y[j] - y[i], z[j] - z[i]);
-    if (periodic) d = box.Separation(Eigen::Vector3d::Zero(), d);
+    if (periodic) d = box.Nearest(d);
     const double reach = radius[i] + radius[j], squared = d.squaredNorm();
     if (!(squared < reach * reach)) continue; // apart (a release length is shorter still)
     const double distance = std::sqrt(squared);

@@ -3,6 +3,7 @@
 #include "GranOO/DEM/BeamLaw.hpp"
 #include "GranOO/DEM/Bond.hpp"
 #include "GranOO/DEM/DiscreteElement.hpp"
+#include "GranOO/DEM/Renumbering.hpp"
 #include "GranOO/Util/Contract.hpp"
 #include "GranOO/Util/Error.hpp"
 #include "GranOO/Util/StringConversion.hpp"
@@ -20,26 +21,6 @@ Eigen::Vector3d OrthogonalUnit(const Eigen::Vector3d& u) {
   Eigen::Index axis;
   u.cwiseAbs().minCoeff(&axis);
   return u.cross(Eigen::Vector3d::Unit(axis)).normalized();
-}
-
-template <class T> void KeepIf(std::vector<T>& v, const std::vector<std::uint32_t>& newIndex) {
-  std::size_t out = 0;
-  for (std::size_t i = 0; i < v.size(); ++i)
-    if (newIndex[i] != UINT32_MAX) v[out++] = v[i];
-  v.resize(out);
-}
-
-void KeepIf(Vec3Array& a, const std::vector<std::uint32_t>& n) {
-  KeepIf(a.x, n);
-  KeepIf(a.y, n);
-  KeepIf(a.z, n);
-}
-
-void KeepIf(QuaternionArray& a, const std::vector<std::uint32_t>& n) {
-  KeepIf(a.w, n);
-  KeepIf(a.x, n);
-  KeepIf(a.y, n);
-  KeepIf(a.z, n);
 }
 
 std::string KnownIds(const std::vector<std::string>& ids) {
@@ -130,7 +111,7 @@ void DiscreteDomain::CheckPlaneAcrossPeriods(std::uint32_t plane) const {
   for (int a = 0; a < 3; ++a)
     if (box.periodic[a] && std::abs(n[a]) > 1e-12)
       throw Util::Error("plane element " + std::to_string(plane) + " is not periodic along " +
-                            std::string(1, static_cast<char>('x' + a)) +
+                            PeriodicBox::AxisName(a) +
                             ": its normal has a component along that periodic axis",
                         {}, "a tool or wall of a periodic domain has its normal along a "
                             "non-periodic axis");
@@ -155,7 +136,7 @@ void DiscreteDomain::SetPeriodicity(const PeriodicBox& box) {
     for (int a = 0; a < 3; ++a)
       if (box.periodic[a] && !(box.length[a] > std::max(2. * longest, 4. * largest)))
         throw Util::Error("periodic domain: the period along " +
-                              std::string(1, static_cast<char>('x' + a)) + " (" +
+                              PeriodicBox::AxisName(a) + " (" +
                               Util::StringConversion::ToText(box.length[a]) +
                               " m) must exceed twice the longest bond and four times the "
                               "largest radius (" +

@@ -21,6 +21,11 @@ struct GridAxis {
   long count = 1;
 
   double Coordinate(const Eigen::Vector3d& p, const PeriodicBox& box) const {
+    return ProjectedCoordinate(p, unit, coordinate, box);
+  }
+  // Along a coordinate axis (periodic domains) the wrapped coordinate, else the projection.
+  static double ProjectedCoordinate(const Eigen::Vector3d& p, const Eigen::Vector3d& unit,
+                                    int coordinate, const PeriodicBox& box) {
     return coordinate >= 0 ? box.Wrapped(p)[coordinate] : p.dot(unit);
   }
   // The signed offset from node k to s (the nearest image along a periodic axis).
@@ -80,15 +85,15 @@ std::vector<std::uint32_t> ExternalSurface::Find(const DiscreteDomain& domain,
     if (!e.IsPlane(i)) spheres.push_back(i);
   if (spheres.empty()) return {};
   const double inf = std::numeric_limits<double>::infinity();
-  double lo1 = inf, hi1 = -inf, lo2 = inf, hi2 = -inf;
-  GridAxis a1, a2; // first the projections' extent
-  a1.unit = v1, a1.coordinate = c1, a2.unit = v2, a2.coordinate = c2;
+  double lo1 = inf, hi1 = -inf, lo2 = inf, hi2 = -inf; // the projections' extent
   for (const std::uint32_t i : spheres) {
-    const double s1 = a1.Coordinate(e.position.Get(i), box), s2 = a2.Coordinate(e.position.Get(i), box);
+    const Eigen::Vector3d p = e.position.Get(i);
+    const double s1 = GridAxis::ProjectedCoordinate(p, v1, c1, box);
+    const double s2 = GridAxis::ProjectedCoordinate(p, v2, c2, box);
     lo1 = std::min(lo1, s1), hi1 = std::max(hi1, s1), lo2 = std::min(lo2, s2), hi2 = std::max(hi2, s2);
   }
-  a1 = MakeAxis(v1, c1, box, spacing, lo1, hi1);
-  a2 = MakeAxis(v2, c2, box, spacing, lo2, hi2);
+  const GridAxis a1 = MakeAxis(v1, c1, box, spacing, lo1, hi1);
+  const GridAxis a2 = MakeAxis(v2, c2, box, spacing, lo2, hi2);
 
   std::vector<std::uint32_t> best(static_cast<std::size_t>(a1.count * a2.count), UINT32_MAX);
   std::vector<double> farthest(best.size(), -inf);

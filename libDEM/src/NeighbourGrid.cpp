@@ -24,7 +24,7 @@ void NeighbourGrid::Build(const std::vector<double>& x, const std::vector<double
     if (!box.periodic[a]) continue;
     if (!(2. * cellSize <= box.length[a]))
       throw Util::Error("neighbour search: the period along " +
-                        std::string(1, static_cast<char>('x' + a)) +
+                        PeriodicBox::AxisName(a) +
                         " is shorter than twice the search distance");
     cells_[a] = static_cast<long>(std::floor(box.length[a] / cellSize));
     inverseCell_[a] = static_cast<double>(cells_[a]) / box.length[a];

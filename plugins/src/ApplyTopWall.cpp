@@ -45,10 +45,7 @@ public:
     Require(mode == "Unidirectional" || mode == "ConstantForce", element, "Mode",
             "unknown mode '" + mode + "'", "Unidirectional or ConstantForce");
     unidirectional_ = mode == "Unidirectional";
-    const std::string axis = ReadString(element, attributeSpecs, "Axis");
-    axis_ = axis.size() == 1 ? (axis[0] | 0x20) - 'x' : -1;
-    Require(axis_ >= 0 && axis_ <= 2, element, "Axis", "'" + axis + "' is not an axis",
-            "X, Y or Z");
+    axis_ = ReadAxis(element, attributeSpecs, "Axis");
     preload_ = ReadDouble(element, attributeSpecs, "Preload");
     mass_ = ReadDouble(element, attributeSpecs, "PreloadMass");
     sampleRadius_ = ReadDouble(element, attributeSpecs, "SampleRadius");

@@ -104,10 +104,8 @@ public:
 
   void ElementsRemoved(DEM::ComputeProblem& problem) override {
     const std::vector<std::uint32_t>& renumbered = problem.Domain().LastElementRenumbering();
-    std::vector<std::uint8_t> kept(problem.Domain().ElementCount(), 0);
-    for (std::size_t i = 0; i < imposed_.size() && i < renumbered.size(); ++i)
-      if (renumbered[i] != UINT32_MAX) kept[renumbered[i]] = imposed_[i];
-    imposed_ = std::move(kept); // the last good state stays that of before the removal
+    imposed_.resize(renumbered.size(), 0); // elements added since the last call included
+    KeepIf(imposed_, renumbered); // the last good state stays that of before the removal
   }
 
 private:

@@ -28,13 +28,6 @@ const std::vector<Util::AttributeSpec> attributeSpecs = {
 
 enum class Mode { SemiFree, Bound, Free };
 
-int AxisOf(const Util::XmlElement& element, const std::string& name) {
-  const std::string text = ReadString(element, attributeSpecs, name);
-  const int axis = text.size() == 1 ? (text[0] | 0x20) - 'x' : -1;
-  Require(axis >= 0 && axis <= 2, element, name, "'" + text + "' is not an axis", "X, Y or Z");
-  return axis;
-}
-
 class DriveAbrasives final : public DEM::PlugIn {
 public:
   void ReadXml(const Util::XmlElement& element) override {
@@ -44,8 +37,8 @@ public:
     Require(mode == "SemiFree" || mode == "Bound" || mode == "Free", element, "Mode",
             "unknown mode '" + mode + "'", "SemiFree, Bound or Free");
     mode_ = mode == "SemiFree" ? Mode::SemiFree : mode == "Bound" ? Mode::Bound : Mode::Free;
-    drive_ = AxisOf(element, "DriveAxis");
-    held_ = AxisOf(element, "HeldAxis");
+    drive_ = ReadAxis(element, attributeSpecs, "DriveAxis");
+    held_ = ReadAxis(element, attributeSpecs, "HeldAxis");
     Require(drive_ != held_, element, "HeldAxis", "the held axis is the drive axis",
             "the thesis drives X and holds Y");
     where_ = element.Where("Tool");

@@ -1,5 +1,7 @@
 #include "PlugInSupport.hpp"
 
+#include "GranOO/DEM/PeriodicBox.hpp"
+
 #include "GranOO/Util/StringConversion.hpp"
 
 #include <cmath>
@@ -59,6 +61,14 @@ std::string ReadString(const Util::XmlElement& element,
 void Require(bool ok, const Util::XmlElement& element, const std::string& attribute,
              const std::string& message, const std::string& hint) {
   if (!ok) throw Util::Error(message, element.Where(attribute), hint);
+}
+
+int ReadAxis(const Util::XmlElement& element, const std::vector<Util::AttributeSpec>& specs,
+             const std::string& name) {
+  const std::string text = ReadString(element, specs, name);
+  const int axis = text.size() == 1 ? DEM::PeriodicBox::AxisOf(text[0]) : -1;
+  Require(axis >= 0, element, name, "'" + text + "' is not an axis", "X, Y or Z");
+  return axis;
 }
 
 std::string Text(double value) {

@@ -4,6 +4,7 @@
 
 #include "GranOO/DEM/ComputeProblem.hpp"
 #include "GranOO/DEM/EquivalentCylinder.hpp"
+#include "GranOO/DEM/Renumbering.hpp"
 #include "GranOO/Util/AttributeSpec.hpp"
 #include "GranOO/Util/Error.hpp"
 #include "GranOO/Util/XmlElement.hpp"
@@ -32,6 +33,10 @@ bool ReadBool(const Util::XmlElement& element, const std::vector<Util::Attribute
 std::string ReadString(const Util::XmlElement& element,
                        const std::vector<Util::AttributeSpec>& specs, const std::string& name);
 
+// A declared attribute naming one axis (X, Y or Z, either case): 0, 1 or 2 (else Util::Error).
+int ReadAxis(const Util::XmlElement& element, const std::vector<Util::AttributeSpec>& specs,
+             const std::string& name);
+
 // Throws Util::Error(message, element.Where(attribute), hint) unless ok.
 void Require(bool ok, const Util::XmlElement& element, const std::string& attribute,
              const std::string& message, const std::string& hint);
@@ -50,25 +55,9 @@ std::string ReadFilePrefix(const Util::XmlElement& element,
 // The indices of an element set of the domain (Util::Error listing the known sets otherwise).
 std::vector<std::uint32_t> ElementIndices(const DEM::DiscreteDomain& domain, const std::string& id);
 
-// After a removal (DiscreteDomain::RemoveElements), the items whose index (indexOf(item), a
-// reference) survives, renumbered by newIndex, in order; the others are dropped.
-template <class Item, class IndexOf>
-void KeepRenumbered(std::vector<Item>& items, const std::vector<std::uint32_t>& newIndex,
-                    IndexOf indexOf) {
-  std::size_t kept = 0;
-  for (std::size_t k = 0; k < items.size(); ++k) {
-    const std::uint32_t renumbered = newIndex[indexOf(items[k])];
-    if (renumbered == UINT32_MAX) continue;
-    indexOf(items[k]) = renumbered;
-    if (kept != k) items[kept] = std::move(items[k]);
-    ++kept;
-  }
-  items.resize(kept);
-}
-inline void KeepRenumbered(std::vector<std::uint32_t>& indices,
-                           const std::vector<std::uint32_t>& newIndex) {
-  KeepRenumbered(indices, newIndex, [](std::uint32_t& i) -> std::uint32_t& { return i; });
-}
+using DEM::KeepIf;
+using DEM::KeepRenumbered;
+
 // The Util::Error of a plugin that cannot follow a removal of elements.
 Util::Error CannotFollowRemoval(const std::string& plugin, const std::string& why);
 

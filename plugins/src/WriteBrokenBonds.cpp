@@ -62,10 +62,8 @@ public:
 
   void ElementsRemoved(DEM::ComputeProblem& problem) override {
     const std::vector<std::uint32_t>& renumbered = problem.Domain().LastBondRenumbering();
-    std::vector<std::uint8_t> kept(problem.Domain().BondCount(), 0);
-    for (std::size_t k = 0; k < logged_.size() && k < renumbered.size(); ++k)
-      if (renumbered[k] != UINT32_MAX) kept[renumbered[k]] = logged_[k];
-    logged_ = std::move(kept);
+    logged_.resize(renumbered.size(), 0); // bonds added since the last call included
+    KeepIf(logged_, renumbered);
     count_ = problem.Domain().BrokenBondCount();
   }
 

@@ -28,10 +28,13 @@ struct PeriodicBox {
   double Reduce(int axis, double d) const {
     return periodic[axis] ? d - length[axis] * std::nearbyint(d / length[axis]) : d;
   }
+  // A separation reduced to its nearest image.
+  Eigen::Vector3d Nearest(const Eigen::Vector3d& d) const {
+    return {Reduce(0, d.x()), Reduce(1, d.y()), Reduce(2, d.z())};
+  }
   // The vector from `from` to the nearest image of `to`.
   Eigen::Vector3d Separation(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const {
-    const Eigen::Vector3d d = to - from;
-    return {Reduce(0, d.x()), Reduce(1, d.y()), Reduce(2, d.z())};
+    return Nearest(to - from);
   }
   // How many periods x lies above the base box along axis (0 along a non-periodic axis).
   long WrapCount(int axis, double x) const {
@@ -44,6 +47,13 @@ struct PeriodicBox {
   }
   // "xz"-style name of the periodic axes ("" when none).
   std::string Axes() const;
+  // Axis letters: "x", "y", "z" for 0, 1, 2; and the axis of a letter (either case), -1 for
+  // any other character.
+  static std::string AxisName(int axis) { return std::string(1, static_cast<char>('x' + axis)); }
+  static int AxisOf(char letter) {
+    const int a = (letter | 0x20) - 'x';
+    return a >= 0 && a <= 2 ? a : -1;
+  }
   // The axes named by such a text (letters x, y, z, each at most once, any case); nullopt when
   // it names anything else.
   static std::optional<std::array<bool, 3>> ParseAxes(const std::string& axes);
