@@ -338,13 +338,32 @@ void ResizeFound(ContactArrays& c, std::size_t n) {
 
 } // namespace
 
+void ContactUpdate::Predict(const DiscreteDomain& domain, std::size_t begin, std::size_t end) {
+  const ElementArrays& e = domain.Elements();
+  const double h = domain.timeStep;
+  for (std::size_t i = begin; i < end; ++i) {
+    ContactKinematics& k = kinematics_[i];
+    for (int a = 0; a < 3; ++a) {
+      k.velocity[a] = e.velocity.Component(a)[i] + h * e.acceleration.Component(a)[i];
+      k.spin[a] = e.angularVelocity.Component(a)[i] + h * e.angularAcceleration.Component(a)[i];
+    }
+    k.radius = e.radius[i], k.mass = e.mass[i];
+  }
+}
+
 void ContactUpdate::Evaluate(DiscreteDomain& domain, long begin, long end) {
   ContactArrays& c = domain.Contacts();
   for (std::size_t r = 0; r < rows_.size(); ++r)
     if (rows_[r].contactLaw)
-      rows_[r].contactLaw->Compute({domain.Elements(), c, static_cast<std::uint8_t>(r),
-                                    rows_[r].dampingRatio, domain.timeStep, options_.limitForce},
+      rows_[r].contactLaw->Compute({domain.Elements(), kinematics_.data(), c,
+                                    static_cast<std::uint8_t>(r), rows_[r].dampingRatio,
+                                    options_.limitForce, friction_[r],
+                                    options_.tangentialStiffness, domain.timeStep},
                                    begin, end);
+  if (frictional_)
+    CoulombFriction::ComputePlanePairs(domain.Elements(), kinematics_.data(), c, friction_,
+                                       damping_, options_.tangentialStiffness, domain.timeStep,
+                                       begin, end);
 }
 
 // Adds the forces of contacts [begin, end) (normal, and tangential with their torques) to
@@ -391,11 +410,6 @@ void ContactUpdate::Scatter(const ElementArrays& e, const ContactArrays& c, std:
   }
 }
 
-void ContactUpdate::Frictions(DiscreteDomain& domain, std::size_t begin, std::size_t end) {
-  CoulombFriction::Compute(domain.Elements(), domain.Contacts(), friction_, damping_,
-                           options_.tangentialStiffness, domain.timeStep, begin, end);
-}
-
 // The forces, serially or (threads > 1) into one force (and torque) buffer per thread, then
 // added to the elements in thread order: the same sums on every run for a fixed thread count.
 void ContactUpdate::Apply(DiscreteDomain& domain) {
@@ -412,6 +426,7 @@ void ContactUpdate::Apply(DiscreteDomain& domain) {
   MarkSets(domain);
   if (options_.progressiveRupture) ReleaseSeparated(domain);
   if (NeedsRebuild(domain)) Rebuild(e);
+  kinematics_.resize(e.Size());
   adjacency_ = &domain.GetAdjacency(); // built here, before any thread reads it
   const int threads =
       static_cast<long>(candidates_.size()) >= ParallelThreshold ? MaxThreads() : 1;
@@ -421,12 +436,12 @@ void ContactUpdate::Apply(DiscreteDomain& domain) {
   };
   if (threads == 1) {
     Collect(domain, 0, candidates_.size(), true, c);
+    Predict(domain, 0, e.Size());
     for (auto* column : {&c.damping, &c.normalForce, &c.tangent}) column->assign(c.Size(), 0.);
     c.shear.Resize(c.Size());
     c.tangentialForce.Resize(c.Size());
-    Evaluate(domain, 0, static_cast<long>(c.Size()));
     springs(0, c.Size());
-    if (frictional_) Frictions(domain, 0, c.Size());
+    Evaluate(domain, 0, static_cast<long>(c.Size()));
     Scatter(e, c, 0, c.Size(), e.force, frictional_ ? &e.torque : nullptr);
     return;
   }
@@ -440,6 +455,8 @@ void ContactUpdate::Apply(DiscreteDomain& domain) {
     ContactArrays& part = parts_[id];
     part.Clear();
     Collect(domain, begin, end, id == threads - 1, part); // planes last, as serially
+    const auto [from, to] = Block(e.Size(), id, threads);
+    Predict(domain, from, to);
 #pragma omp barrier
 #pragma omp single
     {
@@ -455,9 +472,8 @@ void ContactUpdate::Apply(DiscreteDomain& domain) {
     CopyPart(part, at, c);
 #pragma omp barrier
     const auto [first, last] = Block(c.Size(), id, threads);
-    Evaluate(domain, static_cast<long>(first), static_cast<long>(last));
     springs(first, last); // each block merges with the last contacts on its own
-    if (frictional_) Frictions(domain, first, last);
+    Evaluate(domain, static_cast<long>(first), static_cast<long>(last));
     Vec3Array& force = forces_[id];
     Vec3Array* torque = frictional_ ? &torques_[id] : nullptr;
     force.Resize(e.Size());

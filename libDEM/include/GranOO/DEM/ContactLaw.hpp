@@ -1,6 +1,8 @@
 #pragma once
 
 #include "GranOO/DEM/ContactArrays.hpp"
+#include "GranOO/DEM/ContactKinematics.hpp"
+#include "GranOO/DEM/CoulombFriction.hpp"
 #include "GranOO/DEM/ElementArrays.hpp"
 #include "GranOO/DEM/LawParameterError.hpp"
 #include "GranOO/Util/AttributeSpec.hpp"
@@ -18,12 +20,14 @@ namespace DEM {
 // One pass of a contact law over the contacts that carry it (contacts.law[k] == law).
 struct ContactPass {
   const ElementArrays& elements;
+  const ContactKinematics* kinematics; // per element: the predicted velocities read
   ContactArrays& contacts;
   std::uint8_t law;
   double dampingRatio; // alpha of eq 4.8
-  double lookAhead;    // dt: the overlap rate uses v + dt a, the predicted v_{n+1}
-                       // (docs/decisions.md, "Damping")
   bool limitForce;     // the total force is never attractive (docs/decisions.md "Damping")
+  double friction;     // Coulomb coefficient mu of the row (0: frictionless)
+  double tangentialStiffness; // k_t / k_n (CoulombFriction)
+  double timeStep;
 };
 
 // A normal contact law between unbonded elements: the extension point for new contact laws,
@@ -48,10 +52,12 @@ public:
                               std::uint32_t j) const = 0;
   virtual double Force(double constant, double overlap) const = 0;     // > 0 repulsive, N
   virtual double Stiffness(double constant, double overlap) const = 0; // dF/d(overlap), N/m
-  // Writes, for the law's contacts [begin, end), the damping coefficient of eq 4.8
-  // c = 2 alpha sqrt(K* M) with Table 4.3's K* = F / overlap (the secant stiffness) and
-  // M = ReducedMass, normalForce = F + c d(overlap)/dt (with limitForce, at least 0)
-  // and the tangent stiffness.
+  // Writes, for the law's contacts [begin, end), the pair constant, the damping coefficient of
+  // eq 4.8 c = 2 alpha sqrt(K* M) with Table 4.3's K* = F / overlap (the secant stiffness) and
+  // M = ReducedMass, normalForce = F + c d(overlap)/dt (with limitForce, at least 0), the
+  // tangent stiffness, and for the sphere pairs the friction (CoulombFriction: spring and
+  // tangential force, zero without friction); the plane pairs' friction is
+  // CoulombFriction::ComputePlanePairs.
   virtual void Compute(const ContactPass& pass, long begin, long end) const = 0;
 
   // Effective modulus of two elastic bodies: 1/E* = (1 - nu1^2)/E1 + (1 - nu2^2)/E2 (the
@@ -95,47 +101,88 @@ public:
     return Derived::StiffnessOf(constant, overlap);
   }
   // The pair constants first (Derived::PairConstant, inlined: no virtual call per contact),
-  // then one vectorisable loop; the other laws' contacts keep their values.
+  // then one vectorisable loop over the sphere pairs that also does their friction, and one
+  // over the plane pairs; the other laws' contacts keep their values.
   void Compute(const ContactPass& pass, long begin, long end) const final {
     const ElementArrays& e = pass.elements;
     ContactArrays& c = pass.contacts;
     const Derived& law = static_cast<const Derived&>(*this);
     for (long k = begin; k < end; ++k)
       if (c.law[k] == pass.law) c.stiffness[k] = law.Derived::PairConstant(e, c.first[k], c.second[k]);
-    const double h = pass.lookAhead, alpha = pass.dampingRatio;
+    long spheres = begin; // sphere pairs come first
+    while (spheres < end && !e.IsPlane(c.first[spheres])) ++spheres;
+    if (pass.friction > 0.) Pass<true>(pass, begin, spheres);
+    else Pass<false>(pass, begin, spheres);
+    Pass<false>(pass, spheres, end);
+  }
+
+private:
+  // Normal forces and, with Frictional, the sphere pairs' friction; without it the pass zeroes
+  // the springs and tangential forces of a sphere pair (a plane pair's are
+  // ComputePlanePairs').
+  template <bool Frictional> static void Pass(const ContactPass& pass, long begin, long end) {
+    ContactArrays& c = pass.contacts;
+    const double alpha = pass.dampingRatio, mu = pass.friction, dt = pass.timeStep;
+    const double ratio = pass.tangentialStiffness;
     const std::uint8_t id = pass.law;
-    const bool limit = pass.limitForce;
+    const bool limit = pass.limitForce, spherePairs = begin < end && !pass.elements.IsPlane(c.first[begin]);
+    const ContactKinematics* __restrict el = pass.kinematics;
     const std::uint32_t *__restrict first = c.first.data(), *__restrict second = c.second.data();
     const std::uint8_t* __restrict laws = c.law.data();
-    const double *__restrict vx = e.velocity.x.data(), *__restrict vy = e.velocity.y.data(),
-                 *__restrict vz = e.velocity.z.data();
-    const double *__restrict ax = e.acceleration.x.data(),
-                 *__restrict ay = e.acceleration.y.data(),
-                 *__restrict az = e.acceleration.z.data();
     const double *__restrict nx = c.normal.x.data(), *__restrict ny = c.normal.y.data(),
                  *__restrict nz = c.normal.z.data();
     const double *__restrict constant = c.stiffness.data(), *__restrict overlap = c.overlap.data();
-    const double* __restrict mass = e.mass.data();
     double *__restrict damping = c.damping.data(), *__restrict normalForce = c.normalForce.data(),
            *__restrict tangent = c.tangent.data();
+    double *__restrict sx = c.shear.x.data(), *__restrict sy = c.shear.y.data(),
+           *__restrict sz = c.shear.z.data();
+    double *__restrict fx = c.tangentialForce.x.data(),
+           *__restrict fy = c.tangentialForce.y.data(),
+           *__restrict fz = c.tangentialForce.z.data();
     constexpr double infinite = std::numeric_limits<double>::infinity();
 #pragma omp simd
     for (long k = begin; k < end; ++k) {
       const bool mine = laws[k] == id;
-      const std::uint32_t i = first[k], j = second[k];
-      const double closing = // d(overlap)/dt at the predicted velocities v + dt a
-          ((vx[i] + h * ax[i]) - (vx[j] + h * ax[j])) * nx[k] +
-          ((vy[i] + h * ay[i]) - (vy[j] + h * ay[j])) * ny[k] +
-          ((vz[i] + h * az[i]) - (vz[j] + h * az[j])) * nz[k];
+      const ContactKinematics &a = el[first[k]], &b = el[second[k]];
+      const double n[3] = {nx[k], ny[k], nz[k]};
+      const double closing = (a.velocity[0] - b.velocity[0]) * n[0] + // d(overlap)/dt
+                             (a.velocity[1] - b.velocity[1]) * n[1] +
+                             (a.velocity[2] - b.velocity[2]) * n[2];
       const double delta = mine ? overlap[k] : 1., kc = mine ? constant[k] : 0.;
       const double elastic = Derived::ForceOf(kc, delta);
-      const double mi = mass[i], mj = mass[j]; // ReducedMass, branch-free
+      const double mi = a.mass, mj = b.mass; // ReducedMass, branch-free
       const double reduced = mi == infinite ? mj : mj == infinite ? mi : mi * mj / (mi + mj);
       const double viscous = 2. * alpha * std::sqrt(elastic / delta * reduced);
       const double force = elastic + viscous * closing;
+      const double repulsion = limit ? std::max(0., force) : force;
+      const double stiffness = Derived::StiffnessOf(kc, delta);
       damping[k] = mine ? viscous : damping[k];
-      normalForce[k] = mine ? (limit ? std::max(0., force) : force) : normalForce[k];
-      tangent[k] = mine ? Derived::StiffnessOf(kc, delta) : tangent[k];
+      normalForce[k] = mine ? repulsion : normalForce[k];
+      tangent[k] = mine ? stiffness : tangent[k];
+      if constexpr (Frictional) {
+        // Lever arms: the contact point at R - delta/2 from each centre, along +n from the
+        // first; v_j + w_j x (aj n) - v_i - w_i x (ai n).
+        const double ai = a.radius - 0.5 * delta, aj = -(b.radius - 0.5 * delta);
+        CoulombFriction::Lane l;
+        l.nx = n[0], l.ny = n[1], l.nz = n[2];
+        l.vx = b.velocity[0] - a.velocity[0] + aj * (b.spin[1] * n[2] - b.spin[2] * n[1]) -
+               ai * (a.spin[1] * n[2] - a.spin[2] * n[1]);
+        l.vy = b.velocity[1] - a.velocity[1] + aj * (b.spin[2] * n[0] - b.spin[0] * n[2]) -
+               ai * (a.spin[2] * n[0] - a.spin[0] * n[2]);
+        l.vz = b.velocity[2] - a.velocity[2] + aj * (b.spin[0] * n[1] - b.spin[1] * n[0]) -
+               ai * (a.spin[0] * n[1] - a.spin[1] * n[0]);
+        l.dt = dt;
+        l.sx = sx[k], l.sy = sy[k], l.sz = sz[k];
+        l.stiffness = ratio * stiffness;
+        l.viscosity = 2. * alpha * std::sqrt(l.stiffness * mi * mj / (mi + mj)); // finite masses
+        l.limit = mu * std::max(0., repulsion);
+        CoulombFriction::Slide(l);
+        sx[k] = mine ? l.sx : sx[k], sy[k] = mine ? l.sy : sy[k], sz[k] = mine ? l.sz : sz[k];
+        fx[k] = mine ? l.fx : fx[k], fy[k] = mine ? l.fy : fy[k], fz[k] = mine ? l.fz : fz[k];
+      } else if (spherePairs) {
+        sx[k] = mine ? 0. : sx[k], sy[k] = mine ? 0. : sy[k], sz[k] = mine ? 0. : sz[k];
+        fx[k] = mine ? 0. : fx[k], fy[k] = mine ? 0. : fy[k], fz[k] = mine ? 0. : fz[k];
+      }
     }
   }
 };

@@ -86,10 +86,10 @@ private:
   // The overlapping candidates [begin, end) (and, with planes, the plane pairs) into out.
   void Collect(const DiscreteDomain& domain, std::size_t begin, std::size_t end, bool planes,
                ContactArrays& out) const;
-  // Every row's law over the contacts [begin, end).
+  // The kinematics_ of elements [begin, end).
+  void Predict(const DiscreteDomain& domain, std::size_t begin, std::size_t end);
+  // Every row's law over the contacts [begin, end), with the friction (springs carried).
   void Evaluate(DiscreteDomain& domain, long begin, long end);
-  // The friction of the contacts [begin, end) (CoulombFriction::Compute).
-  void Frictions(DiscreteDomain& domain, std::size_t begin, std::size_t end);
   void Scatter(const ElementArrays& e, const ContactArrays& c, std::size_t begin,
                std::size_t end, Vec3Array& force, Vec3Array* torque) const;
 
@@ -113,6 +113,7 @@ private:
   std::size_t rebuilds_ = 0;
   std::uint64_t removals_ = 0; // DiscreteDomain::Removals() at the last build
   const DiscreteDomain::Adjacency* adjacency_ = nullptr; // the domain's, for this Apply
+  std::vector<ContactKinematics> kinematics_;              // per element, this step
   std::vector<ContactArrays> parts_;                     // per thread: contacts found
   std::vector<Vec3Array> forces_, torques_;              // per thread: forces gathered
 };
