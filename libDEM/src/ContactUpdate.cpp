@@ -40,6 +40,24 @@ void ReleaseSeparated(DiscreteDomain& domain) {
   }
 }
 
+// Sorts pairs (i < j) by (i, j) for elements [0, n): a counting sort on i, then each i's
+// few j by insertion; O(pairs + n).
+void SortPairs(std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs, std::size_t n,
+               std::vector<std::uint32_t>& start,
+               std::vector<std::pair<std::uint32_t, std::uint32_t>>& sorted) {
+  start.assign(n + 1, 0);
+  for (const auto& p : pairs) ++start[p.first + 1];
+  for (std::size_t i = 0; i < n; ++i) start[i + 1] += start[i];
+  sorted.resize(pairs.size());
+  for (const auto& p : pairs) sorted[start[p.first]++] = p; // start[i] ends at i + 1's
+  for (std::size_t i = 0, begin = 0; i < n; begin = start[i++]) {
+    for (std::size_t k = begin + 1; k < start[i]; ++k)
+      for (std::size_t m = k; m > begin && sorted[m - 1].second > sorted[m].second; --m)
+        std::swap(sorted[m - 1], sorted[m]);
+  }
+  pairs.swap(sorted);
+}
+
 } // namespace
 
 ContactUpdate::ContactUpdate(const std::string& law, const std::vector<double>& parameters,
@@ -242,7 +260,7 @@ void ContactUpdate::Rebuild(const ElementArrays& e) {
                       });
     for (std::size_t b = a + 1; b < big.size(); ++b) keep(l, big[b]);
   }
-  std::sort(candidates_.begin(), candidates_.end());
+  SortPairs(candidates_, e.Size(), sortStart_, sortScratch_);
   for (const std::uint32_t p : planes_) {
     const Eigen::Vector3d n = e.PlaneNormal(p), origin = e.position.Get(p);
     for (std::uint32_t s = 0; s < e.Size(); ++s)
@@ -251,8 +269,42 @@ void ContactUpdate::Rebuild(const ElementArrays& e) {
   }
 }
 
+void ContactUpdate::Touching(const ElementArrays& e, std::size_t begin, std::size_t end,
+                             bool periodic, CollectScratch& scratch) const {
+  const std::size_t n = end - begin;
+  scratch.margin.resize(n);
+  scratch.touching.resize(n);
+  const double *__restrict x = e.position.x.data(), *__restrict y = e.position.y.data(),
+               *__restrict z = e.position.z.data(), *__restrict radius = e.radius.data();
+  const Pair* __restrict pairs = candidates_.data() + begin;
+  double* __restrict margin = scratch.margin.data();
+  double period[3], inverse[3];
+  for (int a = 0; a < 3; ++a)
+    period[a] = e.periodicity.Period(a), inverse[a] = e.periodicity.InversePeriod(a);
+  const auto distances = [&](auto reduce) {
+#pragma omp simd
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::uint32_t i = pairs[k].first, j = pairs[k].second;
+      const double dx = reduce(0, x[j] - x[i]), dy = reduce(1, y[j] - y[i]),
+                   dz = reduce(2, z[j] - z[i]), reach = radius[i] + radius[j];
+      margin[k] = dx * dx + dy * dy + dz * dz - reach * reach;
+    }
+  };
+  // Near a contact the nearest image needs no care at half a period (CheckPeriods).
+  if (periodic)
+    distances([&](int a, double d) { return d - period[a] * std::nearbyint(d * inverse[a]); });
+  else distances([](int, double d) { return d; });
+  std::uint32_t* __restrict touching = scratch.touching.data();
+  std::size_t found = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    touching[found] = static_cast<std::uint32_t>(k);
+    found += margin[k] < 0. ? 1 : 0;
+  }
+  scratch.touching.resize(found);
+}
+
 void ContactUpdate::Collect(const DiscreteDomain& domain, std::size_t begin, std::size_t end,
-                            bool planes, ContactArrays& out) const {
+                            bool planes, CollectScratch& scratch, ContactArrays& out) const {
   const ElementArrays& e = domain.Elements();
   const BondArrays& b = domain.Bonds();
   const DiscreteDomain::Adjacency& adjacency = *adjacency_;
@@ -272,8 +324,11 @@ void ContactUpdate::Collect(const DiscreteDomain& domain, std::size_t begin, std
   const double* radius = e.radius.data();
   const PeriodicBox& box = e.periodicity;
   const bool periodic = box.Any(), bonded = b.Size() > 0;
-  for (std::size_t k = begin; k < end; ++k) {
-    const auto [i, j] = candidates_[k];
+  // First the candidates that touch, in one vectorised pass and a branch-free compaction;
+  // then those few, exactly.
+  Touching(e, begin, end, periodic, scratch);
+  for (const std::uint32_t t : scratch.touching) {
+    const auto [i, j] = candidates_[begin + t];
     Eigen::Vector3d d(x[j] - x[i], y[j] - y[i], z[j] - z[i]);
     if (periodic) d = box.Nearest(d);
     const double reach = radius[i] + radius[j], squared = d.squaredNorm();
@@ -286,12 +341,15 @@ void ContactUpdate::Collect(const DiscreteDomain& domain, std::size_t begin, std
       overlap = b.releaseLength[bond] - distance; // the spring of Fig 4.7
     if (overlap > 0.) add(i, j, overlap, d / distance);
   }
+  scratch.planePairs = 0;
   if (!planes) return;
+  const std::size_t spherePairs = out.Size();
   for (const auto& [p, s] : planeCandidates_) {
     const Eigen::Vector3d n = e.PlaneNormal(p);
     const double overlap = e.radius[s] - (e.position.Get(s) - e.position.Get(p)).dot(n);
     if (overlap > 0.) add(p, s, overlap, n);
   }
+  scratch.planePairs = out.Size() - spherePairs;
 }
 
 namespace {
@@ -347,67 +405,37 @@ void ContactUpdate::Predict(const DiscreteDomain& domain, std::size_t begin, std
       k.velocity[a] = e.velocity.Component(a)[i] + h * e.acceleration.Component(a)[i];
       k.spin[a] = e.angularVelocity.Component(a)[i] + h * e.angularAcceleration.Component(a)[i];
     }
-    k.radius = e.radius[i], k.mass = e.mass[i];
+    k.radius = e.radius[i], k.inverseMass = 1. / e.mass[i];
   }
 }
 
-void ContactUpdate::Evaluate(DiscreteDomain& domain, long begin, long end) {
+void ContactUpdate::Evaluate(DiscreteDomain& domain, long begin, long end,
+                             std::vector<ContactLoad>& load) {
   ContactArrays& c = domain.Contacts();
+  load.assign(domain.ElementCount(), ContactLoad{});
   for (std::size_t r = 0; r < rows_.size(); ++r)
     if (rows_[r].contactLaw)
-      rows_[r].contactLaw->Compute({domain.Elements(), kinematics_.data(), c,
-                                    static_cast<std::uint8_t>(r), rows_[r].dampingRatio,
-                                    options_.limitForce, friction_[r],
+      rows_[r].contactLaw->Compute({domain.Elements(), kinematics_.data(), load.data(), c,
+                                    planePairsFrom_, static_cast<std::uint8_t>(r),
+                                    rows_[r].dampingRatio, options_.limitForce, friction_[r],
                                     options_.tangentialStiffness, domain.timeStep},
                                    begin, end);
   if (frictional_)
     CoulombFriction::ComputePlanePairs(domain.Elements(), kinematics_.data(), c, friction_,
                                        damping_, options_.tangentialStiffness, domain.timeStep,
-                                       begin, end);
+                                       std::max(begin, planePairsFrom_), end, load.data());
 }
 
-// Adds the forces of contacts [begin, end) (normal, and tangential with their torques) to
-// force and torque. The sphere pairs come first, their lever arms along the normal (R - delta/2
-// from each centre); the plane pairs last, through CoulombFriction's arms.
-void ContactUpdate::Scatter(const ElementArrays& e, const ContactArrays& c, std::size_t begin,
-                            std::size_t end, Vec3Array& force, Vec3Array* torque) const {
-  double *fx = force.x.data(), *fy = force.y.data(), *fz = force.z.data();
-  const double *nx = c.normal.x.data(), *ny = c.normal.y.data(), *nz = c.normal.z.data();
-  const double* normalForce = c.normalForce.data();
-  std::size_t k = begin;
-  if (!torque) {
-    for (; k < end; ++k) {
-      const std::uint32_t i = c.first[k], j = c.second[k];
-      const double f = normalForce[k];
-      fx[i] -= f * nx[k], fy[i] -= f * ny[k], fz[i] -= f * nz[k];
-      fx[j] += f * nx[k], fy[j] += f * ny[k], fz[j] += f * nz[k];
+// Adds the blocks' loads to the elements [begin, end), in block order.
+void ContactUpdate::AddLoads(ElementArrays& e, std::size_t begin, std::size_t end) const {
+  double *fx = e.force.x.data(), *fy = e.force.y.data(), *fz = e.force.z.data();
+  double *tx = e.torque.x.data(), *ty = e.torque.y.data(), *tz = e.torque.z.data();
+  for (const std::vector<ContactLoad>& block : loads_)
+    for (std::size_t i = begin; i < end; ++i) {
+      const ContactLoad& l = block[i];
+      fx[i] += l.force[0], fy[i] += l.force[1], fz[i] += l.force[2];
+      tx[i] += l.torque[0], ty[i] += l.torque[1], tz[i] += l.torque[2];
     }
-    return;
-  }
-  double *tx = torque->x.data(), *ty = torque->y.data(), *tz = torque->z.data();
-  const double *gx = c.tangentialForce.x.data(), *gy = c.tangentialForce.y.data(),
-               *gz = c.tangentialForce.z.data();
-  for (; k < end && !e.IsPlane(c.first[k]); ++k) {
-    const std::uint32_t i = c.first[k], j = c.second[k];
-    const double f = normalForce[k], n[3] = {nx[k], ny[k], nz[k]};
-    const double t[3] = {gx[k], gy[k], gz[k]}; // on the second element
-    fx[i] -= f * n[0] + t[0], fy[i] -= f * n[1] + t[1], fz[i] -= f * n[2] + t[2];
-    fx[j] += f * n[0] + t[0], fy[j] += f * n[1] + t[1], fz[j] += f * n[2] + t[2];
-    // arm_i = a_i n with the force -t, arm_j = -a_j n with +t: both torques are -a (n x t).
-    const double ai = e.radius[i] - 0.5 * c.overlap[k], aj = e.radius[j] - 0.5 * c.overlap[k];
-    const double cx = n[1] * t[2] - n[2] * t[1], cy = n[2] * t[0] - n[0] * t[2],
-                 cz = n[0] * t[1] - n[1] * t[0];
-    tx[i] -= ai * cx, ty[i] -= ai * cy, tz[i] -= ai * cz;
-    tx[j] -= aj * cx, ty[j] -= aj * cy, tz[j] -= aj * cz;
-  }
-  for (; k < end; ++k) { // plane pairs
-    const Eigen::Vector3d normal = c.normalForce[k] * c.normal.Get(k);
-    const Eigen::Vector3d tangential = c.tangentialForce.Get(k);
-    force.Add(c.first[k], -normal - tangential);
-    force.Add(c.second[k], normal + tangential);
-    torque->Add(c.first[k], CoulombFriction::ArmOfFirst(e, c, k).cross(-tangential));
-    torque->Add(c.second[k], CoulombFriction::ArmOfSecond(e, c, k).cross(tangential));
-  }
 }
 
 // The forces, serially or (threads > 1) into one force (and torque) buffer per thread, then
@@ -434,27 +462,28 @@ void ContactUpdate::Apply(DiscreteDomain& domain) {
     if (frictional_)
       CoulombFriction::CarrySprings(e, firstBefore_, secondBefore_, shearBefore_, c, begin, end);
   };
+  scratch_.resize(threads);
+  loads_.resize(threads);
   if (threads == 1) {
-    Collect(domain, 0, candidates_.size(), true, c);
+    Collect(domain, 0, candidates_.size(), true, scratch_[0], c);
+    planePairsFrom_ = static_cast<long>(c.Size() - scratch_[0].planePairs);
     Predict(domain, 0, e.Size());
     for (auto* column : {&c.damping, &c.normalForce, &c.tangent}) column->assign(c.Size(), 0.);
     c.shear.Resize(c.Size());
     c.tangentialForce.Resize(c.Size());
     springs(0, c.Size());
-    Evaluate(domain, 0, static_cast<long>(c.Size()));
-    Scatter(e, c, 0, c.Size(), e.force, frictional_ ? &e.torque : nullptr);
+    Evaluate(domain, 0, static_cast<long>(c.Size()), loads_[0]);
+    AddLoads(e, 0, e.Size());
     return;
   }
   parts_.resize(threads);
-  forces_.resize(threads);
-  torques_.resize(frictional_ ? threads : 0);
 #pragma omp parallel num_threads(threads)
   {
     const int id = ThisThread();
     const auto [begin, end] = Block(candidates_.size(), id, threads);
     ContactArrays& part = parts_[id];
     part.Clear();
-    Collect(domain, begin, end, id == threads - 1, part); // planes last, as serially
+    Collect(domain, begin, end, id == threads - 1, scratch_[id], part); // planes last
     const auto [from, to] = Block(e.Size(), id, threads);
     Predict(domain, from, to);
 #pragma omp barrier
@@ -462,6 +491,7 @@ void ContactUpdate::Apply(DiscreteDomain& domain) {
     {
       std::size_t total = 0;
       for (const ContactArrays& p : parts_) total += p.Size();
+      planePairsFrom_ = static_cast<long>(total - scratch_[threads - 1].planePairs);
       ResizeFound(c, total);
       for (auto* column : {&c.damping, &c.normalForce, &c.tangent}) column->assign(total, 0.);
       c.shear.Resize(total);
@@ -473,23 +503,9 @@ void ContactUpdate::Apply(DiscreteDomain& domain) {
 #pragma omp barrier
     const auto [first, last] = Block(c.Size(), id, threads);
     springs(first, last); // each block merges with the last contacts on its own
-    Evaluate(domain, static_cast<long>(first), static_cast<long>(last));
-    Vec3Array& force = forces_[id];
-    Vec3Array* torque = frictional_ ? &torques_[id] : nullptr;
-    force.Resize(e.Size());
-    force.Fill(0.);
-    if (torque) {
-      torque->Resize(e.Size());
-      torque->Fill(0.);
-    }
-    Scatter(e, c, first, last, force, torque);
+    Evaluate(domain, static_cast<long>(first), static_cast<long>(last), loads_[id]);
 #pragma omp barrier
-#pragma omp for schedule(static)
-    for (long i = 0; i < static_cast<long>(e.Size()); ++i)
-      for (int t = 0; t < threads; ++t) {
-        e.force.Add(i, forces_[t].Get(i));
-        if (torque) e.torque.Add(i, torques_[t].Get(i));
-      }
+    AddLoads(e, from, to);
   }
 }
 

@@ -55,10 +55,12 @@ void CoulombFriction::ComputePlanePairs(const ElementArrays& e,
                                         const std::vector<double>& friction,
                                         const std::vector<double>& damping,
                                         double stiffnessRatio, double dt, std::size_t begin,
-                                        std::size_t end) {
-  std::size_t k = begin; // the plane pairs come last in the contact list
-  while (k < end && !e.IsPlane(c.first[k])) ++k;
-  for (; k < end; ++k) {
+                                        std::size_t end, ContactLoad* load) {
+  const auto add = [](ContactLoad& to, const Eigen::Vector3d& force,
+                      const Eigen::Vector3d& torque) {
+    for (int d = 0; d < 3; ++d) to.force[d] += force[d], to.torque[d] += torque[d];
+  };
+  for (std::size_t k = begin; k < end; ++k) {
     const double m = friction[c.law[k]];
     const std::uint32_t i = c.first[k], j = c.second[k];
     const Eigen::Vector3d n = c.normal.Get(k);
@@ -75,7 +77,10 @@ void CoulombFriction::ComputePlanePairs(const ElementArrays& e,
     Slide(l);
     const double on = m > 0. ? 1. : 0.;
     c.shear.Set(k, on * Eigen::Vector3d(l.sx, l.sy, l.sz));
-    c.tangentialForce.Set(k, on * Eigen::Vector3d(l.fx, l.fy, l.fz));
+    const Eigen::Vector3d tangential = on * Eigen::Vector3d(l.fx, l.fy, l.fz);
+    c.tangentialForce.Set(k, tangential);
+    add(load[i], -tangential, ArmOfFirst(e, c, k).cross(-tangential));
+    add(load[j], tangential, ArmOfSecond(e, c, k).cross(tangential));
   }
 }
 

@@ -34,6 +34,8 @@ void NeighbourGrid::Build(const std::vector<double>& x, const std::vector<double
   while (buckets < 2 * n) buckets <<= 1; // about two buckets per point, a power of two
   mask_ = buckets - 1;
   bucketStart_.assign(buckets + 1, 0);
+  scannedBy_.assign(buckets, 0);
+  query_ = 0;
   items_.resize(n);
   std::vector<std::uint32_t>& fill = bucketStart_; // counts, then prefix sums, in place
   for (std::size_t i = 0; i < n; ++i) ++fill[BucketOf(CellOf(x[i], y[i], z[i])) + 1];

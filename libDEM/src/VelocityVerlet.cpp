@@ -49,8 +49,9 @@ void VelocityVerlet::IntegrateAngular(DiscreteDomain& domain) {
   const double* const inertia = e.inertia.data();
   domain.energy.kineticAngular = ParallelSum(static_cast<long>(e.Size()), [&](long i) {
     double omega[3], half[3];
+    const double inverseInertia = 1. / inertia[i];
     for (int c = 0; c < 3; ++c) {
-      const double alpha = tq[c][i] / inertia[i];
+      const double alpha = tq[c][i] * inverseInertia;
       omega[c] = w[c][i] + kick * (al[c][i] + alpha);
       half[c] = omega[c] + 0.5 * dt * alpha; // omega_{n+1/2}
       w[c][i] = omega[c];
@@ -66,7 +67,11 @@ void VelocityVerlet::IntegrateAngular(DiscreteDomain& domain) {
     double nx = tw * x0 + tx * w0 + ty * z0 - tz * y0;
     double ny = tw * y0 - tx * z0 + ty * w0 + tz * x0;
     double nz = tw * z0 + tx * y0 - ty * x0 + tz * w0;
-    const double inverseNorm = 1. / std::sqrt(nw * nw + nx * nx + ny * ny + nz * nz);
+    // The product of two unit quaternions is one to rounding: one Newton step for
+    // 1/sqrt(norm2) from 1 is then exact to double precision, without the divider.
+    const double norm2 = nw * nw + nx * nx + ny * ny + nz * nz;
+    const double inverseNorm =
+        std::abs(norm2 - 1.) < 1e-6 ? 1.5 - 0.5 * norm2 : 1. / std::sqrt(norm2);
     qw[i] = nw * inverseNorm, qx[i] = nx * inverseNorm, qy[i] = ny * inverseNorm;
     qz[i] = nz * inverseNorm;
     return KineticEnergyOf(inertia[i],

@@ -2,6 +2,7 @@
 
 #include "GranOO/DEM/ContactArrays.hpp"
 #include "GranOO/DEM/ContactKinematics.hpp"
+#include "GranOO/DEM/ContactLoad.hpp"
 #include "GranOO/DEM/CoulombFriction.hpp"
 #include "GranOO/DEM/ElementArrays.hpp"
 #include "GranOO/DEM/LawParameterError.hpp"
@@ -21,7 +22,9 @@ namespace DEM {
 struct ContactPass {
   const ElementArrays& elements;
   const ContactKinematics* kinematics; // per element: the predicted velocities read
+  ContactLoad* load;                   // per element: the forces and torques are added here
   ContactArrays& contacts;
+  long planePairsFrom; // the contacts from here on are plane pairs (the sphere pairs first)
   std::uint8_t law;
   double dampingRatio; // alpha of eq 4.8
   bool limitForce;     // the total force is never attractive (docs/decisions.md "Damping")
@@ -56,8 +59,8 @@ public:
   // eq 4.8 c = 2 alpha sqrt(K* M) with Table 4.3's K* = F / overlap (the secant stiffness) and
   // M = ReducedMass, normalForce = F + c d(overlap)/dt (with limitForce, at least 0), the
   // tangent stiffness, and for the sphere pairs the friction (CoulombFriction: spring and
-  // tangential force, zero without friction); the plane pairs' friction is
-  // CoulombFriction::ComputePlanePairs.
+  // tangential force, zero without friction), and adds the forces (and the friction's
+  // torques) to pass.load; the plane pairs' friction is CoulombFriction::ComputePlanePairs.
   virtual void Compute(const ContactPass& pass, long begin, long end) const = 0;
 
   // Effective modulus of two elastic bodies: 1/E* = (1 - nu1^2)/E1 + (1 - nu2^2)/E2 (the
@@ -90,8 +93,8 @@ public:
   }
 };
 
-// Compute for a law whose Derived::ForceOf(constant, overlap) and Derived::StiffnessOf are
-// inline and vectorisable.
+// Compute for a law whose Derived::ForceOf(constant, overlap), Derived::StiffnessOf and
+// Derived::SecantOf are inline.
 template <class Derived> class ContactLawBase : public ContactLaw {
 public:
   double Force(double constant, double overlap) const final {
@@ -100,17 +103,19 @@ public:
   double Stiffness(double constant, double overlap) const final {
     return Derived::StiffnessOf(constant, overlap);
   }
+  // Derived::SecantOf(constant, overlap) is Table 4.3's K* = F / overlap, written without the
+  // division.
   // The pair constants first (Derived::PairConstant, inlined: no virtual call per contact),
-  // then one vectorisable loop over the sphere pairs that also does their friction, and one
-  // over the plane pairs; the other laws' contacts keep their values.
+  // then one loop over the sphere pairs that also does their friction, and one over the plane
+  // pairs; the other laws' contacts keep their values. (A scalar loop: vectorised, its
+  // gathers cost as much as it saved, docs/performance.md.)
   void Compute(const ContactPass& pass, long begin, long end) const final {
     const ElementArrays& e = pass.elements;
     ContactArrays& c = pass.contacts;
     const Derived& law = static_cast<const Derived&>(*this);
     for (long k = begin; k < end; ++k)
       if (c.law[k] == pass.law) c.stiffness[k] = law.Derived::PairConstant(e, c.first[k], c.second[k]);
-    long spheres = begin; // sphere pairs come first
-    while (spheres < end && !e.IsPlane(c.first[spheres])) ++spheres;
+    const long spheres = std::clamp(pass.planePairsFrom, begin, end);
     if (pass.friction > 0.) Pass<true>(pass, begin, spheres);
     else Pass<false>(pass, begin, spheres);
     Pass<false>(pass, spheres, end);
@@ -119,14 +124,18 @@ public:
 private:
   // Normal forces and, with Frictional, the sphere pairs' friction; without it the pass zeroes
   // the springs and tangential forces of a sphere pair (a plane pair's are
-  // ComputePlanePairs').
-  template <bool Frictional> static void Pass(const ContactPass& pass, long begin, long end) {
+  // ComputePlanePairs'). The tangential force acts at the contact point, R - delta/2 from each
+  // centre along the normal, so that both torques are -a (n x F_t).
+  template <bool Frictional>
+  static void Pass(const ContactPass& pass, long begin, long end) {
     ContactArrays& c = pass.contacts;
     const double alpha = pass.dampingRatio, mu = pass.friction, dt = pass.timeStep;
     const double ratio = pass.tangentialStiffness;
     const std::uint8_t id = pass.law;
-    const bool limit = pass.limitForce, spherePairs = begin < end && !pass.elements.IsPlane(c.first[begin]);
+    const bool limit = pass.limitForce;
+    const bool spherePairs = begin < end && begin < pass.planePairsFrom;
     const ContactKinematics* __restrict el = pass.kinematics;
+    ContactLoad* __restrict load = pass.load;
     const std::uint32_t *__restrict first = c.first.data(), *__restrict second = c.second.data();
     const std::uint8_t* __restrict laws = c.law.data();
     const double *__restrict nx = c.normal.x.data(), *__restrict ny = c.normal.y.data(),
@@ -139,29 +148,25 @@ private:
     double *__restrict fx = c.tangentialForce.x.data(),
            *__restrict fy = c.tangentialForce.y.data(),
            *__restrict fz = c.tangentialForce.z.data();
-    constexpr double infinite = std::numeric_limits<double>::infinity();
-#pragma omp simd
     for (long k = begin; k < end; ++k) {
-      const bool mine = laws[k] == id;
-      const ContactKinematics &a = el[first[k]], &b = el[second[k]];
+      if (laws[k] != id) continue;
+      const std::uint32_t i = first[k], j = second[k];
+      const ContactKinematics &a = el[i], &b = el[j];
       const double n[3] = {nx[k], ny[k], nz[k]};
       const double closing = (a.velocity[0] - b.velocity[0]) * n[0] + // d(overlap)/dt
                              (a.velocity[1] - b.velocity[1]) * n[1] +
                              (a.velocity[2] - b.velocity[2]) * n[2];
-      const double delta = mine ? overlap[k] : 1., kc = mine ? constant[k] : 0.;
+      const double delta = overlap[k], kc = constant[k];
       const double elastic = Derived::ForceOf(kc, delta);
-      const double mi = a.mass, mj = b.mass; // ReducedMass, branch-free
-      const double reduced = mi == infinite ? mj : mj == infinite ? mi : mi * mj / (mi + mj);
-      const double viscous = 2. * alpha * std::sqrt(elastic / delta * reduced);
+      const double reduced = 1. / (a.inverseMass + b.inverseMass); // M, a plane's 1/m is 0
+      const double viscous = 2. * alpha * std::sqrt(Derived::SecantOf(kc, delta) * reduced);
       const double force = elastic + viscous * closing;
       const double repulsion = limit ? std::max(0., force) : force;
       const double stiffness = Derived::StiffnessOf(kc, delta);
-      damping[k] = mine ? viscous : damping[k];
-      normalForce[k] = mine ? repulsion : normalForce[k];
-      tangent[k] = mine ? stiffness : tangent[k];
+      damping[k] = viscous, normalForce[k] = repulsion, tangent[k] = stiffness;
+      double on[3] = {repulsion * n[0], repulsion * n[1], repulsion * n[2]}; // on the second
       if constexpr (Frictional) {
-        // Lever arms: the contact point at R - delta/2 from each centre, along +n from the
-        // first; v_j + w_j x (aj n) - v_i - w_i x (ai n).
+        // Lever arms along +n from the first; v_j + w_j x (aj n) - v_i - w_i x (ai n).
         const double ai = a.radius - 0.5 * delta, aj = -(b.radius - 0.5 * delta);
         CoulombFriction::Lane l;
         l.nx = n[0], l.ny = n[1], l.nz = n[2];
@@ -174,14 +179,24 @@ private:
         l.dt = dt;
         l.sx = sx[k], l.sy = sy[k], l.sz = sz[k];
         l.stiffness = ratio * stiffness;
-        l.viscosity = 2. * alpha * std::sqrt(l.stiffness * mi * mj / (mi + mj)); // finite masses
+        l.viscosity = 2. * alpha * std::sqrt(l.stiffness * reduced);
         l.limit = mu * std::max(0., repulsion);
         CoulombFriction::Slide(l);
-        sx[k] = mine ? l.sx : sx[k], sy[k] = mine ? l.sy : sy[k], sz[k] = mine ? l.sz : sz[k];
-        fx[k] = mine ? l.fx : fx[k], fy[k] = mine ? l.fy : fy[k], fz[k] = mine ? l.fz : fz[k];
+        sx[k] = l.sx, sy[k] = l.sy, sz[k] = l.sz;
+        fx[k] = l.fx, fy[k] = l.fy, fz[k] = l.fz;
+        on[0] += l.fx, on[1] += l.fy, on[2] += l.fz;
+        const double cross[3] = {n[1] * l.fz - n[2] * l.fy, n[2] * l.fx - n[0] * l.fz,
+                                 n[0] * l.fy - n[1] * l.fx};
+        for (int d = 0; d < 3; ++d) {
+          load[i].torque[d] -= ai * cross[d];
+          load[j].torque[d] += aj * cross[d];
+        }
       } else if (spherePairs) {
-        sx[k] = mine ? 0. : sx[k], sy[k] = mine ? 0. : sy[k], sz[k] = mine ? 0. : sz[k];
-        fx[k] = mine ? 0. : fx[k], fy[k] = mine ? 0. : fy[k], fz[k] = mine ? 0. : fz[k];
+        sx[k] = sy[k] = sz[k] = fx[k] = fy[k] = fz[k] = 0.;
+      }
+      for (int d = 0; d < 3; ++d) {
+        load[i].force[d] -= on[d];
+        load[j].force[d] += on[d];
       }
     }
   }

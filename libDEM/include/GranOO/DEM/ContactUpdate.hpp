@@ -83,15 +83,23 @@ private:
   bool NeedsRebuild(const DiscreteDomain& domain);
   static void CheckPeriods(const ElementArrays& e, double reach);
   void Rebuild(const ElementArrays& e);
+  struct CollectScratch {
+    std::vector<double> margin;          // per candidate: squared distance - reach^2
+    std::vector<std::uint32_t> touching; // the candidates with margin < 0, from begin
+    std::size_t planePairs = 0;          // plane contacts found (the last block only)
+  };
+  // Into scratch.touching, the candidates of [begin, end) that may touch.
+  void Touching(const ElementArrays& e, std::size_t begin, std::size_t end, bool periodic,
+                CollectScratch& scratch) const;
   // The overlapping candidates [begin, end) (and, with planes, the plane pairs) into out.
   void Collect(const DiscreteDomain& domain, std::size_t begin, std::size_t end, bool planes,
-               ContactArrays& out) const;
+               CollectScratch& scratch, ContactArrays& out) const;
   // The kinematics_ of elements [begin, end).
   void Predict(const DiscreteDomain& domain, std::size_t begin, std::size_t end);
-  // Every row's law over the contacts [begin, end), with the friction (springs carried).
-  void Evaluate(DiscreteDomain& domain, long begin, long end);
-  void Scatter(const ElementArrays& e, const ContactArrays& c, std::size_t begin,
-               std::size_t end, Vec3Array& force, Vec3Array* torque) const;
+  // Every row's law over the contacts [begin, end), with the friction (springs carried),
+  // their forces and torques into load (zeroed first).
+  void Evaluate(DiscreteDomain& domain, long begin, long end, std::vector<ContactLoad>& load);
+  void AddLoads(ElementArrays& e, std::size_t begin, std::size_t end) const;
 
   std::vector<Row> rows_;
   std::vector<std::string> lawNames_; // per row (ContactArrays::lawNames)
@@ -105,6 +113,8 @@ private:
   NeighbourGrid grid_;
   std::vector<Pair> candidates_;      // sphere pairs (i < j)
   std::vector<Pair> planeCandidates_; // (plane, sphere)
+  std::vector<std::uint32_t> sortStart_; // Rebuild's sorting scratch
+  std::vector<Pair> sortScratch_;
   std::vector<std::uint32_t> planes_;
   Vec3Array built_; // positions at the last build (planes: only along their normal)
   std::vector<double> builtRadius_; // radii at the last build (a growing sphere reaches farther)
@@ -114,8 +124,10 @@ private:
   std::uint64_t removals_ = 0; // DiscreteDomain::Removals() at the last build
   const DiscreteDomain::Adjacency* adjacency_ = nullptr; // the domain's, for this Apply
   std::vector<ContactKinematics> kinematics_;              // per element, this step
+  std::vector<CollectScratch> scratch_;                   // per thread
   std::vector<ContactArrays> parts_;                     // per thread: contacts found
-  std::vector<Vec3Array> forces_, torques_;              // per thread: forces gathered
+  std::vector<std::vector<ContactLoad>> loads_;          // per block: forces gathered
+  long planePairsFrom_ = 0; // the contacts from here on are plane pairs
 };
 
 } // namespace DEM

@@ -28,6 +28,7 @@ public:
   }
   static double ForceOf(double k, double overlap) { return k * overlap; } // eq 4.1
   static double StiffnessOf(double k, double) { return k; }
+  static double SecantOf(double k, double) { return k; }
 
 private:
   double modulus_ = 0.;

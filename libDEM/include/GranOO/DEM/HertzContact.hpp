@@ -23,6 +23,7 @@ public:
   static double ForceOf(double constant, double overlap) {
     return constant * overlap * std::sqrt(overlap);
   }
+  static double SecantOf(double constant, double overlap) { return constant * std::sqrt(overlap); }
   // dF/d(delta) = 3/2 constant sqrt(delta).
   static double StiffnessOf(double constant, double overlap) {
     return 1.5 * constant * std::sqrt(overlap);

@@ -14,6 +14,7 @@ public:
   }
   static double ForceOf(double k, double overlap) { return k * overlap; }
   static double StiffnessOf(double k, double) { return k; }
+  static double SecantOf(double k, double) { return k; }
 
 private:
   double stiffness_ = 0.;

@@ -62,12 +62,17 @@ private:
   std::size_t mask_ = 0;
   std::vector<std::uint32_t> bucketStart_; // size buckets+1
   std::vector<std::uint32_t> items_;       // point indices sorted by bucket
-  mutable std::vector<std::size_t> seen_;  // buckets already scanned by one query
+  // Per bucket, the last query that scanned it: a query scans each bucket once.
+  mutable std::vector<std::uint32_t> scannedBy_;
+  mutable std::uint32_t query_ = 0;
 };
 
 template <class Scan>
 void NeighbourGrid::ForEachBucket(const Cell& lo, const Cell& hi, Scan&& scan) const {
-  seen_.clear();
+  if (++query_ == 0) { // after 2^32 queries, the stamps start again
+    std::fill(scannedBy_.begin(), scannedBy_.end(), 0);
+    query_ = 1;
+  }
   Cell last = hi; // along a periodic axis, at most one period of cells
   for (int a = 0; a < 3; ++a)
     if (cells_[a] > 0) last[a] = std::min(hi[a], lo[a] + cells_[a] - 1);
@@ -78,10 +83,8 @@ void NeighbourGrid::ForEachBucket(const Cell& lo, const Cell& hi, Scan&& scan) c
     for (long cy = lo[1]; cy <= last[1]; ++cy)
       for (long cx = lo[0]; cx <= last[0]; ++cx) {
         const std::size_t bucket = BucketOf({wrap(cx, 0), wrap(cy, 1), wrap(cz, 2)});
-        bool repeated = false;
-        for (const std::size_t s : seen_) repeated = repeated || s == bucket;
-        if (repeated) continue;
-        seen_.push_back(bucket);
+        if (scannedBy_[bucket] == query_) continue; // two of the cells share it
+        scannedBy_[bucket] = query_;
         for (std::uint32_t b = bucketStart_[bucket]; b < bucketStart_[bucket + 1]; ++b)
           scan(items_[b]);
       }
