@@ -58,6 +58,22 @@ void SortPairs(std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs, std:
   pairs.swap(sorted);
 }
 
+int MaxThreads() {
+#ifdef _OPENMP
+  return omp_get_max_threads();
+#else
+  return 1;
+#endif
+}
+
+int ThisThread() {
+#ifdef _OPENMP
+  return omp_get_thread_num();
+#else
+  return 0;
+#endif
+}
+
 } // namespace
 
 ContactUpdate::ContactUpdate(const std::string& law, const std::vector<double>& parameters,
@@ -241,17 +257,31 @@ void ContactUpdate::Rebuild(const ElementArrays& e) {
   skin_ = options_.skin * meanRadius;
   CheckPeriods(e, 2. * *std::max_element(sorted.begin(), sorted.end()) + skin_);
   const auto ordinarySphere = [&](std::uint32_t i) { return !e.IsPlane(i) && !(e.radius[i] > large); };
-  const auto keep = [&](std::uint32_t i, std::uint32_t j) {
+  const auto keepInto = [&](std::vector<Pair>& into, std::uint32_t i, std::uint32_t j) {
     const double reach = e.radius[i] + e.radius[j] + skin_;
     if (e.Separation(i, j).squaredNorm() < reach * reach)
-      candidates_.emplace_back(std::min(i, j), std::max(i, j));
+      into.emplace_back(std::min(i, j), std::max(i, j));
   };
+  const auto keep = [&](std::uint32_t i, std::uint32_t j) { keepInto(candidates_, i, j); };
   const double cell = 2. * ordinary + skin_;
   grid_.Build(e.position.x, e.position.y, e.position.z, cell, e.periodicity);
-  grid_.ForEachPair(e.position.x, e.position.y, e.position.z, cell,
-                    [&](std::uint32_t i, std::uint32_t j) {
-                      if (ordinarySphere(i) && ordinarySphere(j)) keep(i, j);
-                    });
+  // The ordinary pairs by shares of the grid, one per thread, then joined in share order.
+  const int threads = static_cast<long>(n) >= ParallelThreshold ? MaxThreads() : 1;
+  shares_.resize(threads);
+#pragma omp parallel num_threads(threads)
+  {
+    const int id = ThisThread();
+    std::vector<Pair>& share = shares_[id];
+    share.clear();
+    grid_.ForEachPair(
+        e.position.x, e.position.y, e.position.z, cell,
+        [&](std::uint32_t i, std::uint32_t j) {
+          if (ordinarySphere(i) && ordinarySphere(j)) keepInto(share, i, j);
+        },
+        id, threads);
+  }
+  for (const std::vector<Pair>& share : shares_)
+    candidates_.insert(candidates_.end(), share.begin(), share.end());
   for (std::size_t a = 0; a < big.size(); ++a) {
     const std::uint32_t l = big[a];
     grid_.ForEachNear(e.position.x, e.position.y, e.position.z, e.position.Get(l),
@@ -318,7 +348,7 @@ void ContactUpdate::Collect(const DiscreteDomain& domain, std::size_t begin, std
     out.law.push_back(static_cast<std::uint8_t>(row));
     out.overlap.push_back(overlap);
     out.normal.PushBack(normal);
-    out.stiffness.push_back(0.); // the law's Compute sets the pair's constant
+    out.stiffness.push_back(0.); // the law's pass sets the pair's constant
   };
   const double *x = e.position.x.data(), *y = e.position.y.data(), *z = e.position.z.data();
   const double* radius = e.radius.data();
@@ -339,7 +369,7 @@ void ContactUpdate::Collect(const DiscreteDomain& domain, std::size_t begin, std
     if (bond != NoBond && !b.broken[bond]) continue;
     if (bond != NoBond && options_.progressiveRupture && b.releaseLength[bond] > 0.)
       overlap = b.releaseLength[bond] - distance; // the spring of Fig 4.7
-    if (overlap > 0.) add(i, j, overlap, d / distance);
+    if (overlap > 0.) add(i, j, overlap, d * (1. / distance));
   }
   scratch.planePairs = 0;
   if (!planes) return;
@@ -353,22 +383,6 @@ void ContactUpdate::Collect(const DiscreteDomain& domain, std::size_t begin, std
 }
 
 namespace {
-
-int MaxThreads() {
-#ifdef _OPENMP
-  return omp_get_max_threads();
-#else
-  return 1;
-#endif
-}
-
-int ThisThread() {
-#ifdef _OPENMP
-  return omp_get_thread_num();
-#else
-  return 0;
-#endif
-}
 
 // Static block `id` of `count` over [0, n).
 std::pair<std::size_t, std::size_t> Block(std::size_t n, int id, int count) {

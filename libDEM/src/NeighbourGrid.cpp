@@ -34,15 +34,18 @@ void NeighbourGrid::Build(const std::vector<double>& x, const std::vector<double
   while (buckets < 2 * n) buckets <<= 1; // about two buckets per point, a power of two
   mask_ = buckets - 1;
   bucketStart_.assign(buckets + 1, 0);
-  scannedBy_.assign(buckets, 0);
-  query_ = 0;
   items_.resize(n);
+  keys_.resize(n);
   std::vector<std::uint32_t>& fill = bucketStart_; // counts, then prefix sums, in place
   for (std::size_t i = 0; i < n; ++i) ++fill[BucketOf(CellOf(x[i], y[i], z[i])) + 1];
   for (std::size_t b = 0; b < buckets; ++b) fill[b + 1] += fill[b];
   std::vector<std::uint32_t> next(bucketStart_.begin(), bucketStart_.end() - 1);
-  for (std::size_t i = 0; i < n; ++i)
-    items_[next[BucketOf(CellOf(x[i], y[i], z[i]))]++] = static_cast<std::uint32_t>(i);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Cell c = CellOf(x[i], y[i], z[i]);
+    const std::uint32_t at = next[BucketOf(c)]++;
+    items_[at] = static_cast<std::uint32_t>(i);
+    keys_[at] = KeyOf(c);
+  }
 }
 
 NeighbourGrid::Cell NeighbourGrid::UnwrappedCellOf(const Eigen::Vector3d& p) const {

@@ -67,11 +67,12 @@ void VelocityVerlet::IntegrateAngular(DiscreteDomain& domain) {
     double nx = tw * x0 + tx * w0 + ty * z0 - tz * y0;
     double ny = tw * y0 - tx * z0 + ty * w0 + tz * x0;
     double nz = tw * z0 + tx * y0 - ty * x0 + tz * w0;
-    // The product of two unit quaternions is one to rounding: one Newton step for
-    // 1/sqrt(norm2) from 1 is then exact to double precision, without the divider.
+    // The product of two unit quaternions is one to rounding: then one Newton step for
+    // 1/sqrt(norm2) from 1 (error 3/8 (norm2 - 1)^2) is exact to double precision, without
+    // the divider.
     const double norm2 = nw * nw + nx * nx + ny * ny + nz * nz;
     const double inverseNorm =
-        std::abs(norm2 - 1.) < 1e-6 ? 1.5 - 0.5 * norm2 : 1. / std::sqrt(norm2);
+        std::abs(norm2 - 1.) < 1e-8 ? 1.5 - 0.5 * norm2 : 1. / std::sqrt(norm2);
     qw[i] = nw * inverseNorm, qx[i] = nx * inverseNorm, qy[i] = ny * inverseNorm;
     qz[i] = nz * inverseNorm;
     return KineticEnergyOf(inertia[i],

@@ -105,16 +105,11 @@ public:
   }
   // Derived::SecantOf(constant, overlap) is Table 4.3's K* = F / overlap, written without the
   // division.
-  // The pair constants first (Derived::PairConstant, inlined: no virtual call per contact),
-  // then one loop over the sphere pairs that also does their friction, and one over the plane
-  // pairs; the other laws' contacts keep their values. (A scalar loop: vectorised, its
+  // One loop over the sphere pairs that also does their friction, and one over the plane
+  // pairs, each computing the pair constants (Derived::PairConstant, inlined: no virtual call
+  // per contact); the other laws' contacts keep their values. (A scalar loop: vectorised, its
   // gathers cost as much as it saved, docs/performance.md.)
   void Compute(const ContactPass& pass, long begin, long end) const final {
-    const ElementArrays& e = pass.elements;
-    ContactArrays& c = pass.contacts;
-    const Derived& law = static_cast<const Derived&>(*this);
-    for (long k = begin; k < end; ++k)
-      if (c.law[k] == pass.law) c.stiffness[k] = law.Derived::PairConstant(e, c.first[k], c.second[k]);
     const long spheres = std::clamp(pass.planePairsFrom, begin, end);
     if (pass.friction > 0.) Pass<true>(pass, begin, spheres);
     else Pass<false>(pass, begin, spheres);
@@ -126,8 +121,9 @@ private:
   // the springs and tangential forces of a sphere pair (a plane pair's are
   // ComputePlanePairs'). The tangential force acts at the contact point, R - delta/2 from each
   // centre along the normal, so that both torques are -a (n x F_t).
-  template <bool Frictional>
-  static void Pass(const ContactPass& pass, long begin, long end) {
+  template <bool Frictional> void Pass(const ContactPass& pass, long begin, long end) const {
+    const Derived& law = static_cast<const Derived&>(*this);
+    const ElementArrays& e = pass.elements;
     ContactArrays& c = pass.contacts;
     const double alpha = pass.dampingRatio, mu = pass.friction, dt = pass.timeStep;
     const double ratio = pass.tangentialStiffness;
@@ -140,7 +136,8 @@ private:
     const std::uint8_t* __restrict laws = c.law.data();
     const double *__restrict nx = c.normal.x.data(), *__restrict ny = c.normal.y.data(),
                  *__restrict nz = c.normal.z.data();
-    const double *__restrict constant = c.stiffness.data(), *__restrict overlap = c.overlap.data();
+    const double* __restrict overlap = c.overlap.data();
+    double* __restrict constant = c.stiffness.data();
     double *__restrict damping = c.damping.data(), *__restrict normalForce = c.normalForce.data(),
            *__restrict tangent = c.tangent.data();
     double *__restrict sx = c.shear.x.data(), *__restrict sy = c.shear.y.data(),
@@ -156,7 +153,8 @@ private:
       const double closing = (a.velocity[0] - b.velocity[0]) * n[0] + // d(overlap)/dt
                              (a.velocity[1] - b.velocity[1]) * n[1] +
                              (a.velocity[2] - b.velocity[2]) * n[2];
-      const double delta = overlap[k], kc = constant[k];
+      const double delta = overlap[k], kc = law.Derived::PairConstant(e, i, j);
+      constant[k] = kc;
       const double elastic = Derived::ForceOf(kc, delta);
       const double reduced = 1. / (a.inverseMass + b.inverseMass); // M, a plane's 1/m is 0
       const double viscous = 2. * alpha * std::sqrt(Derived::SecantOf(kc, delta) * reduced);

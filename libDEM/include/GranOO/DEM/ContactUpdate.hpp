@@ -115,6 +115,7 @@ private:
   std::vector<Pair> planeCandidates_; // (plane, sphere)
   std::vector<std::uint32_t> sortStart_; // Rebuild's sorting scratch
   std::vector<Pair> sortScratch_;
+  std::vector<std::vector<Pair>> shares_; // Rebuild's candidates per thread
   std::vector<std::uint32_t> planes_;
   Vec3Array built_; // positions at the last build (planes: only along their normal)
   std::vector<double> builtRadius_; // radii at the last build (a growing sphere reaches farther)

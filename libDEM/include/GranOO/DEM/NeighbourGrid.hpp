@@ -17,8 +17,9 @@ namespace DEM {
 // hashed into a table of about two buckets per point, so memory stays O(N) however far apart
 // the points are (one fragment flung away costs one more bucket, not a coarser grid), and the
 // points are sorted into compressed rows by bucket: building and querying allocate nothing once
-// sized. Buckets shared by two cells only add candidates that the distance test rejects.
-// Queries reuse a scratch list: one thread at a time.
+// sized. Each point keeps its cell's key, so that a probe of a cell reads only that cell's
+// points from a bucket that it shares with others: queries hold no state, and threads may
+// query at once.
 // In a periodic box the cells tile each period (their edge stretched to divide it), the cell
 // indices wrap around, and distances are those of the nearest image; the cell size must then be
 // at most half the period, so that a pair is near through one image only.
@@ -29,10 +30,12 @@ public:
              const std::vector<double>& z, double cellSize, const PeriodicBox& box = {});
 
   // Calls visit(i, j) once for every pair i < j whose centres are closer than maxDistance
-  // (maxDistance <= the cell size given to Build), in a deterministic order.
+  // (maxDistance <= the cell size given to Build), in a deterministic order; with part and
+  // parts, only the share `part` of `parts` of the pairs (the shares partition them).
   template <class Visit>
   void ForEachPair(const std::vector<double>& x, const std::vector<double>& y,
-                   const std::vector<double>& z, double maxDistance, Visit&& visit) const;
+                   const std::vector<double>& z, double maxDistance, Visit&& visit,
+                   int part = 0, int parts = 1) const;
 
   // Calls visit(j) once for every point j whose centre is closer than distance to p (any
   // distance: the cells around p are probed as far as it reaches).
@@ -52,7 +55,13 @@ private:
   Cell UnwrappedCellOf(const Eigen::Vector3d& p) const;
   Cell CellOf(double x, double y, double z) const; // wrapped into the period
   std::size_t BucketOf(const Cell& c) const;
-  // Scans the distinct buckets of the cells [lo, hi] (inclusive, per axis).
+  // 21 bits per axis: keys can only coincide for cells 2^21 cells apart, whose points the
+  // distance test rejects.
+  static std::uint64_t KeyOf(const Cell& c) {
+    const auto bits = [](long v) { return static_cast<std::uint64_t>(v) & 0x1fffffULL; };
+    return bits(c[0]) | bits(c[1]) << 21 | bits(c[2]) << 42;
+  }
+  // Scans the points of the cells [lo, hi] (inclusive, per axis).
   template <class Scan> void ForEachBucket(const Cell& lo, const Cell& hi, Scan&& scan) const;
 
   Eigen::Vector3d origin_;
@@ -62,17 +71,11 @@ private:
   std::size_t mask_ = 0;
   std::vector<std::uint32_t> bucketStart_; // size buckets+1
   std::vector<std::uint32_t> items_;       // point indices sorted by bucket
-  // Per bucket, the last query that scanned it: a query scans each bucket once.
-  mutable std::vector<std::uint32_t> scannedBy_;
-  mutable std::uint32_t query_ = 0;
+  std::vector<std::uint64_t> keys_;        // per item, its cell's KeyOf
 };
 
 template <class Scan>
 void NeighbourGrid::ForEachBucket(const Cell& lo, const Cell& hi, Scan&& scan) const {
-  if (++query_ == 0) { // after 2^32 queries, the stamps start again
-    std::fill(scannedBy_.begin(), scannedBy_.end(), 0);
-    query_ = 1;
-  }
   Cell last = hi; // along a periodic axis, at most one period of cells
   for (int a = 0; a < 3; ++a)
     if (cells_[a] > 0) last[a] = std::min(hi[a], lo[a] + cells_[a] - 1);
@@ -82,20 +85,23 @@ void NeighbourGrid::ForEachBucket(const Cell& lo, const Cell& hi, Scan&& scan) c
   for (long cz = lo[2]; cz <= last[2]; ++cz)
     for (long cy = lo[1]; cy <= last[1]; ++cy)
       for (long cx = lo[0]; cx <= last[0]; ++cx) {
-        const std::size_t bucket = BucketOf({wrap(cx, 0), wrap(cy, 1), wrap(cz, 2)});
-        if (scannedBy_[bucket] == query_) continue; // two of the cells share it
-        scannedBy_[bucket] = query_;
+        const Cell cell{wrap(cx, 0), wrap(cy, 1), wrap(cz, 2)};
+        const std::size_t bucket = BucketOf(cell);
+        const std::uint64_t key = KeyOf(cell);
         for (std::uint32_t b = bucketStart_[bucket]; b < bucketStart_[bucket + 1]; ++b)
-          scan(items_[b]);
+          if (keys_[b] == key) scan(items_[b]);
       }
 }
 
 template <class Visit>
 void NeighbourGrid::ForEachPair(const std::vector<double>& x, const std::vector<double>& y,
                                 const std::vector<double>& z, double maxDistance,
-                                Visit&& visit) const {
+                                Visit&& visit, int part, int parts) const {
   const double max2 = maxDistance * maxDistance;
-  for (std::uint32_t a = 0; a < items_.size(); ++a) {
+  const std::size_t share = (items_.size() + parts - 1) / parts;
+  const std::size_t from = std::min(items_.size(), part * share);
+  const std::size_t to = std::min(items_.size(), from + share);
+  for (std::size_t a = from; a < to; ++a) {
     const std::uint32_t i = items_[a];
     const Cell c = CellOf(x[i], y[i], z[i]);
     ForEachBucket({c[0] - 1, c[1] - 1, c[2] - 1}, {c[0] + 1, c[1] + 1, c[2] + 1},
