@@ -107,8 +107,7 @@ public:
   // division.
   // One loop over the sphere pairs that also does their friction, and one over the plane
   // pairs, each computing the pair constants (Derived::PairConstant, inlined: no virtual call
-  // per contact); the other laws' contacts keep their values. (A scalar loop: vectorised, its
-  // gathers cost as much as it saved, docs/performance.md.)
+  // per contact); the other laws' contacts keep their values.
   void Compute(const ContactPass& pass, long begin, long end) const final {
     const long spheres = std::clamp(pass.planePairsFrom, begin, end);
     if (pass.friction > 0.) Pass<true>(pass, begin, spheres);
@@ -117,80 +116,135 @@ public:
   }
 
 private:
+  // Contacts go through a pass by tiles: a scalar loop gathers what each contact needs of its
+  // two elements into the tile, a vectorised loop does the arithmetic (the square roots and
+  // divisions, on which a scalar loop waits), and a scalar loop writes the contacts and adds
+  // their forces to the elements.
+  static constexpr int TileSize = 128;
+  struct Tile {
+    long contact[TileSize];
+    double n[3][TileSize], closing[TileSize], delta[TileSize], constant[TileSize];
+    double inverseMass[TileSize]; // 1/m_i + 1/m_j
+    double arm[2][TileSize];      // friction: the lever arms, along +n from the first
+    double v[3][TileSize];        // friction: velocity of the second's contact point - first's
+    double spring[3][TileSize], tangential[3][TileSize]; // friction: in, out; force out
+    double normal[TileSize], stiffness[TileSize], viscous[TileSize];
+  };
+
   // Normal forces and, with Frictional, the sphere pairs' friction; without it the pass zeroes
   // the springs and tangential forces of a sphere pair (a plane pair's are
   // ComputePlanePairs'). The tangential force acts at the contact point, R - delta/2 from each
   // centre along the normal, so that both torques are -a (n x F_t).
   template <bool Frictional> void Pass(const ContactPass& pass, long begin, long end) const {
+    Tile tile;
+    for (long k = begin; k < end;) {
+      const int size = Gather<Frictional>(pass, k, end, tile);
+      Evaluate<Frictional>(pass, size, tile);
+      Write<Frictional>(pass, size, tile);
+    }
+  }
+
+  // The tile from contact k on (advanced past it); its size.
+  template <bool Frictional>
+  int Gather(const ContactPass& pass, long& k, long end, Tile& t) const {
     const Derived& law = static_cast<const Derived&>(*this);
     const ElementArrays& e = pass.elements;
     ContactArrays& c = pass.contacts;
+    const ContactKinematics* __restrict el = pass.kinematics;
+    int size = 0;
+    for (; k < end && size < TileSize; ++k) {
+      if (c.law[k] != pass.law) continue;
+      const std::uint32_t i = c.first[k], j = c.second[k];
+      const ContactKinematics &a = el[i], &b = el[j];
+      const double n[3] = {c.normal.x[k], c.normal.y[k], c.normal.z[k]};
+      const double delta = c.overlap[k], kc = law.Derived::PairConstant(e, i, j);
+      c.stiffness[k] = kc;
+      t.contact[size] = k;
+      t.delta[size] = delta, t.constant[size] = kc;
+      t.inverseMass[size] = a.inverseMass + b.inverseMass; // a plane's 1/m is 0
+      t.closing[size] = 0.; // d(overlap)/dt
+      for (int d = 0; d < 3; ++d) {
+        t.n[d][size] = n[d];
+        t.closing[size] += (a.velocity[d] - b.velocity[d]) * n[d];
+      }
+      if constexpr (Frictional) {
+        // v_j + w_j x (aj n) - v_i - w_i x (ai n).
+        const double ai = a.radius - 0.5 * delta, aj = -(b.radius - 0.5 * delta);
+        t.arm[0][size] = ai, t.arm[1][size] = aj;
+        t.v[0][size] = b.velocity[0] - a.velocity[0] +
+                       aj * (b.spin[1] * n[2] - b.spin[2] * n[1]) -
+                       ai * (a.spin[1] * n[2] - a.spin[2] * n[1]);
+        t.v[1][size] = b.velocity[1] - a.velocity[1] +
+                       aj * (b.spin[2] * n[0] - b.spin[0] * n[2]) -
+                       ai * (a.spin[2] * n[0] - a.spin[0] * n[2]);
+        t.v[2][size] = b.velocity[2] - a.velocity[2] +
+                       aj * (b.spin[0] * n[1] - b.spin[1] * n[0]) -
+                       ai * (a.spin[0] * n[1] - a.spin[1] * n[0]);
+        t.spring[0][size] = c.shear.x[k], t.spring[1][size] = c.shear.y[k];
+        t.spring[2][size] = c.shear.z[k];
+      }
+      ++size;
+    }
+    return size;
+  }
+
+  template <bool Frictional> static void Evaluate(const ContactPass& pass, int size, Tile& t) {
     const double alpha = pass.dampingRatio, mu = pass.friction, dt = pass.timeStep;
     const double ratio = pass.tangentialStiffness;
-    const std::uint8_t id = pass.law;
     const bool limit = pass.limitForce;
-    const bool spherePairs = begin < end && begin < pass.planePairsFrom;
-    const ContactKinematics* __restrict el = pass.kinematics;
-    ContactLoad* __restrict load = pass.load;
-    const std::uint32_t *__restrict first = c.first.data(), *__restrict second = c.second.data();
-    const std::uint8_t* __restrict laws = c.law.data();
-    const double *__restrict nx = c.normal.x.data(), *__restrict ny = c.normal.y.data(),
-                 *__restrict nz = c.normal.z.data();
-    const double* __restrict overlap = c.overlap.data();
-    double* __restrict constant = c.stiffness.data();
-    double *__restrict damping = c.damping.data(), *__restrict normalForce = c.normalForce.data(),
-           *__restrict tangent = c.tangent.data();
-    double *__restrict sx = c.shear.x.data(), *__restrict sy = c.shear.y.data(),
-           *__restrict sz = c.shear.z.data();
-    double *__restrict fx = c.tangentialForce.x.data(),
-           *__restrict fy = c.tangentialForce.y.data(),
-           *__restrict fz = c.tangentialForce.z.data();
-    for (long k = begin; k < end; ++k) {
-      if (laws[k] != id) continue;
-      const std::uint32_t i = first[k], j = second[k];
-      const ContactKinematics &a = el[i], &b = el[j];
-      const double n[3] = {nx[k], ny[k], nz[k]};
-      const double closing = (a.velocity[0] - b.velocity[0]) * n[0] + // d(overlap)/dt
-                             (a.velocity[1] - b.velocity[1]) * n[1] +
-                             (a.velocity[2] - b.velocity[2]) * n[2];
-      const double delta = overlap[k], kc = law.Derived::PairConstant(e, i, j);
-      constant[k] = kc;
+#pragma omp simd
+    for (int q = 0; q < size; ++q) {
+      const double kc = t.constant[q], delta = t.delta[q];
       const double elastic = Derived::ForceOf(kc, delta);
-      const double reduced = 1. / (a.inverseMass + b.inverseMass); // M, a plane's 1/m is 0
+      const double reduced = 1. / t.inverseMass[q]; // M
       const double viscous = 2. * alpha * std::sqrt(Derived::SecantOf(kc, delta) * reduced);
-      const double force = elastic + viscous * closing;
+      const double force = elastic + viscous * t.closing[q];
       const double repulsion = limit ? std::max(0., force) : force;
       const double stiffness = Derived::StiffnessOf(kc, delta);
-      damping[k] = viscous, normalForce[k] = repulsion, tangent[k] = stiffness;
-      double on[3] = {repulsion * n[0], repulsion * n[1], repulsion * n[2]}; // on the second
+      t.normal[q] = repulsion, t.stiffness[q] = stiffness, t.viscous[q] = viscous;
       if constexpr (Frictional) {
-        // Lever arms along +n from the first; v_j + w_j x (aj n) - v_i - w_i x (ai n).
-        const double ai = a.radius - 0.5 * delta, aj = -(b.radius - 0.5 * delta);
         CoulombFriction::Lane l;
-        l.nx = n[0], l.ny = n[1], l.nz = n[2];
-        l.vx = b.velocity[0] - a.velocity[0] + aj * (b.spin[1] * n[2] - b.spin[2] * n[1]) -
-               ai * (a.spin[1] * n[2] - a.spin[2] * n[1]);
-        l.vy = b.velocity[1] - a.velocity[1] + aj * (b.spin[2] * n[0] - b.spin[0] * n[2]) -
-               ai * (a.spin[2] * n[0] - a.spin[0] * n[2]);
-        l.vz = b.velocity[2] - a.velocity[2] + aj * (b.spin[0] * n[1] - b.spin[1] * n[0]) -
-               ai * (a.spin[0] * n[1] - a.spin[1] * n[0]);
+        l.nx = t.n[0][q], l.ny = t.n[1][q], l.nz = t.n[2][q];
+        l.vx = t.v[0][q], l.vy = t.v[1][q], l.vz = t.v[2][q];
+        l.sx = t.spring[0][q], l.sy = t.spring[1][q], l.sz = t.spring[2][q];
         l.dt = dt;
-        l.sx = sx[k], l.sy = sy[k], l.sz = sz[k];
         l.stiffness = ratio * stiffness;
         l.viscosity = 2. * alpha * std::sqrt(l.stiffness * reduced);
         l.limit = mu * std::max(0., repulsion);
         CoulombFriction::Slide(l);
-        sx[k] = l.sx, sy[k] = l.sy, sz[k] = l.sz;
-        fx[k] = l.fx, fy[k] = l.fy, fz[k] = l.fz;
-        on[0] += l.fx, on[1] += l.fy, on[2] += l.fz;
-        const double cross[3] = {n[1] * l.fz - n[2] * l.fy, n[2] * l.fx - n[0] * l.fz,
-                                 n[0] * l.fy - n[1] * l.fx};
+        t.spring[0][q] = l.sx, t.spring[1][q] = l.sy, t.spring[2][q] = l.sz;
+        t.tangential[0][q] = l.fx, t.tangential[1][q] = l.fy, t.tangential[2][q] = l.fz;
+      }
+    }
+  }
+
+  template <bool Frictional> static void Write(const ContactPass& pass, int size, const Tile& t) {
+    ContactArrays& c = pass.contacts;
+    ContactLoad* __restrict load = pass.load;
+    const bool spherePairs = size > 0 && t.contact[0] < pass.planePairsFrom;
+    for (int q = 0; q < size; ++q) {
+      const long k = t.contact[q];
+      const std::uint32_t i = c.first[k], j = c.second[k];
+      const double f = t.normal[q];
+      c.damping[k] = t.viscous[q], c.normalForce[k] = f, c.tangent[k] = t.stiffness[q];
+      double on[3] = {f * t.n[0][q], f * t.n[1][q], f * t.n[2][q]}; // on the second
+      if constexpr (Frictional) {
+        const double s[3] = {t.spring[0][q], t.spring[1][q], t.spring[2][q]};
+        const double g[3] = {t.tangential[0][q], t.tangential[1][q], t.tangential[2][q]};
+        const double n[3] = {t.n[0][q], t.n[1][q], t.n[2][q]};
+        c.shear.x[k] = s[0], c.shear.y[k] = s[1], c.shear.z[k] = s[2];
+        c.tangentialForce.x[k] = g[0], c.tangentialForce.y[k] = g[1];
+        c.tangentialForce.z[k] = g[2];
+        const double cross[3] = {n[1] * g[2] - n[2] * g[1], n[2] * g[0] - n[0] * g[2],
+                                 n[0] * g[1] - n[1] * g[0]};
         for (int d = 0; d < 3; ++d) {
-          load[i].torque[d] -= ai * cross[d];
-          load[j].torque[d] += aj * cross[d];
+          on[d] += g[d];
+          load[i].torque[d] -= t.arm[0][q] * cross[d];
+          load[j].torque[d] += t.arm[1][q] * cross[d];
         }
       } else if (spherePairs) {
-        sx[k] = sy[k] = sz[k] = fx[k] = fy[k] = fz[k] = 0.;
+        c.shear.x[k] = c.shear.y[k] = c.shear.z[k] = 0.;
+        c.tangentialForce.x[k] = c.tangentialForce.y[k] = c.tangentialForce.z[k] = 0.;
       }
       for (int d = 0; d < 3; ++d) {
         load[i].force[d] -= on[d];

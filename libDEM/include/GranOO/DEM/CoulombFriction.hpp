@@ -32,7 +32,7 @@ public:
                            const std::vector<std::uint32_t>& secondBefore,
                            const Vec3Array& shearBefore, ContactArrays& contacts,
                            std::size_t begin, std::size_t end);
-  // One contact's friction in plain scalars: n the
+  // One contact's friction in plain scalars, so that a loop over contacts vectorises: n the
   // normal, v the relative velocity of the second element's contact point to the first's, s
   // the spring (in, then out), f the force on the second element (out), dt the step.
   struct Lane {
@@ -71,24 +71,20 @@ void CoulombFriction::Slide(Lane& l) {
   const double sn = l.sx * l.nx + l.sy * l.ny + l.sz * l.nz;
   double px = l.sx - sn * l.nx, py = l.sy - sn * l.ny, pz = l.sz - sn * l.nz;
   const double turned2 = px * px + py * py + pz * pz;
-  if (turned2 > 0.) { // keep its length (zero for a new spring)
-    const double keep = std::sqrt(length2 / turned2);
-    px *= keep, py *= keep, pz *= keep;
-  }
+  const double keep = turned2 > 0. ? std::sqrt(length2 / turned2) : 0.;
+  px *= keep, py *= keep, pz *= keep;
   px += l.dt * tx, py += l.dt * ty, pz += l.dt * tz;
   double fx = -l.stiffness * px - l.viscosity * tx, fy = -l.stiffness * py - l.viscosity * ty,
          fz = -l.stiffness * pz - l.viscosity * tz;
   const double magnitude2 = fx * fx + fy * fy + fz * fz;
-  l.sx = px, l.sy = py, l.sz = pz;
-  if (magnitude2 > l.limit * l.limit) { // slides: the force cut to the limit...
-    const double cut = l.limit / std::sqrt(magnitude2);
-    fx *= cut, fy *= cut, fz *= cut;
-    // ... and the spring that gives it, xi = -(F + c v_t) / k
-    const double inverse = l.stiffness > 0. ? 1. / l.stiffness : 0.;
-    l.sx = -(fx + l.viscosity * tx) * inverse;
-    l.sy = -(fy + l.viscosity * ty) * inverse;
-    l.sz = -(fz + l.viscosity * tz) * inverse;
-  }
+  const bool slides = magnitude2 > l.limit * l.limit;
+  const double cut = slides ? l.limit / std::sqrt(magnitude2) : 1.;
+  fx *= cut, fy *= cut, fz *= cut;
+  // Sliding: the spring that gives the cut force, xi = -(F + c v_t) / k.
+  const double inverse = l.stiffness > 0. ? 1. / l.stiffness : 0.;
+  l.sx = slides ? -(fx + l.viscosity * tx) * inverse : px;
+  l.sy = slides ? -(fy + l.viscosity * ty) * inverse : py;
+  l.sz = slides ? -(fz + l.viscosity * tz) * inverse : pz;
   l.fx = fx, l.fy = fy, l.fz = fz;
 }
 
