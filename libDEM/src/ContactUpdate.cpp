@@ -40,6 +40,11 @@ void ReleaseSeparated(DiscreteDomain& domain) {
   }
 }
 
+void ResizeFound(ContactArrays& c, std::size_t n) {
+  c.first.resize(n), c.second.resize(n), c.law.resize(n), c.overlap.resize(n);
+  c.stiffness.resize(n), c.normal.Resize(n);
+}
+
 // Sorts pairs (i < j) by (i, j) for elements [0, n): a counting sort on i, then each i's
 // few j by insertion; O(pairs + n).
 void SortPairs(std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs, std::size_t n,
@@ -333,6 +338,49 @@ void ContactUpdate::Touching(const ElementArrays& e, std::size_t begin, std::siz
   scratch.touching.resize(found);
 }
 
+void ContactUpdate::AddTouching(const ElementArrays& e, std::size_t begin, bool periodic,
+                                const CollectScratch& scratch, ContactArrays& out) const {
+  const std::size_t at = out.Size(), found = scratch.touching.size();
+  ResizeFound(out, at + found);
+  const double *__restrict x = e.position.x.data(), *__restrict y = e.position.y.data(),
+               *__restrict z = e.position.z.data(), *__restrict radius = e.radius.data();
+  const Pair* __restrict pairs = candidates_.data() + begin;
+  const std::uint32_t* __restrict touching = scratch.touching.data();
+  std::uint32_t *__restrict first = out.first.data() + at, *__restrict second = out.second.data() + at;
+  double *__restrict overlap = out.overlap.data() + at, *__restrict nx = out.normal.x.data() + at,
+         *__restrict ny = out.normal.y.data() + at, *__restrict nz = out.normal.z.data() + at;
+  double period[3], inverse[3];
+  for (int a = 0; a < 3; ++a)
+    period[a] = e.periodicity.Period(a), inverse[a] = e.periodicity.InversePeriod(a);
+  const auto contacts = [&](auto reduce) {
+#pragma omp simd
+    for (std::size_t t = 0; t < found; ++t) {
+      const std::uint32_t i = pairs[touching[t]].first, j = pairs[touching[t]].second;
+      const double dx = reduce(0, x[j] - x[i]), dy = reduce(1, y[j] - y[i]),
+                   dz = reduce(2, z[j] - z[i]);
+      const double distance = std::sqrt(dx * dx + dy * dy + dz * dz), unit = 1. / distance;
+      first[t] = i, second[t] = j, overlap[t] = radius[i] + radius[j] - distance;
+      nx[t] = dx * unit, ny[t] = dy * unit, nz[t] = dz * unit;
+    }
+  };
+  if (periodic)
+    contacts([&](int a, double d) { return d - period[a] * std::nearbyint(d * inverse[a]); });
+  else contacts([](int, double d) { return d; });
+  std::fill(out.law.begin() + at, out.law.end(), 0);
+  std::fill(out.stiffness.begin() + at, out.stiffness.end(), 0.); // the law's pass sets it
+  std::size_t kept = at; // a margin rounded below zero need not overlap: out
+  for (std::size_t k = at; k < at + found; ++k) {
+    if (!(out.overlap[k] > 0.)) continue;
+    if (kept != k) {
+      out.first[kept] = out.first[k], out.second[kept] = out.second[k];
+      out.overlap[kept] = out.overlap[k];
+      for (int a = 0; a < 3; ++a) out.normal.Component(a)[kept] = out.normal.Component(a)[k];
+    }
+    ++kept;
+  }
+  ResizeFound(out, kept);
+}
+
 void ContactUpdate::Collect(const DiscreteDomain& domain, std::size_t begin, std::size_t end,
                             bool planes, CollectScratch& scratch, ContactArrays& out) const {
   const ElementArrays& e = domain.Elements();
@@ -357,19 +405,23 @@ void ContactUpdate::Collect(const DiscreteDomain& domain, std::size_t begin, std
   // First the candidates that touch, in one vectorised pass and a branch-free compaction;
   // then those few, exactly.
   Touching(e, begin, end, periodic, scratch);
-  for (const std::uint32_t t : scratch.touching) {
-    const auto [i, j] = candidates_[begin + t];
-    Eigen::Vector3d d(x[j] - x[i], y[j] - y[i], z[j] - z[i]);
-    if (periodic) d = box.Nearest(d);
-    const double reach = radius[i] + radius[j], squared = d.squaredNorm();
-    if (!(squared < reach * reach)) continue; // apart (a release length is shorter still)
-    const double distance = std::sqrt(squared);
-    double overlap = reach - distance;
-    const std::uint32_t bond = bonded ? BondBetween(adjacency, b, i, j) : NoBond;
-    if (bond != NoBond && !b.broken[bond]) continue;
-    if (bond != NoBond && options_.progressiveRupture && b.releaseLength[bond] > 0.)
-      overlap = b.releaseLength[bond] - distance; // the spring of Fig 4.7
-    if (overlap > 0.) add(i, j, overlap, d * (1. / distance));
+  if (!bonded && oneLaw && rows_[0].contactLaw) {
+    AddTouching(e, begin, periodic, scratch, out);
+  } else {
+    for (const std::uint32_t t : scratch.touching) {
+      const auto [i, j] = candidates_[begin + t];
+      Eigen::Vector3d d(x[j] - x[i], y[j] - y[i], z[j] - z[i]);
+      if (periodic) d = box.Nearest(d);
+      const double reach = radius[i] + radius[j], squared = d.squaredNorm();
+      if (!(squared < reach * reach)) continue; // apart (a release length is shorter still)
+      const double distance = std::sqrt(squared);
+      double overlap = reach - distance;
+      const std::uint32_t bond = bonded ? BondBetween(adjacency, b, i, j) : NoBond;
+      if (bond != NoBond && !b.broken[bond]) continue;
+      if (bond != NoBond && options_.progressiveRupture && b.releaseLength[bond] > 0.)
+        overlap = b.releaseLength[bond] - distance; // the spring of Fig 4.7
+      if (overlap > 0.) add(i, j, overlap, d * (1. / distance));
+    }
   }
   scratch.planePairs = 0;
   if (!planes) return;
@@ -403,10 +455,6 @@ void CopyPart(const ContactArrays& part, std::size_t at, ContactArrays& c) {
               c.normal.Component(axis).begin() + at);
 }
 
-void ResizeFound(ContactArrays& c, std::size_t n) {
-  c.first.resize(n), c.second.resize(n), c.law.resize(n), c.overlap.resize(n);
-  c.stiffness.resize(n), c.normal.Resize(n);
-}
 
 } // namespace
 

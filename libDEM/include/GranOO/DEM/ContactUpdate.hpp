@@ -91,6 +91,9 @@ private:
   // Into scratch.touching, the candidates of [begin, end) that may touch.
   void Touching(const ElementArrays& e, std::size_t begin, std::size_t end, bool periodic,
                 CollectScratch& scratch) const;
+  // Appends to out the touching candidates of one unbonded law in one vectorised loop.
+  void AddTouching(const ElementArrays& e, std::size_t begin, bool periodic,
+                   const CollectScratch& scratch, ContactArrays& out) const;
   // The overlapping candidates [begin, end) (and, with planes, the plane pairs) into out.
   void Collect(const DiscreteDomain& domain, std::size_t begin, std::size_t end, bool planes,
                CollectScratch& scratch, ContactArrays& out) const;
