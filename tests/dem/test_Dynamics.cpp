@@ -78,6 +78,21 @@ TEST(Dynamics, TorqueFreeSphereTurnsAtConstantRateWithUnitQuaternion) {
   EXPECT_LT(q.angularDistance(exact), 1e-9);
 }
 
+TEST(Dynamics, AnOrientationOffUnitIsRenormalisedByOneStep) {
+  // Both renormalisations: one Newton step near 1 (|q|^2 - 1 < 1e-8), the exact one further.
+  for (const double off : {1e-10, 3e-9, 1e-6, 0.2}) {
+    DiscreteDomain d;
+    d.AddSphere(Vector3d::Zero(), 1e-3, 2500.);
+    const double c = 0.5 * (1. + off); // a unit quaternion scaled by 1 + off
+    d.Elements().orientation.Set(0, Quaterniond(c, c, -c, c));
+    d.Elements().angularVelocity.Set(0, Vector3d(2., 0., 1.));
+    d.timeStep = 1e-4;
+    d.Elements().torque.Fill(0.);
+    DEM::VelocityVerlet::IntegrateAngular(d);
+    EXPECT_NEAR(d.Elements().orientation.Get(0).norm(), 1., 2e-16) << off;
+  }
+}
+
 TEST(Dynamics, ConstantTorqueGivesUniformAngularAcceleration) {
   DiscreteDomain d;
   d.AddSphere(Vector3d::Zero(), 1e-3, 2500.);

@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <random>
 #include <string>
 
 #include <unistd.h>
@@ -240,6 +241,56 @@ TEST(PairTable, TheFirstMatchingRowChoosesTheLaw) {
   const double m = d.Elements().mass[0];
   EXPECT_NEAR(c.damping[0], 2. * 0.3 * std::sqrt(k1 * 0.5 * m), 1e-9 * c.damping[0]);
   EXPECT_NEAR(c.damping[1], 2. * 0.05 * std::sqrt(k2 * 0.5 * m), 1e-9 * c.damping[1]);
+}
+
+TEST(PairTable, ForcesOverThousandsOfContactsAreThePairSumsOfTheirRows) {
+  // A cloud at rest (no damping, no friction force yet) with A/A Hertz, A/B a spring and B/B
+  // none: every element's force is the sum over all pairs of the closed forms of eqs 4.1 and
+  // 4.5, by brute force. Thousands of contacts of interleaved rows cross the pass's tiles.
+  const double r = 1e-3, k = 2e4, eStar = 70e9 / (2. * (1. - 0.2 * 0.2));
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0., 1.);
+  DiscreteDomain d;
+  DEM::ElementSet &a = d.CreateElementSet("A"), &b = d.CreateElementSet("B");
+  for (int i = 0; i < 2500; ++i) {
+    const double radius = (i % 7 == 0 ? 1.8 : 1.) * r;
+    const std::uint32_t e = d.AddSphere(0.03 * Vector3d(u(rng), u(rng), u(rng)), radius, 2500.);
+    (i % 3 == 0 ? b : a).Add(e);
+  }
+  DEM::ContactOptions options;
+  options.friction = 0.4;
+  ContactUpdate update(std::vector<ContactPairLaw>{{"A", "A", "Hertz", {70e9, 0.2}, 0.1, {}},
+                                                   {"A", "B", "LinearSpring", {k}, 0.2, {}},
+                                                   {"B", "B", "None", {}, {}, {}}},
+                       options);
+  update.Check(d);
+  update.Apply(d);
+  const DEM::ElementArrays& e = d.Elements();
+  std::vector<bool> inB(e.Size(), false);
+  for (const std::uint32_t i : b) inB[i] = true;
+  std::vector<Vector3d> expected(e.Size(), Vector3d::Zero());
+  std::size_t pairs = 0;
+  for (std::uint32_t i = 0; i < e.Size(); ++i)
+    for (std::uint32_t j = i + 1; j < e.Size(); ++j) {
+      const Vector3d between = e.position.Get(j) - e.position.Get(i);
+      const double delta = e.radius[i] + e.radius[j] - between.norm();
+      if (delta <= 0. || (inB[i] && inB[j])) continue;
+      const double rStar = e.radius[i] * e.radius[j] / (e.radius[i] + e.radius[j]);
+      const double f = inB[i] || inB[j] ? k * delta
+                                        : 4. / 3. * eStar * std::sqrt(rStar) * std::pow(delta, 1.5);
+      expected[j] += f * between.normalized();
+      expected[i] -= f * between.normalized();
+      ++pairs;
+    }
+  ASSERT_GT(pairs, 1000u);
+  EXPECT_EQ(d.ContactCount(), pairs);
+  double scale = 0., worst = 0.;
+  for (std::uint32_t i = 0; i < e.Size(); ++i) {
+    scale = std::max(scale, expected[i].norm());
+    worst = std::max(worst, (e.force.Get(i) - expected[i]).norm());
+    EXPECT_EQ(e.torque.Get(i), Vector3d::Zero()) << i; // no sliding velocity, no spring yet
+  }
+  EXPECT_LT(worst, 1e-12 * scale);
 }
 
 TEST(PairTable, UnknownSetsAndLawsAreReported) {
