@@ -45,6 +45,13 @@ void ResizeFound(ContactArrays& c, std::size_t n) {
   c.stiffness.resize(n), c.normal.Resize(n);
 }
 
+// The columns that the laws' passes write for every contact (the entries kept are overwritten:
+// no fill of the whole list each step).
+void ResizeResults(ContactArrays& c, std::size_t n) {
+  c.damping.resize(n), c.normalForce.resize(n), c.tangent.resize(n);
+  c.shear.Resize(n), c.tangentialForce.Resize(n);
+}
+
 // Sorts pairs (i < j) by (i, j) for elements [0, n): a counting sort on i, then each i's
 // few j by insertion; O(pairs + n).
 void SortPairs(std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs, std::size_t n,
@@ -510,9 +517,11 @@ void ContactUpdate::Apply(DiscreteDomain& domain) {
     std::swap(secondBefore_, c.second);
     std::swap(shearBefore_, c.shear);
   }
-  c.Clear();
   if (c.lawNames != lawNames_) c.lawNames = lawNames_; // no string copies per step
-  if (e.Size() < 2) return;
+  if (e.Size() < 2) {
+    c.Clear();
+    return;
+  }
   MarkSets(domain);
   if (options_.progressiveRupture) ReleaseSeparated(domain);
   if (NeedsRebuild(domain)) Rebuild(e);
@@ -527,12 +536,11 @@ void ContactUpdate::Apply(DiscreteDomain& domain) {
   scratch_.resize(threads);
   loads_.resize(threads);
   if (threads == 1) {
+    ResizeFound(c, 0);
     Collect(domain, 0, candidates_.size(), true, scratch_[0], c);
     planePairsFrom_ = static_cast<long>(c.Size() - scratch_[0].planePairs);
     Predict(domain, 0, e.Size());
-    for (auto* column : {&c.damping, &c.normalForce, &c.tangent}) column->assign(c.Size(), 0.);
-    c.shear.Resize(c.Size());
-    c.tangentialForce.Resize(c.Size());
+    ResizeResults(c, c.Size());
     springs(0, c.Size());
     Evaluate(domain, 0, static_cast<long>(c.Size()), loads_[0]);
     AddLoads(e, 0, e.Size());
@@ -555,9 +563,7 @@ void ContactUpdate::Apply(DiscreteDomain& domain) {
       for (const ContactArrays& p : parts_) total += p.Size();
       planePairsFrom_ = static_cast<long>(total - scratch_[threads - 1].planePairs);
       ResizeFound(c, total);
-      for (auto* column : {&c.damping, &c.normalForce, &c.tangent}) column->assign(total, 0.);
-      c.shear.Resize(total);
-      c.tangentialForce.Resize(total);
+      ResizeResults(c, total);
     }
     std::size_t at = 0;
     for (int t = 0; t < id; ++t) at += parts_[t].Size();

@@ -112,7 +112,7 @@ public:
     const long spheres = std::clamp(pass.planePairsFrom, begin, end);
     if (pass.friction > 0.) Pass<true>(pass, begin, spheres);
     else Pass<false>(pass, begin, spheres);
-    Pass<false>(pass, spheres, end);
+    Pass<false>(pass, spheres, end, pass.friction > 0.);
   }
 
 private:
@@ -132,15 +132,16 @@ private:
   };
 
   // Normal forces and, with Frictional, the sphere pairs' friction; without it the pass zeroes
-  // the springs and tangential forces of a sphere pair (a plane pair's are
-  // ComputePlanePairs'). The tangential force acts at the contact point, R - delta/2 from each
+  // the springs and tangential forces, unless it keeps them for the plane pairs' friction
+  // (ComputePlanePairs). The tangential force acts at the contact point, R - delta/2 from each
   // centre along the normal, so that both torques are -a (n x F_t).
-  template <bool Frictional> void Pass(const ContactPass& pass, long begin, long end) const {
+  template <bool Frictional>
+  void Pass(const ContactPass& pass, long begin, long end, bool keepSprings = false) const {
     Tile tile;
     for (long k = begin; k < end;) {
       const int size = Gather<Frictional>(pass, k, end, tile);
       Evaluate<Frictional>(pass, size, tile);
-      Write<Frictional>(pass, size, tile);
+      Write<Frictional>(pass, size, tile, keepSprings);
     }
   }
 
@@ -218,10 +219,10 @@ private:
     }
   }
 
-  template <bool Frictional> static void Write(const ContactPass& pass, int size, const Tile& t) {
+  template <bool Frictional>
+  static void Write(const ContactPass& pass, int size, const Tile& t, bool keepSprings) {
     ContactArrays& c = pass.contacts;
     ContactLoad* __restrict load = pass.load;
-    const bool spherePairs = size > 0 && t.contact[0] < pass.planePairsFrom;
     for (int q = 0; q < size; ++q) {
       const long k = t.contact[q];
       const std::uint32_t i = c.first[k], j = c.second[k];
@@ -242,7 +243,7 @@ private:
           load[i].torque[d] -= t.arm[0][q] * cross[d];
           load[j].torque[d] += t.arm[1][q] * cross[d];
         }
-      } else if (spherePairs) {
+      } else if (!keepSprings) {
         c.shear.x[k] = c.shear.y[k] = c.shear.z[k] = 0.;
         c.tangentialForce.x[k] = c.tangentialForce.y[k] = c.tangentialForce.z[k] = 0.;
       }
