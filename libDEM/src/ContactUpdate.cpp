@@ -443,11 +443,13 @@ void ContactUpdate::Collect(const DiscreteDomain& domain, std::size_t begin, std
 
 namespace {
 
-// Static block `id` of `count` over [0, n).
-std::pair<std::size_t, std::size_t> Block(std::size_t n, int id, int count) {
-  const std::size_t chunk = (n + count - 1) / count;
+// Static block `id` of `count` over [0, n), the last block doing `extra` more work elsewhere
+// (the plane pairs): it gets that much less of [0, n).
+std::pair<std::size_t, std::size_t> Block(std::size_t n, int id, int count,
+                                          std::size_t extra = 0) {
+  const std::size_t chunk = (n + extra + count - 1) / count;
   const std::size_t begin = std::min(n, id * chunk);
-  return {begin, std::min(n, begin + chunk)};
+  return {begin, id == count - 1 ? n : std::min(n, begin + chunk)};
 }
 
 // Appends part's found contacts to c at `at` (columns the detection fills).
@@ -550,7 +552,7 @@ void ContactUpdate::Apply(DiscreteDomain& domain) {
 #pragma omp parallel num_threads(threads)
   {
     const int id = ThisThread();
-    const auto [begin, end] = Block(candidates_.size(), id, threads);
+    const auto [begin, end] = Block(candidates_.size(), id, threads, planeCandidates_.size());
     ContactArrays& part = parts_[id];
     part.Clear();
     Collect(domain, begin, end, id == threads - 1, scratch_[id], part); // planes last
@@ -569,7 +571,10 @@ void ContactUpdate::Apply(DiscreteDomain& domain) {
     for (int t = 0; t < id; ++t) at += parts_[t].Size();
     CopyPart(part, at, c);
 #pragma omp barrier
-    const auto [first, last] = Block(c.Size(), id, threads);
+    // A plane pair's friction (scalar, CoulombFriction::ComputePlanePairs) costs about two
+    // sphere pairs'.
+    const auto [first, last] =
+        Block(c.Size(), id, threads, frictional_ ? c.Size() - planePairsFrom_ : 0);
     springs(first, last); // each block merges with the last contacts on its own
     Evaluate(domain, static_cast<long>(first), static_cast<long>(last), loads_[id]);
 #pragma omp barrier
