@@ -94,7 +94,7 @@ public:
 };
 
 // Compute for a law whose Derived::ForceOf(constant, overlap), Derived::StiffnessOf and
-// Derived::SecantOf are inline.
+// Derived::SecantOf (Table 4.3's K* = F / overlap, written without the division) are inline.
 template <class Derived> class ContactLawBase : public ContactLaw {
 public:
   double Force(double constant, double overlap) const final {
@@ -103,8 +103,6 @@ public:
   double Stiffness(double constant, double overlap) const final {
     return Derived::StiffnessOf(constant, overlap);
   }
-  // Derived::SecantOf(constant, overlap) is Table 4.3's K* = F / overlap, written without the
-  // division.
   // One loop over the sphere pairs that also does their friction, and one over the plane
   // pairs, each computing the pair constants (Derived::PairConstant, inlined: no virtual call
   // per contact); the other laws' contacts keep their values.
