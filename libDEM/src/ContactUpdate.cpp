@@ -52,6 +52,16 @@ void ResizeResults(ContactArrays& c, std::size_t n) {
   c.shear.Resize(n), c.tangentialForce.Resize(n);
 }
 
+// Runs loop(reduce) with reduce(axis, d) the component d of a separation reduced to its
+// nearest image (branch-free, for vectorised loops; PeriodicBox::Reduce), or d itself in an
+// aperiodic domain. Near a contact the image needs no care at half a period (CheckPeriods).
+template <class Loop> void WithNearestImage(const PeriodicBox& box, bool periodic, Loop&& loop) {
+  if (!periodic) return loop([](int, double d) { return d; });
+  double period[3], inverse[3];
+  for (int a = 0; a < 3; ++a) period[a] = box.Period(a), inverse[a] = box.InversePeriod(a);
+  loop([&](int a, double d) { return d - period[a] * std::nearbyint(d * inverse[a]); });
+}
+
 // Sorts pairs (i < j) by (i, j) for elements [0, n): a counting sort on i, then each i's
 // few j by insertion; O(pairs + n).
 void SortPairs(std::vector<std::pair<std::uint32_t, std::uint32_t>>& pairs, std::size_t n,
@@ -320,9 +330,6 @@ void ContactUpdate::Touching(const ElementArrays& e, std::size_t begin, std::siz
                *__restrict z = e.position.z.data(), *__restrict radius = e.radius.data();
   const Pair* __restrict pairs = candidates_.data() + begin;
   double* __restrict margin = scratch.margin.data();
-  double period[3], inverse[3];
-  for (int a = 0; a < 3; ++a)
-    period[a] = e.periodicity.Period(a), inverse[a] = e.periodicity.InversePeriod(a);
   const auto distances = [&](auto reduce) {
 #pragma omp simd
     for (std::size_t k = 0; k < n; ++k) {
@@ -332,10 +339,7 @@ void ContactUpdate::Touching(const ElementArrays& e, std::size_t begin, std::siz
       margin[k] = dx * dx + dy * dy + dz * dz - reach * reach;
     }
   };
-  // Near a contact the nearest image needs no care at half a period (CheckPeriods).
-  if (periodic)
-    distances([&](int a, double d) { return d - period[a] * std::nearbyint(d * inverse[a]); });
-  else distances([](int, double d) { return d; });
+  WithNearestImage(e.periodicity, periodic, distances);
   std::uint32_t* __restrict touching = scratch.touching.data();
   std::size_t found = 0;
   for (std::size_t k = 0; k < n; ++k) {
@@ -356,9 +360,6 @@ void ContactUpdate::AddTouching(const ElementArrays& e, std::size_t begin, bool 
   std::uint32_t *__restrict first = out.first.data() + at, *__restrict second = out.second.data() + at;
   double *__restrict overlap = out.overlap.data() + at, *__restrict nx = out.normal.x.data() + at,
          *__restrict ny = out.normal.y.data() + at, *__restrict nz = out.normal.z.data() + at;
-  double period[3], inverse[3];
-  for (int a = 0; a < 3; ++a)
-    period[a] = e.periodicity.Period(a), inverse[a] = e.periodicity.InversePeriod(a);
   const auto contacts = [&](auto reduce) {
 #pragma omp simd
     for (std::size_t t = 0; t < found; ++t) {
@@ -370,9 +371,7 @@ void ContactUpdate::AddTouching(const ElementArrays& e, std::size_t begin, bool 
       nx[t] = dx * unit, ny[t] = dy * unit, nz[t] = dz * unit;
     }
   };
-  if (periodic)
-    contacts([&](int a, double d) { return d - period[a] * std::nearbyint(d * inverse[a]); });
-  else contacts([](int, double d) { return d; });
+  WithNearestImage(e.periodicity, periodic, contacts);
   std::fill(out.law.begin() + at, out.law.end(), 0);
   std::fill(out.stiffness.begin() + at, out.stiffness.end(), 0.); // the law's pass sets it
   std::size_t kept = at; // a margin rounded below zero need not overlap: out
@@ -464,7 +463,6 @@ void CopyPart(const ContactArrays& part, std::size_t at, ContactArrays& c) {
               c.normal.Component(axis).begin() + at);
 }
 
-
 } // namespace
 
 void ContactUpdate::Predict(const DiscreteDomain& domain, std::size_t begin, std::size_t end) {
@@ -509,8 +507,9 @@ void ContactUpdate::AddLoads(ElementArrays& e, std::size_t begin, std::size_t en
     }
 }
 
-// The forces, serially or (threads > 1) into one force (and torque) buffer per thread, then
-// added to the elements in thread order: the same sums on every run for a fixed thread count.
+// The forces, serially or (threads > 1) into one load record per element and thread's block,
+// then added to the elements in block order: the same sums on every run for a fixed thread
+// count.
 void ContactUpdate::Apply(DiscreteDomain& domain) {
   ElementArrays& e = domain.Elements();
   ContactArrays& c = domain.Contacts();
