@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <string>
+#include <utility>
 
 namespace DEM {
 
@@ -182,7 +183,9 @@ BeamLaw::BeamLaw()
 
 void BeamLaw::Prepare(std::size_t bondCount) {
   outOfSeries_.resize(bondCount);
-  const double* alpha = Column(DampingRatio).data();
+  if (Revision() == dampedRevision_) return; // no column changed since the last scan
+  dampedRevision_ = Revision();
+  const double* alpha = std::as_const(*this).Column(DampingRatio).data();
   double largest = 0.; // a max reduction: vectorised, no early exit
 #pragma omp simd reduction(max : largest)
   for (std::size_t i = 0; i < bondCount; ++i) largest = std::max(largest, alpha[i]);

@@ -21,10 +21,12 @@ BondLaw::BondLaw(const std::vector<std::string>& columnNames) {
 }
 
 void BondLaw::Resize(std::size_t bonds) {
+  ++revision_;
   for (NamedColumn& c : columns_) c.values.resize(bonds, 0.);
 }
 
 void BondLaw::KeepIf(const std::vector<std::uint32_t>& newIndex) {
+  ++revision_;
   for (NamedColumn& c : columns_) DEM::KeepIf(c.values, newIndex);
 }
 

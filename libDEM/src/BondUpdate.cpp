@@ -67,7 +67,7 @@ inline void GatherOne(const DiscreteDomain::Adjacency& adj, const BondArrays& b,
   for (std::uint32_t k = adj.start[i]; k < adj.start[i + 1]; ++k) {
     const std::uint32_t j = adj.bond[k];
     if (b.broken[j]) continue;
-    if (b.first[j] == static_cast<std::uint32_t>(i)) {
+    if (!adj.second[k]) { // read in order, rather than first[j] at random
       fx += b.force1.x[j], fy += b.force1.y[j], fz += b.force1.z[j];
       tx += b.torque1.x[j], ty += b.torque1.y[j], tz += b.torque1.z[j];
     } else {

@@ -346,9 +346,11 @@ const DiscreteDomain::Adjacency& DiscreteDomain::GetAdjacency() {
   for (std::size_t i = 0; i < n; ++i)
     a.start[i + 1] += a.start[i];
   a.bond.assign(a.start[n], 0);
+  a.second.assign(a.start[n], 0);
   std::vector<std::uint32_t> fill(a.start.begin(), a.start.end() - 1);
   for (std::uint32_t b = 0; b < BondCount(); ++b) {
     a.bond[fill[bonds_.first[b]]++] = b;
+    a.second[fill[bonds_.second[b]]] = 1;
     a.bond[fill[bonds_.second[b]]++] = b;
   }
   adjacencyValid_ = true;

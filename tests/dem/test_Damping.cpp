@@ -1,5 +1,6 @@
 // Viscous damping of eq 4.8 (Table 4.3) against the damped oscillator: the logarithmic
 // decrement of a mode of damping ratio alpha is 2 pi alpha / sqrt(1 - alpha^2).
+#include "GranOO/DEM/BeamLaw.hpp"
 #include "GranOO/DEM/BondUpdate.hpp"
 #include "GranOO/DEM/DiscreteDomain.hpp"
 #include "GranOO/DEM/VelocityVerlet.hpp"
@@ -93,6 +94,24 @@ TEST(BeamDamping, UndampedBeamKeepsItsAmplitude) {
     return (s.Elements().position.Get(1) - s.Elements().position.Get(0)).norm() - 2. * R;
   };
   EXPECT_LT(std::abs(Decrement(Peaks(d, period / 400., 400 * 20, elongation))), 1e-3 * Expected);
+}
+
+TEST(BeamDamping, ADampingRatioWrittenBetweenStepsTakesEffect) {
+  // The beam law caches whether any bond is damped; a column written after the first steps
+  // must still reach the next pass.
+  DiscreteDomain d = Beam(0.);
+  d.Elements().velocity.Set(0, Vector3d(-1e-3, 0., 0.));
+  d.Elements().velocity.Set(1, Vector3d(1e-3, 0., 0.));
+  const double m = d.Elements().mass[0], area = M_PI * std::pow(Ratio * R, 2);
+  const double period = 2. * M_PI * std::sqrt(0.5 * m / (E * area / (2. * R)));
+  const auto elongation = [](const DiscreteDomain& s) {
+    return (s.Elements().position.Get(1) - s.Elements().position.Get(0)).norm() - 2. * R;
+  };
+  EXPECT_LT(std::abs(Decrement(Peaks(d, period / 400., 400 * 12, elongation))), 1e-3 * Expected);
+  DEM::BondArrays& b = d.Bonds();
+  b.laws.Get(b.law[0]).Column(DEM::BeamLaw::DampingRatio)[0] = Alpha;
+  const double measured = Decrement(Peaks(d, period / 400., 400 * 20, elongation));
+  EXPECT_NEAR(measured, Expected, 0.02 * Expected) << "decrement " << measured;
 }
 
 } // namespace

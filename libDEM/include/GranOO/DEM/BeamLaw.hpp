@@ -171,6 +171,7 @@ private:
   void ExactRecompute(const BondPass& pass, std::uint32_t bond, BondEnergy& energy) const;
   std::vector<std::uint8_t> outOfSeries_; // per bond, written by Compute for its block
   bool damped_ = false;                   // some bond has a damping ratio (Prepare)
+  std::uint64_t dampedRevision_ = ~std::uint64_t{0}; // the columns' Revision damped_ is of
 };
 
 // The viscous damping of one beam (thesis eq 4.8, Table 4.3; docs/decisions.md "Damping"),

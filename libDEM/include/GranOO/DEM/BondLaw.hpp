@@ -69,8 +69,14 @@ public:
   // --- parameter columns
   std::size_t ColumnCount() const { return columns_.size(); }
   const std::string& ColumnName(std::size_t c) const { return columns_[c].name; }
-  std::vector<double>& Column(std::size_t c) { return columns_[c].values; }
+  // Every mutable access counts as a change of the columns (Revision), so that a law may
+  // cache what it derives from them.
+  std::vector<double>& Column(std::size_t c) {
+    ++revision_;
+    return columns_[c].values;
+  }
   const std::vector<double>& Column(std::size_t c) const { return columns_[c].values; }
+  std::uint64_t Revision() const { return revision_; }
   void Resize(std::size_t bonds);
   // Keeps the bonds whose newIndex is not UINT32_MAX, in order.
   void KeepIf(const std::vector<std::uint32_t>& newIndex);
@@ -104,6 +110,7 @@ private:
     bool operator==(const NamedColumn& o) const { return name == o.name && values == o.values; }
   };
   std::vector<NamedColumn> columns_;
+  std::uint64_t revision_ = 0;
 };
 
 // Clone for a copyable law class.

@@ -99,6 +99,7 @@ public:
   struct Adjacency {
     std::vector<std::uint32_t> start; // size ElementCount()+1
     std::vector<std::uint32_t> bond;  // incident bond indices, sorted per element
+    std::vector<std::uint8_t> second; // 1 where the element is the bond's second end
   };
   const Adjacency& GetAdjacency();
 
