@@ -16,6 +16,7 @@ granoo_add_library(granoo_dem DEM
     src/DiscreteDomain.cpp
     src/DomainFile.cpp
     src/EquivalentCylinder.cpp
+    src/GaugeSection.cpp
     src/ExternalSurface.cpp
     src/FabricAnisotropy.cpp
     src/GeodesicSphere.cpp

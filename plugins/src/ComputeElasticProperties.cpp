@@ -9,7 +9,10 @@
 // (the first <Load>, or LoadId) at the end of the run, projected on the outward X direction of
 // the face it pulls (+X for a face beyond the middle of the sample, -X otherwise), so tension
 // is positive whichever face carries the load. Results: young_modulus, poisson_ratio, L0, R0,
-// dL, dR, force.
+// dL, dR, force; and the same moduli measured in the middle of the sample as an extensometer
+// does, away from the supports (DEM::GaugeSection, docs/decisions.md "Gauge section"):
+// gauge_young_modulus = F / (S0 eps_a), gauge_poisson_ratio = -eps_r / eps_a, gauge_length,
+// gauge_axial_strain, gauge_lateral_strain.
 
 #include "PlugInSupport.hpp"
 #include "TensionTest.hpp"
@@ -18,6 +21,7 @@
 #include "GranOO/DEM/EquivalentCylinder.hpp"
 #include "GranOO/DEM/PlugIn.hpp"
 #include "GranOO/DEM/TensionElasticity.hpp"
+#include "GranOO/Util/Error.hpp"
 #include "GranOO/Util/Logger.hpp"
 
 #include <optional>
@@ -32,6 +36,13 @@ const std::vector<Util::AttributeSpec> attributeSpecs = {
     {"MinSet", "string", "xMin", "", "element set of the xMin end face"},
     {"MaxSet", "string", "xMax", "", "element set of the xMax end face"},
     {"RadiusSet", "string", "radius", "", "element set of the lateral surface"},
+    {"GaugeFraction", "double", "0.5", "",
+     "extensometer length over L0: slabs at -/+ GaugeFraction L0 / 2 from the middle, in (0, 1)"},
+    {"LateralFraction", "double", "0.3", "",
+     "length of the middle part whose radial displacements give the lateral strain, over L0, "
+     "in (0, 1]"},
+    {"SlabThickness", "double", "2", "",
+     "thickness of each extensometer slab and lateral slice, in mean element diameters (> 0)"},
 };
 
 class ComputeElasticProperties final : public DEM::PlugIn {
@@ -42,6 +53,16 @@ public:
     minSet_ = ReadString(element, attributeSpecs, "MinSet");
     maxSet_ = ReadString(element, attributeSpecs, "MaxSet");
     radiusSet_ = ReadString(element, attributeSpecs, "RadiusSet");
+    gauge_.gaugeFraction = ReadDouble(element, attributeSpecs, "GaugeFraction");
+    Require(gauge_.gaugeFraction > 0. && gauge_.gaugeFraction < 1., element, "GaugeFraction",
+            "the extensometer must lie inside the sample", "0.5 puts its slabs at -/+ L0/4");
+    gauge_.lateralFraction = ReadDouble(element, attributeSpecs, "LateralFraction");
+    Require(gauge_.lateralFraction > 0. && gauge_.lateralFraction <= 1., element,
+            "LateralFraction", "the lateral gauge must lie inside the sample",
+            "0.3 measures the middle 30 % of the length");
+    gauge_.slabThickness = ReadDouble(element, attributeSpecs, "SlabThickness");
+    Require(gauge_.slabThickness > 0., element, "SlabThickness",
+            "a slab must be thicker than 0", "2 element diameters hold a few hundred elements");
   }
 
   void Init(DEM::ComputeProblem& problem) override {
@@ -69,6 +90,7 @@ public:
           << "ComputeElasticProperties: L0 = " << Text(l0) << " m, R0 = " << Text(r0)
           << " m, dL = " << Text(dl) << " m, dR = " << Text(dr) << " m, F = " << Text(force)
           << " N: E_M = " << Text(youngModulus) << " Pa, nu_M = " << Text(poissonRatio);
+    MeasureGauge(problem, force, r0);
   }
 
   void ElementsRemoved(DEM::ComputeProblem&) override {
@@ -76,7 +98,30 @@ public:
   }
 
 private:
+  // The gauge-section results, or a warning where the sample is too short for the slabs.
+  void MeasureGauge(DEM::ComputeProblem& problem, double force, double r0) const {
+    DEM::GaugeSection g;
+    try {
+      g = test_->Gauge(problem.Domain(), gauge_);
+    } catch (const Util::Error& error) {
+      Util::Log(Util::Logger::Level::Warning)
+          << "ComputeElasticProperties: no gauge-section figures: " << error.what();
+      return;
+    }
+    const double young = g.YoungModulus(force, r0), poisson = g.PoissonRatio();
+    problem.SetResult("gauge_young_modulus", young);
+    problem.SetResult("gauge_poisson_ratio", poisson);
+    problem.SetResult("gauge_length", g.gaugeLength);
+    problem.SetResult("gauge_axial_strain", g.axialStrain);
+    problem.SetResult("gauge_lateral_strain", g.lateralStrain);
+    if (!problem.Quiet())
+      Util::Log(Util::Logger::Level::Info)
+          << "ComputeElasticProperties: gauge section of " << Text(g.gaugeLength)
+          << " m: E_M = " << Text(young) << " Pa, nu_M = " << Text(poisson);
+  }
+
   std::string loadId_, reactionId_, minSet_, maxSet_, radiusSet_;
+  DEM::GaugeSection::Options gauge_;
   std::optional<TensionTest> test_;
 };
 

@@ -73,4 +73,12 @@ DEM::TensionElasticity TensionTest::Measure(const DEM::ComputeProblem& problem,
   return DEM::TensionElasticity::Measure(initial, current, f); // thesis eqs 3.11-3.12
 }
 
+DEM::GaugeSection TensionTest::Gauge(const DEM::DiscreteDomain& domain,
+                                     const DEM::GaugeSection::Options& options) const {
+  return DEM::GaugeSection::Measure(
+      domain,
+      DEM::EquivalentCylinder::Compute(domain, faces_.min, faces_.max, faces_.radius, true),
+      options);
+}
+
 } // namespace Plugins

@@ -7,6 +7,7 @@
 // and the ElasticProperties sensor of WriteSensors.
 
 #include "GranOO/DEM/ComputeProblem.hpp"
+#include "GranOO/DEM/GaugeSection.hpp"
 #include "GranOO/DEM/TensionElasticity.hpp"
 
 #include <string>
@@ -31,6 +32,10 @@ public:
   // face carries the load. NaN moduli while dL = 0.
   DEM::TensionElasticity Measure(const DEM::ComputeProblem& problem, const DEM::DiscreteDomain& domain,
                                  double* force = nullptr) const;
+  // The strains of the middle of the sample (DEM::GaugeSection), about the equivalent
+  // cylinder of the reference positions.
+  DEM::GaugeSection Gauge(const DEM::DiscreteDomain& domain,
+                          const DEM::GaugeSection::Options& options) const;
 
 private:
   const DEM::LoadInput* load_ = nullptr; // null: the reaction of a condition is measured

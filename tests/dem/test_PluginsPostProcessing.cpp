@@ -114,6 +114,50 @@ TEST(PluginsComputeElasticProperties, YoungModulusAndPoissonRatioByHand) {
   }
 }
 
+TEST(PluginsComputeElasticProperties, GaugeSectionOfAUniformStrainByHand) {
+  // A lattice cylinder of 30 x 9 x 9 spacings stretched uniformly by 1e-4 with nu = 0.25:
+  // gauge_young_modulus = F / (pi R0^2) / 1e-4 and gauge_poisson_ratio = 0.25 exactly,
+  // whatever the ends do (here they move with the same field).
+  DEM::DiscreteDomain d;
+  const double r = 0.1, strain = 1e-4, nu = 0.25;
+  DEM::ElementSet& xMin = d.CreateElementSet("xMin");
+  DEM::ElementSet& xMax = d.CreateElementSet("xMax");
+  DEM::ElementSet& radius = d.CreateElementSet("radius");
+  for (int i = 0; i < 30; ++i)
+    for (int j = -4; j <= 4; ++j)
+      for (int k = -4; k <= 4; ++k) {
+        if (j * j + k * k > 16) continue;
+        const Eigen::Vector3d p(2. * r * i, 2. * r * j, 2. * r * k);
+        const std::uint32_t id = d.AddSphere(p, r, 1000.);
+        if (i == 0) xMin.Add(id);
+        if (i == 29) xMax.Add(id);
+        if (j * j + k * k > 9) radius.Add(id);
+      }
+  d.ResetReferenceState();
+  for (std::uint32_t i = 0; i < d.ElementCount(); ++i) {
+    const Eigen::Vector3d p = d.Elements().initialPosition.Get(i);
+    d.Elements().position.Set(i, p + strain * Eigen::Vector3d(p.x(), -nu * p.y(), -nu * p.z()));
+  }
+  Case run(d, General(0, 0.) + Phase("PostProcessing", {"<PlugIn Id=\"ComputeElasticProperties\"/>"}) +
+                  R"(
+ <Load Id="Front" DiscreteElement3DSetId="xMax">
+   <TotalForce><Vector3D X="500" Y="0" Z="0"/></TotalForce>
+ </Load>)");
+  const std::map<std::string, std::string>& results = run.Run().Results();
+  const double r0 = Number(results.at("R0")), expectedE = 500. / (M_PI * r0 * r0) / strain;
+  EXPECT_NEAR(Number(results.at("gauge_young_modulus")), expectedE, 1e-9 * expectedE);
+  EXPECT_NEAR(Number(results.at("gauge_poisson_ratio")), nu, 1e-9);
+  EXPECT_NEAR(Number(results.at("gauge_axial_strain")), strain, 1e-12);
+  // The 8-sphere cylinder is too short for the slabs: no gauge figures, the others stay.
+  Case small(Cylinder(), General(0, 0.) + Phase("PostProcessing", {"<PlugIn Id=\"ComputeElasticProperties\"/>"}) + R"(
+ <Load Id="Front" DiscreteElement3DSetId="xMax">
+   <TotalForce><Vector3D X="500" Y="0" Z="0"/></TotalForce>
+ </Load>)");
+  const std::map<std::string, std::string>& few = small.Run().Results();
+  EXPECT_EQ(few.count("gauge_young_modulus"), 0u);
+  EXPECT_EQ(few.count("young_modulus"), 1u);
+}
+
 TEST(PluginsComputeElasticProperties, MissingLoadOrSetIsReportedBeforeTheRun) {
   const std::string plugin = "<PlugIn Id=\"ComputeElasticProperties\"/>";
   Case noLoad(Cylinder(), General(0, 0.) + Phase("PostProcessing", {plugin}));
