@@ -27,6 +27,15 @@ std::string Percent(double measured, double target) {
   return s.str();
 }
 
+std::string EndsText(ElasticEnds ends) {
+  switch (ends) {
+  case ElasticEnds::ClampedPlate: return "xMin clamped and xMax pulled through a rigid plate";
+  case ElasticEnds::ClampedForce: return "xMin clamped and equal forces on xMax (eq 3.10)";
+  case ElasticEnds::Frictionless: return "both faces moved along X only (frictionless plates)";
+  }
+  return "";
+}
+
 std::string CalibrationJson(const ReportInput& in) {
   const Outcome& o = *in.outcome;
   std::ostringstream j;
@@ -38,6 +47,8 @@ std::string CalibrationJson(const ReportInput& in) {
     << "  \"failure_stress\": " << N(o.micro.failureStress) << ",\n"
     << "  \"measured\": {\"young_modulus\": " << N(o.elastic.youngModulus)
     << ", \"poisson_ratio\": " << N(o.elastic.poissonRatio)
+    << ", \"whole_length_young_modulus\": " << N(o.elastic.wholeYoungModulus)
+    << ", \"whole_length_poisson_ratio\": " << N(o.elastic.wholePoissonRatio)
     << ", \"failure_stress\": " << N(o.strength.failureStress)
     << ", \"density\": " << N(o.density * o.volumeFraction) << "},\n"
     << "  \"targets\": {\"young_modulus\": " << N(in.targets.youngModulus)
@@ -82,12 +93,15 @@ std::string Parameters(const Outcome& o) {
 std::string RunsCsv(const Outcome& o) {
   std::ostringstream c;
   c << "step,young_modulus_mu,poisson_ratio_mu,radius_ratio,failure_stress_mu,young_modulus_M,"
-       "poisson_ratio_M,failure_stress_M,peak_strain,broken_at_peak,seconds\n";
+       "poisson_ratio_M,young_modulus_M_whole,poisson_ratio_M_whole,failure_stress_M,"
+       "peak_strain,broken_at_peak,seconds\n";
   for (const Run& r : o.runs)
     c << r.step << ',' << N(r.micro.youngModulus) << ',' << N(r.micro.poissonRatio) << ','
       << N(r.micro.radiusRatio) << ',' << N(r.micro.failureStress) << ','
       << N(r.step == "strength" ? NAN : r.elastic.youngModulus) << ','
       << N(r.step == "strength" ? NAN : r.elastic.poissonRatio) << ','
+      << N(r.step == "strength" ? NAN : r.elastic.wholeYoungModulus) << ','
+      << N(r.step == "strength" ? NAN : r.elastic.wholePoissonRatio) << ','
       << N(r.step == "strength" ? r.strength.failureStress : NAN) << ','
       << N(r.step == "strength" ? r.strength.peakStrain : NAN) << ',' << r.strength.brokenAtPeak
       << ',' << N(r.seconds) << '\n';
@@ -105,9 +119,10 @@ std::string ReportMarkdown(const ReportInput& in, bool plotted) {
     << "Mode: " << (in.settings.quick ? "quick" : "full") << ", " << in.settings.threads
     << " thread(s), " << o.runs.size() << " runs, " << N(o.seconds) << " s.\n\n"
     << "Static tests (DEM::StaticSolver, docs/decisions.md \"Static solver\"): elastic tension "
-       "with xMin clamped and xMax pulled through a rigid plate by 1e-4 L0 (eqs 3.11-3.12, "
-       "docs/decisions.md \"Calibration tension protocol\"); rupture tension with both faces "
-       "displaced (eqs 3.24-3.27).\n\n"
+       "by 1e-4 L0 with " << EndsText(in.tests->Ends()) << "; E_M and nu_M measured on the "
+       "gauge section (docs/decisions.md \"Gauge section\"), those of the whole length "
+       "(eqs 3.11-3.12) beside them; rupture tension with both faces displaced "
+       "(eqs 3.24-3.27).\n\n"
     << "## Micro parameters\n\n"
     << "| Parameter | Value |\n|---|---|\n"
     << "| E_mu (YoungModulus) | " << N(o.micro.youngModulus) << " Pa |\n"
@@ -121,6 +136,12 @@ std::string ReportMarkdown(const ReportInput& in, bool plotted) {
     << " Pa | " << Percent(o.elastic.youngModulus, in.targets.youngModulus) << " |\n"
     << "| nu_M | " << N(in.targets.poissonRatio) << " | " << N(o.elastic.poissonRatio) << " | "
     << N(o.elastic.poissonRatio - in.targets.poissonRatio) << " (absolute) |\n"
+    << "| E_M, whole length (eq 3.11) | " << N(in.targets.youngModulus) << " Pa | "
+    << N(o.elastic.wholeYoungModulus) << " Pa | "
+    << Percent(o.elastic.wholeYoungModulus, in.targets.youngModulus) << " |\n"
+    << "| nu_M, whole length (eq 3.12) | " << N(in.targets.poissonRatio) << " | "
+    << N(o.elastic.wholePoissonRatio) << " | "
+    << N(o.elastic.wholePoissonRatio - in.targets.poissonRatio) << " (absolute) |\n"
     << "| sigma_Mf | " << N(in.targets.failureStress) << " Pa | " << N(o.strength.failureStress)
     << " Pa | " << Percent(o.strength.failureStress, in.targets.failureStress) << " |\n"
     << "| rho_M = rho_mu f | " << N(in.targets.density) << " kg/m^3 | "

@@ -2,6 +2,7 @@
 
 #include "GranOO/DEM/DomainFile.hpp"
 #include "GranOO/DEM/EquivalentCylinder.hpp"
+#include "GranOO/DEM/GaugeSection.hpp"
 #include "GranOO/DEM/StaticFailure.hpp"
 #include "GranOO/DEM/StaticSolver.hpp"
 #include "GranOO/DEM/TensionElasticity.hpp"
@@ -23,7 +24,8 @@ std::vector<std::uint32_t> Indices(const DEM::ElementSet& set) {
 
 } // namespace
 
-SampleTests::SampleTests(const std::string& path) : sample_(DEM::DomainFile::Load(path)) {
+SampleTests::SampleTests(const std::string& path, ElasticEnds ends)
+    : sample_(DEM::DomainFile::Load(path)), ends_(ends) {
   for (const char* set : {MinSet, MaxSet, RadiusSet})
     if (!sample_.HasElementSet(set) || sample_.GetElementSet(set).Empty())
       throw Util::Error("the sample '" + path + "' has no element set '" + set + "'", {},
@@ -38,6 +40,7 @@ SampleTests::SampleTests(const std::string& path) : sample_(DEM::DomainFile::Loa
       DEM::EquivalentCylinder::Compute(sample_, MinSet, MaxSet, RadiusSet, true);
   length_ = c.length;
   radius_ = c.radius;
+  DEM::GaugeSection::Measure(sample_, c); // throws now for a sample too short for its slabs
 }
 
 DEM::DiscreteDomain SampleTests::Prepared(const MicroParameters& micro) const {
@@ -49,30 +52,69 @@ DEM::DiscreteDomain SampleTests::Prepared(const MicroParameters& micro) const {
   return d;
 }
 
+std::function<double()> SampleTests::Supports(DEM::StaticSolver& solver,
+                                              const DEM::DiscreteDomain& d,
+                                              double beamModulus) const {
+  const DEM::ElementArrays& e = d.Elements();
+  const double u = 1e-4 * length_; // a strain of 1e-4
+  const Eigen::Vector3d pull(u, 0., 0.);
+  const auto plateForce = [&solver, this]() { return -solver.BondForceOn(xMax_).x(); };
+  switch (ends_) {
+  case ElasticEnds::ClampedPlate:
+    for (std::uint32_t i : xMin_)
+      solver.Prescribe(i, e.initialPosition.Get(i), e.initialOrientation.Get(i));
+    for (std::uint32_t i : xMax_) solver.Prescribe(i, e.initialPosition.Get(i) + pull, 1);
+    return plateForce;
+  case ElasticEnds::ClampedForce: {
+    for (std::uint32_t i : xMin_)
+      solver.Prescribe(i, e.initialPosition.Get(i), e.initialOrientation.Get(i));
+    // About a strain of 1e-4 (E_M is of the order of E_mu); the test is linear.
+    const double total = 1e-4 * beamModulus * M_PI * radius_ * radius_;
+    for (std::uint32_t i : xMax_)
+      solver.SetForce(i, Eigen::Vector3d(total / static_cast<double>(xMax_.size()), 0., 0.));
+    return [total]() { return total; };
+  }
+  case ElasticEnds::Frictionless: {
+    for (std::uint32_t i : xMin_) solver.Prescribe(i, e.initialPosition.Get(i), 1);
+    for (std::uint32_t i : xMax_) solver.Prescribe(i, e.initialPosition.Get(i) + pull, 1);
+    const Eigen::Vector3d axis = DEM::EquivalentCylinder::Compute(d, MinSet, MaxSet, RadiusSet,
+                                                                  true).axisOrigin;
+    const auto distance = [&](std::uint32_t i) {
+      return std::hypot(e.initialPosition.y[i] - axis.y(), e.initialPosition.z[i] - axis.z());
+    };
+    std::uint32_t centre = xMin_.front(), side = xMin_.front();
+    for (std::uint32_t i : xMin_) {
+      if (distance(i) < distance(centre)) centre = i;
+      if (std::abs(e.initialPosition.y[i] - axis.y()) >
+          std::abs(e.initialPosition.y[side] - axis.y()))
+        side = i;
+    }
+    solver.Prescribe(centre, e.initialPosition.Get(centre)); // no rigid translation
+    solver.Prescribe(side, e.initialPosition.Get(side), 1 | 4); // no rigid turn about X
+    return plateForce;
+  }
+  }
+  return plateForce;
+}
+
 ElasticResponse SampleTests::Elastic(const MicroParameters& micro) const {
   MicroParameters elastic = micro;
   elastic.failureStress = 0.;
   DEM::DiscreteDomain d = Prepared(elastic);
-  const DEM::ElementArrays& e = d.Elements();
   DEM::StaticSolver solver(d);
-  for (std::uint32_t i : xMin_)
-    solver.Prescribe(i, e.initialPosition.Get(i), e.initialOrientation.Get(i));
-  // xMax pulled along X through a rigid plate: every element moved by u (a strain of 1e-4),
-  // free to contract sideways, orientations free. Equal forces instead (eq 3.10) put the
-  // resultant at the face set's centroid, off the elastic axis by up to a grain: the sample
-  // bends, and eq 3.12 sees the bending (docs/decisions.md, "Calibration tension protocol").
-  const double u = 1e-4 * length_;
-  for (std::uint32_t i : xMax_)
-    solver.Prescribe(i, e.initialPosition.Get(i) + Eigen::Vector3d(u, 0., 0.), 1);
+  const std::function<double()> pull = Supports(solver, d, micro.youngModulus);
   const DEM::StaticSolver::Result r = solver.Solve({});
   if (!r.converged)
     throw Util::Error("the elastic test did not converge (residual " + std::to_string(r.residual) +
                       ")");
-  const double force = -solver.BondForceOn(xMax_).x(); // the plate's pull
-  const DEM::TensionElasticity t = DEM::TensionElasticity::Measure(
-      DEM::EquivalentCylinder::Compute(d, MinSet, MaxSet, RadiusSet, true),
-      DEM::EquivalentCylinder::Compute(d, MinSet, MaxSet, RadiusSet, false), force);
-  return {t.youngModulus, t.poissonRatio, r.iterations};
+  const double force = pull();
+  const DEM::EquivalentCylinder initial =
+      DEM::EquivalentCylinder::Compute(d, MinSet, MaxSet, RadiusSet, true);
+  const DEM::TensionElasticity whole = DEM::TensionElasticity::Measure(
+      initial, DEM::EquivalentCylinder::Compute(d, MinSet, MaxSet, RadiusSet, false), force);
+  const DEM::GaugeSection gauge = DEM::GaugeSection::Measure(d, initial);
+  return {gauge.YoungModulus(force, initial.radius), gauge.PoissonRatio(), whole.youngModulus,
+          whole.poissonRatio, r.iterations};
 }
 
 StrengthResponse SampleTests::Strength(const MicroParameters& micro) const {

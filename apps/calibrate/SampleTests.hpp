@@ -1,7 +1,9 @@
 #pragma once
 
 #include "GranOO/DEM/DiscreteDomain.hpp"
+#include "GranOO/DEM/StaticSolver.hpp"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -15,9 +17,24 @@ struct MicroParameters {
   double failureStress = 0.;
 };
 
+// The supports of the elastic test (docs/decisions.md, "Gauge section"):
+//  * ClampedPlate: xMin clamped (positions and orientations), xMax moved along X through a
+//    rigid plate (every element by the same displacement, free sideways and in rotation);
+//  * ClampedForce: xMin clamped, equal forces along X on the xMax elements (eq 3.10), as the
+//    dynamic tension test of examples/tension does; their resultant lies at the face set's
+//    centroid, off the elastic axis by up to a grain: the sample bends, which eq 3.12 sees
+//    and the gauge section does not (docs/decisions.md, "Calibration tension protocol");
+//  * Frictionless: both faces moved along X only, free to contract (rigid motions removed by
+//    pinning the xMin element nearest the axis, and the Z motion of the one farthest along Y).
+enum class ElasticEnds { ClampedPlate, ClampedForce, Frictionless };
+
+// E_M and nu_M of the gauge section (DEM::GaugeSection), which the calibration drives to the
+// targets, and of the whole length (eqs 3.11-3.12), reported beside them.
 struct ElasticResponse {
-  double youngModulus = 0.; // E_M, eq 3.11
-  double poissonRatio = 0.; // nu_M, eq 3.12
+  double youngModulus = 0.;      // E_M = F / (S0 eps_a), S0 = pi R0^2 (eq 3.9)
+  double poissonRatio = 0.;      // nu_M = -eps_r / eps_a
+  double wholeYoungModulus = 0.; // eq 3.11
+  double wholePoissonRatio = 0.; // eq 3.12
   int newtonIterations = 0;
 };
 
@@ -30,16 +47,17 @@ struct StrengthResponse {
 
 // The calibration tests on one cooked cylinder along X (sets xMin, xMax, radius), each on a
 // fresh copy of the sample, solved statically (DEM::StaticSolver, docs/decisions.md):
-//  * Elastic: xMin clamped (positions and orientations), xMax moved by 1e-4 L0 along X (a rigid
-//    plate: the other components and the orientations free), F the plate's pull; E_M and nu_M
-//    from the equivalent cylinder (eqs 3.8-3.12), as ComputeElasticProperties does.
+//  * Elastic: a strain of about 1e-4 along X with the supports `ends`, F the pull on xMax; E_M
+//    and nu_M of the gauge section and of the whole length (eqs 3.8-3.12), as
+//    ComputeElasticProperties measures them.
 //  * Strength: the rupture tension test of thesis §3.6.2, faces xMin and xMax moved by
 //    -/+ lambda u along X (only X imposed, eqs 3.24-3.25: frictionless plates; orientations free)
 //    until the reaction drops to 80% of its peak (DEM::StaticFailure); N_M =
 //    (|N_xMax| + |N_xMin|)/2.
 class SampleTests {
 public:
-  explicit SampleTests(const std::string& path); // throws Util::Error (file, sets)
+  // Throws Util::Error (file, sets, a sample too short for the gauge section).
+  SampleTests(const std::string& path, ElasticEnds ends);
   ElasticResponse Elastic(const MicroParameters& micro) const;
   StrengthResponse Strength(const MicroParameters& micro) const;
   // f = sum of the element volumes / volume of the equivalent cylinder (eqs 3.8-3.9, 3.14).
@@ -48,10 +66,15 @@ public:
   std::size_t BondCount() const { return sample_.BondCount(); }
   double Length() const { return length_; }
   double Radius() const { return radius_; }
+  ElasticEnds Ends() const { return ends_; }
 
 private:
   DEM::DiscreteDomain Prepared(const MicroParameters& micro) const;
+  // Supports and load of the elastic test; returns the pull F on xMax once solved.
+  std::function<double()> Supports(DEM::StaticSolver& solver, const DEM::DiscreteDomain& d,
+                                   double beamModulus) const;
   DEM::DiscreteDomain sample_;
+  ElasticEnds ends_;
   std::vector<std::uint32_t> xMin_, xMax_;
   double length_ = 0., radius_ = 0.; // L0, R0
 };

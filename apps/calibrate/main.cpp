@@ -27,6 +27,7 @@ namespace {
 const char* Usage =
     "usage: granoo-calibrate --sample FILE.gdd --young E --poisson NU --density RHO\n"
     "                        --strength SIGMA --out DIR [--threads T] [--quick]\n"
+    "       granoo-calibrate --sample FILE.gdd --measure E_MU R_MU [--ends ENDS]\n"
     "\n"
     "Finds the beam parameters (E_mu, r~_mu, sigma_mu_f; nu_mu fixed) and the element density\n"
     "rho_mu that give the cooked cylinder FILE.gdd (along X, sets xMin, xMax, radius: 'cooker\n"
@@ -34,7 +35,10 @@ const char* Usage =
     "[kg/m^3] and tensile strength SIGMA [Pa], by the three steps of thesis §3.4-3.6: nu_M\n"
     "depends on r~_mu only (sweep then inverse interpolation), E_M is linear in E_mu (scaling),\n"
     "rho_mu = RHO / f (eq 3.14), sigma_Mf is proportional to sigma_mu_f (scaling), each checked\n"
-    "by a run. The tests are solved statically (SolveStatic's solver).\n"
+    "by a run. The tests are solved statically (SolveStatic's solver). E_M and nu_M are those\n"
+    "of the gauge section, the middle of the sample as an extensometer measures it; those of\n"
+    "the whole length (eqs 3.11-3.12) are reported beside them. With --measure, only the\n"
+    "elastic test of the beams E_MU [Pa], R_MU (radius ratio) and --micro-poisson on FILE.gdd.\n"
     "\n"
     "Options:\n"
     "  --threads T          independent runs in parallel (default: all cores); the result does\n"
@@ -43,6 +47,10 @@ const char* Usage =
     "  --micro-poisson NU   the fixed beam Poisson's ratio (default 0.3, thesis §3.4.2)\n"
     "  --radius-range A B   search bounds of r~_mu (default 0.3 1.0, the range of the\n"
     "                       thesis's parametric study)\n"
+    "  --ends ENDS          supports of the elastic test: frictionless (default: both faces\n"
+    "                       moved along X only, free to contract), clamped-plate (xMin\n"
+    "                       clamped, xMax pulled through a rigid plate) or clamped-force (xMin\n"
+    "                       clamped, equal forces on xMax)\n"
     "  --quiet              no progress lines\n"
     "\n"
     "Writes DIR/calibration.json (young_modulus, poisson_ratio, radius_ratio, density,\n"
@@ -57,7 +65,8 @@ struct Arguments {
     static const std::map<std::string, int> arity = {
         {"--sample", 1},  {"--young", 1},   {"--poisson", 1},       {"--density", 1},
         {"--strength", 1}, {"--out", 1},    {"--threads", 1},       {"--quick", 0},
-        {"--quiet", 0},   {"--help", 0},    {"--micro-poisson", 1}, {"--radius-range", 2}};
+        {"--quiet", 0},   {"--help", 0},    {"--micro-poisson", 1}, {"--radius-range", 2},
+        {"--ends", 1},    {"--measure", 2}};
     Arguments a;
     for (int i = 1; i < argc; ++i) {
       const std::string flag = argv[i];
@@ -101,6 +110,31 @@ void Require(bool ok, const std::string& message, const std::string& hint) {
   if (!ok) throw Util::Error(message, {}, hint);
 }
 
+Calibrate::ElasticEnds EndsOf(const Arguments& a) {
+  if (!a.Has("--ends")) return Calibrate::ElasticEnds::Frictionless;
+  const std::string ends = a.Text("--ends");
+  if (ends == "clamped-plate") return Calibrate::ElasticEnds::ClampedPlate;
+  if (ends == "clamped-force") return Calibrate::ElasticEnds::ClampedForce;
+  if (ends == "frictionless") return Calibrate::ElasticEnds::Frictionless;
+  throw Util::Error("--ends: unknown supports '" + ends + "'", {},
+                    "use clamped-plate, clamped-force or frictionless");
+}
+
+// --measure: the elastic test alone, gauge section and whole length.
+int Measure(const Arguments& a, const Calibrate::SampleTests& tests) {
+  Calibrate::MicroParameters micro;
+  micro.youngModulus = a.Number("--measure", std::nullopt, 0);
+  micro.radiusRatio = a.Number("--measure", std::nullopt, 1);
+  micro.poissonRatio = a.Number("--micro-poisson", 0.3);
+  Require(micro.youngModulus > 0. && micro.radiusRatio > 0.,
+          "--measure needs a positive E_MU [Pa] and R_MU", "e.g. --measure 2.8e11 0.65");
+  const Calibrate::ElasticResponse r = tests.Elastic(micro);
+  std::cout << "gauge section: E_M = " << r.youngModulus << " Pa, nu_M = " << r.poissonRatio
+            << "\nwhole length (eqs 3.11-3.12): E_M = " << r.wholeYoungModulus
+            << " Pa, nu_M = " << r.wholePoissonRatio << '\n';
+  return 0;
+}
+
 int Cores() {
   const unsigned n = std::thread::hardware_concurrency();
   return n ? static_cast<int>(n) : 1;
@@ -119,6 +153,7 @@ int main(int argc, char* argv[]) {
       std::cout << Usage;
       return argc < 2 ? 1 : 0;
     }
+    if (a.Has("--measure")) return Measure(a, Calibrate::SampleTests(a.Text("--sample"), EndsOf(a)));
     Calibrate::Targets targets;
     targets.youngModulus = a.Number("--young");
     targets.poissonRatio = a.Number("--poisson");
@@ -149,7 +184,7 @@ int main(int argc, char* argv[]) {
     omp_set_max_active_levels(1); // runs in parallel, each single-threaded inside
 #endif
     const bool quiet = a.Has("--quiet");
-    const Calibrate::SampleTests tests(samplePath);
+    const Calibrate::SampleTests tests(samplePath, EndsOf(a));
     if (!quiet)
       std::cerr << "granoo-calibrate: " << tests.ElementCount() << " elements, "
                 << tests.BondCount() << " bonds, " << settings.threads << " thread(s)"

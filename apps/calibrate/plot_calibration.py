@@ -37,9 +37,9 @@ def plot(name, step, x, y, xlabel, ylabel, target, chosen, xscale=1.0, yscale=1.
     fig.savefig(os.path.join(out, name + ".png"), dpi=120)
 
 
-plot("poisson", "poisson", "radius_ratio", "poisson_ratio_M", "r~_mu (eq 3.5)", "nu_M (eq 3.12)",
+plot("poisson", "poisson", "radius_ratio", "poisson_ratio_M", "r~_mu (eq 3.5)", "nu_M (gauge section)",
      targets["poisson_ratio"], cal["radius_ratio"])
-plot("young", "young", "young_modulus_mu", "young_modulus_M", "E_mu [GPa]", "E_M [GPa] (eq 3.11)",
+plot("young", "young", "young_modulus_mu", "young_modulus_M", "E_mu [GPa]", "E_M [GPa] (gauge section)",
      targets["young_modulus"], cal["young_modulus"], 1e9, 1e9)
 plot("strength", "strength", "failure_stress_mu", "failure_stress_M", "sigma_mu_f [MPa]",
      "sigma_Mf [MPa] (eq 3.27)", targets["failure_stress"], cal["failure_stress"], 1e6, 1e6)

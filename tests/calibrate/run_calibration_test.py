@@ -3,22 +3,28 @@
 
   run_calibration_test.py STEP --granoo G --cooker C --calibrate K --examples DIR --work W
 
-roundtrip: cook a 1500-element cylinder (L/D = 4, wall surfaces, seed 3); measure E_M, nu_M (TensionStatic.inp,
-  xMax pulled through a rigid plate)
-  and sigma_Mf (TensionFailureStatic.inp, peak reaction / (pi R0^2), eq 3.26) with chosen micro
+roundtrip: cook a 1500-element cylinder (L/D = 4, wall surfaces, seed 3); measure E_M, nu_M of its
+  gauge section (TensionStatic.inp, xMax pulled through a rigid plate; granoo-calibrate moves
+  both faces on frictionless plates: at L/D = 4 the gauge section does not see the difference,
+  docs/decisions.md "Gauge section") and sigma_Mf (TensionFailureStatic.inp, peak reaction / (pi R0^2), eq 3.26) with chosen micro
   parameters through the granoo runner and the SolveStatic plugin; give them as targets to
   granoo-calibrate --quick and require the chosen micro parameters back within 2%, and its
   measured E_M, nu_M, sigma_Mf on the targets (1%, 0.001, 1%).
-validation: the micro parameters of roundtrip on two other seeds (same size): E_M within 8%,
-  nu_M within 0.015 (absolute), sigma_Mf within 25% of the calibration sample's: the thesis's
-  bands for 10,000 elements (3%, 2.5%, 10%) widened by sqrt(10000 / 1500) = 2.6, as a spread
-  over seeds falls with the element count (docs/calibration.md gives the spread at both sizes;
-  at 1500 elements seeds 4 and 5 differ by 0.4% and 3.3% on E_M, 0.0071 and 0.0067 on nu_M,
-  1.1% and 4.7% on sigma_Mf).
+validation: the micro parameters of roundtrip on two other seeds (same size): over the whole
+  length (eqs 3.11-3.12, in the same test on the calibration sample) E_M within 8%, nu_M within
+  0.015 (absolute), sigma_Mf within 25% of the calibration sample's: the thesis's bands for 10,000 elements (3%, 2.5%, 10%) widened by
+  sqrt(10000 / 1500) = 2.6, as a spread over seeds falls with the element count
+  (docs/calibration.md gives the spread at both sizes). The gauge section reads the middle of
+  the sample only: over six seeds at 1500 elements (3 to 8) its nu_M has a standard deviation
+  of 0.0094 against 0.0040 over the whole length, so its band is 0.03 (3.2 deviations; E_M:
+  3.4 %, band 8 %).
 static_vs_dynamic: a stubby 600-element cylinder (L/D = 1.2), whose slowest mode decays fast:
   E_M and nu_M of TensionStatic.inp (static) and TensionPlate.inp (the same test by dynamic
   relaxation, 40,000 steps, ApplyBoundaryCondition imposing X only) agree within 2e-3 relative
-  and 2e-3 absolute.
+  and 2e-3 absolute, on the whole length and on the gauge section.
+dynamic_gauge: the micro parameters of roundtrip on its sample in the dynamic tension test of
+  examples/tension (Tension.inp: xMin clamped, equal forces on xMax, Cundall damping): its
+  gauge-section E_M and nu_M agree with those granoo-calibrate reported within 0.5 % and 0.003.
 """
 import argparse
 import json
@@ -80,6 +86,7 @@ def forward(a, sample, tag, micro):
     run([a.granoo, "run", os.path.join(a.examples, "tension", "TensionStatic.inp"),
          "--threads", "1", "-D", "out=" + out, "-D", "elongation=%r" % (1e-4 * LENGTH)] + defines)
     elastic = results(out)
+    young, poisson = elastic["gauge_young_modulus"], elastic["gauge_poisson_ratio"]
     out = os.path.join(a.work, tag + "-failure")
     run([a.granoo, "run", os.path.join(a.examples, "tension", "TensionFailureStatic.inp"),
          "--threads", "1", "-D", "out=" + out, "-D", "failure_stress=%r" % micro["strength"]] + defines)
@@ -87,12 +94,12 @@ def forward(a, sample, tag, micro):
     if failure["static_failed"] != "yes":
         sys.exit("the rupture test did not break the sample")
     sigma = failure["static_peak_measure"] / (math.pi * elastic["R0"] ** 2)  # eq 3.26
-    return elastic["young_modulus"], elastic["poisson_ratio"], sigma
+    return young, poisson, sigma, elastic
 
 
 def roundtrip(a):
     sample = cook(a, "seed3", 1500, 3)
-    young, poisson, strength = forward(a, sample, "forward", CHOSEN)
+    young, poisson, strength, _ = forward(a, sample, "forward", CHOSEN)
     out = os.path.join(a.work, "calibration")
     run([a.calibrate, "--sample", sample, "--young", repr(young), "--poisson", repr(poisson),
          "--density", "2201", "--strength", repr(strength), "--out", out, "--threads", "2",
@@ -116,11 +123,19 @@ def validation(a):
     micro = {"young": cal["young_modulus"], "ratio": cal["radius_ratio"],
              "strength": cal["failure_stress"]}
     reference = cal["measured"]
+    # The whole length depends on the supports (docs/decisions.md, "Gauge section"): its
+    # reference is the calibration sample in the same test as the other seeds.
+    _, _, _, whole3 = forward(a, os.path.join(a.work, "seed3.gdd"), "seed3", micro)
     for seed in (4, 5):
         sample = cook(a, "seed%d" % seed, 1500, seed)
-        young, poisson, strength = forward(a, sample, "seed%d" % seed, micro)
-        check("seed %d E_M" % seed, young, reference["young_modulus"], 0.08)
-        check("seed %d nu_M" % seed, poisson, reference["poisson_ratio"], 0.015, relative=False)
+        young, poisson, strength, whole = forward(a, sample, "seed%d" % seed, micro)
+        check("seed %d gauge E_M" % seed, young, reference["young_modulus"], 0.08)
+        check("seed %d gauge nu_M" % seed, poisson, reference["poisson_ratio"], 0.03,
+              relative=False)
+        check("seed %d whole-length E_M" % seed, whole["young_modulus"], whole3["young_modulus"],
+              0.08)
+        check("seed %d whole-length nu_M" % seed, whole["poisson_ratio"], whole3["poisson_ratio"],
+              0.015, relative=False)
         check("seed %d sigma_Mf" % seed, strength, reference["failure_stress"], 0.25)
 
 
@@ -137,10 +152,32 @@ def static_vs_dynamic(a):
     s, d = results(static), results(dynamic)
     check("E_M static vs dynamic", s["young_modulus"], d["young_modulus"], 2e-3)
     check("nu_M static vs dynamic", s["poisson_ratio"], d["poisson_ratio"], 2e-3, relative=False)
+    check("gauge E_M static vs dynamic", s["gauge_young_modulus"], d["gauge_young_modulus"], 2e-3)
+    check("gauge nu_M static vs dynamic", s["gauge_poisson_ratio"], d["gauge_poisson_ratio"], 2e-3,
+          relative=False)
+
+
+def dynamic_gauge(a):
+    with open(os.path.join(a.work, "calibration", "calibration.json")) as f:
+        cal = json.load(f)
+    out = os.path.join(a.work, "dynamic-gauge")
+    # A strain of about 1e-4: F = 1e-4 E_M pi R0^2 with R0 ~ 2.4 mm.
+    force = 1e-4 * cal["measured"]["young_modulus"] * math.pi * 0.0024 ** 2
+    run([a.granoo, "run", os.path.join(a.examples, "tension", "Tension.inp"), "--threads", "2",
+         "--quiet", "-D", "sample=" + os.path.join(a.work, "seed3.gdd"), "-D", "out=" + out,
+         "-D", "young=%r" % cal["young_modulus"], "-D", "radius_ratio=%r" % cal["radius_ratio"],
+         "-D", "density=%r" % cal["density"], "-D", "force=%r" % force, "-D",
+         "iterations=20000", "-D", "frames=100000"])
+    d = results(out)
+    check("dynamic gauge E_M vs calibrated", d["gauge_young_modulus"],
+          cal["measured"]["young_modulus"], 5e-3)
+    check("dynamic gauge nu_M vs calibrated", d["gauge_poisson_ratio"],
+          cal["measured"]["poisson_ratio"], 3e-3, relative=False)
 
 
 parser = argparse.ArgumentParser()
-parser.add_argument("step", choices=["roundtrip", "validation", "static_vs_dynamic"])
+parser.add_argument("step", choices=["roundtrip", "validation", "static_vs_dynamic",
+                                     "dynamic_gauge"])
 for option in ("--granoo", "--cooker", "--calibrate", "--examples", "--work"):
     parser.add_argument(option, required=True)
 args = parser.parse_args()

@@ -60,10 +60,11 @@ for name in made:
             if f.read(8) != b"\x89PNG\r\n\x1a\n":
                 sys.exit("FAILED: %s is not a PNG" % name)
 # The tutorial promises that the calibrated parameters give silica's E_M and nu_M back in the
-# static tension test (--quick tolerances: 2 % on E_M, 0.005 on nu_M).
+# gauge section of the static tension test (--quick tolerances: 2 % on E_M, 0.005 on nu_M).
 with open(os.path.join(args.work, "Results-calibrated/results.json")) as f:
     check = json.load(f)
-if abs(check["young_modulus"] / 72.5e9 - 1.) > 0.02 or abs(check["poisson_ratio"] - 0.17) > 0.005:
-    sys.exit("FAILED: the calibrated static tension gives E_M = %g Pa, nu_M = %g (72.5e9, 0.17)"
-             % (check["young_modulus"], check["poisson_ratio"]))
+young, poisson = check["gauge_young_modulus"], check["gauge_poisson_ratio"]
+if abs(young / 72.5e9 - 1.) > 0.02 or abs(poisson - 0.17) > 0.005:
+    sys.exit("FAILED: the calibrated static tension's gauge section gives E_M = %g Pa, nu_M = %g "
+             "(72.5e9, 0.17)" % (young, poisson))
 print("the tutorial ran as written: %d command blocks, %d files checked" % (len(blocks), len(made)))
