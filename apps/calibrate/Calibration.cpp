@@ -122,8 +122,10 @@ std::vector<StrengthResponse> Calibration::StrengthRuns(const std::vector<MicroP
     outcome_.runs.push_back(run);
     progress_("strength: sigma_mu_f = " + Text(micro[i].failureStress) + " Pa -> sigma_Mf = " +
               Text(out[i].failureStress) + " Pa (" + std::to_string(out[i].brokenAtPeak) +
-              " broken at the peak, " + std::to_string(out[i].solutions) + " solutions, " +
-              Text(seconds[i]) + " s)");
+              " broken at the peak, " + std::to_string(out[i].solutions) +
+              " solutions, crack started at x/L0 = " + Text(out[i].crackStart) + ", " +
+              Text(out[i].crackStartDepth) + " D from the nearer face, " + Text(seconds[i]) +
+              " s)");
   }
   return out;
 }

@@ -50,6 +50,8 @@ std::string CalibrationJson(const ReportInput& in) {
     << ", \"whole_length_young_modulus\": " << N(o.elastic.wholeYoungModulus)
     << ", \"whole_length_poisson_ratio\": " << N(o.elastic.wholePoissonRatio)
     << ", \"failure_stress\": " << N(o.strength.failureStress)
+    << ", \"crack_start\": " << N(o.strength.crackStart)
+    << ", \"crack_start_depth\": " << N(o.strength.crackStartDepth)
     << ", \"density\": " << N(o.density * o.volumeFraction) << "},\n"
     << "  \"targets\": {\"young_modulus\": " << N(in.targets.youngModulus)
     << ", \"poisson_ratio\": " << N(in.targets.poissonRatio)
@@ -94,7 +96,7 @@ std::string RunsCsv(const Outcome& o) {
   std::ostringstream c;
   c << "step,young_modulus_mu,poisson_ratio_mu,radius_ratio,failure_stress_mu,young_modulus_M,"
        "poisson_ratio_M,young_modulus_M_whole,poisson_ratio_M_whole,failure_stress_M,"
-       "peak_strain,broken_at_peak,seconds\n";
+       "peak_strain,broken_at_peak,crack_start,crack_start_depth,seconds\n";
   for (const Run& r : o.runs)
     c << r.step << ',' << N(r.micro.youngModulus) << ',' << N(r.micro.poissonRatio) << ','
       << N(r.micro.radiusRatio) << ',' << N(r.micro.failureStress) << ','
@@ -104,7 +106,9 @@ std::string RunsCsv(const Outcome& o) {
       << N(r.step == "strength" ? NAN : r.elastic.wholePoissonRatio) << ','
       << N(r.step == "strength" ? r.strength.failureStress : NAN) << ','
       << N(r.step == "strength" ? r.strength.peakStrain : NAN) << ',' << r.strength.brokenAtPeak
-      << ',' << N(r.seconds) << '\n';
+      << ',' << N(r.step == "strength" ? r.strength.crackStart : NAN) << ','
+      << N(r.step == "strength" ? r.strength.crackStartDepth : NAN) << ',' << N(r.seconds)
+      << '\n';
   return c.str();
 }
 
@@ -143,7 +147,9 @@ std::string ReportMarkdown(const ReportInput& in, bool plotted) {
     << N(o.elastic.wholePoissonRatio) << " | "
     << N(o.elastic.wholePoissonRatio - in.targets.poissonRatio) << " (absolute) |\n"
     << "| sigma_Mf | " << N(in.targets.failureStress) << " Pa | " << N(o.strength.failureStress)
-    << " Pa | " << Percent(o.strength.failureStress, in.targets.failureStress) << " |\n"
+    << " Pa | " << Percent(o.strength.failureStress, in.targets.failureStress)
+    << " (crack started at x/L0 = " << N(o.strength.crackStart) << ", "
+    << N(o.strength.crackStartDepth) << " D from the nearer face) |\n"
     << "| rho_M = rho_mu f | " << N(in.targets.density) << " kg/m^3 | "
     << N(o.density * o.volumeFraction) << " kg/m^3 | exact by construction |\n\n"
     << "Linearity of E_M in E_mu: E_M(E_mu/2) differs from E_M(E_mu)/2 by "

@@ -8,6 +8,7 @@
 #include "GranOO/DEM/TensionElasticity.hpp"
 #include "GranOO/Util/Error.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace Calibrate {
@@ -151,6 +152,10 @@ StrengthResponse SampleTests::Strength(const MicroParameters& micro) const {
   s.peakStrain = 2. * peak.factor * u / length_;
   s.brokenAtPeak = peak.broken;
   s.solutions = r.curve.size();
+  const double x0 = DEM::EquivalentCylinder::Compute(d, MinSet, MaxSet, RadiusSet, true)
+                        .axisOrigin.x();
+  s.crackStart = (d.Bonds().brokenPosition.x[r.order.front()] - x0) / length_;
+  s.crackStartDepth = std::min(s.crackStart, 1. - s.crackStart) * length_ / (2. * radius_);
   return s;
 }
 

@@ -43,6 +43,9 @@ struct StrengthResponse {
   double peakStrain = 0.;       // imposed strain 2 lambda u / L0 at the peak
   std::size_t brokenAtPeak = 0; // broken beams at the peak
   std::size_t solutions = 0;    // static solutions of the run
+  // Where the crack started: the first broken beam's mid-point, as its abscissa over L0 from
+  // the xMin end (0 to 1) and its distance to the nearer face in diameters 2 R0.
+  double crackStart = 0., crackStartDepth = 0.;
 };
 
 // The calibration tests on one cooked cylinder along X (sets xMin, xMax, radius), each on a

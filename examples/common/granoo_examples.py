@@ -220,15 +220,19 @@ def spectral_peak(signal, dt, fmin=0.):
     return (k + delta) * (freqs[1] - freqs[0]), freqs, spectrum
 
 
-def write_json(path, data):
-    """Writes JSON atomically (temporary file in the same directory, then rename)."""
+def write_text(path, text):
+    """Writes a file atomically (temporary file in the same directory, then rename)."""
     directory = os.path.dirname(os.path.abspath(path))
     os.makedirs(directory, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=directory, suffix=".tmp")
     with os.fdopen(fd, "w") as f:
-        json.dump(data, f, indent=2, sort_keys=True)
-        f.write("\n")
+        f.write(text)
     os.replace(tmp, path)
+
+
+def write_json(path, data):
+    """Writes JSON atomically."""
+    write_text(path, json.dumps(data, indent=2, sort_keys=True) + "\n")
 
 
 def relative_error(measured, reference):

@@ -16,13 +16,13 @@ bool IsLive(const BondArrays& b, std::size_t i) {
   return b.law[i] != BondLawTable::Plain && !b.broken[i];
 }
 
-// Breaks every intact beam at or past its threshold; returns how many.
-std::size_t BreakOverstressed(DiscreteDomain& domain) {
+// Breaks every intact beam at or past its threshold, appending it to `order`; returns how many.
+std::size_t BreakOverstressed(DiscreteDomain& domain, std::vector<std::uint32_t>& order) {
   BondArrays& b = domain.Bonds();
-  std::size_t count = 0;
+  const std::size_t before = order.size();
   for (std::uint32_t i = 0; i < b.Size(); ++i)
-    if (IsLive(b, i) && b.stressRatio[i] >= 1.) domain.Break(i), ++count;
-  return count;
+    if (IsLive(b, i) && b.stressRatio[i] >= 1.) domain.Break(i), order.push_back(i);
+  return order.size() - before;
 }
 
 double LargestStressRatio(const BondArrays& b) {
@@ -83,7 +83,7 @@ StaticFailure::Result StaticFailure::Run(StaticSolver& solver, DiscreteDomain& d
     // Break and re-solve at the same factor until no beam is past its threshold. A cascade
     // with no equilibrium left is an unstable crack (a piece held by free components only
     // slides away): the sample has failed at the peak reached.
-    while (BreakOverstressed(domain) > 0 && steps < options.maxSteps) {
+    while (BreakOverstressed(domain, result.order) > 0 && steps < options.maxSteps) {
       const StaticSolver::Result r = solver.Solve(options.solver);
       ++steps;
       if (!r.converged) {

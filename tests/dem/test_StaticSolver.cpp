@@ -230,13 +230,14 @@ TEST(StaticFailure, OneBeamBreaksAtSigmaFTimesItsSection) {
   EXPECT_NEAR(r.curve.back().measure, 0., 1e-12 * peak);
 }
 
-// Two beams between the same elements, thresholds sigmaF and 3 sigmaF, the same stiffness.
+// Two beams between the same elements, the same stiffness, thresholds 3 sigmaF (bond 0) and
+// sigmaF (bond 1).
 DEM::StaticFailure::Result PullParallelBeams(double drop, double sigmaF) {
   DiscreteDomain d;
   d.AddSphere(Vector3d::Zero(), Radius, 1000.);
   d.AddSphere(Vector3d(2. * Radius, 0., 0.), Radius, 1000.);
-  d.MakeBeam(d.AddBond(0, 1), E, Nu, Ratio, sigmaF);
   d.MakeBeam(d.AddBond(0, 1), E, Nu, Ratio, 3. * sigmaF);
+  d.MakeBeam(d.AddBond(0, 1), E, Nu, Ratio, sigmaF);
   StaticSolver s(d);
   Clamp(s, d, 0);
   const double L = 2. * Radius, unit = 0.1 * sigmaF * L / E;
@@ -265,6 +266,9 @@ TEST(StaticFailure, DropEndsTheTestAtTheFirstLoadFallThatLarge) {
   EXPECT_EQ(late.curve.back().broken, 2u);
   EXPECT_NEAR(late.curve[late.peak].measure, 3. * sigmaF * S, tolerance * 3. * sigmaF * S);
   EXPECT_NEAR(late.curve[late.peak].factor, 30., tolerance * 30.);
+  // The weak beam first, although its index is the larger.
+  EXPECT_EQ(early.order, std::vector<std::uint32_t>({1}));
+  EXPECT_EQ(late.order, std::vector<std::uint32_t>({1, 0}));
 }
 
 } // namespace

@@ -48,6 +48,9 @@ public:
   struct Result {
     std::vector<Point> curve; // before and after the breaks of each increment
     std::size_t peak = 0;     // index of the largest |measure| in curve
+    // The bonds broken, in the order of the solutions that broke them (ascending index
+    // within one): where the crack started, and how it ran.
+    std::vector<std::uint32_t> order;
     bool failed = false;      // the load dropped by `drop` after the peak, or unstable
     bool unstable = false;    // a cascade of breaks found no equilibrium
   };
