@@ -29,6 +29,7 @@ granoo_add_library(granoo_dem DEM
     src/StaticFailure.cpp
     src/StaticSolver.cpp
     src/TensionElasticity.cpp
+    src/TensionSpecimen.cpp
     src/VelocityVerlet.cpp
     src/VtkCollection.cpp
     src/VtkFile.cpp

@@ -117,8 +117,10 @@ std::string ReportMarkdown(const ReportInput& in, bool plotted) {
   std::ostringstream m;
   m << "# Calibration report (granoo-calibrate)\n\n"
     << "Sample: `" << in.samplePath << "`: " << in.tests->ElementCount() << " elements, "
-    << in.tests->BondCount() << " bonds, equivalent cylinder L0 = " << N(in.tests->Length())
-    << " m, R0 = " << N(in.tests->Radius()) << " m (eqs 3.8-3.9), volume fraction f = "
+    << in.tests->BondCount() << " bonds, equivalent "
+    << (in.tests->Specimen().shape == DEM::TensionSpecimen::Shape::Box ? "box" : "cylinder")
+    << " L0 = " << N(in.tests->Specimen().length) << " m, S0 = " << N(in.tests->Specimen().area)
+    << " m^2 (eqs 3.8-3.9), volume fraction f = "
     << N(o.volumeFraction) << ".\n"
     << "Mode: " << (in.settings.quick ? "quick" : "full") << ", " << in.settings.threads
     << " thread(s), " << o.runs.size() << " runs, " << N(o.seconds) << " s.\n\n"

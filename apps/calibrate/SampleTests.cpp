@@ -1,11 +1,11 @@
 #include "SampleTests.hpp"
 
 #include "GranOO/DEM/DomainFile.hpp"
-#include "GranOO/DEM/EquivalentCylinder.hpp"
 #include "GranOO/DEM/GaugeSection.hpp"
 #include "GranOO/DEM/StaticFailure.hpp"
 #include "GranOO/DEM/StaticSolver.hpp"
 #include "GranOO/DEM/TensionElasticity.hpp"
+#include "GranOO/DEM/TensionSpecimen.hpp"
 #include "GranOO/Util/Error.hpp"
 
 #include <algorithm>
@@ -27,21 +27,21 @@ std::vector<std::uint32_t> Indices(const DEM::ElementSet& set) {
 
 SampleTests::SampleTests(const std::string& path, ElasticEnds ends)
     : sample_(DEM::DomainFile::Load(path)), ends_(ends) {
-  for (const char* set : {MinSet, MaxSet, RadiusSet})
-    if (!sample_.HasElementSet(set) || sample_.GetElementSet(set).Empty())
-      throw Util::Error("the sample '" + path + "' has no element set '" + set + "'", {},
-                        "the calibration tests need a cylinder along X with the sets xMin, xMax "
-                        "and radius: cook it with 'cooker cylinder'");
+  const auto has = [&](const char* set) {
+    return sample_.HasElementSet(set) && !sample_.GetElementSet(set).Empty();
+  };
+  const bool box = has("yMin") && has("yMax") && has("zMin") && has("zMax");
+  if (!has(MinSet) || !has(MaxSet) || !(has(RadiusSet) || box))
+    throw Util::Error("the sample '" + path + "' has not the face sets of a cylinder (xMin, xMax, "
+                          "radius) or of a box (xMin ... zMax) along X",
+                      {}, "cook it with 'cooker cylinder' or 'cooker box'");
   if (sample_.BondCount() == 0)
     throw Util::Error("the sample '" + path + "' has no bonds", {},
-                      "cook it with 'cooker cylinder' (every contact gets a bond)");
+                      "cook it with the cooker (every contact gets a bond)");
   xMin_ = Indices(sample_.GetElementSet(MinSet));
   xMax_ = Indices(sample_.GetElementSet(MaxSet));
-  const DEM::EquivalentCylinder c =
-      DEM::EquivalentCylinder::Compute(sample_, MinSet, MaxSet, RadiusSet, true);
-  length_ = c.length;
-  radius_ = c.radius;
-  DEM::GaugeSection::Measure(sample_, c); // throws now for a sample too short for its slabs
+  specimen_ = DEM::TensionSpecimen::Compute(sample_, true);
+  DEM::GaugeSection::Measure(sample_, specimen_); // throws now for a sample too short for it
 }
 
 DEM::DiscreteDomain SampleTests::Prepared(const MicroParameters& micro) const {
@@ -57,7 +57,7 @@ std::function<double()> SampleTests::Supports(DEM::StaticSolver& solver,
                                               const DEM::DiscreteDomain& d,
                                               double beamModulus) const {
   const DEM::ElementArrays& e = d.Elements();
-  const double u = 1e-4 * length_; // a strain of 1e-4
+  const double u = 1e-4 * specimen_.length; // a strain of 1e-4
   const Eigen::Vector3d pull(u, 0., 0.);
   const auto plateForce = [&solver, this]() { return -solver.BondForceOn(xMax_).x(); };
   switch (ends_) {
@@ -70,7 +70,7 @@ std::function<double()> SampleTests::Supports(DEM::StaticSolver& solver,
     for (std::uint32_t i : xMin_)
       solver.Prescribe(i, e.initialPosition.Get(i), e.initialOrientation.Get(i));
     // About a strain of 1e-4 (E_M is of the order of E_mu); the test is linear.
-    const double total = 1e-4 * beamModulus * M_PI * radius_ * radius_;
+    const double total = 1e-4 * beamModulus * specimen_.area;
     for (std::uint32_t i : xMax_)
       solver.SetForce(i, Eigen::Vector3d(total / static_cast<double>(xMax_.size()), 0., 0.));
     return [total]() { return total; };
@@ -78,8 +78,7 @@ std::function<double()> SampleTests::Supports(DEM::StaticSolver& solver,
   case ElasticEnds::Frictionless: {
     for (std::uint32_t i : xMin_) solver.Prescribe(i, e.initialPosition.Get(i), 1);
     for (std::uint32_t i : xMax_) solver.Prescribe(i, e.initialPosition.Get(i) + pull, 1);
-    const Eigen::Vector3d axis = DEM::EquivalentCylinder::Compute(d, MinSet, MaxSet, RadiusSet,
-                                                                  true).axisOrigin;
+    const Eigen::Vector3d& axis = specimen_.axisOrigin;
     const auto distance = [&](std::uint32_t i) {
       return std::hypot(e.initialPosition.y[i] - axis.y(), e.initialPosition.z[i] - axis.z());
     };
@@ -109,12 +108,10 @@ ElasticResponse SampleTests::Elastic(const MicroParameters& micro) const {
     throw Util::Error("the elastic test did not converge (residual " + std::to_string(r.residual) +
                       ")");
   const double force = pull();
-  const DEM::EquivalentCylinder initial =
-      DEM::EquivalentCylinder::Compute(d, MinSet, MaxSet, RadiusSet, true);
   const DEM::TensionElasticity whole = DEM::TensionElasticity::Measure(
-      initial, DEM::EquivalentCylinder::Compute(d, MinSet, MaxSet, RadiusSet, false), force);
-  const DEM::GaugeSection gauge = DEM::GaugeSection::Measure(d, initial);
-  return {gauge.YoungModulus(force, initial.radius), gauge.PoissonRatio(), whole.youngModulus,
+      specimen_, DEM::TensionSpecimen::Compute(d, false), force);
+  const DEM::GaugeSection gauge = DEM::GaugeSection::Measure(d, specimen_);
+  return {gauge.YoungModulus(force, specimen_.area), gauge.PoissonRatio(), whole.youngModulus,
           whole.poissonRatio, r.iterations};
 }
 
@@ -126,7 +123,7 @@ StrengthResponse SampleTests::Strength(const MicroParameters& micro) const {
   // linear prediction of StaticFailure whatever the unit). Eqs 3.24-3.25 impose d.X only:
   // the faces slide on frictionless plates, free to contract (a rigid face drive concentrates
   // the stress at the faces, where the crack then starts).
-  const double u = 0.5e-4 * length_;
+  const double u = 0.5e-4 * specimen_.length;
   auto prescribe = [&](double factor) {
     for (std::uint32_t i : xMin_)
       solver.Prescribe(i, e.initialPosition.Get(i) - Eigen::Vector3d(factor * u, 0., 0.), 1);
@@ -148,23 +145,20 @@ StrengthResponse SampleTests::Strength(const MicroParameters& micro) const {
                       std::to_string(r.curve.empty() ? 0. : r.curve.back().factor) + ")");
   const DEM::StaticFailure::Point& peak = r.curve[r.peak];
   StrengthResponse s;
-  s.failureStress = peak.measure / (M_PI * radius_ * radius_); // eqs 3.26-3.27
-  s.peakStrain = 2. * peak.factor * u / length_;
+  s.failureStress = peak.measure / specimen_.area; // eqs 3.26-3.27
+  s.peakStrain = 2. * peak.factor * u / specimen_.length;
   s.brokenAtPeak = peak.broken;
   s.solutions = r.curve.size();
-  const double x0 = DEM::EquivalentCylinder::Compute(d, MinSet, MaxSet, RadiusSet, true)
-                        .axisOrigin.x();
-  s.crackStart = (d.Bonds().brokenPosition.x[r.order.front()] - x0) / length_;
-  s.crackStartDepth = std::min(s.crackStart, 1. - s.crackStart) * length_ / (2. * radius_);
+  const double length = specimen_.length, breadth = 0.5 * specimen_.lateral.sum();
+  s.crackStart = (d.Bonds().brokenPosition.x[r.order.front()] - specimen_.axisOrigin.x()) / length;
+  s.crackStartDepth = std::min(s.crackStart, 1. - s.crackStart) * length / breadth;
   return s;
 }
 
 double SampleTests::VolumeFraction() const {
-  const DEM::EquivalentCylinder c =
-      DEM::EquivalentCylinder::Compute(sample_, MinSet, MaxSet, RadiusSet, true);
   double volume = 0.;
   for (double r : sample_.Elements().radius) volume += 4. / 3. * M_PI * r * r * r;
-  return volume / c.volume; // eq 3.14: rho_mu = rho_M / f
+  return volume / (specimen_.area * specimen_.length); // eq 3.14: rho_mu = rho_M / f
 }
 
 } // namespace Calibrate

@@ -2,6 +2,7 @@
 
 #include "GranOO/DEM/DiscreteDomain.hpp"
 #include "GranOO/DEM/StaticSolver.hpp"
+#include "GranOO/DEM/TensionSpecimen.hpp"
 
 #include <functional>
 #include <string>
@@ -48,7 +49,8 @@ struct StrengthResponse {
   double crackStart = 0., crackStartDepth = 0.;
 };
 
-// The calibration tests on one cooked cylinder along X (sets xMin, xMax, radius), each on a
+// The calibration tests on one cooked cylinder (sets xMin, xMax, radius) or box (xMin ... zMax)
+// along X, each on a
 // fresh copy of the sample, solved statically (DEM::StaticSolver, docs/decisions.md):
 //  * Elastic: a strain of about 1e-4 along X with the supports `ends`, F the pull on xMax; E_M
 //    and nu_M of the gauge section and of the whole length (eqs 3.8-3.12), as
@@ -67,8 +69,7 @@ public:
   double VolumeFraction() const;
   std::size_t ElementCount() const { return sample_.ElementCount(); }
   std::size_t BondCount() const { return sample_.BondCount(); }
-  double Length() const { return length_; }
-  double Radius() const { return radius_; }
+  const DEM::TensionSpecimen& Specimen() const { return specimen_; }
   ElasticEnds Ends() const { return ends_; }
 
 private:
@@ -79,7 +80,7 @@ private:
   DEM::DiscreteDomain sample_;
   ElasticEnds ends_;
   std::vector<std::uint32_t> xMin_, xMax_;
-  double length_ = 0., radius_ = 0.; // L0, R0
+  DEM::TensionSpecimen specimen_; // of the reference positions: L0, S0
 };
 
 } // namespace Calibrate

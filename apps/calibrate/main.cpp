@@ -30,8 +30,9 @@ const char* Usage =
     "       granoo-calibrate --sample FILE.gdd --measure E_MU R_MU [--ends ENDS]\n"
     "\n"
     "Finds the beam parameters (E_mu, r~_mu, sigma_mu_f; nu_mu fixed) and the element density\n"
-    "rho_mu that give the cooked cylinder FILE.gdd (along X, sets xMin, xMax, radius: 'cooker\n"
-    "cylinder') the macroscopic Young's modulus E [Pa], Poisson's ratio NU, density RHO\n"
+    "rho_mu that give the cooked sample FILE.gdd, a cylinder or a box along X ('cooker\n"
+    "cylinder', 'cooker box'), the macroscopic Young's modulus E [Pa], Poisson's ratio NU,\n"
+    "density RHO\n"
     "[kg/m^3] and tensile strength SIGMA [Pa], by the three steps of thesis §3.4-3.6: nu_M\n"
     "depends on r~_mu only (sweep then inverse interpolation), E_M is linear in E_mu (scaling),\n"
     "rho_mu = RHO / f (eq 3.14), sigma_Mf is proportional to sigma_mu_f (scaling), each checked\n"
@@ -153,7 +154,8 @@ int main(int argc, char* argv[]) {
       std::cout << Usage;
       return argc < 2 ? 1 : 0;
     }
-    if (a.Has("--measure")) return Measure(a, Calibrate::SampleTests(a.Text("--sample"), EndsOf(a)));
+    if (a.Has("--measure"))
+      return Measure(a, Calibrate::SampleTests(a.Text("--sample"), EndsOf(a)));
     Calibrate::Targets targets;
     targets.youngModulus = a.Number("--young");
     targets.poissonRatio = a.Number("--poisson");

@@ -62,10 +62,10 @@ struct Slice {
 } // namespace
 
 GaugeSection GaugeSection::Measure(const DiscreteDomain& domain,
-                                   const EquivalentCylinder& initial, const Options& options) {
+                                   const TensionSpecimen& initial, const Options& options) {
   const ElementArrays& e = domain.Elements();
   const double thickness = options.slabThickness * 2. * MeanRadius(e);
-  const double xc = initial.axisOrigin.x() + 0.5 * initial.length;
+  const double xc = initial.Middle();
   const double offset = 0.5 * options.gaugeFraction * initial.length;
   GaugeSection g;
   const Slab lower = SlabAt(e, xc - offset, 0.5 * thickness);
@@ -96,10 +96,6 @@ GaugeSection GaugeSection::Measure(const DiscreteDomain& domain,
     if (s.count > 1.) correlation += s.Correlation(), spread += s.Spread();
   g.lateralStrain = correlation / spread;
   return g;
-}
-
-double GaugeSection::YoungModulus(double force, double r0) const {
-  return force / (M_PI * r0 * r0) / axialStrain;
 }
 
 } // namespace DEM

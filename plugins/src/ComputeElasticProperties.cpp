@@ -1,11 +1,12 @@
 // ComputeElasticProperties (ComputeElasticProperties3D): the macroscopic Young's modulus and
 // Poisson's ratio of a quasi-static tension test (thesis §3.4.1), run in <PostProcessing>:
 //
-//   E_M = (F / S0) (L0 / dL)              (eq 3.11),  S0 = pi R0^2
+//   E_M = (F / S0) (L0 / dL)              (eq 3.11),  cylinder: S0 = pi R0^2
 //   nu_M = -(dR / R0) (L0 / dL)           (eq 3.12)
 //
-// L, R are the equivalent cylinder (DEM::EquivalentCylinder, eqs 3.8-3.9 with GAP-9) of the
-// current positions, L0, R0 that of the reference positions. F is the total force of the load
+// L, R are the equivalent specimen (DEM::TensionSpecimen: a cylinder by eqs 3.8-3.9 with
+// GAP-9, or a box with the sets xMin ... zMax, R half its mean lateral size) of the current
+// positions, L0, R0 that of the reference positions. F is the total force of the load
 // (the first <Load>, or LoadId) at the end of the run, projected on the outward X direction of
 // the face it pulls (+X for a face beyond the middle of the sample, -X otherwise), so tension
 // is positive whichever face carries the load. Results: young_modulus, poisson_ratio, L0, R0,
@@ -35,7 +36,8 @@ const std::vector<Util::AttributeSpec> attributeSpecs = {
      "Id of the <BoundaryCondition> whose support reaction is F instead (displacement control)"},
     {"MinSet", "string", "xMin", "", "element set of the xMin end face"},
     {"MaxSet", "string", "xMax", "", "element set of the xMax end face"},
-    {"RadiusSet", "string", "radius", "", "element set of the lateral surface"},
+    {"RadiusSet", "string", "radius", "",
+     "element set of the lateral surface of a cylinder (a box has yMin, yMax, zMin, zMax)"},
     {"GaugeFraction", "double", "0.5", "",
      "extensometer length over L0: slabs at -/+ GaugeFraction L0 / 2 from the middle, in (0, 1)"},
     {"LateralFraction", "double", "0.3", "",
@@ -90,7 +92,7 @@ public:
           << "ComputeElasticProperties: L0 = " << Text(l0) << " m, R0 = " << Text(r0)
           << " m, dL = " << Text(dl) << " m, dR = " << Text(dr) << " m, F = " << Text(force)
           << " N: E_M = " << Text(youngModulus) << " Pa, nu_M = " << Text(poissonRatio);
-    MeasureGauge(problem, force, r0);
+    MeasureGauge(problem, force);
   }
 
   void ElementsRemoved(DEM::ComputeProblem&) override {
@@ -99,7 +101,7 @@ public:
 
 private:
   // The gauge-section results, or a warning where the sample is too short for the slabs.
-  void MeasureGauge(DEM::ComputeProblem& problem, double force, double r0) const {
+  void MeasureGauge(DEM::ComputeProblem& problem, double force) const {
     DEM::GaugeSection g;
     try {
       g = test_->Gauge(problem.Domain(), gauge_);
@@ -108,7 +110,8 @@ private:
           << "ComputeElasticProperties: no gauge-section figures: " << error.what();
       return;
     }
-    const double young = g.YoungModulus(force, r0), poisson = g.PoissonRatio();
+    const double young = g.YoungModulus(force, test_->Reference(problem.Domain()).area);
+    const double poisson = g.PoissonRatio();
     problem.SetResult("gauge_young_modulus", young);
     problem.SetResult("gauge_poisson_ratio", poisson);
     problem.SetResult("gauge_length", g.gaugeLength);

@@ -2,7 +2,7 @@
 
 #include "PlugInSupport.hpp"
 
-#include "GranOO/DEM/EquivalentCylinder.hpp"
+#include "GranOO/DEM/TensionSpecimen.hpp"
 #include "GranOO/Util/Error.hpp"
 
 namespace Plugins {
@@ -46,22 +46,20 @@ TensionTest::TensionTest(DEM::ComputeProblem& problem, const std::string& loadId
     set = condition_->setId;
   }
   const DEM::DiscreteDomain& domain = problem.Domain();
-  (void)DEM::EquivalentCylinder::Compute(domain, faces_.min, faces_.max, faces_.radius, true);
+  (void)Reference(domain); // the face sets must give a specimen
   loaded_ = ElementIndices(domain, set);
 }
 
 DEM::TensionElasticity TensionTest::Measure(const DEM::ComputeProblem& problem,
                                             const DEM::DiscreteDomain& domain,
                                             double* force) const {
-  const DEM::EquivalentCylinder initial =
-      DEM::EquivalentCylinder::Compute(domain, faces_.min, faces_.max, faces_.radius, true);
-  const DEM::EquivalentCylinder current =
-      DEM::EquivalentCylinder::Compute(domain, faces_.min, faces_.max, faces_.radius, false);
+  const DEM::TensionSpecimen initial = Reference(domain);
+  const DEM::TensionSpecimen current =
+      DEM::TensionSpecimen::Compute(domain, faces_.min, faces_.max, faces_.radius, false);
   double faceX = 0.; // outward direction of the loaded face, from its reference centroid
   for (std::uint32_t i : loaded_) faceX += domain.Elements().initialPosition.x[i];
   faceX /= static_cast<double>(loaded_.size());
-  const double middle = initial.axisOrigin.x() + 0.5 * initial.length;
-  const double outward = faceX >= middle ? 1. : -1.;
+  const double outward = faceX >= initial.Middle() ? 1. : -1.;
   double pull = 0.;
   if (load_) {
     pull = problem.Evaluate(load_->totalForce).x();
@@ -73,12 +71,13 @@ DEM::TensionElasticity TensionTest::Measure(const DEM::ComputeProblem& problem,
   return DEM::TensionElasticity::Measure(initial, current, f); // thesis eqs 3.11-3.12
 }
 
+DEM::TensionSpecimen TensionTest::Reference(const DEM::DiscreteDomain& domain) const {
+  return DEM::TensionSpecimen::Compute(domain, faces_.min, faces_.max, faces_.radius, true);
+}
+
 DEM::GaugeSection TensionTest::Gauge(const DEM::DiscreteDomain& domain,
                                      const DEM::GaugeSection::Options& options) const {
-  return DEM::GaugeSection::Measure(
-      domain,
-      DEM::EquivalentCylinder::Compute(domain, faces_.min, faces_.max, faces_.radius, true),
-      options);
+  return DEM::GaugeSection::Measure(domain, Reference(domain), options);
 }
 
 } // namespace Plugins

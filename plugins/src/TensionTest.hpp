@@ -3,7 +3,7 @@
 // A quasi-static tension test along X (thesis §3.4.1) seen from the plugins: the <Load> that pulls
 // a face (force control, the thesis's eq 3.10), or the <BoundaryCondition> that displaces it
 // (displacement control, F its support reaction), and E_M, nu_M of the current state
-// (eqs 3.11-3.12). Shared by ComputeElasticProperties
+// (eqs 3.11-3.12) on a cylinder (face sets xMin, xMax, radius) or a box (xMin ... zMax). Shared by ComputeElasticProperties
 // and the ElasticProperties sensor of WriteSensors.
 
 #include "GranOO/DEM/ComputeProblem.hpp"
@@ -32,8 +32,9 @@ public:
   // face carries the load. NaN moduli while dL = 0.
   DEM::TensionElasticity Measure(const DEM::ComputeProblem& problem, const DEM::DiscreteDomain& domain,
                                  double* force = nullptr) const;
-  // The strains of the middle of the sample (DEM::GaugeSection), about the equivalent
-  // cylinder of the reference positions.
+  // The equivalent specimen of the reference positions (cylinder or box, DEM::TensionSpecimen).
+  DEM::TensionSpecimen Reference(const DEM::DiscreteDomain& domain) const;
+  // The strains of the middle of the sample (DEM::GaugeSection) about that specimen.
   DEM::GaugeSection Gauge(const DEM::DiscreteDomain& domain,
                           const DEM::GaugeSection::Options& options) const;
 

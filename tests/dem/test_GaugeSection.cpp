@@ -12,7 +12,7 @@
 namespace {
 
 using DEM::DiscreteDomain;
-using DEM::EquivalentCylinder;
+using DEM::TensionSpecimen;
 using DEM::GaugeSection;
 using Eigen::Vector3d;
 
@@ -39,11 +39,12 @@ DiscreteDomain Lattice(const std::function<Vector3d(const Vector3d&)>& u, bool i
   return d;
 }
 
-EquivalentCylinder Cylinder() {
-  EquivalentCylinder c;
+TensionSpecimen Cylinder() {
+  TensionSpecimen c;
   c.length = Spacing * Along;
   c.axisOrigin = Vector3d(-R, 0., 0.);
-  c.radius = 0.5 * Spacing * Across;
+  c.lateral = Eigen::Vector2d::Constant(Spacing * Across);
+  c.area = M_PI * 0.25 * c.lateral.prod();
   return c;
 }
 
@@ -62,11 +63,11 @@ TEST(GaugeSection, ReadsAUniformStrainExactly) {
   EXPECT_NEAR(g.gaugeLength, 20. * Spacing, 1e-12 * Spacing);
   // E = F / (S0 eps_a) by hand.
   const double expected = 2. / (M_PI * 1e-6) / Strain;
-  EXPECT_NEAR(g.YoungModulus(2., 1e-3), expected, 1e-10 * expected);
+  EXPECT_NEAR(g.YoungModulus(2., M_PI * 1e-6), expected, 1e-10 * expected);
 }
 
 TEST(GaugeSection, IgnoresRigidMotionTwistAndBending) {
-  const double xc = Cylinder().axisOrigin.x() + 0.5 * Cylinder().length;
+  const double xc = Cylinder().Middle();
   const double curvature = 3., twist = 2e-3, angle = 1e-7;
   const auto field = [&](const Vector3d& p) {
     const double s = p.x() - xc;
