@@ -31,7 +31,8 @@ import granoo_examples as ge  # noqa: E402
 HERE = os.path.dirname(os.path.abspath(__file__))
 RESULTS = os.path.join(HERE, "results")
 
-# name: (shape, cooker arguments); cylinders of radius 2.5 mm, L/D from 2 to 5.
+# name: (shape, cooker arguments): cylinders of radius 2.5 mm and boxes of 5 x 5 mm along X,
+# L/D from 2 to 5; the 30,000-element ones last (the longest).
 SAMPLES = {
     "cyl-walls-LD4-10k": ("cylinder", "--length 0.02 --radius 0.0025 --count 10000 --seed 1 "
                           "--surface walls"),
@@ -40,6 +41,9 @@ SAMPLES = {
                                  "--seed 3 --surface walls --dispersion 0.15"),
     "cyl-cut-LD5-5k-chi0.35": ("cylinder", "--length 0.025 --radius 0.0025 --count 5000 "
                                "--seed 4 --dispersion 0.35"),
+    "box-walls-LD4-10k": ("box", "--size 0.02 0.005 0.005 --count 10000 --seed 7 "
+                          "--surface walls"),
+    "box-cut-LD3-5k": ("box", "--size 0.015 0.005 0.005 --count 5000 --seed 8"),
     "cyl-cut-LD2-30k": ("cylinder", "--length 0.01 --radius 0.0025 --count 30000 --seed 5"),
     "cyl-walls-LD5-30k-chi0.35": ("cylinder", "--length 0.025 --radius 0.0025 --count 30000 "
                                   "--seed 6 --surface walls --dispersion 0.35"),
@@ -55,11 +59,6 @@ MATERIALS = {
 COLUMNS = ["sample", "material", "elements", "E_target", "nu_target", "E_calibrated",
            "nu_calibrated", "E_whole", "nu_whole", "E_dynamic", "nu_dynamic", "E_error",
            "nu_error", "met", "E_mu", "radius_ratio", "calibration_s", "dynamic_iterations"]
-
-
-def length_of(arguments):
-    words = arguments.split()
-    return float(words[words.index("--length") + 1])
 
 
 def count_of(arguments):
@@ -82,7 +81,9 @@ def dynamic(sample, arguments, cal, out, threads):
     """The dynamic tension test at a strain of about 1e-4. Its iterations grow with the
     sample's length and fall with the element size (the time step): 40,000 settle the
     10,000-element L/D = 4 cylinder to 1e-4 (docs/calibration.md); twice as many are run."""
-    scale = (length_of(arguments) / 0.02) * (count_of(arguments) / 1e4) ** (1. / 3.)
+    words = arguments.split()
+    length = float(words[words.index("--length" if "--length" in words else "--size") + 1])
+    scale = (length / 0.02) * (count_of(arguments) / 1e4) ** (1. / 3.)
     iterations = int(math.ceil(2. * 40000 * scale / 1000.) * 1000)
     path = os.path.join(out, "results.json")
     if not os.path.exists(path):
