@@ -115,14 +115,35 @@ ElasticResponse SampleTests::Elastic(const MicroParameters& micro) const {
           whole.poissonRatio, r.iterations};
 }
 
+namespace {
+
+// The grips: beams whose mid-point lies in the outer quarter of the length at either end
+// cannot break (FailureStress 0), so that the crack starts between the extensometer's slabs,
+// in the gauge section whose E_M and nu_M are calibrated, not in the face layers, where the
+// imposed displacements concentrate the stress (docs/decisions.md, "Gauge section").
+void Grip(DEM::DiscreteDomain& d, const DEM::TensionSpecimen& specimen,
+          const MicroParameters& micro) {
+  const DEM::ElementArrays& e = d.Elements();
+  const DEM::BondArrays& b = d.Bonds();
+  const double lower = specimen.axisOrigin.x() + 0.25 * specimen.length;
+  const double upper = specimen.axisOrigin.x() + 0.75 * specimen.length;
+  for (std::uint32_t i = 0; i < d.BondCount(); ++i) {
+    const double x = 0.5 * (e.initialPosition.x[b.first[i]] + e.initialPosition.x[b.second[i]]);
+    if (!b.broken[i] && (x < lower || x > upper))
+      d.MakeBeam(i, micro.youngModulus, micro.poissonRatio, micro.radiusRatio, 0.);
+  }
+}
+
+} // namespace
+
 StrengthResponse SampleTests::Strength(const MicroParameters& micro) const {
   DEM::DiscreteDomain d = Prepared(micro);
+  Grip(d, specimen_, micro);
   const DEM::ElementArrays& e = d.Elements();
   DEM::StaticSolver solver(d);
   // Load factor 1: each face moved by u, a strain 2u/L0 of 1e-4 (the peak is found by the
   // linear prediction of StaticFailure whatever the unit). Eqs 3.24-3.25 impose d.X only:
-  // the faces slide on frictionless plates, free to contract (a rigid face drive concentrates
-  // the stress at the faces, where the crack then starts).
+  // the faces slide on frictionless plates, free to contract.
   const double u = 0.5e-4 * specimen_.length;
   auto prescribe = [&](double factor) {
     for (std::uint32_t i : xMin_)

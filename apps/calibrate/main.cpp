@@ -28,6 +28,7 @@ const char* Usage =
     "usage: granoo-calibrate --sample FILE.gdd --young E --poisson NU --density RHO\n"
     "                        --strength SIGMA --out DIR [--threads T] [--quick]\n"
     "       granoo-calibrate --sample FILE.gdd --measure E_MU R_MU [--ends ENDS]\n"
+    "                        [--micro-strength SIGMA_MU]\n"
     "\n"
     "Finds the beam parameters (E_mu, r~_mu, sigma_mu_f; nu_mu fixed) and the element density\n"
     "rho_mu that give the cooked sample FILE.gdd, a cylinder or a box along X ('cooker\n"
@@ -39,7 +40,8 @@ const char* Usage =
     "by a run. The tests are solved statically (SolveStatic's solver). E_M and nu_M are those\n"
     "of the gauge section, the middle of the sample as an extensometer measures it; those of\n"
     "the whole length (eqs 3.11-3.12) are reported beside them. With --measure, only the\n"
-    "elastic test of the beams E_MU [Pa], R_MU (radius ratio) and --micro-poisson on FILE.gdd.\n"
+    "elastic test of the beams E_MU [Pa], R_MU (radius ratio) and --micro-poisson on FILE.gdd,\n"
+    "and with --micro-strength the rupture test of beams of threshold SIGMA_MU [Pa].\n"
     "\n"
     "Options:\n"
     "  --threads T          independent runs in parallel (default: all cores); the result does\n"
@@ -67,7 +69,7 @@ struct Arguments {
         {"--sample", 1},  {"--young", 1},   {"--poisson", 1},       {"--density", 1},
         {"--strength", 1}, {"--out", 1},    {"--threads", 1},       {"--quick", 0},
         {"--quiet", 0},   {"--help", 0},    {"--micro-poisson", 1}, {"--radius-range", 2},
-        {"--ends", 1},    {"--measure", 2}};
+        {"--ends", 1},    {"--measure", 2}, {"--micro-strength", 1}};
     Arguments a;
     for (int i = 1; i < argc; ++i) {
       const std::string flag = argv[i];
@@ -133,6 +135,12 @@ int Measure(const Arguments& a, const Calibrate::SampleTests& tests) {
   std::cout << "gauge section: E_M = " << r.youngModulus << " Pa, nu_M = " << r.poissonRatio
             << "\nwhole length (eqs 3.11-3.12): E_M = " << r.wholeYoungModulus
             << " Pa, nu_M = " << r.wholePoissonRatio << '\n';
+  if (!a.Has("--micro-strength")) return 0;
+  micro.failureStress = a.Number("--micro-strength");
+  Require(micro.failureStress > 0., "--micro-strength must be positive (Pa)", "e.g. 2.4e8");
+  const Calibrate::StrengthResponse s = tests.Strength(micro);
+  std::cout << "strength: sigma_Mf = " << s.failureStress << " Pa, crack started at x/L0 = "
+            << s.crackStart << " (" << s.crackStartDepth << " D from the nearer face)\n";
   return 0;
 }
 
