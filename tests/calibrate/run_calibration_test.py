@@ -9,7 +9,8 @@ roundtrip: cook a 1500-element cylinder (L/D = 4, wall surfaces, seed 3); measur
   docs/decisions.md "Gauge section") and sigma_Mf (TensionFailureStatic.inp, peak reaction / (pi R0^2), eq 3.26) with chosen micro
   parameters through the granoo runner and the SolveStatic plugin; give them as targets to
   granoo-calibrate --quick and require the chosen micro parameters back within 2%, and its
-  measured E_M, nu_M, sigma_Mf on the targets (1%, 0.001, 1%).
+  measured E_M, nu_M, sigma_Mf on the targets (1%, 0.001, 1%), its crack started between the
+  grips (x/L0 in [0.25, 0.75]).
 validation: the micro parameters of roundtrip on two other seeds (same size): over the whole
   length (eqs 3.11-3.12, in the same test on the calibration sample) E_M within 8%, nu_M within
   0.015 (absolute), sigma_Mf within 25% of the calibration sample's: the thesis's bands for 10,000 elements (3%, 2.5%, 10%) widened by
@@ -112,6 +113,11 @@ def roundtrip(a):
     check("E_M on target", cal["measured"]["young_modulus"], young, 0.01)
     check("nu_M on target", cal["measured"]["poisson_ratio"], poisson, 0.001, relative=False)
     check("sigma_Mf on target", cal["measured"]["failure_stress"], strength, 0.01)
+    # The grips (the outer quarters) do not break: the crack starts in the gauge section.
+    start = cal["measured"]["crack_start"]
+    print("crack started at x/L0 = %g" % start)
+    if not 0.25 <= start <= 0.75:
+        failures.append("crack outside the gauge section")
     for name in ("report.md", "beams.xml", "parameters.txt", "runs.csv"):
         if not os.path.exists(os.path.join(out, name)):
             failures.append("missing " + name)
