@@ -23,6 +23,8 @@ static_vs_dynamic: a stubby 600-element cylinder (L/D = 1.2), whose slowest mode
   E_M and nu_M of TensionStatic.inp (static) and TensionPlate.inp (the same test by dynamic
   relaxation, 40,000 steps, ApplyBoundaryCondition imposing X only) agree within 2e-3 relative
   and 2e-3 absolute, on the whole length and on the gauge section.
+unreachable: a Poisson's ratio of 0.45, beyond what beams reach on a packing: granoo-calibrate
+  exits non-zero and names the range it reached.
 dynamic_gauge: the micro parameters of roundtrip on its sample in the dynamic tension test of
   examples/tension (Tension.inp: xMin clamped, equal forces on xMax, Cundall damping): its
   gauge-section E_M and nu_M agree with those granoo-calibrate reported within 0.5 % and 0.003.
@@ -163,6 +165,16 @@ def static_vs_dynamic(a):
           relative=False)
 
 
+def unreachable(a):
+    p = subprocess.run([a.calibrate, "--sample", os.path.join(a.work, "seed3.gdd"), "--young",
+                        "72.5e9", "--poisson", "0.45", "--density", "2201", "--strength", "50e6",
+                        "--out", os.path.join(a.work, "unreachable"), "--quick", "--quiet"],
+                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    print(p.stdout)
+    if p.returncode == 0 or "outside the range [" not in p.stdout:
+        failures.append("an unreachable Poisson's ratio is not refused with its range")
+
+
 def dynamic_gauge(a):
     with open(os.path.join(a.work, "calibration", "calibration.json")) as f:
         cal = json.load(f)
@@ -183,7 +195,7 @@ def dynamic_gauge(a):
 
 parser = argparse.ArgumentParser()
 parser.add_argument("step", choices=["roundtrip", "validation", "static_vs_dynamic",
-                                     "dynamic_gauge"])
+                                     "unreachable", "dynamic_gauge"])
 for option in ("--granoo", "--cooker", "--calibrate", "--examples", "--work"):
     parser.add_argument(option, required=True)
 args = parser.parse_args()
