@@ -44,12 +44,24 @@ SampleTests::SampleTests(const std::string& path, ElasticEnds ends)
   DEM::GaugeSection::Measure(sample_, specimen_); // throws now for a sample too short for it
 }
 
-DEM::DiscreteDomain SampleTests::Prepared(const MicroParameters& micro) const {
+DEM::DiscreteDomain SampleTests::Prepared(const MicroParameters& micro, bool gripped) const {
   DEM::DiscreteDomain d = sample_;
-  for (std::uint32_t b = 0; b < d.BondCount(); ++b)
-    if (!d.Bonds().broken[b])
-      d.MakeBeam(b, micro.youngModulus, micro.poissonRatio, micro.radiusRatio,
-                 micro.failureStress);
+  const DEM::ElementArrays& e = d.Elements();
+  const DEM::BondArrays& b = d.Bonds();
+  // The grips: beams whose mid-point lies in the outer quarter of the length at either end
+  // cannot break (FailureStress 0, the same stiffness), so that the crack starts between the
+  // extensometer's slabs, in the gauge section whose E_M and nu_M are calibrated, not in the
+  // face layers, where the imposed displacements concentrate the stress (docs/decisions.md,
+  // "Gauge section").
+  const double lower = specimen_.axisOrigin.x() + 0.25 * specimen_.length;
+  const double upper = specimen_.axisOrigin.x() + 0.75 * specimen_.length;
+  for (std::uint32_t i = 0; i < d.BondCount(); ++i) {
+    if (b.broken[i]) continue;
+    const double x = 0.5 * (e.initialPosition.x[b.first[i]] + e.initialPosition.x[b.second[i]]);
+    const bool grip = gripped && (x < lower || x > upper);
+    d.MakeBeam(i, micro.youngModulus, micro.poissonRatio, micro.radiusRatio,
+               grip ? 0. : micro.failureStress);
+  }
   return d;
 }
 
@@ -100,7 +112,7 @@ std::function<double()> SampleTests::Supports(DEM::StaticSolver& solver,
 ElasticResponse SampleTests::Elastic(const MicroParameters& micro) const {
   MicroParameters elastic = micro;
   elastic.failureStress = 0.;
-  DEM::DiscreteDomain d = Prepared(elastic);
+  DEM::DiscreteDomain d = Prepared(elastic, false);
   DEM::StaticSolver solver(d);
   const std::function<double()> pull = Supports(solver, d, micro.youngModulus);
   const DEM::StaticSolver::Result r = solver.Solve({});
@@ -115,30 +127,8 @@ ElasticResponse SampleTests::Elastic(const MicroParameters& micro) const {
           whole.poissonRatio, r.iterations};
 }
 
-namespace {
-
-// The grips: beams whose mid-point lies in the outer quarter of the length at either end
-// cannot break (FailureStress 0), so that the crack starts between the extensometer's slabs,
-// in the gauge section whose E_M and nu_M are calibrated, not in the face layers, where the
-// imposed displacements concentrate the stress (docs/decisions.md, "Gauge section").
-void Grip(DEM::DiscreteDomain& d, const DEM::TensionSpecimen& specimen,
-          const MicroParameters& micro) {
-  const DEM::ElementArrays& e = d.Elements();
-  const DEM::BondArrays& b = d.Bonds();
-  const double lower = specimen.axisOrigin.x() + 0.25 * specimen.length;
-  const double upper = specimen.axisOrigin.x() + 0.75 * specimen.length;
-  for (std::uint32_t i = 0; i < d.BondCount(); ++i) {
-    const double x = 0.5 * (e.initialPosition.x[b.first[i]] + e.initialPosition.x[b.second[i]]);
-    if (!b.broken[i] && (x < lower || x > upper))
-      d.MakeBeam(i, micro.youngModulus, micro.poissonRatio, micro.radiusRatio, 0.);
-  }
-}
-
-} // namespace
-
 StrengthResponse SampleTests::Strength(const MicroParameters& micro) const {
-  DEM::DiscreteDomain d = Prepared(micro);
-  Grip(d, specimen_, micro);
+  DEM::DiscreteDomain d = Prepared(micro, true);
   const DEM::ElementArrays& e = d.Elements();
   DEM::StaticSolver solver(d);
   // Load factor 1: each face moved by u, a strain 2u/L0 of 1e-4 (the peak is found by the

@@ -73,7 +73,8 @@ public:
   ElasticEnds Ends() const { return ends_; }
 
 private:
-  DEM::DiscreteDomain Prepared(const MicroParameters& micro) const;
+  // A copy of the sample with beams of `micro`, those of the grips unbreakable when gripped.
+  DEM::DiscreteDomain Prepared(const MicroParameters& micro, bool gripped) const;
   // Supports and load of the elastic test; returns the pull F on xMax once solved.
   std::function<double()> Supports(DEM::StaticSolver& solver, const DEM::DiscreteDomain& d,
                                    double beamModulus) const;

@@ -53,17 +53,21 @@ double Decrement(const std::vector<double>& peaks) {
 
 const double Expected = 2. * M_PI * Alpha / std::sqrt(1. - Alpha * Alpha);
 
+// The axial mode: reduced mass m/2 on E S / L0, and its coordinate, the elongation.
+double AxialPeriod(const DiscreteDomain& d) {
+  const double m = d.Elements().mass[0], area = M_PI * std::pow(Ratio * R, 2);
+  return 2. * M_PI * std::sqrt(0.5 * m / (E * area / (2. * R)));
+}
+double Elongation(const DiscreteDomain& s) {
+  return (s.Elements().position.Get(1) - s.Elements().position.Get(0)).norm() - 2. * R;
+}
+
 TEST(BeamDamping, AxialModeDecaysWithTheDampingRatio) {
   DiscreteDomain d = Beam(Alpha);
   d.Elements().velocity.Set(0, Vector3d(-1e-3, 0., 0.));
   d.Elements().velocity.Set(1, Vector3d(1e-3, 0., 0.));
-  // Axial mode: reduced mass m/2 on E S / L0.
-  const double m = d.Elements().mass[0], area = M_PI * std::pow(Ratio * R, 2);
-  const double period = 2. * M_PI * std::sqrt(0.5 * m / (E * area / (2. * R)));
-  const auto elongation = [](const DiscreteDomain& s) {
-    return (s.Elements().position.Get(1) - s.Elements().position.Get(0)).norm() - 2. * R;
-  };
-  const double measured = Decrement(Peaks(d, period / 400., 400 * 20, elongation));
+  const double period = AxialPeriod(d);
+  const double measured = Decrement(Peaks(d, period / 400., 400 * 20, Elongation));
   EXPECT_NEAR(measured, Expected, 0.02 * Expected) << "decrement " << measured;
 }
 
@@ -88,12 +92,8 @@ TEST(BeamDamping, RelativeBendingRotationDecaysWithTheDampingRatio) {
 TEST(BeamDamping, UndampedBeamKeepsItsAmplitude) {
   DiscreteDomain d = Beam(0.);
   d.Elements().velocity.Set(1, Vector3d(1e-3, 0., 0.));
-  const double m = d.Elements().mass[0], area = M_PI * std::pow(Ratio * R, 2);
-  const double period = 2. * M_PI * std::sqrt(0.5 * m / (E * area / (2. * R)));
-  const auto elongation = [](const DiscreteDomain& s) {
-    return (s.Elements().position.Get(1) - s.Elements().position.Get(0)).norm() - 2. * R;
-  };
-  EXPECT_LT(std::abs(Decrement(Peaks(d, period / 400., 400 * 20, elongation))), 1e-3 * Expected);
+  const double period = AxialPeriod(d);
+  EXPECT_LT(std::abs(Decrement(Peaks(d, period / 400., 400 * 20, Elongation))), 1e-3 * Expected);
 }
 
 TEST(BeamDamping, ADampingRatioWrittenBetweenStepsTakesEffect) {
@@ -102,15 +102,11 @@ TEST(BeamDamping, ADampingRatioWrittenBetweenStepsTakesEffect) {
   DiscreteDomain d = Beam(0.);
   d.Elements().velocity.Set(0, Vector3d(-1e-3, 0., 0.));
   d.Elements().velocity.Set(1, Vector3d(1e-3, 0., 0.));
-  const double m = d.Elements().mass[0], area = M_PI * std::pow(Ratio * R, 2);
-  const double period = 2. * M_PI * std::sqrt(0.5 * m / (E * area / (2. * R)));
-  const auto elongation = [](const DiscreteDomain& s) {
-    return (s.Elements().position.Get(1) - s.Elements().position.Get(0)).norm() - 2. * R;
-  };
-  EXPECT_LT(std::abs(Decrement(Peaks(d, period / 400., 400 * 12, elongation))), 1e-3 * Expected);
+  const double period = AxialPeriod(d);
+  EXPECT_LT(std::abs(Decrement(Peaks(d, period / 400., 400 * 12, Elongation))), 1e-3 * Expected);
   DEM::BondArrays& b = d.Bonds();
   b.laws.Get(b.law[0]).Column(DEM::BeamLaw::DampingRatio)[0] = Alpha;
-  const double measured = Decrement(Peaks(d, period / 400., 400 * 20, elongation));
+  const double measured = Decrement(Peaks(d, period / 400., 400 * 20, Elongation));
   EXPECT_NEAR(measured, Expected, 0.02 * Expected) << "decrement " << measured;
 }
 
