@@ -18,6 +18,7 @@ target_compile_definitions(granoo PRIVATE GRANOO_VERSION="${PROJECT_VERSION}")
 target_link_options(granoo PRIVATE "LINKER:--no-as-needed")
 add_subdirectory(cooker)
 add_subdirectory(calibrate)
+add_subdirectory(lapping)
 add_subdirectory(bench)
 
 # granoo-plot: the Python plot tool (matplotlib), installed with the applications and copied to

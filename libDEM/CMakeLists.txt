@@ -17,6 +17,7 @@ granoo_add_library(granoo_dem DEM
     src/DomainFile.cpp
     src/EquivalentCylinder.cpp
     src/GaugeSection.cpp
+    src/DamageProfile.cpp
     src/ExternalSurface.cpp
     src/FabricAnisotropy.cpp
     src/GeodesicSphere.cpp
@@ -28,6 +29,7 @@ granoo_add_library(granoo_dem DEM
     src/SpringLaw.cpp
     src/StaticFailure.cpp
     src/StaticSolver.cpp
+    src/SubsurfaceDamage.cpp
     src/TensionElasticity.cpp
     src/TensionSpecimen.cpp
     src/VelocityVerlet.cpp

@@ -2,6 +2,7 @@ granoo_add_library(granoo_util Util
   SOURCES
     src/AtomicFile.cpp
     src/AttributeSpec.cpp
+    src/CommandLine.cpp
     src/ConstantFunction.cpp
     src/Contract.cpp
     src/Error.cpp

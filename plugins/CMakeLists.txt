@@ -19,6 +19,7 @@ granoo_add_library(granoo_plugins Plugins
     src/ComputeOptimalTimeStep.cpp
     src/IntegrateAccelerationAngular.cpp
     src/IntegrateAccelerationLinear.cpp
+    src/MeasureSubsurfaceDamage.cpp
     src/PlugInSupport.cpp
     src/TensionTest.cpp
     src/ResetLoad.cpp

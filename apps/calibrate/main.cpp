@@ -5,8 +5,8 @@
 #include "CalibrationReport.hpp"
 #include "SampleTests.hpp"
 
+#include "GranOO/Util/CommandLine.hpp"
 #include "GranOO/Util/Error.hpp"
-#include "GranOO/Util/StringConversion.hpp"
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -15,8 +15,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
-#include <map>
-#include <optional>
 #include <string>
 #include <thread>
 
@@ -61,53 +59,16 @@ const char* Usage =
     "lines), DIR/parameters.txt (the same as 'granoo run' -D options), DIR/runs.csv,\n"
     "DIR/report.md and the plots DIR/young.png, poisson.png, strength.png.\n";
 
-struct Arguments {
-  std::map<std::string, std::vector<std::string>> flags;
+using Arguments = Util::CommandLine;
 
-  static Arguments Parse(int argc, char* argv[]) {
-    static const std::map<std::string, int> arity = {
-        {"--sample", 1},  {"--young", 1},   {"--poisson", 1},       {"--density", 1},
-        {"--strength", 1}, {"--out", 1},    {"--threads", 1},       {"--quick", 0},
-        {"--quiet", 0},   {"--help", 0},    {"--micro-poisson", 1}, {"--radius-range", 2},
-        {"--ends", 1},    {"--measure", 2}, {"--micro-strength", 1}};
-    Arguments a;
-    for (int i = 1; i < argc; ++i) {
-      const std::string flag = argv[i];
-      const auto it = arity.find(flag);
-      if (it == arity.end())
-        throw Util::Error("unknown option '" + flag + "'", {}, "run 'granoo-calibrate --help'");
-      std::vector<std::string> values;
-      for (int k = 0; k < it->second; ++k) {
-        if (i + 1 >= argc)
-          throw Util::Error("option " + flag + " needs " + std::to_string(it->second) +
-                                " value(s)",
-                            {}, "run 'granoo-calibrate --help'");
-        values.push_back(argv[++i]);
-      }
-      a.flags[flag] = values;
-    }
-    return a;
-  }
-  bool Has(const std::string& flag) const { return flags.count(flag) > 0; }
-  std::string Text(const std::string& flag) const {
-    const auto it = flags.find(flag);
-    if (it == flags.end())
-      throw Util::Error("missing option " + flag, {}, "run 'granoo-calibrate --help'");
-    return it->second.at(0);
-  }
-  double Number(const std::string& flag, std::optional<double> fallback = std::nullopt,
-                std::size_t index = 0) const {
-    const auto it = flags.find(flag);
-    if (it == flags.end()) {
-      if (fallback) return *fallback;
-      throw Util::Error("missing option " + flag, {}, "run 'granoo-calibrate --help'");
-    }
-    const std::optional<double> v = Util::StringConversion::ToDouble(it->second.at(index));
-    if (!v || !std::isfinite(*v))
-      throw Util::Error("option " + flag + ": '" + it->second.at(index) + "' is not a number");
-    return *v;
-  }
-};
+Arguments Parse(int argc, char* argv[]) {
+  return Arguments("granoo-calibrate",
+                   {{"--sample", 1},   {"--young", 1},   {"--poisson", 1},       {"--density", 1},
+                    {"--strength", 1}, {"--out", 1},     {"--threads", 1},       {"--quick", 0},
+                    {"--quiet", 0},    {"--help", 0},    {"--micro-poisson", 1}, {"--radius-range", 2},
+                    {"--ends", 1},     {"--measure", 2}, {"--micro-strength", 1}},
+                   argc, argv);
+}
 
 void Require(bool ok, const std::string& message, const std::string& hint) {
   if (!ok) throw Util::Error(message, {}, hint);
@@ -157,7 +118,7 @@ int main(int argc, char* argv[]) {
   if (!std::getenv("OMP_WAIT_POLICY") && setenv("OMP_WAIT_POLICY", "PASSIVE", 1) == 0)
     execv("/proc/self/exe", argv);
   try {
-    const Arguments a = Arguments::Parse(argc, argv);
+    const Arguments a = Parse(argc, argv);
     if (a.Has("--help") || argc < 2) {
       std::cout << Usage;
       return argc < 2 ? 1 : 0;
@@ -176,9 +137,7 @@ int main(int argc, char* argv[]) {
     Require(targets.failureStress > 0., "--strength must be positive (Pa)", "silica: 50e6");
     Calibrate::Settings settings;
     settings.quick = a.Has("--quick");
-    settings.threads = static_cast<int>(a.Number("--threads", Cores()));
-    Require(settings.threads >= 1 && settings.threads == a.Number("--threads", Cores()),
-            "--threads must be a positive integer", "e.g. --threads 2");
+    settings.threads = static_cast<int>(a.Count("--threads", Cores()));
     settings.microPoissonRatio = a.Number("--micro-poisson", 0.3);
     Require(settings.microPoissonRatio > -1. && settings.microPoissonRatio <= 0.5,
             "--micro-poisson must lie in (-1, 0.5]", "the thesis fixes 0.3 (thesis §3.4.2)");

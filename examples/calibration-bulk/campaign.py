@@ -73,18 +73,40 @@ def calibrate(sample, material, out, threads):
         ge.run([ge.binary("granoo-calibrate"), "--sample", sample, "--young", young, "--poisson",
                 nu, "--density", rho, "--strength", strength, "--out", out, "--threads",
                 threads, "--quiet"], log=out + ".log")
+    return read_json(path)
+
+
+def read_json(path):
     with open(path) as f:
         return json.load(f)
 
 
-def dynamic(sample, arguments, cal, out, threads):
-    """The dynamic tension test at a strain of about 1e-4. Its iterations grow with the
-    sample's length and fall with the element size (the time step): 40,000 settle the
-    10,000-element L/D = 4 cylinder to 1e-4 (docs/calibration.md); twice as many are run."""
+def dynamic_iterations(arguments):
+    """The dynamic test's iterations grow with the sample's length and fall with the element
+    size (the time step): 40,000 settle the 10,000-element L/D = 4 cylinder to 1e-4
+    (docs/calibration.md); twice as many are run."""
     words = arguments.split()
     length = float(words[words.index("--length" if "--length" in words else "--size") + 1])
     scale = (length / 0.02) * (count_of(arguments) / 1e4) ** (1. / 3.)
-    iterations = int(math.ceil(2. * 40000 * scale / 1000.) * 1000)
+    return int(math.ceil(2. * 40000 * scale / 1000.) * 1000)
+
+
+def finished_rows(work, name, arguments):
+    """The rows of a sample left out by --only whose calibration and dynamic test are done."""
+    rows = []
+    for material in MATERIALS:
+        out = os.path.join(work, name, material)
+        paths = [os.path.join(out, "calibration.json"),
+                 os.path.join(out, "dynamic", "results.json")]
+        if all(os.path.exists(p) for p in paths):
+            cal, dyn = (read_json(p) for p in paths)
+            rows.append(row(name, material, cal, dyn, dynamic_iterations(arguments)))
+    return rows
+
+
+def dynamic(sample, arguments, cal, out, threads):
+    """The dynamic tension test at a strain of about 1e-4 (dynamic_iterations)."""
+    iterations = dynamic_iterations(arguments)
     path = os.path.join(out, "results.json")
     if not os.path.exists(path):
         force = 1e-4 * cal["measured"]["young_modulus"] * math.pi * 0.0025 ** 2
@@ -92,8 +114,7 @@ def dynamic(sample, arguments, cal, out, threads):
         defines.update({"sample": sample, "force": force, "iterations": iterations,
                         "frames": 10 * iterations})
         ge.granoo_run(ge.TENSION_INP, out, defines, threads=threads)
-    with open(path) as f:
-        return json.load(f), iterations
+    return read_json(path), iterations
 
 
 def row(name, material, cal, dyn, iterations):
@@ -132,13 +153,15 @@ def write_tables(rows):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--work", default="calibration-bulk")
-    parser.add_argument("--only", nargs="*", help="sample names (default: all)")
+    parser.add_argument("--only", nargs="*", help="sample names to run (default: all); the "
+                        "table keeps the finished rows of the others")
     parser.add_argument("--threads", type=int, default=2)
     a = parser.parse_args()
     os.makedirs(a.work, exist_ok=True)
     rows = []
     for name, (shape, arguments) in SAMPLES.items():
         if a.only and name not in a.only:
+            rows += finished_rows(os.path.abspath(a.work), name, arguments)
             continue
         sample = os.path.join(os.path.abspath(a.work), name + ".gdd")
         ge.cook(shape, sample, arguments.split(), threads=a.threads)

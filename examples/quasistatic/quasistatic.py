@@ -4,8 +4,10 @@ clamped cylinder, each equilibrium solved exactly by SolveStatic (docs/decisions
 solver"; the thesis relaxes it dynamically).
 
 1. Tension (Static.inp, force along X): the sample's own E_M, nu_M, L0, R0 (eqs 3.8-3.12).
-   E_M is compared with the target Young's modulus of the calibration (--target-young, silica
-   72.5 GPa): the tension criterion of Table 3.5 depends on the micro parameters.
+   The gauge section's E_M (the middle of the sample, as an extensometer measures it,
+   docs/decisions.md "Gauge section") is compared with the target Young's modulus of the
+   calibration (--target-young, silica 72.5 GPa): the tension criterion of Table 3.5 depends on
+   the micro parameters. The whole-length E_M (eq 3.11) is written beside it.
 2. Bending (Static.inp, total force F along Y on the free face xMax): the free face's mean
    deflection against the cantilever tip deflection of a Timoshenko beam,
    F L^3 / (3 E I) + F L / (kappa G S), kappa = 6 (1 + nu) / (7 + 6 nu) (Euler-Bernoulli's
@@ -63,9 +65,12 @@ def main():
     I = bt.section(R)[1]
     d = gx.face_distance(gx.dump(sample))
     defines = dict(gx.micro_defines(micro), sample=sample)
-    results = {"tension": {"young_modulus": E, "poisson_ratio": nu,
+    gauge_E, gauge_nu = elastic["gauge_young_modulus"], elastic["gauge_poisson_ratio"]
+    results = {"tension": {"gauge_young_modulus": gauge_E, "gauge_poisson_ratio": gauge_nu,
+                           "young_modulus": E, "poisson_ratio": nu,
                            "target_young_modulus": a.target_young,
-                           "relative_error": gx.relative_error(E, a.target_young)}}
+                           "relative_error": gx.relative_error(gauge_E, a.target_young),
+                           "relative_error_whole_length": gx.relative_error(E, a.target_young)}}
     if "bending" in tests:
         # Tip force giving the largest bending strain a.strain at the clamp: F L R / I = E eps.
         F = a.strain * E * I / (R * d)
@@ -119,16 +124,18 @@ def main():
     for k, v in enumerate(values):
         ax.text(k, v, f"{v:+.2f} %", ha="center", va="bottom" if v >= 0 else "top")
     ax.set_ylabel("DEM / theory - 1 [%]")
-    ax.set_title(f"{info['elements']} elements (tension: E_M vs {a.target_young / 1e9:g} GPa)",
+    ax.set_title(f"{info['elements']} elements (tension: gauge E_M vs "
+                 f"{a.target_young / 1e9:g} GPa)",
                  fontsize=9)
     ax.legend()
     fig.tight_layout()
     fig.savefig(os.path.join(out, "quasistatic.png"), dpi=110)
     plt.close(fig)
 
-    print(f"sample {info['elements']} elements: E_M = {E / 1e9:.3f} GPa "
+    print(f"sample {info['elements']} elements: gauge section E_M = {gauge_E / 1e9:.3f} GPa "
           f"({100 * results['tension']['relative_error']:+.2f} % of the target "
-          f"{a.target_young / 1e9:g} GPa), nu_M = {nu:.4f}")
+          f"{a.target_young / 1e9:g} GPa), nu_M = {gauge_nu:.4f}; whole length E_M = "
+          f"{E / 1e9:.3f} GPa, nu_M = {nu:.4f}")
     for t in tests:
         r = results[t]
         extra = (f"; Euler-Bernoulli {100 * r['relative_error_euler_bernoulli']:+.2f} % (with d: "

@@ -38,6 +38,27 @@ double CriticalTimeStep::Compute(DiscreteDomain& domain) {
   return best;
 }
 
+double CriticalTimeStep::PerInteraction(DiscreteDomain& domain) {
+  const ElementArrays& e = domain.Elements();
+  const BondArrays& b = domain.Bonds();
+  const ContactArrays& c = domain.Contacts();
+  const auto equivalent = [](double a, double b) { return 1. / (1. / a + 1. / b); };
+  double best = std::numeric_limits<double>::infinity();
+  const auto consider = [&best](double m, double k) {
+    if (k > 0.) best = std::min(best, std::sqrt(m / k));
+  };
+  for (std::uint32_t j = 0; j < b.Size(); ++j) {
+    if (b.broken[j] || b.law[j] == BondLawTable::Plain) continue;
+    const std::uint32_t i1 = b.first[j], i2 = b.second[j];
+    const BondStiffness stiffness = b.laws.Get(b.law[j]).StableStiffness(b, j);
+    consider(equivalent(e.mass[i1], e.mass[i2]), stiffness.linear);
+    consider(equivalent(e.inertia[i1], e.inertia[i2]), stiffness.angular);
+  }
+  for (std::size_t k = 0; k < c.Size(); ++k)
+    consider(equivalent(e.mass[c.first[k]], e.mass[c.second[k]]), c.tangent[k]);
+  return best;
+}
+
 namespace {
 
 // y holds 6 mass-scaled coordinates per element (3 translations * sqrt(m), 3 rotations *

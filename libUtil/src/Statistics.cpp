@@ -120,16 +120,19 @@ double Statistics::SumOfSquaredResiduals(const std::vector<double>& x, const std
 Statistics::ExponentialFitResult Statistics::ExponentialFit(const std::vector<double>& x,
                                                             const std::vector<double>& y) {
   CheckPairs(x, y);
-  std::vector<double> logY(y.size());
+  std::vector<double> positiveX, logY;
   for (std::size_t i = 0; i < y.size(); ++i) {
-    if (!(y[i] > 0.0))
+    if (!(y[i] >= 0.0))
       throw Error("exponential fit: y[" + std::to_string(i) +
-                      "] = " + StringConversion::ToText(y[i]) + " is not > 0",
-                  {}, "the log-linear start needs every y > 0; drop empty histogram bins");
-    logY[i] = std::log(y[i]);
+                      "] = " + StringConversion::ToText(y[i]) + " is negative",
+                  {}, "fit counts or other non-negative values");
+    if (y[i] > 0.0) positiveX.push_back(x[i]), logY.push_back(std::log(y[i]));
   }
-  // Start: ln y = ln a − b·x.
-  const LinearFitResult start = LinearFit(x, logY);
+  if (positiveX.size() < 2)
+    throw Error("exponential fit: fewer than two positive values", {},
+                "the log-linear start needs two points with y > 0");
+  // Start: ln y = ln a − b·x over the positive values.
+  const LinearFitResult start = LinearFit(positiveX, logY);
   double a = std::exp(start.intercept), b = -start.slope;
   double sse = SumOfSquaredResiduals(x, y, a, b);
   const double xSpan = Max(x) - Min(x);

@@ -1,7 +1,9 @@
 // DetectWear: after every step that broke bonds, the elements of a set (the silica block) are
 // grouped into the clusters that intact bonds hold together (thesis Appendix I; union-find,
 // DEM::BondClusters); the largest cluster is the block and every other one is wear: the element
-// set `Set` is made of exactly those elements (created if needed). Results: the wear elements
+// set `Set` is made of exactly those elements (created if needed), and the set `Block`, when
+// given, of the block's (the abraded surface and the pair laws then tell the two apart: thesis
+// Table 4.2 gives the block's own contacts and the wear's different laws). Results: the wear elements
 // and clusters of the last detection. Place it after ApplyBondLoad (which breaks the bonds).
 // With Remove="yes", the wear elements that have left the periodic cell (their centre crossed
 // a periodic face since the start: a wrap count other than at their reference position) are
@@ -21,6 +23,7 @@ namespace {
 const std::vector<Util::AttributeSpec> attributeSpecs = {
     {"Among", "string", "Global", "", "Id of the element set whose clusters are found"},
     {"Set", "string", "Wear", "", "Id of the element set that receives the wear elements"},
+    {"Block", "string", "", "", "Id of the element set that receives the block's elements (\"\": none)"},
     {"Remove", "bool", "no", "", "delete the wear elements that leave the periodic cell"},
 };
 
@@ -33,6 +36,10 @@ public:
             "Among is the block's set, Set the one that receives its fragments");
     Require(wear_ != DEM::DiscreteDomain::GlobalSetId, element, "Set",
             "the wear set cannot be Global", "e.g. Set=\"Wear\"");
+    block_ = ReadString(element, attributeSpecs, "Block");
+    Require(block_ != among_ && block_ != wear_ && block_ != DEM::DiscreteDomain::GlobalSetId,
+            element, "Block", "the block set must differ from Among, Set and Global",
+            "e.g. Block=\"Block\"");
     remove_ = ReadBool(element, attributeSpecs, "Remove");
     where_ = element.Where("Remove");
   }
@@ -84,13 +91,13 @@ private:
     lastBroken_ = broken;
     const std::vector<std::uint32_t> members = ElementIndices(domain, among_);
     const DEM::BondClusters clusters = DEM::BondClusters::Of(domain, members);
-    if (!domain.HasElementSet(wear_)) domain.CreateElementSet(wear_);
-    DEM::ElementSet& wear = domain.ElementSetRef(wear_);
-    wear = DEM::ElementSet(wear_);
+    DEM::ElementSet& wear = EmptySet(domain, wear_);
+    DEM::ElementSet* block = block_.empty() ? nullptr : &EmptySet(domain, block_);
     if (!members.empty()) {
-      const std::uint32_t block = clusters.Largest();
+      const std::uint32_t largest = clusters.Largest();
       for (std::size_t k = 0; k < members.size(); ++k)
-        if (clusters.label[k] != block) wear.Add(members[k]);
+        if (clusters.label[k] != largest) wear.Add(members[k]);
+        else if (block) block->Add(members[k]);
     }
     const std::size_t fragments = clusters.Count() > 0 ? clusters.Count() - 1 : 0;
     problem.SetResult("wear_elements", static_cast<double>(wear.Size()));
@@ -102,7 +109,14 @@ private:
     lastReported_ = wear.Size();
   }
 
-  std::string among_, wear_;
+  static DEM::ElementSet& EmptySet(DEM::DiscreteDomain& domain, const std::string& id) {
+    if (!domain.HasElementSet(id)) domain.CreateElementSet(id);
+    DEM::ElementSet& set = domain.ElementSetRef(id);
+    set = DEM::ElementSet(id);
+    return set;
+  }
+
+  std::string among_, wear_, block_;
   bool remove_ = false;
   Util::SourceLocation where_;
   std::size_t removed_ = 0;

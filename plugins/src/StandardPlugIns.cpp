@@ -13,6 +13,7 @@ std::vector<std::string> StandardPlugInNames() {
           "DriveAbrasives",
           "ConvertBondToBeam",      "ConvertBondToSpring",
           "IntegrateAccelerationAngular", "IntegrateAccelerationLinear",
+          "MeasureSubsurfaceDamage",
           "ResetLoad",              "SaveDomain",
           "SaveHDF5",               "SaveOnEvent",            "SaveVTK",
           "SetDensity",             "SetMaterial",

@@ -23,7 +23,7 @@
 
 namespace {
 
-constexpr double E = 280.732e9, Nu = 0.3, RadiusRatio = 0.654724; // micro parameters
+constexpr double E = 232.2547e9, Nu = 0.3, RadiusRatio = 0.707667; // micro parameters
 constexpr double Side = 0.01, Height = 0.02; // m: x and z periods, y length
 constexpr double Strain = 1e-4;
 

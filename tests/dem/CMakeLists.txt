@@ -3,6 +3,7 @@ granoo_add_test(test_BondUpdate SOURCES test_BondUpdate.cpp DEPENDS GranOO::DEM)
 granoo_add_test(test_Damping SOURCES test_Damping.cpp DEPENDS GranOO::DEM)
 granoo_add_test(test_GaugeSection SOURCES test_GaugeSection.cpp DEPENDS GranOO::DEM)
 granoo_add_test(test_TensionSpecimen SOURCES test_TensionSpecimen.cpp DEPENDS GranOO::DEM)
+granoo_add_test(test_SubsurfaceDamage SOURCES test_SubsurfaceDamage.cpp DEPENDS GranOO::DEM)
 granoo_add_test(test_DomainFile SOURCES test_DomainFile.cpp DEPENDS GranOO::DEM)
 
 # DEM::ComputeProblem and its input errors, with test-only plugins (ComputeProblemSupport.cpp);

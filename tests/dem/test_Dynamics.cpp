@@ -145,6 +145,22 @@ TEST(Dynamics, StabilityLimitOfATwoMassSpringIsTwoOverOmega) {
   EXPECT_NEAR(s.criticalStep, 2. / omega, 1e-4 * 2. / omega);
 }
 
+TEST(Dynamics, PerInteractionStepOfEq413UsesThePairsEquivalentMass) {
+  // Masses m and 2m on a spring k, then a third sphere on a stiffer spring 4k with the first:
+  // the per-interaction t_os is min(sqrt(M/K)) over the springs, M = m1 m2 / (m1 + m2); the
+  // per-element one sums the first sphere's springs, sqrt(m / 5k).
+  DiscreteDomain d;
+  d.AddSphere(Vector3d::Zero(), 1e-3, 2500.);
+  d.AddSphere(Vector3d(2e-3, 0, 0), 1e-3 * std::cbrt(2.), 2500.);
+  d.AddSphere(Vector3d(-2e-3, 0, 0), 1e-3, 2500.);
+  const double k = 1e5, m = d.Elements().mass[0];
+  d.MakeSpring(d.AddBond(0, 1), k);
+  d.MakeSpring(d.AddBond(0, 2), 4. * k);
+  const double expected = std::min(std::sqrt(m * 2. * m / (3. * m) / k), std::sqrt(0.5 * m / (4. * k)));
+  EXPECT_NEAR(DEM::CriticalTimeStep::PerInteraction(d), expected, 1e-12 * expected);
+  EXPECT_NEAR(DEM::CriticalTimeStep::Compute(d), std::sqrt(m / (5. * k)), 1e-12 * expected);
+}
+
 TEST(Dynamics, BeyondTheStabilityLimitTheSampleBlowsUpAndBelowItDoesNot) {
   for (double factor : {0.9, 1.1}) {
     DiscreteDomain d = RandomlyMovingSample(8);
@@ -156,8 +172,10 @@ TEST(Dynamics, BeyondTheStabilityLimitTheSampleBlowsUpAndBelowItDoesNot) {
     const double growth = TotalEnergy(d) / start; // NaN once it has blown up
     if (factor < 1.) EXPECT_LT(growth, 2.) << "stable below the limit";
     else EXPECT_FALSE(growth < 1e3) << "unstable above the limit";
-    std::printf("dt = %.2f x limit: limit / t_os = %.3f, energy growth %.3g\n", factor,
-                s.criticalStep / DEM::CriticalTimeStep::Compute(d), growth);
+    std::printf("dt = %.2f x limit: limit / t_os = %.3f (per interaction, eq 4.13 as worded: "
+                "%.3f), energy growth %.3g\n", factor,
+                s.criticalStep / DEM::CriticalTimeStep::Compute(d),
+                s.criticalStep / DEM::CriticalTimeStep::PerInteraction(d), growth);
   }
 }
 

@@ -47,7 +47,7 @@ TEST(PluginsRegistry, EveryStandardPlugInIsRegisteredWithItsThesisAlias) {
   // no "3D" alias.
   const std::vector<std::string> withoutThesisAlias{
       "ApplyCouetteDrag", "ApplyTopWall", "CreatePlane",    "DetectSurface",
-      "DetectWear",       "DriveAbrasives", "SaveHDF5",     "SaveOnEvent",
+      "DetectWear",       "DriveAbrasives", "MeasureSubsurfaceDamage", "SaveHDF5", "SaveOnEvent",
       "SaveVTK",          "SetMaterial",  "SetPeriodicity", "WriteBrokenBonds"};
   EXPECT_EQ(names.size(), 20u + withoutThesisAlias.size());
   for (const std::string& name : names) {

@@ -516,6 +516,10 @@ TEST(PluginsDetectWear, EveryClusterButTheBlockIsWear) {
   EXPECT_EQ(problem.Domain().GetElementSet("Wear").Items(), (std::vector<std::uint32_t>{0, 1}));
   EXPECT_EQ(problem.Results().at("wear_elements"), "2");
   EXPECT_EQ(problem.Results().at("wear_clusters"), "1");
+  Case withBlock(d, General(1, 1e-6) + Phase("Processing", {"<PlugIn Id=\"DetectWear\" "
+                                                            "Among=\"Block\" Block=\"Part\"/>"}));
+  EXPECT_EQ(withBlock.Run().Domain().GetElementSet("Part").Items(),
+            (std::vector<std::uint32_t>{2, 3, 4, 5}));
   const std::string same =
       Case(d, General(1, 1e-6) + Phase("Processing", {"<PlugIn Id=\"DetectWear\" "
                                                       "Among=\"Block\" Set=\"Block\"/>"}))
@@ -648,7 +652,9 @@ TEST(PluginsWriteBrokenBonds, EveryBrokenBondOnceWithItsRupture) {
     const double x = std::stod(f[5]);
     EXPECT_EQ(x, b.brokenPosition.x[k]);
     EXPECT_GT(x, 2. * b.first[k]);
-    if (l > 1) EXPECT_GT(std::stoll(f[0]), 0); // broke during the run
+    if (l > 1) {
+      EXPECT_GT(std::stoll(f[0]), 0); // broke during the run
+    }
   }
 }
 

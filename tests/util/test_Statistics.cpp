@@ -120,7 +120,30 @@ TEST(Statistics, ExponentialFitMinimisesTheUnweightedResidual) {
   EXPECT_LT(best, sse(std::exp(start.intercept), -start.slope));
 }
 
-TEST(Statistics, ExponentialFitNeedsPositiveY) {
-  EXPECT_THROW(Statistics::ExponentialFit({0, 1, 2}, {3.0, 0.0, 1.0}), Util::Error);
+TEST(Statistics, ExponentialFitCountsEmptyBinsAsZeros) {
+  // A histogram's empty bins are data (y = 0): the fit minimises the residual over them too,
+  // so it decays faster than the fit of the non-empty bins alone.
+  std::vector<double> x, y;
+  Exponential(55.0, 0.13, 20, 30.0, x, y);
+  for (std::size_t i = 12; i < y.size(); i += 2) y[i] = 0.0;
+  const auto fit = Statistics::ExponentialFit(x, y);
+  auto sse = [&](double a, double b) {
+    double s = 0.0;
+    for (std::size_t i = 0; i < x.size(); ++i)
+      s += std::pow(y[i] - a * std::exp(-b * x[i]), 2);
+    return s;
+  };
+  const double best = sse(fit.a, fit.b);
+  for (double da : {-1e-3, 1e-3})
+    for (double db : {-1e-5, 1e-5})
+      EXPECT_LE(best, sse(fit.a + da, fit.b + db));
+  std::vector<double> xs, ys;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (y[i] > 0.0) xs.push_back(x[i]), ys.push_back(y[i]);
+  EXPECT_GT(fit.b, Statistics::ExponentialFit(xs, ys).b);
+}
+
+TEST(Statistics, ExponentialFitNeedsNonNegativeYAndTwoPositive) {
   EXPECT_THROW(Statistics::ExponentialFit({0, 1, 2}, {3.0, -1.0, 1.0}), Util::Error);
+  EXPECT_THROW(Statistics::ExponentialFit({0, 1, 2}, {3.0, 0.0, 0.0}), Util::Error);
 }

@@ -14,6 +14,13 @@ struct CriticalTimeStep {
   // Ratio (the 1/k of eq 4.13, k >= 2 pi). Elements without bonds are ignored; a domain with no
   // stiffness at all gives +infinity.
   static double Compute(DiscreteDomain& domain);
+  // Eq 4.13 as the thesis words it (§4.3.4, GAP-21): t_os = min over the elastic interactions
+  // of sqrt(M / K), M = m1 m2 / (m1 + m2) the pair's equivalent mass (I1 I2 / (I1 + I2) for the
+  // rotational stiffness) and K the interaction's own stiffness, the same stiffnesses as
+  // Compute's. An element with several interactions is stiffer than any one of them, so this
+  // is larger than Compute's (about 3x on a packing of coordination 6.7): compare its step
+  // with EstimateStabilityLimit.
+  static double PerInteraction(DiscreteDomain& domain);
 
   // The actual stability limit of velocity Verlet, 2 / omega_max, where omega_max is the
   // highest natural frequency of the bonded domain linearised about its current state,

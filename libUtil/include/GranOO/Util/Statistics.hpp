@@ -33,9 +33,9 @@ public:
   static LinearFitResult LinearFit(const std::vector<double>& x, const std::vector<double>& y);
 
   // Least squares y = a·exp(−b·x) (thesis eq 4.20, subsurface-damage depth profiles). Starts from
-  // the straight-line fit of ln y, then minimises the unweighted Σ(y − a·exp(−b·x))² by
-  // Gauss–Newton with step halving. Every y must be > 0 (for the logarithm); drop empty
-  // histogram bins first. b is not constrained to be >= 0.
+  // the straight-line fit of ln y over the y > 0, then minimises the unweighted
+  // Σ(y − a·exp(−b·x))² over every point (empty histogram bins are zeros) by Gauss–Newton with
+  // step halving. Every y must be >= 0, two of them > 0. b is not constrained to be >= 0.
   static ExponentialFitResult ExponentialFit(const std::vector<double>& x,
                                              const std::vector<double>& y);
 

@@ -1,0 +1,202 @@
+// granoo-lapping: the lapping experiment of thesis ch.4 (docs/lapping.md).
+//   granoo-lapping block ...     the double-periodic silica block
+//   granoo-lapping run ...       one run: scene, simulation, post-processing
+//   granoo-lapping campaign ...  the nine runs of thesis Table 4.8 over several seeds
+#include "LappingAnalysis.hpp"
+#include "LappingBlock.hpp"
+#include "LappingReport.hpp"
+#include "LappingRun.hpp"
+#include "LappingScene.hpp"
+#include "MicroParameters.hpp"
+
+#include "GranOO/DEM/DomainFile.hpp"
+#include "GranOO/Util/CommandLine.hpp"
+#include "GranOO/Util/Error.hpp"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+#include <thread>
+
+#include <unistd.h>
+
+namespace {
+
+const char* Usage =
+    "usage:\n"
+    "  granoo-lapping block [--size L] [--radius R] [--dispersion CHI] [--seed S]\n"
+    "                       [--calibration DIR/calibration.json] [--threads T] --out block.gdd\n"
+    "  granoo-lapping run --block block.gdd [--preload-kg M | --preload-force F]\n"
+    "                     [--tool-rpm W | --tool-speed V] [--abrasive-radius R]\n"
+    "                     [--concentration C | --abrasives N] [--abrasive-mode MODE]\n"
+    "                     [--duration T] [--seed S] [--threads T] [--frames N] --out DIR\n"
+    "\n"
+    "The lapping of fused silica simulated as in thesis ch.4: a silica block, periodic along X\n"
+    "and Z, pressed by its top wall onto one layer of abrasives that the tool, a plane at Y = 0,\n"
+    "drags along X through a viscous film; broken beams are the micro-cracks whose depths\n"
+    "below the abraded surface give the subsurface damage (SSD).\n"
+    "\n"
+    "block: cooks the block (radius growth, flat bottom and top faces) and gives every bond\n"
+    "  the calibrated beam of --calibration (granoo-calibrate's calibration.json; default the\n"
+    "  built-in examples/micro-parameters.json); prints its element and bond counts.\n"
+    "  --size L            edge of the cubic block [m] (default 150e-6, thesis Fig 4.13)\n"
+    "  --radius R          mean element radius [m] (default 4.7e-6, thesis §4.4.5)\n"
+    "  --dispersion CHI    radius dispersion (default 0.25, thesis eq 3.6)\n"
+    "  --seed S            packing seed (default 1)\n"
+    "\n"
+    "run: builds the scene of thesis Fig 4.5 on BLOCK, runs it and post-processes it into\n"
+    "  DIR/results.json, the time series (Sensors.txt, Damage.txt) and the figures. Defaults:\n"
+    "  the thesis's reference run (1.6 kg, 15 rpm, 10 um abrasives at 6 %, 1 ms).\n"
+    "  --preload-kg M      preload mass [kg], eq 4.16 on a 25 mm sample (default 1.6)\n"
+    "  --preload-force F   or the preload on the block [N] (thesis: 1.8e-4)\n"
+    "  --tool-rpm W        tool rotation [rpm], v = 0.15 m x omega (eq 4.17; default 15)\n"
+    "  --tool-speed V      or the tool speed [m/s]\n"
+    "  --abrasive-radius R abrasive radius [m] (default 10e-6)\n"
+    "  --concentration C   abrasive volume fraction of the slurry, one layer (eq 4.18;\n"
+    "                      default 0.06)\n"
+    "  --abrasives N       or the number of abrasives\n"
+    "  --abrasive-mode M   semi-free (default: X with the tool, Y held, Z free), bound or free\n"
+    "  --duration T        simulated time [s] (default 1e-3)\n"
+    "  --seed S            places the abrasives (default 1)\n"
+    "  --frames N          VTK frames (ParaView, DIR/Lapping.pvd) over the run (default 0)\n"
+    "  --time-step-ratio Q dt = Q min sqrt(M/K) over the interactions (eq 4.13; default\n"
+    "                      1/(2 pi), the thesis's k = 2 pi)\n"
+    "\n"
+    "Common: --threads T (default: all cores), --quiet (no progress line), --help.\n";
+
+int Cores() {
+  const unsigned n = std::thread::hardware_concurrency();
+  return n ? static_cast<int>(n) : 1;
+}
+
+Lapping::MicroParameters Micro(const Util::CommandLine& a) {
+  return a.Has("--calibration") ? Lapping::MicroParameters::Read(a.Text("--calibration"))
+                                : Lapping::MicroParameters::BuiltIn();
+}
+
+int BlockCommand(int argc, char* argv[]) {
+  const Util::CommandLine a("granoo-lapping", {{"--size", 1}, {"--radius", 1}, {"--dispersion", 1},
+                                               {"--seed", 1}, {"--calibration", 1},
+                                               {"--threads", 1}, {"--out", 1}, {"--quiet", 0}},
+                            argc, argv, 2);
+  Lapping::BlockOptions o;
+  o.size = a.Number("--size", o.size);
+  o.radius = a.Number("--radius", o.radius);
+  o.dispersion = a.Number("--dispersion", o.dispersion);
+  o.seed = static_cast<std::uint64_t>(a.Count("--seed", 1));
+  const std::string out = a.Text("--out");
+  const Lapping::MicroParameters micro = Micro(a);
+  const long count = Lapping::LappingBlock::ElementCount(o);
+#ifdef _OPENMP
+  omp_set_num_threads(static_cast<int>(a.Count("--threads", Cores())));
+#endif
+  if (!a.Has("--quiet"))
+    std::cerr << "granoo-lapping block: cooking " << count << " elements (" << micro.source << ")\n";
+  const DEM::DiscreteDomain block = Lapping::LappingBlock::Cook(o, micro);
+  DEM::DomainFile::Save(block, out);
+  std::cout << "block " << o.size << " m, mean radius " << o.radius << " m: "
+            << block.ElementCount() << " elements, " << block.BondCount() << " bonds, top wall "
+            << block.GetElementSet("TopWall").Size() << " elements\n-> " << out << '\n';
+  return 0;
+}
+
+void PrintSummary(const Lapping::LappingAnalysis& a, double seconds, const std::string& out,
+                  bool plotted) {
+  constexpr double um = 1e6;
+  std::printf("run: %.0f s of computation\n", seconds);
+  std::printf("  micro-cracks (broken beams) left in the block: %.0f\n", a.cracks);
+  std::printf("  c90, the depth above which a tenth of them lie, stabilised over the last 30 %%: "
+              "%.1f um (final %.1f um; exponential decay b = %.3f /um, R^2 = %.2f)\n",
+              a.c90 * um, a.c90Final * um, a.decay / um, a.rSquared);
+  std::printf("  roughness of the abraded surface: rms %.2f um, pv %.1f um (initially %.2f, "
+              "%.1f)\n", a.rms * um, a.pv * um, a.rmsInitial * um, a.pvInitial * um);
+  std::printf("  top wall: fell %.2f um; force peaks up to %.3g N in %zu peaks (%ld broke "
+              "nothing)\n", a.topWallDrop * um, a.peakForce, a.peaks.size(), a.QuietPeaks());
+  std::printf("-> %s/results.json and Sensors.txt, Damage.txt, %s\n", out.c_str(),
+              plotted ? "the figures histogram.png, c90.png, wall_force.png, ..."
+                      : "no figures (/usr/bin/python3 with matplotlib is missing)");
+}
+
+int RunCommand(int argc, char* argv[]) {
+  const Util::CommandLine a(
+      "granoo-lapping",
+      {{"--block", 1}, {"--preload-kg", 1}, {"--preload-force", 1}, {"--tool-rpm", 1},
+       {"--tool-speed", 1}, {"--abrasive-radius", 1}, {"--concentration", 1}, {"--abrasives", 1},
+       {"--abrasive-mode", 1}, {"--duration", 1}, {"--seed", 1}, {"--threads", 1},
+       {"--frames", 1}, {"--time-step-ratio", 1}, {"--out", 1}, {"--quiet", 0}},
+      argc, argv, 2);
+  const auto exclusive = [&](const char* x, const char* y) {
+    if (a.Has(x) && a.Has(y))
+      throw Util::Error(std::string("give ") + x + " or " + y + ", not both", {}, a.HelpHint());
+  };
+  exclusive("--preload-kg", "--preload-force");
+  exclusive("--tool-rpm", "--tool-speed");
+  exclusive("--concentration", "--abrasives");
+  Lapping::SceneOptions o;
+  if (a.Has("--preload-kg")) o.preloadMass = a.Number("--preload-kg");
+  if (a.Has("--preload-force")) o.preloadForce = a.Number("--preload-force");
+  o.toolSpeed = a.Has("--tool-speed") ? a.Number("--tool-speed")
+                                      : Lapping::LappingScene::ToolSpeedOfRpm(a.Number("--tool-rpm", 15.));
+  o.abrasiveRadius = a.Number("--abrasive-radius", o.abrasiveRadius);
+  if (a.Has("--concentration")) o.concentration = a.Number("--concentration");
+  if (a.Has("--abrasives")) o.abrasives = a.Count("--abrasives");
+  const std::string mode = a.Text("--abrasive-mode", std::string("semi-free"));
+  o.mode = mode == "semi-free" ? "SemiFree" : mode == "bound" ? "Bound" : mode == "free" ? "Free" : mode;
+  o.duration = a.Number("--duration", o.duration);
+  o.seed = static_cast<std::uint64_t>(a.Count("--seed", 1));
+  o.frames = a.Has("--frames") ? static_cast<long>(a.Number("--frames")) : 0;
+  o.timeStepRatio = a.Number("--time-step-ratio", o.timeStepRatio);
+  const std::string blockPath = a.Text("--block"), out = a.Text("--out");
+  const DEM::DiscreteDomain block = DEM::DomainFile::Load(blockPath);
+  Lapping::LappingBlock::CheckBlock(block, blockPath);
+  const Lapping::LappingScene scene = Lapping::LappingScene::Build(block, o);
+  const bool quiet = a.Has("--quiet");
+  if (!quiet)
+    std::cerr << "granoo-lapping run: " << scene.domain.ElementCount() << " elements ("
+              << scene.abrasives << " abrasives), dt = " << scene.timeStep << " s ("
+              << scene.timeStep / scene.stabilityLimit << " of the stability limit), "
+              << scene.iterations << " steps\n";
+  const int threads = static_cast<int>(a.Count("--threads", Cores()));
+  const Lapping::LappingRun run = Lapping::LappingRun::Execute(scene, out, threads, quiet);
+  Lapping::LappingAnalysis::Context context;
+  context.toolSpeed = o.toolSpeed;
+  context.elementRadius = scene.elementRadius;
+  context.preloadForce = std::stod(run.results.at("top_wall_preload"));
+  const Lapping::LappingAnalysis analysis = Lapping::LappingAnalysis::Of(out, context);
+  const bool plotted = Lapping::LappingReport::Write(
+      out, {&o, &scene, &analysis, &run.results, run.seconds, scene.elementRadius});
+  PrintSummary(analysis, run.seconds, out, plotted);
+  return 0;
+}
+
+} // namespace
+
+int main(int argc, char* argv[]) {
+  // An idle OpenMP thread spins with the active wait policy (apps/cooker/main.cpp): restart
+  // once with the passive policy.
+  if (!std::getenv("OMP_WAIT_POLICY") && setenv("OMP_WAIT_POLICY", "PASSIVE", 1) == 0)
+    execv("/proc/self/exe", argv);
+  const std::string command = argc > 1 ? argv[1] : "";
+  if (command.empty() || command == "--help" || command == "-h") {
+    std::cout << Usage;
+    return command.empty() ? 1 : 0;
+  }
+  try {
+    for (int i = 2; i < argc; ++i)
+      if (std::string(argv[i]) == "--help") {
+        std::cout << Usage;
+        return 0;
+      }
+    if (command == "block") return BlockCommand(argc, argv);
+    if (command == "run") return RunCommand(argc, argv);
+    throw Util::Error("unknown command '" + command + "'", {}, "run 'granoo-lapping --help'");
+  } catch (const std::exception& e) {
+    std::cerr << "granoo-lapping: error: " << e.what() << '\n';
+    return 1;
+  }
+}

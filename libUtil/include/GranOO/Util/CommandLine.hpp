@@ -1,0 +1,36 @@
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace Util {
+
+// The options of an application's command line: each `--flag` takes a declared number of
+// values. Errors are Util::Error with the hint "run '<program> --help'": an undeclared flag, a
+// missing value, a missing option asked for, a value that is not a finite number (or not a
+// positive integer where one is asked for).
+class CommandLine {
+public:
+  // flags: each option and how many values follow it. Arguments from argv[first] on.
+  CommandLine(std::string program, const std::map<std::string, int>& flags, int argc,
+              char* argv[], int first = 1);
+
+  bool Has(const std::string& flag) const { return values_.count(flag) > 0; }
+  std::string Text(const std::string& flag, std::optional<std::string> fallback = std::nullopt,
+                   std::size_t index = 0) const;
+  double Number(const std::string& flag, std::optional<double> fallback = std::nullopt,
+                std::size_t index = 0) const;
+  // A positive integer (threads, seeds, counts).
+  long Count(const std::string& flag, std::optional<long> fallback = std::nullopt) const;
+  std::string HelpHint() const { return "run '" + program_ + " --help'"; }
+
+private:
+  const std::vector<std::string>* Values(const std::string& flag) const;
+
+  std::string program_;
+  std::map<std::string, std::vector<std::string>> values_;
+};
+
+} // namespace Util
