@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # README command A: set up, build, cook a small cylinder and run the quasi-static tension
-# demo on it (examples/tension), printing the macroscopic Young's modulus and Poisson ratio.
+# demo on it (examples/tension), printing the macroscopic Young's modulus and Poisson ratio,
+# then a reduced lapping scene (granoo-lapping), printing its cracks, c90 and roughness.
 # GRANOO_BUILD_DIR=<dir> uses an existing build there instead of setting up and building ./build.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -29,3 +30,20 @@ echo "== results in $work/tension (results.json, Sensors.txt), $((SECONDS - star
 awk -v e="$(value young_modulus)" -v nu="$(value poisson_ratio)" 'BEGIN {
   printf "E_M  = %.2f GPa   (macroscopic Young modulus, thesis eq 3.11)\n", e / 1e9
   printf "nu_M = %.4f       (macroscopic Poisson ratio, thesis eq 3.12)\n", nu }'
+
+# The product's purpose: the lapping of fused silica (thesis ch.4), on a reduced scene.
+echo "== the lapping of fused silica (docs/lapping.md): a reduced scene, a 75 um silica block"
+echo "   lapped for 120 us (the thesis's reference run: a 150 um block lapped for 1 ms)"
+"$bin/granoo-lapping" block --size 75e-6 --threads 2 --quiet --out "$work/lapping-block.gdd"
+"$bin/granoo-lapping" run --block "$work/lapping-block.gdd" --duration 1.2e-4 \
+  --time-step-ratio 0.5 --threads 2 --quiet --out "$work/lapping" > "$work/lapping.log"
+results="$work/lapping/results.json"
+echo "== results in $work/lapping (results.json, the figures), $((SECONDS - start)) s in all"
+awk -v n="$(value cracks)" -v c="$(value c90_likelihood)" -v rms="$(value rms)" \
+    -v rms0="$(value rms_initial)" -v f="$(value peak_force)" -v p="$(value preload_force)" 'BEGIN {
+  printf "cracks left under the lapped surface (broken bonds): %d (the thesis, after 1 ms: about a hundred)\n", n
+  printf "depth above which 9 cracks in 10 lie (c90): %.1f um (from their mean depth; the thesis: 17 um after 1 ms)\n", c * 1e6
+  printf "roughness of the lapped surface (rms): %.2f um, polished at the start: %.2f um (the thesis: 10.8 um after 1 ms)\n", rms * 1e6, rms0 * 1e6
+  printf "largest force on the block: %.0f times the machine'"'"'s preload (the thesis: about 1000 times)\n", f / p }'
+echo "figures: $work/lapping/histogram.png (the cracks' depths), wall_force.png (the force"
+echo "         peaks), surface.png (the lapped surface), c90.png, top_wall.png, broken_bonds.png"

@@ -4,6 +4,7 @@
 //   granoo-lapping campaign ...  the nine runs of thesis Table 4.8 over several seeds
 #include "LappingAnalysis.hpp"
 #include "LappingBlock.hpp"
+#include "LappingCampaign.hpp"
 #include "LappingReport.hpp"
 #include "LappingRun.hpp"
 #include "LappingScene.hpp"
@@ -19,7 +20,9 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <algorithm>
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <thread>
 
@@ -35,6 +38,8 @@ const char* Usage =
     "                     [--tool-rpm W | --tool-speed V] [--abrasive-radius R]\n"
     "                     [--concentration C | --abrasives N] [--abrasive-mode MODE]\n"
     "                     [--duration T] [--seed S] [--threads T] [--frames N] --out DIR\n"
+    "  granoo-lapping campaign --block block.gdd [--seeds K] [--key-seeds K2]\n"
+    "                          [--runs all|NAME,...] [--jobs J] [--block-seeds] --out DIR\n"
     "\n"
     "The lapping of fused silica simulated as in thesis ch.4: a silica block, periodic along X\n"
     "and Z, pressed by its top wall onto one layer of abrasives that the tool, a plane at Y = 0,\n"
@@ -66,6 +71,19 @@ const char* Usage =
     "  --frames N          VTK frames (ParaView, DIR/Lapping.pvd) over the run (default 0)\n"
     "  --time-step-ratio Q dt = Q min sqrt(M/K) over the interactions (eq 4.13; default\n"
     "                      1/(2 pi), the thesis's k = 2 pi)\n"
+    "\n"
+    "campaign: the nine runs of thesis Table 4.8 (reference, pressure-minus, pressure-plus,\n"
+    "  speed-minus, speed-plus, radius-minus, radius-plus, concentration-plus,\n"
+    "  concentration-plus-plus) on the same block, seeds 1..K each (K2 for the reference and the\n"
+    "  abrasive-radius series), J runs at a time, in DIR/<run>/seed<S>; a finished run is not\n"
+    "  redone (resumable). Then DIR/table.md (our Table 4.9 beside the thesis's), DIR/trends.md\n"
+    "  (Table 4.10) and the figures.\n"
+    "  --seeds K           seeds per run (default 3); --key-seeds K2 (default K)\n"
+    "  --runs LIST         some runs only (default all)\n"
+    "  --jobs J            runs at a time (default 1); each gets threads / J threads\n"
+    "  --block-seeds       seed S also cooks its own block (--size, --radius as for block)\n"
+    "  --duration-scale F  every run's duration x F (quick checks)\n"
+    "  --time-step-ratio Q passed to every run\n"
     "\n"
     "Common: --threads T (default: all cores), --quiet (no progress line), --help.\n";
 
@@ -174,6 +192,45 @@ int RunCommand(int argc, char* argv[]) {
   return 0;
 }
 
+int CampaignCommand(int argc, char* argv[]) {
+  const Util::CommandLine a(
+      "granoo-lapping",
+      {{"--block", 1}, {"--seeds", 1}, {"--key-seeds", 1}, {"--runs", 1}, {"--jobs", 1},
+       {"--block-seeds", 0}, {"--size", 1}, {"--radius", 1}, {"--duration-scale", 1},
+       {"--time-step-ratio", 1}, {"--threads", 1}, {"--out", 1}, {"--quiet", 0}},
+      argc, argv, 2);
+  Lapping::CampaignOptions o;
+  o.blockSeeds = a.Has("--block-seeds");
+  o.block = o.blockSeeds ? a.Text("--block", std::string()) : a.Text("--block");
+  o.out = a.Text("--out");
+  o.program = "/proc/self/exe";
+  char self[4096];
+  const ssize_t length = readlink("/proc/self/exe", self, sizeof self - 1);
+  if (length > 0) o.program.assign(self, static_cast<std::size_t>(length));
+  o.seeds = a.Count("--seeds", 3);
+  o.keySeeds = a.Count("--key-seeds", o.seeds);
+  const std::string runs = a.Text("--runs", std::string("all"));
+  if (runs != "all") {
+    std::stringstream list(runs);
+    for (std::string name; std::getline(list, name, ',');) o.runs.push_back(name);
+  }
+  o.jobs = a.Count("--jobs", 1);
+  o.threads = std::max(1, static_cast<int>(a.Count("--threads", Cores()) / o.jobs));
+  o.blockSize = a.Number("--size", o.blockSize);
+  o.blockRadius = a.Number("--radius", o.blockRadius);
+  o.durationScale = a.Number("--duration-scale", 1.);
+  if (!(o.durationScale > 0.))
+    throw Util::Error("--duration-scale must be positive", {}, a.HelpHint());
+  if (a.Has("--time-step-ratio"))
+    o.extra = "--time-step-ratio " + std::to_string(a.Number("--time-step-ratio"));
+  if (!o.blockSeeds) {
+    Lapping::LappingBlock::CheckBlock(DEM::DomainFile::Load(o.block), o.block);
+  }
+  Lapping::LappingCampaign::Execute(o);
+  std::cout << "campaign -> " << o.out << "/table.md, trends.md, campaign.json\n";
+  return 0;
+}
+
 } // namespace
 
 int main(int argc, char* argv[]) {
@@ -194,6 +251,7 @@ int main(int argc, char* argv[]) {
       }
     if (command == "block") return BlockCommand(argc, argv);
     if (command == "run") return RunCommand(argc, argv);
+    if (command == "campaign") return CampaignCommand(argc, argv);
     throw Util::Error("unknown command '" + command + "'", {}, "run 'granoo-lapping --help'");
   } catch (const std::exception& e) {
     std::cerr << "granoo-lapping: error: " << e.what() << '\n';
