@@ -31,6 +31,8 @@ long LappingBlock::ElementCount(const BlockOptions& b) {
   if (!(b.radius > 0.) || !(b.radius < b.size / 8.))
     throw Util::Error("--radius must be positive and below an eighth of --size", {},
                       "the thesis's: --radius 4.7e-6 in a 150e-6 block");
+  if (!(b.beamDamping >= 0. && b.beamDamping < 1.))
+    throw Util::Error("--beam-damping must lie in [0, 1)", {}, "thesis Table 4.3: 0.01");
   if (!(b.dispersion >= 0. && b.dispersion <= 1.))
     throw Util::Error("--dispersion must lie in [0, 1] (thesis eq 3.6)", {}, "e.g. 0.25");
   // N such that the cooker's mean radius for N is the one asked: its volume fraction depends
@@ -46,7 +48,7 @@ DEM::DiscreteDomain LappingBlock::Cook(const BlockOptions& b, const MicroParamet
   DEM::DiscreteDomain d = CompactionCooker::Cook(Options(b, ElementCount(b))).domain;
   for (std::uint32_t k = 0; k < d.BondCount(); ++k)
     d.SetBondLaw(k, "Beam", {micro.youngModulus, micro.radiusRatio, micro.poissonRatio,
-                             micro.failureStress, BeamDampingRatio});
+                             micro.failureStress, b.beamDamping});
   const std::uint16_t silica = d.AddMaterial(
       {"silica", micro.macroYoungModulus, micro.macroPoissonRatio, micro.density});
   DEM::ElementSet& all = d.CreateElementSet("Silica");

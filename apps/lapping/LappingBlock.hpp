@@ -12,7 +12,8 @@ namespace Lapping {
 // periodic along X and Z, compacted by radius growth between two flat walls along Y (the
 // polished bottom face and the top), the element count set by the mean radius (the thesis
 // gives only r ~ 4.7 um, GAP-19: N = f V / (4/3 pi r^3 (1 + chi^2/4)) at the cooker's expected
-// volume fraction f), every contact bonded by a calibrated beam (damping ratio 0.01, Table 4.3)
+// volume fraction f), every contact bonded by a calibrated beam (damping ratio 0.01 of Table 4.3
+// by default)
 // and every element of density rho_mu and of the material "silica" (the calibration's
 // macroscopic E and nu, for the contacts). Sets: Silica and Block (every element), Wear
 // (empty), TopWall (the layer at the top face, which carries the preload), Bottom (the
@@ -22,11 +23,10 @@ struct BlockOptions {
   double radius = 4.7e-6;  // m, mean element radius
   double dispersion = 0.25;
   std::uint64_t seed = 1;
+  double beamDamping = 0.01; // damping ratio of the beams' axial and bending modes, Table 4.3
 };
 
 struct LappingBlock {
-  static constexpr double BeamDampingRatio = 0.01; // thesis Table 4.3
-
   // The element count that gives the mean radius (Util::Error for non-physical options).
   static long ElementCount(const BlockOptions& options);
   static DEM::DiscreteDomain Cook(const BlockOptions& options, const MicroParameters& micro);

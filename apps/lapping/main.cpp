@@ -53,6 +53,7 @@ const char* Usage =
     "  --radius R          mean element radius [m] (default 4.7e-6, thesis §4.4.5)\n"
     "  --dispersion CHI    radius dispersion (default 0.25, thesis eq 3.6)\n"
     "  --seed S            packing seed (default 1)\n"
+    "  --beam-damping A    damping ratio of the beams (default 0.01, thesis Table 4.3)\n"
     "\n"
     "run: builds the scene of thesis Fig 4.5 on BLOCK, runs it and post-processes it into\n"
     "  DIR/results.json, the time series (Sensors.txt, Damage.txt) and the figures. Defaults:\n"
@@ -100,13 +101,15 @@ Lapping::MicroParameters Micro(const Util::CommandLine& a) {
 int BlockCommand(int argc, char* argv[]) {
   const Util::CommandLine a("granoo-lapping", {{"--size", 1}, {"--radius", 1}, {"--dispersion", 1},
                                                {"--seed", 1}, {"--calibration", 1},
-                                               {"--threads", 1}, {"--out", 1}, {"--quiet", 0}},
+                                               {"--beam-damping", 1}, {"--threads", 1},
+                                               {"--out", 1}, {"--quiet", 0}},
                             argc, argv, 2);
   Lapping::BlockOptions o;
   o.size = a.Number("--size", o.size);
   o.radius = a.Number("--radius", o.radius);
   o.dispersion = a.Number("--dispersion", o.dispersion);
   o.seed = static_cast<std::uint64_t>(a.Count("--seed", 1));
+  o.beamDamping = a.Number("--beam-damping", o.beamDamping);
   const std::string out = a.Text("--out");
   const Lapping::MicroParameters micro = Micro(a);
   const long count = Lapping::LappingBlock::ElementCount(o);

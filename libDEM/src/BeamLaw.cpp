@@ -44,31 +44,23 @@ struct BeamColumns {
   double* __restrict t2x, * __restrict t2y, * __restrict t2z;
   double* __restrict axialForce, * __restrict stressRatio;
   std::uint8_t* __restrict outOfSeries;
-  // damping only
+  // damping only: the predicted velocities (BeamLaw::Prepare)
   const double* __restrict vx, * __restrict vy, * __restrict vz;
-  const double* __restrict ax, * __restrict ay, * __restrict az;
   const double* __restrict wx, * __restrict wy, * __restrict wz;
-  const double* __restrict bx, * __restrict by, * __restrict bz; // angular accelerations
   const double* __restrict mass, * __restrict inertia, * __restrict dampingRatio;
-  double lookAhead;
   double period[3], inversePeriod[3]; // periodic domains: 0 along an aperiodic axis
 };
 
-// The damping of bond i at the predicted velocities v + dt a of its two ends.
+// The damping of bond i at the predicted velocities v + dt a of its two ends (BeamLaw::Prepare).
 __attribute__((always_inline)) inline BeamDamping DampingLane(const BeamColumns& c, long i,
                                                              double live, const BeamLane& l) {
   const std::uint32_t i1 = c.first[i], i2 = c.second[i];
-  const double h = c.lookAhead;
   BeamDamping d;
   d.alpha = live * c.dampingRatio[i], d.axial = c.axial[i], d.bending = c.bending[i];
   d.m1 = c.mass[i1], d.m2 = c.mass[i2], d.i1 = c.inertia[i1], d.i2 = c.inertia[i2];
   d.ux = l.ux, d.uy = l.uy, d.uz = l.uz;
-  d.dvx = (c.vx[i2] + h * c.ax[i2]) - (c.vx[i1] + h * c.ax[i1]);
-  d.dvy = (c.vy[i2] + h * c.ay[i2]) - (c.vy[i1] + h * c.ay[i1]);
-  d.dvz = (c.vz[i2] + h * c.az[i2]) - (c.vz[i1] + h * c.az[i1]);
-  d.dwx = (c.wx[i2] + h * c.bx[i2]) - (c.wx[i1] + h * c.bx[i1]);
-  d.dwy = (c.wy[i2] + h * c.by[i2]) - (c.wy[i1] + h * c.by[i1]);
-  d.dwz = (c.wz[i2] + h * c.bz[i2]) - (c.wz[i1] + h * c.bz[i1]);
+  d.dvx = c.vx[i2] - c.vx[i1], d.dvy = c.vy[i2] - c.vy[i1], d.dvz = c.vz[i2] - c.vz[i1];
+  d.dwx = c.wx[i2] - c.wx[i1], d.dwy = c.wy[i2] - c.wy[i1], d.dwz = c.wz[i2] - c.wz[i1];
   d.Apply();
   return d;
 }
@@ -113,7 +105,12 @@ __attribute__((always_inline)) inline BeamLane SeriesLane(const BeamColumns& c, 
 // slots keep their values.
 // Returns how many bonds it left out of the series' range.
 template <bool Exclusive, bool Energy, bool Damped, bool Periodic>
-double SeriesPass(const BeamColumns& c, std::uint8_t id, long begin, long end, BondEnergy& sum) {
+double SeriesPass(const BeamColumns& columns, std::uint8_t id, long begin, long end,
+                  BondEnergy& sum) {
+  // A local copy: the loop's stores cannot alias it, so its pointers stay in registers. Read
+  // through the reference, they are reloaded at every iteration when the compiler does not
+  // inline this function, and a loop that loads pointers does not vectorise.
+  const BeamColumns c = columns;
   double eTension = 0., eBending = 0., eTorsion = 0., flagged = 0.;
   const double limit2 = SeriesAngle::SineLimit * SeriesAngle::SineLimit;
 #pragma omp simd reduction(+ : eTension, eBending, eTorsion, flagged)
@@ -181,15 +178,32 @@ BeamLaw::BeamLaw()
     : BondLawBase<BeamLaw>({"youngModulus", "poissonRatio", "beamRadius", "failureStress", "axial",
                            "bending", "shear", "torsion", "dampingRatio"}) {}
 
-void BeamLaw::Prepare(std::size_t bondCount) {
+void BeamLaw::Prepare(const BondPass& pass) {
+  const std::size_t bondCount = pass.bonds.Size();
   outOfSeries_.resize(bondCount);
-  if (Revision() == dampedRevision_) return; // no column changed since the last scan
-  dampedRevision_ = Revision();
-  const double* alpha = std::as_const(*this).Column(DampingRatio).data();
-  double largest = 0.; // a max reduction: vectorised, no early exit
+  if (Revision() != dampedRevision_) { // a column changed since the last scan
+    dampedRevision_ = Revision();
+    const double* alpha = std::as_const(*this).Column(DampingRatio).data();
+    double largest = 0.; // a max reduction: vectorised, no early exit
 #pragma omp simd reduction(max : largest)
-  for (std::size_t i = 0; i < bondCount; ++i) largest = std::max(largest, alpha[i]);
-  damped_ = largest > 0.;
+    for (std::size_t i = 0; i < bondCount; ++i) largest = std::max(largest, alpha[i]);
+    damped_ = largest > 0.;
+  }
+  if (!damped_) return;
+  const ElementArrays& e = pass.elements;
+  const auto predict = [&](const Vec3Array& v, const Vec3Array& a, Vec3Array& out) {
+    out.Resize(e.Size());
+    for (int c = 0; c < 3; ++c) {
+      const double* __restrict vc = v.Component(c).data();
+      const double* __restrict ac = a.Component(c).data();
+      double* __restrict oc = out.Component(c).data();
+      const double h = pass.lookAhead;
+#pragma omp simd
+      for (std::size_t i = 0; i < e.Size(); ++i) oc[i] = vc[i] + h * ac[i];
+    }
+  };
+  predict(e.velocity, e.acceleration, predictedVelocity_);
+  predict(e.angularVelocity, e.angularAcceleration, predictedAngularVelocity_);
 }
 
 BeamResponse BeamLaw::Evaluate(const Eigen::Vector3d& p1, const Eigen::Quaterniond& q1,
@@ -289,7 +303,8 @@ void BeamLaw::Assign(const ElementArrays& e, BondArrays& b, std::uint32_t i,
 
 namespace {
 
-BeamColumns ColumnsOf(const BondPass& pass, const BeamLaw& law, std::uint8_t* outOfSeries) {
+BeamColumns ColumnsOf(const BondPass& pass, const BeamLaw& law, std::uint8_t* outOfSeries,
+                      const Vec3Array& predicted, const Vec3Array& predictedAngular) {
   const ElementArrays& e = pass.elements;
   BondArrays& b = pass.bonds;
   BeamColumns c;
@@ -311,15 +326,11 @@ BeamColumns ColumnsOf(const BondPass& pass, const BeamLaw& law, std::uint8_t* ou
   c.t2x = b.torque2.x.data(), c.t2y = b.torque2.y.data(), c.t2z = b.torque2.z.data();
   c.axialForce = b.axialForce.data(), c.stressRatio = b.stressRatio.data();
   c.outOfSeries = outOfSeries;
-  c.vx = e.velocity.x.data(), c.vy = e.velocity.y.data(), c.vz = e.velocity.z.data();
-  c.ax = e.acceleration.x.data(), c.ay = e.acceleration.y.data(), c.az = e.acceleration.z.data();
-  c.wx = e.angularVelocity.x.data(), c.wy = e.angularVelocity.y.data();
-  c.wz = e.angularVelocity.z.data();
-  c.bx = e.angularAcceleration.x.data(), c.by = e.angularAcceleration.y.data();
-  c.bz = e.angularAcceleration.z.data();
+  c.vx = predicted.x.data(), c.vy = predicted.y.data(), c.vz = predicted.z.data();
+  c.wx = predictedAngular.x.data(), c.wy = predictedAngular.y.data();
+  c.wz = predictedAngular.z.data();
   c.mass = e.mass.data(), c.inertia = e.inertia.data();
   c.dampingRatio = law.Column(BeamLaw::DampingRatio).data();
-  c.lookAhead = pass.lookAhead;
   for (int a = 0; a < 3; ++a) {
     c.period[a] = e.periodicity.Period(a);
     c.inversePeriod[a] = e.periodicity.InversePeriod(a);
@@ -342,7 +353,8 @@ double Dispatch(const BeamColumns& c, std::uint8_t id, long begin, long end, Bon
 } // namespace
 
 void BeamLaw::Compute(const BondPass& pass, long begin, long end, BondEnergy& energy) {
-  const BeamColumns c = ColumnsOf(pass, *this, outOfSeries_.data());
+  const BeamColumns c = ColumnsOf(pass, *this, outOfSeries_.data(), predictedVelocity_,
+                                  predictedAngularVelocity_);
   const std::array<bool, 4> flags = {pass.exclusive, pass.energy, damped_,
                                      pass.elements.periodicity.Any()};
   if (Dispatch<>(c, pass.law, begin, end, energy, flags) == 0.)
@@ -373,7 +385,8 @@ void BeamLaw::ExactRecompute(const BondPass& pass, std::uint32_t i, BondEnergy& 
   if (damped_) {
     const Eigen::Vector3d u = d.normalized();
     l.ux = u.x(), l.uy = u.y(), l.uz = u.z();
-    AddDamping(DampingLane(ColumnsOf(pass, *this, nullptr), i, 1., l), l);
+    AddDamping(DampingLane(ColumnsOf(pass, *this, nullptr, predictedVelocity_,
+                                     predictedAngularVelocity_), i, 1., l), l);
   }
   b.force1.Set(i, {l.f1x, l.f1y, l.f1z});
   b.torque1.Set(i, {l.t1x, l.t1y, l.t1z});

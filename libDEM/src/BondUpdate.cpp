@@ -90,7 +90,7 @@ std::vector<BondPass>& PassesOf(DiscreteDomain& domain, bool energy) {
     if (count[id] == 0) continue;
     const auto law = static_cast<std::uint8_t>(id);
     passes.push_back({e, b, law, count[id] == b.Size(), energy, domain.timeStep});
-    b.laws.Get(law).Prepare(b.Size());
+    b.laws.Get(law).Prepare(passes.back());
   }
   return passes;
 }

@@ -251,7 +251,8 @@ void ContactUpdate::CheckPeriods(const ElementArrays& e, double reach) {
                         {}, "make the periodic box larger, or the Verlet skin smaller");
 }
 
-void ContactUpdate::Rebuild(const ElementArrays& e) {
+void ContactUpdate::Rebuild(const DiscreteDomain& domain) {
+  const ElementArrays& e = domain.Elements();
   planes_.clear();
   std::vector<double> sorted;
   for (std::uint32_t i = 0; i < e.Size(); ++i)
@@ -313,12 +314,36 @@ void ContactUpdate::Rebuild(const ElementArrays& e) {
     for (std::size_t b = a + 1; b < big.size(); ++b) keep(l, big[b]);
   }
   SortPairs(candidates_, e.Size(), sortStart_, sortScratch_);
+  // A pair an intact bond ties never touches: left out until the bond breaks (AddBrokenPairs).
+  const BondArrays& b = domain.Bonds();
+  if (b.Size() > 0)
+    candidates_.erase(std::remove_if(candidates_.begin(), candidates_.end(),
+                                     [&](const Pair& p) {
+                                       const std::uint32_t k = BondBetween(*adjacency_, b, p.first, p.second);
+                                       return k != NoBond && !b.broken[k];
+                                     }),
+                      candidates_.end());
+  brokenKnown_ = b.broken;
+  brokenSeen_ = domain.BrokenBondCount();
   for (const std::uint32_t p : planes_) {
     const Eigen::Vector3d n = e.PlaneNormal(p), origin = e.position.Get(p);
     for (std::uint32_t s = 0; s < e.Size(); ++s)
       if (!e.IsPlane(s) && (e.position.Get(s) - origin).dot(n) < e.radius[s] + skin_)
         planeCandidates_.emplace_back(p, s);
   }
+}
+
+void ContactUpdate::AddBrokenPairs(const DiscreteDomain& domain) {
+  const BondArrays& b = domain.Bonds();
+  brokenKnown_.resize(b.Size(), 0);
+  for (std::uint32_t k = 0; k < b.Size(); ++k) {
+    if (!b.broken[k] || brokenKnown_[k]) continue;
+    brokenKnown_[k] = 1;
+    const Pair pair(std::min(b.first[k], b.second[k]), std::max(b.first[k], b.second[k]));
+    const auto at = std::lower_bound(candidates_.begin(), candidates_.end(), pair);
+    if (at == candidates_.end() || *at != pair) candidates_.insert(at, pair);
+  }
+  brokenSeen_ = domain.BrokenBondCount();
 }
 
 void ContactUpdate::Touching(const ElementArrays& e, std::size_t begin, std::size_t end,
@@ -525,9 +550,10 @@ void ContactUpdate::Apply(DiscreteDomain& domain) {
   }
   MarkSets(domain);
   if (options_.progressiveRupture) ReleaseSeparated(domain);
-  if (NeedsRebuild(domain)) Rebuild(e);
-  kinematics_.resize(e.Size());
   adjacency_ = &domain.GetAdjacency(); // built here, before any thread reads it
+  if (NeedsRebuild(domain)) Rebuild(domain);
+  else if (domain.BrokenBondCount() != brokenSeen_) AddBrokenPairs(domain);
+  kinematics_.resize(e.Size());
   const int threads =
       static_cast<long>(candidates_.size()) >= ParallelThreshold ? MaxThreads() : 1;
   const auto springs = [&](std::size_t begin, std::size_t end) {

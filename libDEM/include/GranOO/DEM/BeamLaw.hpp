@@ -156,7 +156,7 @@ public:
   void CheckParameters(const std::vector<double>& parameters) const override;
   void Assign(const ElementArrays& elements, BondArrays& bonds, std::uint32_t bond,
               const std::vector<double>& parameters) override;
-  void Prepare(std::size_t bondCount) override;
+  void Prepare(const BondPass& pass) override;
   // How many bonds the last pass computed by the exact form (rotations beyond the series).
   std::size_t OutOfSeriesCount() const {
     return static_cast<std::size_t>(std::count(outOfSeries_.begin(), outOfSeries_.end(), 1));
@@ -172,6 +172,9 @@ private:
   std::vector<std::uint8_t> outOfSeries_; // per bond, written by Compute for its block
   bool damped_ = false;                   // some bond has a damping ratio (Prepare)
   std::uint64_t dampedRevision_ = ~std::uint64_t{0}; // the columns' Revision damped_ is of
+  // Damped passes: each element's predicted velocities v + dt a and w + dt dw/dt, once per
+  // pass rather than once per bond end.
+  Vec3Array predictedVelocity_, predictedAngularVelocity_;
 };
 
 // The viscous damping of one beam (thesis eq 4.8, Table 4.3; docs/decisions.md "Damping"),

@@ -90,8 +90,9 @@ public:
                       const std::vector<double>& parameters) = 0;
 
   // --- dynamics
-  // Called once per pass, before any Compute (serially): size scratch space.
-  virtual void Prepare(std::size_t bondCount) { (void)bondCount; }
+  // Called once per pass, before any Compute (serially): size scratch space, gather what
+  // every block reads per element.
+  virtual void Prepare(const BondPass& pass) { (void)pass; }
   // Writes the response (force1, torque1, torque2, axialForce, stressRatio) of this law's
   // intact bonds in [begin, end) into their own slots only: blocks run in parallel.
   virtual void Compute(const BondPass& pass, long begin, long end, BondEnergy& energy) = 0;

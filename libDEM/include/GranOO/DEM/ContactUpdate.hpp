@@ -82,7 +82,11 @@ private:
   int RowOf(std::uint32_t i, std::uint32_t j) const;
   bool NeedsRebuild(const DiscreteDomain& domain);
   static void CheckPeriods(const ElementArrays& e, double reach);
-  void Rebuild(const ElementArrays& e);
+  // The candidate pairs closer than their reach plus the skin, those an intact bond ties left
+  // out (they never touch while it holds).
+  void Rebuild(const DiscreteDomain& domain);
+  // The pairs whose bonds broke since the last build or call, into the sorted candidates.
+  void AddBrokenPairs(const DiscreteDomain& domain);
   struct CollectScratch {
     std::vector<double> margin;          // per candidate: squared distance - reach^2
     std::vector<std::uint32_t> touching; // the candidates with margin < 0, from begin
@@ -125,6 +129,8 @@ private:
   std::vector<Eigen::Quaterniond> builtPlaneOrientation_;
   double skin_ = 0.;
   std::size_t rebuilds_ = 0;
+  std::vector<std::uint8_t> brokenKnown_; // per bond: broken when last seen
+  std::size_t brokenSeen_ = 0;            // DiscreteDomain::BrokenBondCount() then
   std::uint64_t removals_ = 0; // DiscreteDomain::Removals() at the last build
   const DiscreteDomain::Adjacency* adjacency_ = nullptr; // the domain's, for this Apply
   std::vector<ContactKinematics> kinematics_;              // per element, this step
