@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cmath>
+#include <tuple>
 #include <string>
 #include <utility>
 
@@ -47,7 +48,7 @@ struct BeamColumns {
   // damping only: the predicted velocities (BeamLaw::Prepare)
   const double* __restrict vx, * __restrict vy, * __restrict vz;
   const double* __restrict wx, * __restrict wy, * __restrict wz;
-  const double* __restrict mass, * __restrict inertia, * __restrict dampingRatio;
+  const double* __restrict axialDamping, * __restrict bendingDamping; // c_t, c_b per bond
   double period[3], inversePeriod[3]; // periodic domains: 0 along an aperiodic axis
 };
 
@@ -56,8 +57,7 @@ __attribute__((always_inline)) inline BeamDamping DampingLane(const BeamColumns&
                                                              double live, const BeamLane& l) {
   const std::uint32_t i1 = c.first[i], i2 = c.second[i];
   BeamDamping d;
-  d.alpha = live * c.dampingRatio[i], d.axial = c.axial[i], d.bending = c.bending[i];
-  d.m1 = c.mass[i1], d.m2 = c.mass[i2], d.i1 = c.inertia[i1], d.i2 = c.inertia[i2];
+  d.ct = live * c.axialDamping[i], d.cb = live * c.bendingDamping[i];
   d.ux = l.ux, d.uy = l.uy, d.uz = l.uz;
   d.dvx = c.vx[i2] - c.vx[i1], d.dvy = c.vy[i2] - c.vy[i1], d.dvz = c.vz[i2] - c.vz[i1];
   d.dwx = c.wx[i2] - c.wx[i1], d.dwy = c.wy[i2] - c.wy[i1], d.dwz = c.wz[i2] - c.wz[i1];
@@ -204,6 +204,27 @@ void BeamLaw::Prepare(const BondPass& pass) {
   };
   predict(e.velocity, e.acceleration, predictedVelocity_);
   predict(e.angularVelocity, e.angularAcceleration, predictedAngularVelocity_);
+  UpdateDampingCoefficients(pass);
+}
+
+void BeamLaw::UpdateDampingCoefficients(const BondPass& pass) {
+  const ElementArrays& e = pass.elements;
+  const BondArrays& b = pass.bonds;
+  if (Revision() == coefficientRevision_ && axialDamping_.size() == b.Size() &&
+      massSeen_ == e.mass && inertiaSeen_ == e.inertia)
+    return;
+  coefficientRevision_ = Revision();
+  massSeen_ = e.mass, inertiaSeen_ = e.inertia;
+  axialDamping_.resize(b.Size()), bendingDamping_.resize(b.Size());
+  const BeamLaw& law = *this;
+  const std::vector<double>& alpha = law.Column(DampingRatio);
+  const std::vector<double>& axial = law.Column(Axial);
+  const std::vector<double>& bending = law.Column(Bending);
+  for (std::size_t i = 0; i < b.Size(); ++i) {
+    const std::uint32_t i1 = b.first[i], i2 = b.second[i];
+    std::tie(axialDamping_[i], bendingDamping_[i]) = BeamDamping::Coefficients(
+        alpha[i], axial[i], bending[i], e.mass[i1], e.mass[i2], e.inertia[i1], e.inertia[i2]);
+  }
 }
 
 BeamResponse BeamLaw::Evaluate(const Eigen::Vector3d& p1, const Eigen::Quaterniond& q1,
@@ -304,7 +325,9 @@ void BeamLaw::Assign(const ElementArrays& e, BondArrays& b, std::uint32_t i,
 namespace {
 
 BeamColumns ColumnsOf(const BondPass& pass, const BeamLaw& law, std::uint8_t* outOfSeries,
-                      const Vec3Array& predicted, const Vec3Array& predictedAngular) {
+                      const Vec3Array& predicted, const Vec3Array& predictedAngular,
+                      const std::vector<double>& axialDamping,
+                      const std::vector<double>& bendingDamping) {
   const ElementArrays& e = pass.elements;
   BondArrays& b = pass.bonds;
   BeamColumns c;
@@ -329,8 +352,7 @@ BeamColumns ColumnsOf(const BondPass& pass, const BeamLaw& law, std::uint8_t* ou
   c.vx = predicted.x.data(), c.vy = predicted.y.data(), c.vz = predicted.z.data();
   c.wx = predictedAngular.x.data(), c.wy = predictedAngular.y.data();
   c.wz = predictedAngular.z.data();
-  c.mass = e.mass.data(), c.inertia = e.inertia.data();
-  c.dampingRatio = law.Column(BeamLaw::DampingRatio).data();
+  c.axialDamping = axialDamping.data(), c.bendingDamping = bendingDamping.data();
   for (int a = 0; a < 3; ++a) {
     c.period[a] = e.periodicity.Period(a);
     c.inversePeriod[a] = e.periodicity.InversePeriod(a);
@@ -354,7 +376,7 @@ double Dispatch(const BeamColumns& c, std::uint8_t id, long begin, long end, Bon
 
 void BeamLaw::Compute(const BondPass& pass, long begin, long end, BondEnergy& energy) {
   const BeamColumns c = ColumnsOf(pass, *this, outOfSeries_.data(), predictedVelocity_,
-                                  predictedAngularVelocity_);
+                                  predictedAngularVelocity_, axialDamping_, bendingDamping_);
   const std::array<bool, 4> flags = {pass.exclusive, pass.energy, damped_,
                                      pass.elements.periodicity.Any()};
   if (Dispatch<>(c, pass.law, begin, end, energy, flags) == 0.)
@@ -386,7 +408,9 @@ void BeamLaw::ExactRecompute(const BondPass& pass, std::uint32_t i, BondEnergy& 
     const Eigen::Vector3d u = d.normalized();
     l.ux = u.x(), l.uy = u.y(), l.uz = u.z();
     AddDamping(DampingLane(ColumnsOf(pass, *this, nullptr, predictedVelocity_,
-                                     predictedAngularVelocity_), i, 1., l), l);
+                                     predictedAngularVelocity_, axialDamping_, bendingDamping_),
+                           i, 1., l),
+               l);
   }
   b.force1.Set(i, {l.f1x, l.f1y, l.f1z});
   b.torque1.Set(i, {l.t1x, l.t1y, l.t1z});

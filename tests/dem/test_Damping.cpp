@@ -110,4 +110,18 @@ TEST(BeamDamping, ADampingRatioWrittenBetweenStepsTakesEffect) {
   EXPECT_NEAR(measured, Expected, 0.02 * Expected) << "decrement " << measured;
 }
 
+TEST(BeamDamping, AMassChangedBetweenStepsChangesTheDamping) {
+  // The damping coefficient c = 2 alpha sqrt(K m1 m2 / (m1 + m2)) is cached per bond; a density
+  // set after the first steps (mass x 4) must reach it: the mode keeps its damping ratio.
+  DiscreteDomain d = Beam(Alpha);
+  d.Elements().velocity.Set(0, Vector3d(-1e-3, 0., 0.));
+  d.Elements().velocity.Set(1, Vector3d(1e-3, 0., 0.));
+  Peaks(d, AxialPeriod(d) / 400., 400 * 4, Elongation);
+  for (std::uint32_t i = 0; i < 2; ++i) d.SetDensity(i, 4. * d.Elements().mass[i] /
+                                                      (4. / 3. * M_PI * std::pow(R, 3)));
+  const double period = AxialPeriod(d);
+  const double measured = Decrement(Peaks(d, period / 400., 400 * 20, Elongation));
+  EXPECT_NEAR(measured, Expected, 0.02 * Expected) << "decrement " << measured;
+}
+
 } // namespace

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace DEM {
 
@@ -173,8 +174,13 @@ private:
   bool damped_ = false;                   // some bond has a damping ratio (Prepare)
   std::uint64_t dampedRevision_ = ~std::uint64_t{0}; // the columns' Revision damped_ is of
   // Damped passes: each element's predicted velocities v + dt a and w + dt dw/dt, once per
-  // pass rather than once per bond end.
+  // pass rather than once per bond end; each bond's damping coefficients c_t and c_b, again
+  // only when a column, a mass or an inertia changed.
   Vec3Array predictedVelocity_, predictedAngularVelocity_;
+  std::vector<double> axialDamping_, bendingDamping_;
+  std::vector<double> massSeen_, inertiaSeen_;
+  std::uint64_t coefficientRevision_ = ~std::uint64_t{0};
+  void UpdateDampingCoefficients(const BondPass& pass);
 };
 
 // The viscous damping of one beam (thesis eq 4.8, Table 4.3; docs/decisions.md "Damping"),
@@ -185,13 +191,18 @@ private:
 // the relative rotation, so that the mode's damping ratio is alpha). dv and dw are the
 // velocities of element 2 minus those of element 1.
 struct BeamDamping {
-  double alpha, axial, bending, m1, m2, i1, i2;
+  double ct, cb; // the coefficients (Coefficients)
   double ux, uy, uz, dvx, dvy, dvz, dwx, dwy, dwz;
   double fx, fy, fz, tx, ty, tz; // out: add f to force1, t to torque1, -t to torque2
 
+  // c_t and c_b of a beam of damping ratio alpha, stiffnesses axial (E S / L0) and bending
+  // (2 E I / L0) between elements of masses m1, m2 and inertias i1, i2.
+  static std::pair<double, double> Coefficients(double alpha, double axial, double bending,
+                                                double m1, double m2, double i1, double i2) {
+    return {2. * alpha * std::sqrt(axial * m1 * m2 / (m1 + m2)),
+            2. * alpha * std::sqrt(0.5 * bending * i1 * i2 / (i1 + i2))};
+  }
   void Apply() {
-    const double ct = 2. * alpha * std::sqrt(axial * m1 * m2 / (m1 + m2));
-    const double cb = 2. * alpha * std::sqrt(0.5 * bending * i1 * i2 / (i1 + i2));
     const double rate = dvx * ux + dvy * uy + dvz * uz;
     fx = ct * rate * ux, fy = ct * rate * uy, fz = ct * rate * uz;
     const double spin = dwx * ux + dwy * uy + dwz * uz;
