@@ -5,7 +5,9 @@
 #include "GranOO/Util/AtomicFile.hpp"
 #include "GranOO/Util/Json.hpp"
 
+#include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <sstream>
 
 namespace Lapping {
@@ -82,7 +84,27 @@ bool LappingReport::Write(const std::string& dir, const Input& in) {
   Util::WriteFileAtomically(dir + "/results.json", j.str());
   Util::WriteFileAtomically(dir + "/plot_lapping.py", PlotLappingScript);
   const std::string command = "/usr/bin/python3 '" + dir + "/plot_lapping.py' '" + dir + "'";
-  return std::system(command.c_str()) == 0;
+  const bool plotted = std::system(command.c_str()) == 0;
+  RenderScene(dir, in.scene->iterations);
+  return plotted;
+}
+
+void LappingReport::RenderScene(const std::string& dir, long iterations) {
+  // `granoo render`, installed beside this program: the scene seen along Z (Fig 4.5: the block
+  // above its abrasives, the tool's edge below) and its final state with its cracks.
+  const std::filesystem::path granoo =
+      std::filesystem::read_symlink("/proc/self/exe").parent_path() / "granoo";
+  if (!std::filesystem::exists(granoo)) return;
+  char final[32];
+  std::snprintf(final, sizeof final, "Final_%08ld.gdd", iterations);
+  const std::string render = "'" + granoo.string() + "' render ";
+  std::system((render + "'" + dir + "/scene.gdd' --out '" + dir +
+               "/scene.png' --view z --color-by set:Abrasive --size 900x700 > /dev/null 2>&1")
+                  .c_str());
+  std::system((render + "'" + dir + "/" + final + "' --out '" + dir +
+               "/final.png' --view z --color-by set:Wear --broken-bonds --size 900x700 "
+               "> /dev/null 2>&1")
+                  .c_str());
 }
 
 } // namespace Lapping

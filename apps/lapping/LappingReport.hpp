@@ -12,7 +12,8 @@ namespace Lapping {
 // cracks, rms, pv, peak_force, preload_force, top_wall_drop, elements, steps, seconds and the
 // rest of the analysis, the scene's parameters and the run's own results under "run") and
 // the figures (plot_lapping.py, run with /usr/bin/python3; a missing matplotlib is reported,
-// not fatal). Returns whether the figures were drawn.
+// not fatal), with the pictures of the scene (RenderScene). Returns whether the figures were
+// drawn.
 struct LappingReport {
   struct Input {
     const SceneOptions* options = nullptr;
@@ -23,6 +24,11 @@ struct LappingReport {
     double elementRadius = 0.;
   };
   static bool Write(const std::string& dir, const Input& in);
+
+private:
+  // DIR/scene.png (Fig 4.5) and DIR/final.png (the wear and the cracks), when `granoo` is
+  // installed beside this program.
+  static void RenderScene(const std::string& dir, long iterations);
 };
 
 } // namespace Lapping
