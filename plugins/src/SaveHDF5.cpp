@@ -7,7 +7,8 @@
 // plus the static /elements/radius (N), /bonds/first and /bonds/second (M). Every dataset has
 // the attributes "units" and "description".
 // While the run goes the file is OutDir/<File>.part and is flushed after each frame, so a crash
-// leaves a readable file holding the frames written so far; when the plugin is destroyed at the
+// leaves a readable file holding the frames written so far (the datasets are created, at the
+// size of the domain then, by the first frame); when the plugin is destroyed at the
 // end of the run, the file is closed and renamed to OutDir/<File> (atomic). Then, when a
 // WriteSensors plugin of this run wrote OutDir/<Sensors> (default Sensors.txt), its columns are
 // added as /sensors/<column> (one value per sensor row) with the column's unit.
@@ -158,7 +159,6 @@ public:
   }
 
   void Init(DEM::ComputeProblem& problem) override {
-    const DEM::DiscreteDomain& domain = problem.Domain();
     path_ = problem.OutputPath(fileName_);
     sensorsPath_ = problem.OutputPath(sensorsName_);
     start_ = std::time(nullptr);
@@ -168,7 +168,37 @@ public:
     StringAttribute(file_, "format", "GranOO HDF5 results 1 (docs/output-formats.md)");
     StringAttribute(file_, "input", problem.InputFile());
     StringAttribute(file_, "sample", problem.SampleFile());
+  }
 
+  void Run(DEM::ComputeProblem& problem) override {
+    const DEM::DiscreteDomain& domain = problem.Domain();
+    if (!time_) CreateDatasets(domain);
+    const DEM::ElementArrays& e = domain.Elements();
+    const DEM::BondArrays& b = domain.Bonds();
+    time_->Append(&domain.time);
+    iteration_->Append(&domain.iteration);
+    position_->Append(Interleaved({&e.position.x, &e.position.y, &e.position.z}));
+    orientation_->Append(Interleaved(
+        {&e.orientation.w, &e.orientation.x, &e.orientation.y, &e.orientation.z}));
+    velocity_->Append(Interleaved({&e.velocity.x, &e.velocity.y, &e.velocity.z}));
+    angularVelocity_->Append(
+        Interleaved({&e.angularVelocity.x, &e.angularVelocity.y, &e.angularVelocity.z}));
+    broken_->Append(b.broken.data());
+    axialForce_->Append(b.axialForce.data());
+    Check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "flush the file");
+  }
+
+  // Before the first frame the datasets do not exist yet: a removal then changes nothing (a
+  // SaveHDF5 in PostProcessing writes the final state of a run that deleted elements).
+  void ElementsRemoved(DEM::ComputeProblem&) override {
+    if (time_)
+      throw CannotFollowRemoval("SaveHDF5", "its datasets have one row per element; use SaveVTK "
+                                            "or SaveDomain, or SaveHDF5 in PostProcessing");
+  }
+
+private:
+  // The static arrays and the frame series, sized by the domain of the first frame.
+  void CreateDatasets(const DEM::DiscreteDomain& domain) {
     const hsize_t n = domain.ElementCount(), m = domain.BondCount();
     const hid_t elements = Group("elements"), bonds = Group("bonds");
     const DEM::ElementArrays& e = domain.Elements();
@@ -203,29 +233,6 @@ public:
     buffer_.resize(4 * n);
   }
 
-  void Run(DEM::ComputeProblem& problem) override {
-    const DEM::DiscreteDomain& domain = problem.Domain();
-    const DEM::ElementArrays& e = domain.Elements();
-    const DEM::BondArrays& b = domain.Bonds();
-    time_->Append(&domain.time);
-    iteration_->Append(&domain.iteration);
-    position_->Append(Interleaved({&e.position.x, &e.position.y, &e.position.z}));
-    orientation_->Append(Interleaved(
-        {&e.orientation.w, &e.orientation.x, &e.orientation.y, &e.orientation.z}));
-    velocity_->Append(Interleaved({&e.velocity.x, &e.velocity.y, &e.velocity.z}));
-    angularVelocity_->Append(
-        Interleaved({&e.angularVelocity.x, &e.angularVelocity.y, &e.angularVelocity.z}));
-    broken_->Append(b.broken.data());
-    axialForce_->Append(b.axialForce.data());
-    Check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "flush the file");
-  }
-
-  void ElementsRemoved(DEM::ComputeProblem&) override {
-    throw CannotFollowRemoval("SaveHDF5", "its datasets have one row per element; use SaveVTK "
-                                          "or SaveDomain");
-  }
-
-private:
   hid_t Group(const char* name) {
     return Check(H5Gcreate2(file_, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
                  std::string("create the group ") + name);

@@ -867,6 +867,7 @@ TEST(PluginsDetectWear, WearLeavingThePeriodicCellIsRemovedAndThePluginsFollow) 
                          "<PlugIn Id=\"IntegrateAccelerationLinear\"/>",
                          "<PlugIn Id=\"IntegrateAccelerationAngular\"/>",
                          "<PlugIn Id=\"ApplyBoundaryCondition\"/>"}) +
+                  Phase("PostProcessing", {"<PlugIn Id=\"SaveHDF5\" File=\"End.h5\"/>"}) +
                   R"(
  <BoundaryCondition Id="Hold" DiscreteElement3DSetId="Fixed">
    <Displacement><Vector3D X="0." Y="0." Z="0."/></Displacement>
@@ -874,6 +875,9 @@ TEST(PluginsDetectWear, WearLeavingThePeriodicCellIsRemovedAndThePluginsFollow) 
   DEM::ComputeProblem& problem = run.Run();
   const DEM::DiscreteDomain& end = problem.Domain();
   ASSERT_EQ(end.ElementCount(), 6u);
+  // SaveHDF5 in PostProcessing had written no frame when the elements went: it follows, and
+  // its frame is in the file (renamed from .part when the problem ends).
+  EXPECT_TRUE(std::filesystem::exists(run.OutDir() + "/End.h5.part"));
   EXPECT_EQ(problem.Results().at("wear_removed"), "2");
   EXPECT_EQ(end.GetElementSet("Fixed").Items(), (std::vector<std::uint32_t>{4}));
   EXPECT_EQ(end.Elements().position.Get(4), Eigen::Vector3d(18 * R, 0., 0.));
