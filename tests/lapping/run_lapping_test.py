@@ -97,6 +97,8 @@ def scene(a):
           (r["c90_final"] is None) == (n < 10) and (n < 10 or r["c90_final"] > 0.), str(r["c90_final"]))
     check("the force peaks exceed the preload 100 times", r["peak_force"] > 100 * r["preload_force"],
           "%.3g / %.3g" % (r["peak_force"], r["preload_force"]))
+    check("the HDF5 file (final state and sensors) written",
+          os.path.getsize(os.path.join(out, "Lapping.h5")) > 10000)
     for png in ("histogram", "c90", "wall_force", "top_wall", "surface", "broken_bonds", "roughness",
                 "scene", "final"):
         check("figure %s.png drawn" % png, os.path.getsize(os.path.join(out, png + ".png")) > 1000)
