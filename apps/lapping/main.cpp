@@ -126,10 +126,12 @@ int BlockCommand(int argc, char* argv[]) {
   return 0;
 }
 
-void PrintSummary(const Lapping::LappingAnalysis& a, double seconds, const std::string& out,
-                  bool plotted) {
+void PrintSummary(const Lapping::LappingAnalysis& a, const Lapping::LappingRun& run,
+                  const std::string& out, bool plotted) {
   constexpr double um = 1e6;
-  std::printf("run: %.0f s of computation\n", seconds);
+  const auto cost = run.results.find("ns_per_element_step");
+  std::printf("run: %.0f s of computation (%s ns per element-step)\n", run.seconds,
+              cost == run.results.end() ? "?" : cost->second.substr(0, 6).c_str());
   std::printf("  micro-cracks (broken beams) left in the block: %.0f\n", a.cracks);
   std::printf("  c90, the depth above which a tenth of them lie, stabilised over the last 30 %%: "
               "%.1f um (final %.1f um; exponential decay b = %.3f /um, R^2 = %.2f)\n",
@@ -191,7 +193,7 @@ int RunCommand(int argc, char* argv[]) {
   const Lapping::LappingAnalysis analysis = Lapping::LappingAnalysis::Of(out, context);
   const bool plotted = Lapping::LappingReport::Write(
       out, {&o, &scene, &analysis, &run.results, run.seconds, scene.elementRadius});
-  PrintSummary(analysis, run.seconds, out, plotted);
+  PrintSummary(analysis, run, out, plotted);
   return 0;
 }
 
