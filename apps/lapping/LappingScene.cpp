@@ -137,6 +137,7 @@ LappingScene LappingScene::Build(const DEM::DiscreteDomain& block, const SceneOp
       {"preload_force", Number(o.preloadForce.value_or(0.))},
       {"tool_speed", Number(o.toolSpeed)},
       {"abrasive_mode", mode},
+      {"top_wall_rigid", o.rigidWall ? "yes" : "no"},
       {"silica_young", Number(e.materials.at(e.material[blockMembers.front()] - 1u).youngModulus)},
       {"viscosity", Number(o.viscosity)},
       {"sensor_every", std::to_string(every(o.sensorInterval))},

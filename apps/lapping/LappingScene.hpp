@@ -20,6 +20,7 @@ struct SceneOptions {
   std::optional<double> concentration; // volume fraction of the slurry (eq 4.18), default 0.06
   std::optional<long> abrasives;       // or the count itself
   std::string mode = "SemiFree";       // SemiFree, Bound or Free (thesis §4.3.4)
+  bool rigidWall = true;               // the top wall one body, or each element alone
   double duration = 1e-3;              // s
   std::uint64_t seed = 1;              // places the abrasives
   double timeStepRatio = 0.15915494309189535; // 1/k of eq 4.13, k = 2 pi

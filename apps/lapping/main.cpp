@@ -70,6 +70,8 @@ const char* Usage =
     "  --duration T        simulated time [s] (default 1e-3)\n"
     "  --seed S            places the abrasives (default 1)\n"
     "  --frames N          VTK frames (ParaView, DIR/Lapping.pvd) over the run (default 0)\n"
+    "  --top-wall W        rigid (default: the top layer moves as one body) or per-element\n"
+    "                      (each of its elements alone, F_pr / N each; eq 4.14)\n"
     "  --time-step-ratio Q dt = Q min sqrt(M/K) over the interactions (eq 4.13; default\n"
     "                      1/(2 pi), the thesis's k = 2 pi)\n"
     "\n"
@@ -151,7 +153,8 @@ int RunCommand(int argc, char* argv[]) {
       {{"--block", 1}, {"--preload-kg", 1}, {"--preload-force", 1}, {"--tool-rpm", 1},
        {"--tool-speed", 1}, {"--abrasive-radius", 1}, {"--concentration", 1}, {"--abrasives", 1},
        {"--abrasive-mode", 1}, {"--duration", 1}, {"--seed", 1}, {"--threads", 1},
-       {"--frames", 1}, {"--time-step-ratio", 1}, {"--out", 1}, {"--quiet", 0}},
+       {"--frames", 1}, {"--time-step-ratio", 1}, {"--top-wall", 1}, {"--out", 1},
+       {"--quiet", 0}},
       argc, argv, 2);
   const auto exclusive = [&](const char* x, const char* y) {
     if (a.Has(x) && a.Has(y))
@@ -174,6 +177,10 @@ int RunCommand(int argc, char* argv[]) {
   o.seed = static_cast<std::uint64_t>(a.Count("--seed", 1));
   o.frames = a.Has("--frames") ? static_cast<long>(a.Number("--frames")) : 0;
   o.timeStepRatio = a.Number("--time-step-ratio", o.timeStepRatio);
+  const std::string wall = a.Text("--top-wall", std::string("rigid"));
+  if (wall != "rigid" && wall != "per-element")
+    throw Util::Error("--top-wall is rigid or per-element, not '" + wall + "'", {}, a.HelpHint());
+  o.rigidWall = wall == "rigid";
   const std::string blockPath = a.Text("--block"), out = a.Text("--out");
   const DEM::DiscreteDomain block = DEM::DomainFile::Load(blockPath);
   Lapping::LappingBlock::CheckBlock(block, blockPath);

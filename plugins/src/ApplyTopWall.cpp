@@ -10,7 +10,9 @@
 // The wall's degree of freedom s (its displacement along the axis) is integrated by velocity
 // Verlet with mass M = sum of the wall's masses and force F = sum of the elements' forces
 // along the axis + F_pr; a unidirectional wall whose step would go back stops (s kept,
-// velocity zero). The preload's work is added to the external work.
+// velocity zero). With Rigid="no" each element is such a wall alone, of its own mass, force
+// and share F_pr / N (GAP-19 leaves the choice open). The preload's work is added to the
+// external work.
 //   Eq 4.16: F_pr = M_pr g L_X L_Z / (pi R_s^2), the lapped sample's weight-like preload
 // M_pr g over its face of radius R_s, on the block's section L_X L_Z (the periodic cell's
 // periods along the two other axes when PreloadMass is given).
@@ -35,6 +37,8 @@ const std::vector<Util::AttributeSpec> attributeSpecs = {
     {"PreloadMass", "double", "0", "kg",
      "M_pr of eq 4.16 (instead of Preload): F_pr = M_pr g L_X L_Z / (pi R_s^2)"},
     {"SampleRadius", "double", "0", "m", "R_s of eq 4.16, the lapped sample's radius"},
+    {"Rigid", "bool", "yes", "",
+     "yes: the set moves as one body; no: each element along the axis alone, F_pr / N each"},
 };
 
 class ApplyTopWall final : public DEM::PlugIn {
@@ -49,6 +53,7 @@ public:
     preload_ = ReadDouble(element, attributeSpecs, "Preload");
     mass_ = ReadDouble(element, attributeSpecs, "PreloadMass");
     sampleRadius_ = ReadDouble(element, attributeSpecs, "SampleRadius");
+    rigid_ = ReadBool(element, attributeSpecs, "Rigid");
     Require(std::isfinite(preload_), element, "Preload", "the preload is not finite", "in N");
     Require(mass_ >= 0. && std::isfinite(mass_), element, "PreloadMass",
             "the preload mass must be 0 or positive", "the thesis's reference is 1.6 kg");
@@ -77,10 +82,9 @@ public:
                  (M_PI * sampleRadius_ * sampleRadius_); // eq 4.16
     }
     wall_.clear();
-    for (const std::uint32_t i : wall) wall_.push_back({i, e.position.Get(i)});
+    for (const std::uint32_t i : wall) wall_.push_back({i, e.position.Get(i), Dof{}});
     wallMass_ = WallMass(domain);
-    offset_ = velocity_ = acceleration_ = 0.;
-    started_ = false;
+    wallDof_ = Dof{};
     problem.SetResult("top_wall_preload", preload_);
   }
 
@@ -88,32 +92,34 @@ public:
     DEM::DiscreteDomain& domain = problem.Domain();
     DEM::ElementArrays& e = domain.Elements();
     const double dt = domain.timeStep;
-    double force = -preload_; // each element's share f_pr = F_pr / N (eq 4.14), summed
-    for (const Member& m : wall_) force += e.force.Get(m.index)[axis_];
-    // Velocity Verlet (thesis eqs 2.1-2.3), F_n at the wall's current placement s_n:
-    // v_n = v_{n-1} + dt (a_{n-1} + a_n) / 2 (no kick on the first step), then
-    // s_{n+1} = s_n + dt v_n + dt^2 a_n / 2.
-    const double a = force / wallMass_;
-    if (started_) velocity_ += 0.5 * dt * (acceleration_ + a);
-    started_ = true;
-    acceleration_ = a;
-    if (unidirectional_ && velocity_ * preload_ > 0.) velocity_ = 0.; // never back up
-    double step = dt * velocity_ + 0.5 * dt * dt * a;
-    if (unidirectional_ && step * preload_ > 0.) step = 0.;
-    offset_ += step;
-    domain.energy.externalWork += -preload_ * step;
     const Eigen::Vector3d unit = Eigen::Vector3d::Unit(axis_);
-    for (const Member& m : wall_) {
+    const auto place = [&](const Member& m, const Dof& dof) {
       const std::uint32_t i = m.index;
-      e.position.Set(i, m.start + offset_ * unit);
-      e.velocity.Set(i, velocity_ * unit);
+      e.position.Set(i, m.start + dof.offset * unit);
+      e.velocity.Set(i, dof.velocity * unit);
       e.acceleration.Set(i, Eigen::Vector3d::Zero());
       e.angularVelocity.Set(i, Eigen::Vector3d::Zero());
       e.angularAcceleration.Set(i, Eigen::Vector3d::Zero());
       e.orientation.Set(i, e.initialOrientation.Get(i));
+    };
+    double mean = 0.;
+    if (rigid_) {
+      double force = -preload_; // each element's share f_pr = F_pr / N (eq 4.14), summed
+      for (const Member& m : wall_) force += e.force.Get(m.index)[axis_];
+      domain.energy.externalWork += -preload_ * Advance(wallDof_, force, wallMass_, dt);
+      for (const Member& m : wall_) place(m, wallDof_);
+      mean = wallDof_.offset;
+    } else {
+      const double share = preload_ / static_cast<double>(wall_.size()); // eq 4.14
+      for (Member& m : wall_) {
+        const double force = e.force.Get(m.index)[axis_] - share;
+        domain.energy.externalWork += -share * Advance(m.dof, force, e.mass[m.index], dt);
+        place(m, m.dof);
+        mean += m.dof.offset / static_cast<double>(wall_.size());
+      }
     }
     SumKineticEnergy(domain);
-    problem.SetResult("top_wall_displacement", offset_);
+    problem.SetResult("top_wall_displacement", mean);
   }
 
   void ElementsRemoved(DEM::ComputeProblem& problem) override {
@@ -124,10 +130,31 @@ public:
   }
 
 private:
+  // One degree of freedom along the axis: the displacement s from the start.
+  struct Dof {
+    double offset = 0., velocity = 0., acceleration = 0.;
+    bool started = false;
+  };
   struct Member {
     std::uint32_t index;
     Eigen::Vector3d start; // its position at Init
+    Dof dof;               // its own (Rigid="no")
   };
+  // Velocity Verlet (thesis eqs 2.1-2.3), F_n at the current placement s_n:
+  // v_n = v_{n-1} + dt (a_{n-1} + a_n) / 2 (no kick on the first step), then
+  // s_{n+1} = s_n + dt v_n + dt^2 a_n / 2; unidirectional: a step back is cancelled and the
+  // velocity zeroed. Returns the step.
+  double Advance(Dof& s, double force, double mass, double dt) const {
+    const double a = force / mass;
+    if (s.started) s.velocity += 0.5 * dt * (s.acceleration + a);
+    s.started = true;
+    s.acceleration = a;
+    if (unidirectional_ && s.velocity * preload_ > 0.) s.velocity = 0.; // never back up
+    double step = dt * s.velocity + 0.5 * dt * dt * a;
+    if (unidirectional_ && step * preload_ > 0.) step = 0.;
+    s.offset += step;
+    return step;
+  }
   double WallMass(const DEM::DiscreteDomain& domain) const {
     double mass = 0.;
     for (const Member& m : wall_) mass += domain.Elements().mass[m.index];
@@ -140,8 +167,9 @@ private:
   double preload_ = 0., mass_ = 0., sampleRadius_ = 0.;
   Util::SourceLocation where_;
   std::vector<Member> wall_;
-  double wallMass_ = 0., offset_ = 0., velocity_ = 0., acceleration_ = 0.;
-  bool started_ = false;
+  bool rigid_ = true;
+  double wallMass_ = 0.;
+  Dof wallDof_; // the rigid wall's
 };
 
 } // namespace

@@ -739,6 +739,47 @@ std::vector<double> WallOnSpring(const std::string& mode, double preload, long s
 
 } // namespace
 
+TEST(PluginsApplyTopWall, PerElementWallLetsEachElementStopAtItsOwnCompression) {
+  // Two wall elements, each on its own spring to a held base (k and 4k), the preload F shared
+  // (F/2 each, eq 4.14): alone, element i descends to -2 (F/2) / k_i and stays; as one rigid
+  // body they descend together to -2F / (k + 4k). 2000 steps of 0.5 ms (period 0.407 s for k).
+  const double F = 1e3, k = 1e6;
+  const auto run = [&](const std::string& rigid) {
+    DEM::DiscreteDomain d;
+    for (int c = 0; c < 2; ++c) {
+      d.AddSphere({10. * c, 0., 0.}, 1., 1000.);
+      d.AddSphere({10. * c, 2., 0.}, 1., 1000.);
+      d.AddBond(2 * c, 2 * c + 1);
+    }
+    d.MakeSpring(0, k);
+    d.MakeSpring(1, 4. * k);
+    d.CreateElementSet("Base").Add(0);
+    d.ElementSetRef("Base").Add(2);
+    d.CreateElementSet("Top").Add(1);
+    d.ElementSetRef("Top").Add(3);
+    Case c(d, General(2000, 5e-4) +
+                  Phase("Processing",
+                        {"<PlugIn Id=\"ResetLoad\"/>", "<PlugIn Id=\"ApplyBondLoad\"/>",
+                         "<PlugIn Id=\"IntegrateAccelerationLinear\"/>",
+                         "<PlugIn Id=\"IntegrateAccelerationAngular\"/>",
+                         "<PlugIn Id=\"ApplyTopWall\" Set=\"Top\" Preload=\"1000\" Rigid=\"" +
+                             rigid + "\"/>",
+                         "<PlugIn Id=\"ApplyBoundaryCondition\"/>"}) +
+                  R"(
+ <BoundaryCondition Id="Fix" DiscreteElement3DSetId="Base">
+   <Displacement><Vector3D X="0." Y="0." Z="0."/></Displacement>
+ </BoundaryCondition>)");
+    const DEM::ElementArrays& e = c.Run().Domain().Elements();
+    return std::pair{e.position.y[1] - 2., e.position.y[3] - 2.};
+  };
+  const auto [soft, stiff] = run("no");
+  EXPECT_NEAR(soft, -F / k, 1e-4 * F / k);
+  EXPECT_NEAR(stiff, -F / (4. * k), 1e-4 * F / k);
+  const auto [a, b] = run("yes");
+  EXPECT_NEAR(a, -2. * F / (5. * k), 1e-4 * F / k);
+  EXPECT_EQ(a, b);
+}
+
 TEST(PluginsApplyTopWall, UnidirectionalWallStopsAtTheLargestCompression) {
   // m x'' = -F - k x from rest: x oscillates between 0 and -2F/k (period 2 pi sqrt(m/k)). The
   // constant-force wall does; the unidirectional one descends to -2F/k, where the spring pushes
