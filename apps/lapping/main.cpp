@@ -19,6 +19,7 @@
 #endif
 
 #include <cstdio>
+#include <filesystem>
 #include <cstdlib>
 #include <algorithm>
 #include <iostream>
@@ -215,10 +216,7 @@ int CampaignCommand(int argc, char* argv[]) {
   o.blockSeeds = a.Has("--block-seeds");
   o.block = o.blockSeeds ? a.Text("--block", std::string()) : a.Text("--block");
   o.out = a.Text("--out");
-  o.program = "/proc/self/exe";
-  char self[4096];
-  const ssize_t length = readlink("/proc/self/exe", self, sizeof self - 1);
-  if (length > 0) o.program.assign(self, static_cast<std::size_t>(length));
+  o.program = std::filesystem::read_symlink("/proc/self/exe").string();
   o.seeds = a.Count("--seeds", 3);
   o.keySeeds = a.Count("--key-seeds", o.seeds);
   const std::string runs = a.Text("--runs", std::string("all"));

@@ -57,13 +57,7 @@ public:
     lastBroken_ = broken;
     const std::vector<std::uint32_t> members = ElementIndices(domain, among_);
     const DEM::ElementArrays& e = domain.Elements();
-    double spacing = spacing_;
-    if (spacing == 0.) {
-      double sum = 0., count = 0.;
-      for (const std::uint32_t i : members)
-        if (!e.IsPlane(i)) sum += e.radius[i], count += 1.;
-      spacing = count > 0. ? sum / count : 1.;
-    }
+    const double spacing = spacing_ > 0. ? spacing_ : MeanSphereRadius(domain, members);
     std::vector<std::uint32_t> found;
     try {
       found = DEM::ExternalSurface::Find(domain, members, direction_, spacing);

@@ -79,7 +79,7 @@ public:
     const std::vector<std::uint32_t> members = ElementIndices(domain, among_);
     DEM::SubsurfaceDamage damage;
     try {
-      const double radius = MeanRadius(domain, members);
+      const double radius = MeanSphereRadius(domain, members);
       damage = DEM::SubsurfaceDamage::Measure(domain, members, spacing_ > 0. ? spacing_ : radius,
                                               probeRatio_ * radius);
     } catch (const Util::Error& error) {
@@ -103,14 +103,6 @@ public:
   }
 
 private:
-  static double MeanRadius(const DEM::DiscreteDomain& domain,
-                           const std::vector<std::uint32_t>& members) {
-    double sum = 0., count = 0.;
-    for (const std::uint32_t i : members)
-      if (!domain.Elements().IsPlane(i)) sum += domain.Elements().radius[i], count += 1.;
-    return count > 0. ? sum / count : 1.;
-  }
-
   void WriteLastState(const DEM::ComputeProblem& problem, const DEM::SubsurfaceDamage& damage) const {
     std::string cracks = "Bond[-]\tPositionX[m]\tPositionY[m]\tPositionZ[m]\tDepth[m]\n";
     for (const DEM::SubsurfaceDamage::Crack& c : damage.Cracks())

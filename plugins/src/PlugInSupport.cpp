@@ -98,6 +98,14 @@ std::vector<std::uint32_t> ElementIndices(const DEM::DiscreteDomain& domain,
   return domain.GetElementSet(id).Items();
 }
 
+double MeanSphereRadius(const DEM::DiscreteDomain& domain,
+                        const std::vector<std::uint32_t>& members) {
+  double sum = 0., count = 0.;
+  for (const std::uint32_t i : members)
+    if (!domain.Elements().IsPlane(i)) sum += domain.Elements().radius[i], count += 1.;
+  return count > 0. ? sum / count : 1.;
+}
+
 Util::Error CannotFollowRemoval(const std::string& plugin, const std::string& why) {
   return Util::Error(plugin + " cannot follow the removal of elements: " + why, {},
                      "remove the deletion (DetectWear RemoveAxis) or this plugin from the run");

@@ -55,6 +55,9 @@ std::string ReadFilePrefix(const Util::XmlElement& element,
 // The indices of an element set of the domain (Util::Error listing the known sets otherwise).
 std::vector<std::uint32_t> ElementIndices(const DEM::DiscreteDomain& domain, const std::string& id);
 
+// The mean radius of the spheres among `members` (planes left out); 1 when there is none.
+double MeanSphereRadius(const DEM::DiscreteDomain& domain, const std::vector<std::uint32_t>& members);
+
 using DEM::KeepIf;
 using DEM::KeepRenumbered;
 

@@ -23,6 +23,22 @@ void Exponential(double a, double b, int n, double xMax, std::vector<double>& x,
   }
 }
 
+// The unweighted residual of y = a exp(-b x).
+double SumOfSquares(const std::vector<double>& x, const std::vector<double>& y, double a,
+                    double b) {
+  double s = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) s += std::pow(y[i] - a * std::exp(-b * x[i]), 2);
+  return s;
+}
+
+// (a, b) minimises that residual among its neighbours.
+void ExpectLocalMinimum(const std::vector<double>& x, const std::vector<double>& y, double a,
+                        double b) {
+  const double best = SumOfSquares(x, y, a, b);
+  for (double da : {-1e-3, 1e-3})
+    for (double db : {-1e-5, 1e-5}) EXPECT_LE(best, SumOfSquares(x, y, a + da, b + db));
+}
+
 } // namespace
 
 TEST(Statistics, MeanStandardDeviationMinMaxHandComputed) {
@@ -103,21 +119,13 @@ TEST(Statistics, ExponentialFitMinimisesTheUnweightedResidual) {
   y[0] *= 1.2; // a strong outlier near the surface
   y[10] *= 0.7;
   const auto fit = Statistics::ExponentialFit(x, y);
-  auto sse = [&](double a, double b) {
-    double s = 0.0;
-    for (std::size_t i = 0; i < x.size(); ++i)
-      s += std::pow(y[i] - a * std::exp(-b * x[i]), 2);
-    return s;
-  };
-  const double best = sse(fit.a, fit.b);
-  for (double da : {-1e-3, 1e-3})
-    for (double db : {-1e-5, 1e-5})
-      EXPECT_LE(best, sse(fit.a + da, fit.b + db));
+  const double best = SumOfSquares(x, y, fit.a, fit.b);
+  ExpectLocalMinimum(x, y, fit.a, fit.b);
   std::vector<double> logY;
   for (double v : y)
     logY.push_back(std::log(v));
   const auto start = Statistics::LinearFit(x, logY);
-  EXPECT_LT(best, sse(std::exp(start.intercept), -start.slope));
+  EXPECT_LT(best, SumOfSquares(x, y, std::exp(start.intercept), -start.slope));
 }
 
 TEST(Statistics, ExponentialFitCountsEmptyBinsAsZeros) {
@@ -127,16 +135,7 @@ TEST(Statistics, ExponentialFitCountsEmptyBinsAsZeros) {
   Exponential(55.0, 0.13, 20, 30.0, x, y);
   for (std::size_t i = 12; i < y.size(); i += 2) y[i] = 0.0;
   const auto fit = Statistics::ExponentialFit(x, y);
-  auto sse = [&](double a, double b) {
-    double s = 0.0;
-    for (std::size_t i = 0; i < x.size(); ++i)
-      s += std::pow(y[i] - a * std::exp(-b * x[i]), 2);
-    return s;
-  };
-  const double best = sse(fit.a, fit.b);
-  for (double da : {-1e-3, 1e-3})
-    for (double db : {-1e-5, 1e-5})
-      EXPECT_LE(best, sse(fit.a + da, fit.b + db));
+  ExpectLocalMinimum(x, y, fit.a, fit.b);
   std::vector<double> xs, ys;
   for (std::size_t i = 0; i < x.size(); ++i)
     if (y[i] > 0.0) xs.push_back(x[i]), ys.push_back(y[i]);
