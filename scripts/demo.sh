@@ -40,10 +40,12 @@ echo "   lapped for 120 us (the thesis's reference run: a 150 um block lapped fo
 results="$work/lapping/results.json"
 echo "== results in $work/lapping (results.json, the figures), $((SECONDS - start)) s in all"
 awk -v n="$(value cracks)" -v c="$(value c90_likelihood)" -v rms="$(value rms)" \
-    -v rms0="$(value rms_initial)" -v f="$(value peak_force)" -v p="$(value preload_force)" 'BEGIN {
+    -v rms0="$(value rms_initial)" -v rmsl="$(value rms_lines)" \
+    -v f="$(value peak_force)" -v p="$(value preload_force)" 'BEGIN {
   printf "cracks left under the lapped surface (broken bonds): %d (the thesis, after 1 ms: about a hundred)\n", n
   printf "depth above which 9 cracks in 10 lie (c90): %.1f um (from their mean depth; the thesis: 17 um after 1 ms)\n", c * 1e6
-  printf "roughness of the lapped surface (rms): %.2f um, polished at the start: %.2f um (the thesis: 10.8 um after 1 ms)\n", rms * 1e6, rms0 * 1e6
+  printf "roughness of the lapped surface (rms): %.2f um as a profilometer ball reads it, polished at the start: %.2f um\n", rms * 1e6, rms0 * 1e6
+  printf "  the same surface read by bare vertical lines, as the thesis read it: %.2f um (the thesis: 10.8 um after 1 ms)\n", rmsl * 1e6
   printf "largest force on the block: %.0f times the machine'"'"'s preload (the thesis: about 1000 times)\n", f / p }'
 echo "figures: $work/lapping/histogram.png (the cracks' depths), wall_force.png (the force"
 echo "         peaks), surface.png (the lapped surface), c90.png, top_wall.png, broken_bonds.png"

@@ -85,6 +85,7 @@ MicroParameters Calibration::Elastic(double radiusRatio, double youngModulus) co
   m.youngModulus = youngModulus;
   m.poissonRatio = settings_.microPoissonRatio;
   m.radiusRatio = radiusRatio;
+  m.bendingSection = settings_.bendingSection;
   return m;
 }
 

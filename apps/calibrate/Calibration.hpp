@@ -18,6 +18,7 @@ struct Settings {
   int threads = 1;
   bool quick = false;
   double microPoissonRatio = 0.3; // fixed, thesis §3.4.2 (it barely matters: Table 3.1)
+  double bendingSection = 0.;     // the beams' BendingSection (0: mid-span, thesis eq 3.23)
   // Generic search bounds of the dimensionless radius (thesis eq 3.5).
   double radiusRatioMin = 0.3, radiusRatioMax = 1.0; // the thesis's parametric study
 };

@@ -45,6 +45,7 @@ std::string CalibrationJson(const ReportInput& in) {
     << "  \"radius_ratio\": " << N(o.micro.radiusRatio) << ",\n"
     << "  \"density\": " << N(o.density) << ",\n"
     << "  \"failure_stress\": " << N(o.micro.failureStress) << ",\n"
+    << "  \"bending_section\": " << N(o.micro.bendingSection) << ",\n"
     << "  \"measured\": {\"young_modulus\": " << N(o.elastic.youngModulus)
     << ", \"poisson_ratio\": " << N(o.elastic.poissonRatio)
     << ", \"whole_length_young_modulus\": " << N(o.elastic.wholeYoungModulus)
@@ -77,7 +78,8 @@ std::string BeamsXml(const Outcome& o) {
     << "<PlugIn Id=\"ConvertBondToBeam\" Bond3DSet=\"Global\" YoungModulus=\""
     << N(o.micro.youngModulus) << "\" RadiusRatio=\"" << N(o.micro.radiusRatio)
     << "\" PoissonRatio=\"" << N(o.micro.poissonRatio) << "\" FailureStress=\""
-    << N(o.micro.failureStress) << "\"/>\n"
+    << N(o.micro.failureStress) << "\" BendingSection=\"" << N(o.micro.bendingSection)
+    << "\"/>\n"
     << "<PlugIn Id=\"SetDensity\" Density=\"" << N(o.density) << "\"/>\n";
   return x.str();
 }

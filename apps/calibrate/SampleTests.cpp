@@ -60,7 +60,7 @@ DEM::DiscreteDomain SampleTests::Prepared(const MicroParameters& micro, bool gri
     const double x = 0.5 * (e.initialPosition.x[b.first[i]] + e.initialPosition.x[b.second[i]]);
     const bool grip = gripped && (x < lower || x > upper);
     d.MakeBeam(i, micro.youngModulus, micro.poissonRatio, micro.radiusRatio,
-               grip ? 0. : micro.failureStress);
+               grip ? 0. : micro.failureStress, micro.bendingSection);
   }
   return d;
 }

@@ -16,6 +16,7 @@ struct MicroParameters {
   double poissonRatio = 0.3;
   double radiusRatio = 0.;
   double failureStress = 0.;
+  double bendingSection = 0.; // where the criterion reads the bending moment (0: mid-span)
 };
 
 // The supports of the elastic test (docs/decisions.md, "Gauge section"):

@@ -52,12 +52,16 @@ const char* Usage =
     "                       moved along X only, free to contract), clamped-plate (xMin\n"
     "                       clamped, xMax pulled through a rigid plate) or clamped-force (xMin\n"
     "                       clamped, equal forces on xMax)\n"
+    "  --bending-section X  where the beams' failure criterion reads the bending moment: 0\n"
+    "                       (default) at mid-span as the thesis (eq 3.23), 1 at the ends, the\n"
+    "                       largest moment of the span; the Beam law's BendingSection\n"
     "  --quiet              no progress lines\n"
     "\n"
     "Writes DIR/calibration.json (young_modulus, poisson_ratio, radius_ratio, density,\n"
-    "failure_stress, measured, targets), DIR/beams.xml (the ConvertBondToBeam and SetDensity\n"
-    "lines), DIR/parameters.txt (the same as 'granoo run' -D options), DIR/runs.csv,\n"
-    "DIR/report.md and the plots DIR/young.png, poisson.png, strength.png.\n";
+    "failure_stress, bending_section, measured, targets), DIR/beams.xml (the\n"
+    "ConvertBondToBeam and SetDensity lines), DIR/parameters.txt (the same as 'granoo run'\n"
+    "-D options), DIR/runs.csv, DIR/report.md and the plots DIR/young.png, poisson.png,\n"
+    "strength.png.\n";
 
 using Arguments = Util::CommandLine;
 
@@ -66,12 +70,20 @@ Arguments Parse(int argc, char* argv[]) {
                    {{"--sample", 1},   {"--young", 1},   {"--poisson", 1},       {"--density", 1},
                     {"--strength", 1}, {"--out", 1},     {"--threads", 1},       {"--quick", 0},
                     {"--quiet", 0},    {"--help", 0},    {"--micro-poisson", 1}, {"--radius-range", 2},
-                    {"--ends", 1},     {"--measure", 2}, {"--micro-strength", 1}},
+                    {"--ends", 1},     {"--measure", 2}, {"--micro-strength", 1},
+                    {"--bending-section", 1}},
                    argc, argv);
 }
 
 void Require(bool ok, const std::string& message, const std::string& hint) {
   if (!ok) throw Util::Error(message, {}, hint);
+}
+
+double BendingSection(const Arguments& a) {
+  const double x = a.Number("--bending-section", 0.);
+  Require(x >= 0. && x <= 1., "--bending-section must lie in [0, 1]",
+          "0 reads the bending moment at mid-span (the thesis), 1 at the ends");
+  return x;
 }
 
 Calibrate::ElasticEnds EndsOf(const Arguments& a) {
@@ -90,6 +102,7 @@ int Measure(const Arguments& a, const Calibrate::SampleTests& tests) {
   micro.youngModulus = a.Number("--measure", std::nullopt, 0);
   micro.radiusRatio = a.Number("--measure", std::nullopt, 1);
   micro.poissonRatio = a.Number("--micro-poisson", 0.3);
+  micro.bendingSection = BendingSection(a);
   Require(micro.youngModulus > 0. && micro.radiusRatio > 0.,
           "--measure needs a positive E_MU [Pa] and R_MU", "e.g. --measure 2.8e11 0.65");
   const Calibrate::ElasticResponse r = tests.Elastic(micro);
@@ -139,6 +152,7 @@ int main(int argc, char* argv[]) {
     settings.quick = a.Has("--quick");
     settings.threads = static_cast<int>(a.Count("--threads", Cores()));
     settings.microPoissonRatio = a.Number("--micro-poisson", 0.3);
+    settings.bendingSection = BendingSection(a);
     Require(settings.microPoissonRatio > -1. && settings.microPoissonRatio <= 0.5,
             "--micro-poisson must lie in (-1, 0.5]", "the thesis fixes 0.3 (thesis §3.4.2)");
     settings.radiusRatioMin = a.Number("--radius-range", 0.3, 0);

@@ -39,6 +39,8 @@ LappingAnalysis LappingAnalysis::Of(const std::string& dir, const Context& conte
   r.c90Final = last("C90[m]"), r.c90Likelihood = last("C90Likelihood[m]");
   r.c90Empirical = last("C90Empirical[m]");
   r.rms = last("Rms[m]"), r.pv = last("Pv[m]");
+  const ColumnTable lines = ColumnTable::Read(dir + "/FinalLines.txt");
+  r.rmsLines = lines.Column("Rms[m]").back(), r.pvLines = lines.Column("Pv[m]").back();
 
   const ColumnTable damage = ColumnTable::Read(dir + "/Damage.txt");
   const std::vector<double>& t = damage.Column("Time[s]");

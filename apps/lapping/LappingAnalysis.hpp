@@ -32,6 +32,7 @@ struct LappingAnalysis {
   double c90 = 0., c90Spread = 0., c90Trend = 0.; // stabilised, its spread and relative trend
   bool c90Stable = false;
   double rms = 0., pv = 0., rmsInitial = 0., pvInitial = 0.;
+  double rmsLines = 0., pvLines = 0.; // the final surface read by the thesis's bare lines
   // The top wall (Fig 4.19-4.20).
   double topWallDrop = 0.;        // m, its final descent
   double stageStart = 0., stageEnd = 0.; // s: the drop reaches 10 % and 90 % of its final value

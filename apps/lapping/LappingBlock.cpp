@@ -48,7 +48,7 @@ DEM::DiscreteDomain LappingBlock::Cook(const BlockOptions& b, const MicroParamet
   DEM::DiscreteDomain d = CompactionCooker::Cook(Options(b, ElementCount(b))).domain;
   for (std::uint32_t k = 0; k < d.BondCount(); ++k)
     d.SetBondLaw(k, "Beam", {micro.youngModulus, micro.radiusRatio, micro.poissonRatio,
-                             micro.failureStress, b.beamDamping});
+                             micro.failureStress, b.beamDamping, micro.bendingSection});
   const std::uint16_t silica = d.AddMaterial(
       {"silica", micro.macroYoungModulus, micro.macroPoissonRatio, micro.density});
   DEM::ElementSet& all = d.CreateElementSet("Silica");

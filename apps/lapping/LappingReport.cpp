@@ -45,6 +45,8 @@ bool LappingReport::Write(const std::string& dir, const Input& in) {
     << "  \"pv\": " << N(a.pv) << ",\n"
     << "  \"rms_initial\": " << N(a.rmsInitial) << ",\n"
     << "  \"pv_initial\": " << N(a.pvInitial) << ",\n"
+    << "  \"rms_lines\": " << N(a.rmsLines) << ",\n"
+    << "  \"pv_lines\": " << N(a.pvLines) << ",\n"
     << "  \"peak_force\": " << N(a.peakForce) << ",\n"
     << "  \"preload_force\": " << run("top_wall_preload") << ",\n"
     << "  \"peaks\": " << a.peaks.size() << ",\n"

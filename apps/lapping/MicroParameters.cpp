@@ -40,6 +40,11 @@ MicroParameters Parse(std::istream& in, const std::string& source) {
   m.radiusRatio = value("radius_ratio", true);
   m.density = value("density", true);
   m.failureStress = value("failure_stress", true);
+  if (tree.get_child_optional("bending_section"))
+    m.bendingSection = value("bending_section", false);
+  if (!(m.bendingSection >= 0. && m.bendingSection <= 1.))
+    throw Util::Error("'" + source + "': \"bending_section\" must lie in [0, 1]", {},
+                      "0 reads the beams' bending moment at mid-span (the thesis), 1 at the ends");
   if (tree.get_child_optional("targets")) {
     m.macroYoungModulus = value("targets.young_modulus", true);
     m.macroPoissonRatio = value("targets.poisson_ratio", false);

@@ -10,6 +10,7 @@ namespace Lapping {
 // silica's (72.5 GPa, 0.17).
 struct MicroParameters {
   double youngModulus = 0., poissonRatio = 0., radiusRatio = 0., density = 0., failureStress = 0.;
+  double bendingSection = 0.; // optional key "bending_section" (the Beam law's BendingSection)
   double macroYoungModulus = 72.5e9, macroPoissonRatio = 0.17;
   std::string source; // the file, or "built-in" (examples/micro-parameters.json at build time)
 

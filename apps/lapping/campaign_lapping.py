@@ -72,32 +72,40 @@ def load(d):
     return runs
 
 
-def ratio(r):
-    return r["c90"] / r["rms"] if r["c90"] and r["rms"] else None
+def ratio(r, key="rms"):
+    return r["c90"] / r[key] if r["c90"] and r.get(key) else None
 
 
 def main(d):
     runs = load(d)
-    lines = ["| Run | Thesis | Seeds | c90 (um) | thesis | rms (um) | thesis | c90/rms | thesis "
+    lines = ["| Run | Thesis | Seeds | c90 (um) | thesis | rms (um) | rms, bare lines (um) "
+             "| thesis | c90/rms | c90/rms, lines | thesis "
              "| R² of the fit | c90, max. likelihood (um) | wall time (s) |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
-    ratios = []
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    ratios, ratiosLines = [], []
     for name, thesis, c90, rms, rat in RUNS:
         rs = runs.get(name, [])
         if not rs:
             continue
         ratios += [ratio(r) for r in rs if ratio(r)]
+        ratiosLines += [ratio(r, "rms_lines") for r in rs if ratio(r, "rms_lines")]
         lines.append(f"| {name} | {thesis} | {len(rs)} | {fmt([r['c90'] for r in rs], UM)} | "
-                     f"{c90} | {fmt([r['rms'] for r in rs], UM, 2)} | {rms} | "
-                     f"{fmt([ratio(r) for r in rs], 1., 2)} | {rat} | "
+                     f"{c90} | {fmt([r['rms'] for r in rs], UM, 2)} | "
+                     f"{fmt([r.get('rms_lines') for r in rs], UM, 2)} | {rms} | "
+                     f"{fmt([ratio(r) for r in rs], 1., 2)} | "
+                     f"{fmt([ratio(r, 'rms_lines') for r in rs], 1., 2)} | {rat} | "
                      f"{fmt([r['r_squared'] for r in rs], 1., 2)} | "
                      f"{fmt([r['c90_likelihood'] for r in rs], UM)} | "
                      f"{fmt([r['seconds'] for r in rs], 1., 0)} |")
     m, s, n = stats(ratios)
     if m is not None:
-        lines.append(f"\nc90/rms over every run and seed: {m:.2f} ± {s:.2f} ({n} runs; thesis "
-                     "1.6 ± 0.2). Each cell: mean ± standard deviation over the seeds; c90 is "
-                     "the stabilised value (the mean over the last 30 % of the run).")
+        ml, sl, nl = stats(ratiosLines)
+        lines.append(f"\nc90/rms over every run and seed: {m:.2f} ± {s:.2f} ({n} runs); with the "
+                     f"rms of the bare lines: " + (f"{ml:.2f} ± {sl:.2f}" if ml else "–") +
+                     " (thesis 1.6 ± 0.2). Each cell: mean ± standard deviation over the seeds; "
+                     "c90 is the stabilised value (the mean over the last 30 % of the run); the "
+                     "rms is read by a probe ball of the elements' mean radius, the bare lines' "
+                     "by the thesis's lines (the lowest element each vertical line meets).")
     with open(os.path.join(d, "table.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
 

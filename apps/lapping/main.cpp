@@ -136,11 +136,12 @@ void PrintSummary(const Lapping::LappingAnalysis& a, const Lapping::LappingRun& 
   std::printf("run: %.0f s of computation (%s ns per element-step)\n", run.seconds,
               cost == run.results.end() ? "?" : cost->second.substr(0, 6).c_str());
   std::printf("  micro-cracks (broken beams) left in the block: %.0f\n", a.cracks);
-  std::printf("  c90, the depth above which a tenth of them lie, stabilised over the last 30 %%: "
+  std::printf("  c90, the depth that 9 cracks in 10 do not exceed, stabilised over the last 30 %%: "
               "%.1f um (final %.1f um; exponential decay b = %.3f /um, R^2 = %.2f)\n",
               a.c90 * um, a.c90Final * um, a.decay / um, a.rSquared);
   std::printf("  roughness of the abraded surface: rms %.2f um, pv %.1f um (initially %.2f, "
-              "%.1f)\n", a.rms * um, a.pv * um, a.rmsInitial * um, a.pvInitial * um);
+              "%.1f); read by the thesis's bare lines: rms %.2f um, pv %.1f um\n", a.rms * um,
+              a.pv * um, a.rmsInitial * um, a.pvInitial * um, a.rmsLines * um, a.pvLines * um);
   std::printf("  top wall: fell %.2f um; force peaks up to %.3g N in %zu peaks (%ld broke "
               "nothing)\n", a.topWallDrop * um, a.peakForce, a.peaks.size(), a.QuietPeaks());
   std::printf("-> %s/results.json and Sensors.txt, Damage.txt, %s\n", out.c_str(),

@@ -26,6 +26,10 @@ const std::vector<Util::AttributeSpec> attributeSpecs = {
      "0 = the beams never break"},
     {"DampingRatio", "double", "0", "",
      "damping ratio alpha of the axial and bending modes, eq 4.8 (thesis: 0.01), in [0, 1)"},
+    {"BendingSection", "double", "0", "",
+     "where the failure criterion reads the bending moment, in [0, 1]: 0 = mid-span (thesis "
+     "eq 3.23), 1 = the ends (the largest moment of the span), between = the two sections "
+     "at that fraction of the half-length from the middle (docs/decisions.md)"},
 };
 
 // Pointers to the arrays the pass reads and writes, restrict-qualified for vectorisation.
@@ -39,7 +43,8 @@ struct BeamColumns {
   const double* __restrict r1x, * __restrict r1y, * __restrict r1z;
   const double* __restrict r2x, * __restrict r2y, * __restrict r2z;
   const double* __restrict restLength, * __restrict axial, * __restrict bending,
-      * __restrict torsion, * __restrict radius, * __restrict failureStress;
+      * __restrict torsion, * __restrict radius, * __restrict failureStress,
+      * __restrict bendingSection;
   double* __restrict f1x, * __restrict f1y, * __restrict f1z;
   double* __restrict t1x, * __restrict t1y, * __restrict t1z;
   double* __restrict t2x, * __restrict t2y, * __restrict t2z;
@@ -95,7 +100,7 @@ __attribute__((always_inline)) inline BeamLane SeriesLane(const BeamColumns& c, 
   l.restLength = c.restLength[i];
   // A broken (or foreign) bond gets zero stiffness: every output is then zero.
   l.axial = live * c.axial[i], l.bending = live * c.bending[i], l.torsion = live * c.torsion[i];
-  l.radius = c.radius[i];
+  l.radius = c.radius[i], l.section = c.bendingSection[i];
   BeamLaw::Respond<SeriesAngle>(l);
   return l;
 }
@@ -176,7 +181,7 @@ GRANOO_REGISTER_BOND_LAW(BeamLaw, "Beam", ({"ConvertBondToBeam3D"}),
 
 BeamLaw::BeamLaw()
     : BondLawBase<BeamLaw>({"youngModulus", "poissonRatio", "beamRadius", "failureStress", "axial",
-                           "bending", "shear", "torsion", "dampingRatio"}) {}
+                           "bending", "shear", "torsion", "dampingRatio", "bendingSection"}) {}
 
 void BeamLaw::Prepare(const BondPass& pass) {
   const std::size_t bondCount = pass.bonds.Size();
@@ -240,6 +245,7 @@ BeamResponse BeamLaw::Evaluate(const Eigen::Vector3d& p1, const Eigen::Quaternio
   l.r2x = rest.reference2.x(), l.r2y = rest.reference2.y(), l.r2z = rest.reference2.z();
   l.restLength = rest.length;
   l.axial = k.axial, l.bending = k.bending, l.torsion = k.torsion, l.radius = k.radius;
+  l.section = k.bendingSection;
   Respond<ExactAngle>(l);
   return ResponseOf(l);
 }
@@ -263,6 +269,7 @@ BeamStiffness BeamLaw::StiffnessOf(const BondArrays&, std::uint32_t i) const {
   const BeamSection s = BeamSection::Of(k.radius);
   k.area = s.area, k.inertia = s.inertia, k.polar = s.polar;
   k.failureStress = Column(FailureStress)[i];
+  k.bendingSection = Column(BendingSection)[i];
   return k;
 }
 
@@ -297,6 +304,11 @@ void BeamLaw::CheckParameters(const std::vector<double>& p) const {
                          "the damping ratio must lie in [0, 1), not " +
                              StringConversion::ToText(p[ParamDampingRatio]),
                          "a fraction of the critical damping: the thesis uses 0.01 for beams");
+  if (!(p[ParamBendingSection] >= 0. && p[ParamBendingSection] <= 1.))
+    throw ParameterError("BendingSection",
+                         "the bending section must lie in [0, 1], not " +
+                             StringConversion::ToText(p[ParamBendingSection]),
+                         "0 reads the bending moment at mid-span (the thesis), 1 at the ends");
   if (!(p[ParamFailureStress] >= 0.))
     throw ParameterError("FailureStress",
                          "the failure stress cannot be negative, not " +
@@ -320,6 +332,7 @@ void BeamLaw::Assign(const ElementArrays& e, BondArrays& b, std::uint32_t i,
   Column(Shear)[i] = k.shear;
   Column(Torsion)[i] = k.torsion;
   Column(DampingRatio)[i] = p[ParamDampingRatio];
+  Column(BendingSection)[i] = p[ParamBendingSection];
 }
 
 namespace {
@@ -344,6 +357,7 @@ BeamColumns ColumnsOf(const BondPass& pass, const BeamLaw& law, std::uint8_t* ou
   c.axial = law.Column(BeamLaw::Axial).data(), c.bending = law.Column(BeamLaw::Bending).data();
   c.torsion = law.Column(BeamLaw::Torsion).data(), c.radius = law.Column(BeamLaw::Radius).data();
   c.failureStress = law.Column(BeamLaw::FailureStress).data();
+  c.bendingSection = law.Column(BeamLaw::BendingSection).data();
   c.f1x = b.force1.x.data(), c.f1y = b.force1.y.data(), c.f1z = b.force1.z.data();
   c.t1x = b.torque1.x.data(), c.t1y = b.torque1.y.data(), c.t1z = b.torque1.z.data();
   c.t2x = b.torque2.x.data(), c.t2y = b.torque2.y.data(), c.t2z = b.torque2.z.data();

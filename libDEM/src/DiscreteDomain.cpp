@@ -309,8 +309,10 @@ const std::vector<std::size_t>& DiscreteDomain::BondLawCounts() {
 }
 
 void DiscreteDomain::MakeBeam(std::uint32_t bond, double youngModulus, double poissonRatio,
-                              double radiusRatio, double failureStress) {
-  SetBondLaw(bond, "Beam", {youngModulus, radiusRatio, poissonRatio, failureStress});
+                              double radiusRatio, double failureStress,
+                              double bendingSection) {
+  SetBondLaw(bond, "Beam",
+             {youngModulus, radiusRatio, poissonRatio, failureStress, 0., bendingSection});
 }
 
 void DiscreteDomain::MakeSpring(std::uint32_t bond, double stiffness) {

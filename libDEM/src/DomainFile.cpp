@@ -436,10 +436,12 @@ void VisitLaws(Reader& r, BondArrays& b) {
     BondLaw& law = b.laws.Get(b.laws.Require(name, 0));
     std::uint64_t columns = 0;
     r.Integer("bond law columns", columns);
-    if (columns != law.ColumnCount())
+    if (columns > law.ColumnCount())
       throw FormatError("its bond law '" + name + "' has " + std::to_string(columns) +
                         " columns; this program's has " + std::to_string(law.ColumnCount()));
-    for (std::size_t c = 0; c < law.ColumnCount(); ++c) {
+    // A file written before the law gained a column holds its first columns only: the
+    // others take 0, the value that keeps the law as it was (e.g. Beam's BendingSection).
+    for (std::size_t c = 0; c < columns; ++c) {
       std::string column;
       r.Text("bond law column", column);
       if (column != law.ColumnName(c))
@@ -447,6 +449,7 @@ void VisitLaws(Reader& r, BondArrays& b) {
                           law.ColumnName(c) + "' is expected");
       r.Doubles(name + "." + column, law.Column(c));
     }
+    for (std::size_t c = columns; c < law.ColumnCount(); ++c) law.Column(c).assign(b.Size(), 0.);
   }
 }
 

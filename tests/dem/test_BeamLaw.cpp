@@ -208,4 +208,31 @@ TEST(BeamLaw, PrincipalStressOfPureBendingUsesTheMidSpanMoment) {
   EXPECT_NEAR(r.principalStress, sigma, 1e-6 * sigma);
 }
 
+// Element 2 moved across the bond by delta, neither element turned: double curvature, the
+// moment 6 E I delta / L^2 at the ends with opposite signs, 0 at mid-span (clamped-clamped
+// beam, Euler-Bernoulli). BendingSection reads it at the middle (0), at the sections a quarter
+// of the length from the ends (0.5: half the end moment) or at the ends (1).
+TEST(BeamLaw, BendingSectionReadsTheMomentAlongTheSpan) {
+  const double delta = 1e-6 * L;
+  const double endStress = 6. * E * Radius * delta / (L * L); // (6 E I delta / L^2) r / I
+  const auto stress = [&](double section) {
+    return BeamLaw::Evaluate(Vector3d::Zero(), Quaterniond::Identity(), Vector3d(L, delta, 0),
+                             Quaterniond::Identity(), RestAlongX(),
+                             BeamStiffness::From(E, Nu, Radius, L, 1e300, section))
+        .principalStress;
+  };
+  // The chord's stretch, delta^2 / (2 L), adds E delta^2 / (2 L^2): 1e-6 of the end stress.
+  EXPECT_LT(stress(0.), 1e-5 * endStress);
+  EXPECT_NEAR(stress(0.5), 0.5 * endStress, 1e-5 * endStress);
+  EXPECT_NEAR(stress(1.), endStress, 1e-5 * endStress);
+  // Pure bending (single curvature): the moment is the same on every section.
+  const double phi = 1e-4, sigma = E * 2. * phi / L * Radius;
+  for (const double section : {0., 0.5, 1.}) {
+    const BeamResponse r = BeamLaw::Evaluate(
+        Vector3d::Zero(), Turn(Vector3d(0, 0, -phi)), Vector3d(L, 0, 0), Turn(Vector3d(0, 0, phi)),
+        RestAlongX(), BeamStiffness::From(E, Nu, Radius, L, 1e300, section));
+    EXPECT_NEAR(r.principalStress, sigma, 1e-6 * sigma) << "section " << section;
+  }
+}
+
 } // namespace

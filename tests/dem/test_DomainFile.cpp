@@ -763,6 +763,32 @@ TEST_F(DomainFileTest, UnknownBondLawIsReported) {
   ExpectLoadError(Path("law.gdd"), "uses the bond law 'Sprung', unknown to this program");
 }
 
+// A file written before the Beam law gained its last column (BendingSection) holds nine
+// columns: it loads, the missing column at 0 (mid-span, the law as it was), the others as saved.
+TEST_F(DomainFileTest, LawColumnAddedLaterLoadsAsZero) {
+  DiscreteDomain d = MakeTwelve();
+  d.SetBondLaw(0, "Beam", {72.5e9, 0.6, 0.17, 1e8, 0.01, 0.75});
+  DomainFile::Save(d, Path("beam.gdd"));
+  std::string text = ReadBytes(Path("beam.gdd"));
+  const std::string column = " 0 14 bendingSection 1 7.50000000000000000e-01";
+  const auto at = text.find(column), count = text.find(" 4 Beam 10 ");
+  ASSERT_NE(at, std::string::npos);
+  ASSERT_NE(count, std::string::npos);
+  text.erase(at, column.size());
+  text.replace(count, 11, " 4 Beam 9 ");
+  WriteBytes(Path("old.gdd"), text);
+  const DiscreteDomain old = DomainFile::Load(Path("old.gdd"));
+  const DEM::BondLaw& law = old.Bonds().laws.Get(old.Bonds().law[0]);
+  EXPECT_EQ(law.Column(DEM::BeamLaw::BendingSection), std::vector<double>{0.});
+  EXPECT_EQ(law.Column(DEM::BeamLaw::DampingRatio), std::vector<double>{0.01});
+  EXPECT_EQ(law.Column(DEM::BeamLaw::FailureStress), std::vector<double>{1e8});
+  // More columns than the law has is still an error.
+  text = ReadBytes(Path("beam.gdd"));
+  text.replace(count, 12, " 4 Beam 11 ");
+  WriteBytes(Path("new.gdd"), text);
+  ExpectLoadError(Path("new.gdd"), "its bond law 'Beam' has 11 columns; this program's has 10");
+}
+
 TEST_F(DomainFileTest, ImplausibleCountsFailWithoutAllocating) {
   const auto start = std::chrono::steady_clock::now();
   std::string path = SaveEdited(MakeTwelve(), " 4 xMax 1 11 ", " 4 xMax 9000000000000000000 11 ");

@@ -31,9 +31,11 @@ struct BeamStiffness {
   double inertia = 0.; // I
   double polar = 0.;   // Io
   double failureStress = 0.;
+  double bendingSection = 0.; // where the failure criterion reads the bending moment (Respond)
 
   static BeamStiffness From(double youngModulus, double poissonRatio, double beamRadius,
-                            double restLength, double failureStress) {
+                            double restLength, double failureStress,
+                            double bendingSection = 0.) {
     BeamStiffness k;
     const BeamSection s = BeamSection::Of(beamRadius);
     const double shearModulus = youngModulus / (2. * (1. + poissonRatio)); // eq 3.13
@@ -46,6 +48,7 @@ struct BeamStiffness {
     k.shear = 6. * youngModulus * s.inertia / (restLength * restLength);
     k.torsion = shearModulus * s.polar / restLength;
     k.failureStress = failureStress;
+    k.bendingSection = bendingSection;
     return k;
   }
 };
@@ -65,7 +68,7 @@ struct BeamResponse {
   double elongation = 0.;         // L - L0
   double twist = 0.;              // theta2x - theta1x
   double axialForce = 0.;         // N, tension positive
-  double principalStress = 0.;    // sigma_I at mid-span (eqs 3.21-3.23)
+  double principalStress = 0.;    // sigma_I of the failure criterion (eqs 3.21-3.23)
 };
 
 // One beam at one instant, as plain numbers: a lane of the vectorised pass, or the scalar form.
@@ -78,7 +81,7 @@ struct BeamLane {
   double m2x, m2y, m2z;          // minus the rest axis of end 2, body frame of element 2
   double r1x, r1y, r1z;          // rest reference directions, body frames
   double r2x, r2y, r2z;
-  double restLength, axial, bending, torsion, radius;
+  double restLength, axial, bending, torsion, radius, section;
   // out
   double f1x, f1y, f1z, t1x, t1y, t1z, t2x, t2y, t2z;
   double th1x, th1y, th1z, th2x, th2y, th2z, twist, elongation, normal, principal;
@@ -120,11 +123,11 @@ class BeamLaw final : public BondLawBase<BeamLaw> {
 public:
   enum ColumnId {
     YoungModulus, PoissonRatio, Radius, FailureStress, Axial, Bending, Shear, Torsion,
-    DampingRatio
+    DampingRatio, BendingSection
   };
   enum Parameter {
     ParamYoungModulus, ParamRadiusRatio, ParamPoissonRatio, ParamFailureStress,
-    ParamDampingRatio
+    ParamDampingRatio, ParamBendingSection
   };
 
   BeamLaw();
@@ -135,12 +138,12 @@ public:
   static BeamResponse Evaluate(const Eigen::Vector3d& p1, const Eigen::Quaterniond& q1,
                                const Eigen::Vector3d& p2, const Eigen::Quaterniond& q2,
                                const BeamRest& rest, const BeamStiffness& k);
-  // Maximum principal stress at mid-span (eqs 3.21-3.23 with the decisions of
-  // docs/decisions.md): mid-span bending moment (E I / L)|theta2 - theta1|, tau the torsional
+  // Maximum principal stress (eqs 3.21-3.23 with the decisions of docs/decisions.md "Failure
+  // criterion"): the bending moment `moment` of the section read (Respond), tau the torsional
   // shear |Mx| r / Io; only tension can break (sigma_I >= 0).
-  static double MidSpanStress(double midMoment, double normal, double torque, double radius) {
+  static double PrincipalStress(double moment, double normal, double torque, double radius) {
     const BeamSection s = BeamSection::Of(radius);
-    const double sigma = midMoment * radius / s.inertia + normal / s.area;
+    const double sigma = moment * radius / s.inertia + normal / s.area;
     const double tau = std::abs(torque) * radius / s.polar;
     return 0.5 * (sigma + std::sqrt(sigma * sigma + 4. * tau * tau));
   }
@@ -277,9 +280,18 @@ template <class Angle> __attribute__((always_inline)) inline void BeamLaw::Respo
   l.t2x = -mt * ux - kb * (2. * l.th2x + l.th1x);
   l.t2y = -mt * uy - kb * (2. * l.th2y + l.th1y);
   l.t2z = -mt * uz - kb * (2. * l.th2z + l.th1z);
-  const double dtx = l.th2x - l.th1x, dty = l.th2y - l.th1y, dtz = l.th2z - l.th1z;
-  const double midMoment = 0.5 * kb * std::sqrt(dtx * dtx + dty * dty + dtz * dtz);
-  l.principal = MidSpanStress(midMoment, l.normal, mt, l.radius);
+  // The bending moment is linear along the span: (kb/2)(theta2 - theta1) at mid-span (the
+  // thesis's section, eq 3.23), -kb (theta2 + 2 theta1) and kb (2 theta2 + theta1) at the ends.
+  // The criterion reads the larger of the two sections at the fraction `section` of the
+  // half-length from the middle: 0 the middle, 1 the ends (the largest moment of the span).
+  const double half = 0.5 * kb, reach = 1.5 * kb * l.section;
+  const double mx = half * (l.th2x - l.th1x), my = half * (l.th2y - l.th1y),
+               mz = half * (l.th2z - l.th1z);
+  const double ax = mx + reach * sx, ay = my + reach * sy, az = mz + reach * sz;
+  const double bx = mx - reach * sx, by = my - reach * sy, bz = mz - reach * sz;
+  const double moment =
+      std::sqrt(std::max(ax * ax + ay * ay + az * az, bx * bx + by * by + bz * bz));
+  l.principal = PrincipalStress(moment, l.normal, mt, l.radius);
   l.eTension = 0.5 * l.normal * l.elongation;
   l.eTorsion = 0.5 * mt * l.twist;
   l.eBending = kb * (l.th1x * l.th1x + l.th1y * l.th1y + l.th1z * l.th1z + l.th1x * l.th2x +

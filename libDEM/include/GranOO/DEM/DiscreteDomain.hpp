@@ -83,10 +83,10 @@ public:
   // an unknown law or a non-physical parameter. "Plain" removes the bond's law.
   void SetBondLaw(std::uint32_t bond, const std::string& law,
                   const std::vector<double>& parameters);
-  // The two standard laws: SetBondLaw(bond, "Beam", {E, radiusRatio, nu, sigma_f}) and
-  // SetBondLaw(bond, "Spring", {k}).
+  // The two standard laws: SetBondLaw(bond, "Beam", {E, radiusRatio, nu, sigma_f, 0,
+  // bendingSection}) and SetBondLaw(bond, "Spring", {k}).
   void MakeBeam(std::uint32_t bond, double youngModulus, double poissonRatio, double radiusRatio,
-                double failureStress);
+                double failureStress, double bendingSection = 0.);
   void MakeSpring(std::uint32_t bond, double stiffness);
   // The domain's law of a given class, nullptr when no bond has ever carried it.
   template <class Law> Law* FindBondLaw() { return bonds_.laws.As<Law>(); }
