@@ -79,9 +79,12 @@ def main(d):
         if res["c90_final"]:
             ax.axvline(res["c90_final"] * UM, color="C3", ls=":",
                        label=f"c90 = {res['c90_final'] * UM:.1f} um")
+    else:
+        ax.text(0.5, 0.5, "no cracks in the block", ha="center", transform=ax.transAxes)
     ax.set(xlabel="depth below the abraded surface [um]", ylabel="cracks per 2.5 um bin",
            title="Subsurface damage at the end (Fig 4.17)")
-    ax.legend(fontsize=8)
+    if depths:
+        ax.legend(fontsize=8)
     save(fig, os.path.join(d, "histogram.png"))
 
     fig, ax = plt.subplots(figsize=(6, 3.5))
