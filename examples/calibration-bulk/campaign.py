@@ -10,9 +10,9 @@ and compare with the targets: E_M within 1 %, nu_M within 0.005.
     /usr/bin/python3 examples/calibration-bulk/campaign.py [--work DIR] [--only NAME ...]
         [--threads T]
 
-Resumable: each step is skipped when its output exists (DIR/<sample>.gdd,
-DIR/<sample>/<material>/calibration.json, .../dynamic/results.json), so an interrupted
-campaign goes on where it stopped. The table is written (atomically) after every pair to
+Resumable: a pair whose results are kept under results/ is not redone, and each step is
+skipped when its output exists (DIR/<sample>.gdd, DIR/<sample>/<material>/calibration.json,
+.../dynamic/results.json), so an interrupted campaign goes on where it stopped. The table is written (atomically) after every pair to
 examples/calibration-bulk/results/table.md and table.csv, with each pair's calibration.json
 and the dynamic test's results.json copied beside it.
 """
@@ -91,16 +91,23 @@ def dynamic_iterations(arguments):
     return int(math.ceil(2. * 40000 * scale / 1000.) * 1000)
 
 
-def finished_rows(work, name, arguments):
+def kept_pair(name, material):
+    """The committed calibration.json and results.json of a finished pair, or None: a campaign
+    resumes from the repository even when its work folder is gone."""
+    kept = os.path.join(RESULTS, name, material)
+    paths = [os.path.join(kept, "calibration.json"), os.path.join(kept, "results.json")]
+    if not all(os.path.exists(p) for p in paths):
+        return None
+    return tuple(read_json(p) for p in paths)
+
+
+def finished_rows(name, arguments):
     """The rows of a sample left out by --only whose calibration and dynamic test are done."""
     rows = []
     for material in MATERIALS:
-        out = os.path.join(work, name, material)
-        paths = [os.path.join(out, "calibration.json"),
-                 os.path.join(out, "dynamic", "results.json")]
-        if all(os.path.exists(p) for p in paths):
-            cal, dyn = (read_json(p) for p in paths)
-            rows.append(row(name, material, cal, dyn, dynamic_iterations(arguments)))
+        pair = kept_pair(name, material)
+        if pair:
+            rows.append(row(name, material, *pair, dynamic_iterations(arguments)))
     return rows
 
 
@@ -161,11 +168,15 @@ def main():
     rows = []
     for name, (shape, arguments) in SAMPLES.items():
         if a.only and name not in a.only:
-            rows += finished_rows(os.path.abspath(a.work), name, arguments)
+            rows += finished_rows(name, arguments)
             continue
         sample = os.path.join(os.path.abspath(a.work), name + ".gdd")
-        ge.cook(shape, sample, arguments.split(), threads=a.threads)
         for material in MATERIALS:
+            pair = kept_pair(name, material)
+            if pair:
+                rows.append(row(name, material, *pair, dynamic_iterations(arguments)))
+                continue
+            ge.cook(shape, sample, arguments.split(), threads=a.threads)
             out = os.path.join(os.path.abspath(a.work), name, material)
             cal = calibrate(sample, material, out, a.threads)
             dyn, iterations = dynamic(sample, arguments, cal, os.path.join(out, "dynamic"),
