@@ -174,7 +174,8 @@ Run Calibration::CalibrateRadiusRatio() {
                           "widen --radius-range");
   }
   Run best = error(done[i]) < error(done[i + 1]) ? done[i] : done[i + 1];
-  for (int iteration = 0; iteration < 8 && error(best) > tolerance; ++iteration) {
+  for (int iteration = 0; iteration < settings_.refinements && error(best) > tolerance;
+       ++iteration) {
     std::vector<std::pair<double, double>> points; // (r~, nu_M)
     for (const Run& r : done) points.emplace_back(r.micro.radiusRatio, r.elastic.poissonRatio);
     const Run& lo = done[i];
@@ -195,35 +196,43 @@ Run Calibration::CalibrateRadiusRatio() {
                 run);
     i = bracket();
   }
+  if (error(best) > tolerance)
+    outcome_.misses.push_back(
+        {"poisson", "nu_M", best.elastic.poissonRatio, target, tolerance, false,
+         "nu_M(r~_mu) is too rough on this sample for the interpolation: allow more runs "
+         "(--refinements), narrow --radius-range about r~_mu = " +
+             Text(best.micro.radiusRatio) + ", or cook a larger sample"});
   return best;
 }
 
-Outcome Calibration::Execute() {
-  const auto start = std::chrono::steady_clock::now();
-  outcome_ = Outcome{};
-  // Step 1.
-  const Run poisson = CalibrateRadiusRatio();
-  const double radiusRatio = poisson.micro.radiusRatio;
-  // Step 2: E_M linear in E_mu; the trial is the best run of step 1.
-  double youngModulus =
-      targets_.youngModulus * poisson.micro.youngModulus / poisson.elastic.youngModulus;
-  std::vector<ElasticResponse> young =
-      ElasticRuns("young", {Elastic(radiusRatio, youngModulus), Elastic(radiusRatio, 0.5 * youngModulus)});
+// Step 2: E_M linear in E_mu; the trial is E_mu of the best run of step 1.
+void Calibration::CalibrateYoungModulus(double radiusRatio, double trialYoungModulus) {
+  const double tolerance = 2e-4;
+  double youngModulus = trialYoungModulus;
+  std::vector<ElasticResponse> young = ElasticRuns(
+      "young", {Elastic(radiusRatio, youngModulus), Elastic(radiusRatio, 0.5 * youngModulus)});
   outcome_.linearityError = std::abs(2. * young[1].youngModulus / young[0].youngModulus - 1.);
-  if (std::abs(young[0].youngModulus / targets_.youngModulus - 1.) > 2e-4) {
+  auto error = [&]() { return std::abs(young[0].youngModulus / targets_.youngModulus - 1.); };
+  for (int k = 0; k < 2 && error() > tolerance; ++k) {
     youngModulus *= targets_.youngModulus / young[0].youngModulus; // secant correction
     young[0] = ElasticRuns("young", {Elastic(radiusRatio, youngModulus)})[0];
   }
+  if (error() > tolerance)
+    outcome_.misses.push_back(
+        {"young", "E_M", young[0].youngModulus, targets_.youngModulus, tolerance, true,
+         "E_M is not linear in E_mu on this sample (linearity error " +
+             Text(100. * outcome_.linearityError) +
+             " %): check the sample's static solution with --measure"});
   outcome_.micro = Elastic(radiusRatio, youngModulus);
   outcome_.elastic = young[0];
-  // Step 3: density (eq 3.14).
-  outcome_.volumeFraction = tests_.VolumeFraction();
-  outcome_.density = targets_.density / outcome_.volumeFraction;
-  progress_("density: f = " + Text(outcome_.volumeFraction) + " -> rho_mu = " +
-            Text(outcome_.density) + " kg/m^3");
-  // Step 4: sigma_Mf proportional to sigma_mu_f. Trial at the stress scaled like the moduli.
+}
+
+// Step 4: sigma_Mf proportional to sigma_mu_f. Trial at the stress scaled like the moduli.
+void Calibration::CalibrateStrength() {
+  const double tolerance = settings_.quick ? 1e-2 : 2e-3;
   MicroParameters trial = outcome_.micro;
-  trial.failureStress = targets_.failureStress * youngModulus / targets_.youngModulus;
+  trial.failureStress =
+      targets_.failureStress * outcome_.micro.youngModulus / targets_.youngModulus;
   const StrengthResponse trialStrength = StrengthRuns({trial})[0];
   MicroParameters chosen = outcome_.micro, lower = outcome_.micro;
   chosen.failureStress = targets_.failureStress * trial.failureStress / trialStrength.failureStress;
@@ -234,12 +243,33 @@ Outcome Calibration::Execute() {
   if (!settings_.quick)
     outcome_.proportionalityError =
         std::abs(checks[1].failureStress / (0.7 * checks[0].failureStress) - 1.);
-  if (std::abs(checks[0].failureStress / targets_.failureStress - 1.) > 2e-3) {
+  auto error = [&]() { return std::abs(checks[0].failureStress / targets_.failureStress - 1.); };
+  for (int k = 0; k < (settings_.quick ? 1 : 2) && error() > tolerance; ++k) {
     chosen.failureStress *= targets_.failureStress / checks[0].failureStress; // secant
     checks[0] = StrengthRuns({chosen})[0];
   }
+  if (error() > tolerance)
+    outcome_.misses.push_back(
+        {"strength", "sigma_Mf", checks[0].failureStress, targets_.failureStress, tolerance, true,
+         "sigma_Mf is not proportional to sigma_mu_f on this sample (a few breaks decide its "
+         "rupture): cook a larger sample, or keep the reached value"});
   outcome_.micro.failureStress = chosen.failureStress;
   outcome_.strength = checks[0];
+}
+
+Outcome Calibration::Execute() {
+  const auto start = std::chrono::steady_clock::now();
+  outcome_ = Outcome{};
+  const Run poisson = CalibrateRadiusRatio(); // step 1
+  CalibrateYoungModulus(poisson.micro.radiusRatio, targets_.youngModulus *
+                                                       poisson.micro.youngModulus /
+                                                       poisson.elastic.youngModulus);
+  // Step 3: density (eq 3.14).
+  outcome_.volumeFraction = tests_.VolumeFraction();
+  outcome_.density = targets_.density / outcome_.volumeFraction;
+  progress_("density: f = " + Text(outcome_.volumeFraction) + " -> rho_mu = " +
+            Text(outcome_.density) + " kg/m^3");
+  CalibrateStrength();
   outcome_.seconds = Seconds(start);
   return outcome_;
 }

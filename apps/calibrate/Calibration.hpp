@@ -21,6 +21,17 @@ struct Settings {
   double bendingSection = 0.;     // the beams' BendingSection (0: mid-span, thesis eq 3.23)
   // Generic search bounds of the dimensionless radius (thesis eq 3.5).
   double radiusRatioMin = 0.3, radiusRatioMax = 1.0; // the thesis's parametric study
+  int refinements = 8; // runs of the nu_M refinement after the sweep at most
+};
+
+// A step that ended outside its tolerance: what it reached, what was wanted, what to try.
+struct Miss {
+  std::string step;     // "poisson", "young", "strength"
+  std::string quantity; // "nu_M", "E_M", "sigma_Mf"
+  double reached = 0., wanted = 0.;
+  double tolerance = 0.; // |reached - wanted|, relative to wanted when relative
+  bool relative = true;
+  std::string advice;
 };
 
 // One run of the calibration, for the report.
@@ -41,21 +52,24 @@ struct Outcome {
   double linearityError = 0.;     // |E_M(E_mu/2) * 2 / E_M(E_mu) - 1|
   double proportionalityError = NAN; // same for sigma_Mf(sigma_mu_f); NaN if not checked
   std::vector<Run> runs;
+  std::vector<Miss> misses; // empty when every step met its tolerance
   double seconds = 0.;
 };
 
 // The thesis's three-step calibration (thesis §3.4.2–3.4.3, §3.5, §3.6.3), with static tests:
 //  1. nu_M depends on r~_mu only (Table 3.2): a sweep of r~_mu over generic bounds, run in
 //     parallel, brackets the target; inverse interpolation through the nearest points then
-//     refines it (|nu_M - target| < 1e-4, 5e-4 with quick), each refinement run at the E_mu
-//     expected to give E_target, so at the final strain.
+//     refines it (|nu_M - target| < 1e-4, 5e-4 with quick; at most `refinements` runs), each
+//     refinement run at the E_mu expected to give E_target, so at the final strain.
 //  2. E_M is linear in E_mu: E_mu = E_target E_mu,trial / E_M(trial), checked by a run at E_mu
-//     and one at E_mu / 2.
+//     and one at E_mu / 2; secant corrections (two at most) while E_M misses by over 0.02 %.
 //  3. rho_mu = rho_M / f (eq 3.14).
 //  4. sigma_Mf is proportional to sigma_mu_f for a fixed sample and elastic parameters (the
 //     stress field scales with the load, and so does every break): one trial, scaling, then a
-//     check at the result (and at 0.7 of it unless quick); one secant correction if the check
-//     misses by more than 0.2%.
+//     check at the result (and at 0.7 of it unless quick); secant corrections (two at most,
+//     one with quick) while the check misses by over 0.2 % (1 % with quick).
+// A step still outside its tolerance after its runs is recorded in Outcome::misses, and the
+// calibration goes on, so that its report shows every step.
 // The runs of a step that do not depend on each other run in parallel on `threads` threads
 // (each run single-threaded); results do not depend on the thread count.
 class Calibration {
@@ -69,6 +83,8 @@ private:
                                            const std::vector<MicroParameters>& micro);
   std::vector<StrengthResponse> StrengthRuns(const std::vector<MicroParameters>& micro);
   Run CalibrateRadiusRatio();
+  void CalibrateYoungModulus(double radiusRatio, double trialYoungModulus);
+  void CalibrateStrength();
   MicroParameters Elastic(double radiusRatio, double youngModulus) const;
 
   const SampleTests& tests_;

@@ -67,10 +67,20 @@ std::string CalibrationJson(const ReportInput& in) {
     << "  \"runs\": " << o.runs.size() << ",\n"
     << "  \"quick\": " << (in.settings.quick ? "true" : "false") << ",\n"
     << "  \"threads\": " << in.settings.threads << ",\n"
-    << "  \"wall_time_s\": " << N(o.seconds) << "\n"
-    << "}\n";
+    << "  \"wall_time_s\": " << N(o.seconds) << ",\n"
+    << "  \"converged\": " << (o.misses.empty() ? "true" : "false") << ",\n"
+    << "  \"misses\": [";
+  for (std::size_t i = 0; i < o.misses.size(); ++i) {
+    const Miss& m = o.misses[i];
+    j << (i ? ", " : "") << "{\"step\": " << Json::String(m.step)
+      << ", \"quantity\": " << Json::String(m.quantity) << ", \"reached\": " << N(m.reached)
+      << ", \"wanted\": " << N(m.wanted) << ", \"tolerance\": " << N(m.tolerance)
+      << ", \"relative\": " << (m.relative ? "true" : "false") << "}";
+  }
+  j << "]\n}\n";
   return j.str();
 }
+
 
 std::string BeamsXml(const Outcome& o) {
   std::ostringstream x;
@@ -112,6 +122,13 @@ std::string RunsCsv(const Outcome& o) {
       << N(r.step == "strength" ? r.strength.crackStartDepth : NAN) << ',' << N(r.seconds)
       << '\n';
   return c.str();
+}
+
+std::string Misses(const Outcome& o) {
+  if (o.misses.empty()) return "";
+  std::string text = "## Not converged\n\n";
+  for (const Miss& m : o.misses) text += "- " + MissText(m) + ". " + m.advice + ".\n";
+  return text + "\n";
 }
 
 std::string ReportMarkdown(const ReportInput& in, bool plotted) {
@@ -156,7 +173,7 @@ std::string ReportMarkdown(const ReportInput& in, bool plotted) {
     << N(o.strength.crackStartDepth) << " D from the nearer face) |\n"
     << "| rho_M = rho_mu f | " << N(in.targets.density) << " kg/m^3 | "
     << N(o.density * o.volumeFraction) << " kg/m^3 | exact by construction |\n\n"
-    << "Linearity of E_M in E_mu: E_M(E_mu/2) differs from E_M(E_mu)/2 by "
+    << Misses(o) << "Linearity of E_M in E_mu: E_M(E_mu/2) differs from E_M(E_mu)/2 by "
     << N(100. * o.linearityError) << " %. Proportionality of sigma_Mf to sigma_mu_f: "
     << (in.settings.quick ? std::string("not checked (quick)")
                           : N(100. * o.proportionalityError) + " % at 0.7 sigma_mu_f")
@@ -185,6 +202,12 @@ std::string ReportMarkdown(const ReportInput& in, bool plotted) {
 }
 
 } // namespace
+
+std::string MissText(const Miss& m) {
+  return "the " + m.step + " step missed its tolerance: " + m.quantity + " = " +
+         Json::Number(m.reached) + ", wanted " + Json::Number(m.wanted) + " within " +
+         (m.relative ? Json::Number(100. * m.tolerance) + " %" : Json::Number(m.tolerance));
+}
 
 void WriteReport(const std::string& out, const ReportInput& in) {
   std::error_code status;

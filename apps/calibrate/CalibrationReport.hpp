@@ -22,4 +22,7 @@ struct ReportInput {
 // file is written atomically.
 void WriteReport(const std::string& out, const ReportInput& input);
 
+// "the <step> step missed its tolerance: <quantity> = <reached>, wanted <wanted> within <t>".
+std::string MissText(const Miss& miss);
+
 } // namespace Calibrate

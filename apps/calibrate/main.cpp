@@ -55,13 +55,19 @@ const char* Usage =
     "  --bending-section X  where the beams' failure criterion reads the bending moment: 0\n"
     "                       (default) at mid-span as the thesis (eq 3.23), 1 at the ends, the\n"
     "                       largest moment of the span; the Beam law's BendingSection\n"
+    "  --refinements N      runs of the nu_M refinement after the sweep at most (default 8)\n"
     "  --quiet              no progress lines\n"
     "\n"
     "Writes DIR/calibration.json (young_modulus, poisson_ratio, radius_ratio, density,\n"
     "failure_stress, bending_section, measured, targets), DIR/beams.xml (the\n"
     "ConvertBondToBeam and SetDensity lines), DIR/parameters.txt (the same as 'granoo run'\n"
     "-D options), DIR/runs.csv, DIR/report.md and the plots DIR/young.png, poisson.png,\n"
-    "strength.png.\n";
+    "strength.png.\n"
+    "\n"
+    "Exit status: 0 when every step met its tolerance (nu_M within 1e-4, E_M 0.02 %, sigma_Mf\n"
+    "0.2 %; with --quick 5e-4, 0.02 %, 1 %); 3 when one missed it after its runs (the files\n"
+    "are written, calibration.json says \"converged\": false, and each miss is printed with\n"
+    "what to try); 1 on bad input or a failed run.\n";
 
 using Arguments = Util::CommandLine;
 
@@ -71,7 +77,7 @@ Arguments Parse(int argc, char* argv[]) {
                     {"--strength", 1}, {"--out", 1},     {"--threads", 1},       {"--quick", 0},
                     {"--quiet", 0},    {"--help", 0},    {"--micro-poisson", 1}, {"--radius-range", 2},
                     {"--ends", 1},     {"--measure", 2}, {"--micro-strength", 1},
-                    {"--bending-section", 1}},
+                    {"--bending-section", 1}, {"--refinements", 1}},
                    argc, argv);
 }
 
@@ -150,11 +156,12 @@ int main(int argc, char* argv[]) {
     Require(targets.failureStress > 0., "--strength must be positive (Pa)", "silica: 50e6");
     Calibrate::Settings settings;
     settings.quick = a.Has("--quick");
-    settings.threads = static_cast<int>(a.Count("--threads", Cores()));
+    settings.threads = a.Threads(Cores());
     settings.microPoissonRatio = a.Number("--micro-poisson", 0.3);
     settings.bendingSection = BendingSection(a);
     Require(settings.microPoissonRatio > -1. && settings.microPoissonRatio <= 0.5,
             "--micro-poisson must lie in (-1, 0.5]", "the thesis fixes 0.3 (thesis §3.4.2)");
+    settings.refinements = static_cast<int>(a.Integer("--refinements", 8, 0, 1000));
     settings.radiusRatioMin = a.Number("--radius-range", 0.3, 0);
     settings.radiusRatioMax = a.Number("--radius-range", 1.0, 1);
     Require(settings.radiusRatioMin > 0. && settings.radiusRatioMax > settings.radiusRatioMin,
@@ -185,7 +192,10 @@ int main(int argc, char* argv[]) {
               << " Pa, nu_M = " << outcome.elastic.poissonRatio
               << ", sigma_Mf = " << outcome.strength.failureStress << " Pa (" << outcome.seconds
               << " s)\n-> " << out << "/calibration.json\n";
-    return 0;
+    for (const Calibrate::Miss& miss : outcome.misses)
+      std::cerr << "granoo-calibrate: error: "
+                << Util::Error(Calibrate::MissText(miss), {}, miss.advice).what() << '\n';
+    return outcome.misses.empty() ? 0 : 3;
   } catch (const std::exception& e) {
     std::cerr << "granoo-calibrate: error: " << e.what() << '\n';
     return 1;

@@ -117,7 +117,7 @@ int BlockCommand(int argc, char* argv[]) {
   const Lapping::MicroParameters micro = Micro(a);
   const long count = Lapping::LappingBlock::ElementCount(o);
 #ifdef _OPENMP
-  omp_set_num_threads(static_cast<int>(a.Count("--threads", Cores())));
+  omp_set_num_threads(a.Threads(Cores()));
 #endif
   if (!a.Has("--quiet"))
     std::cerr << "granoo-lapping block: cooking " << count << " elements (" << micro.source << ")\n";
@@ -193,7 +193,7 @@ int RunCommand(int argc, char* argv[]) {
               << scene.abrasives << " abrasives), dt = " << scene.timeStep << " s ("
               << scene.timeStep / scene.stabilityLimit << " of the stability limit), "
               << scene.iterations << " steps\n";
-  const int threads = static_cast<int>(a.Count("--threads", Cores()));
+  const int threads = a.Threads(Cores());
   const Lapping::LappingRun run = Lapping::LappingRun::Execute(scene, out, threads, quiet);
   Lapping::LappingAnalysis::Context context;
   context.toolSpeed = o.toolSpeed;
@@ -226,7 +226,7 @@ int CampaignCommand(int argc, char* argv[]) {
     for (std::string name; std::getline(list, name, ',');) o.runs.push_back(name);
   }
   o.jobs = a.Count("--jobs", 1);
-  o.threads = std::max(1, static_cast<int>(a.Count("--threads", Cores()) / o.jobs));
+  o.threads = std::max(1, static_cast<int>(a.Threads(Cores()) / o.jobs));
   o.blockSize = a.Number("--size", o.blockSize);
   o.blockRadius = a.Number("--radius", o.blockRadius);
   o.durationScale = a.Number("--duration-scale", 1.);

@@ -53,12 +53,15 @@ double CommandLine::Number(const std::string& flag, std::optional<double> fallba
   return *x;
 }
 
-long CommandLine::Count(const std::string& flag, std::optional<long> fallback) const {
+long CommandLine::Integer(const std::string& flag, std::optional<long> fallback, long minimum,
+                          long maximum) const {
   if (!Has(flag) && fallback) return *fallback;
   const double x = Number(flag);
-  if (!(x >= 1.) || x != std::floor(x) || x > 1e15)
-    throw Error("option " + flag + ": '" + Text(flag) + "' is not a positive integer", {},
-                HelpHint());
+  if (!(x >= static_cast<double>(minimum) && x <= static_cast<double>(maximum)) ||
+      x != std::floor(x))
+    throw Error("option " + flag + ": '" + Text(flag) + "' is not an integer in [" +
+                    std::to_string(minimum) + ", " + std::to_string(maximum) + "]",
+                {}, HelpHint());
   return static_cast<long>(x);
 }
 

@@ -25,11 +25,16 @@ static_vs_dynamic: a stubby 600-element cylinder (L/D = 1.2), whose slowest mode
   and 2e-3 absolute, on the whole length and on the gauge section.
 unreachable: a Poisson's ratio of 0.45, beyond what beams reach on a packing: granoo-calibrate
   exits non-zero and names the range it reached.
+missed: a target nu_M midway between the first two points of roundtrip's sweep, with no
+  refinement run allowed (--refinements 0): the sweep cannot reach it, so granoo-calibrate
+  writes its files, marks calibration.json "converged": false, prints the miss with the reached
+  value (the nearer sweep point, bit-identical: the same runs) and the wanted one, and exits 3.
 dynamic_gauge: the micro parameters of roundtrip on its sample in the dynamic tension test of
   examples/tension (Tension.inp: xMin clamped, equal forces on xMax, Cundall damping): its
   gauge-section E_M and nu_M agree with those granoo-calibrate reported within 0.5 % and 0.003.
 """
 import argparse
+import csv
 import json
 import math
 import os
@@ -175,6 +180,35 @@ def unreachable(a):
         failures.append("an unreachable Poisson's ratio is not refused with its range")
 
 
+def missed(a):
+    with open(os.path.join(a.work, "calibration", "calibration.json")) as f:
+        targets = json.load(f)["targets"]
+    with open(os.path.join(a.work, "calibration", "runs.csv")) as f:
+        sweep = [r for r in csv.DictReader(f) if r["step"] == "poisson"][:2]
+    nus = [float(r["poisson_ratio_M"]) for r in sweep]
+    target = 0.5 * (nus[0] + nus[1])
+    out = os.path.join(a.work, "missed")
+    p = subprocess.run([a.calibrate, "--sample", os.path.join(a.work, "seed3.gdd"), "--young",
+                        repr(targets["young_modulus"]), "--poisson", repr(target), "--density",
+                        "2201", "--strength", repr(targets["failure_stress"]), "--out", out,
+                        "--quick", "--quiet", "--threads", "2", "--refinements", "0"],
+                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    print(p.stdout)
+    if p.returncode != 3 or "the poisson step missed its tolerance: nu_M = " not in p.stdout:
+        failures.append("a missed nu_M tolerance does not exit 3 with the miss")
+    with open(os.path.join(out, "calibration.json")) as f:
+        cal = json.load(f)
+    misses = cal["misses"]
+    if cal["converged"] or [m["quantity"] for m in misses] != ["nu_M"]:
+        failures.append("calibration.json does not record the nu_M miss alone")
+        return
+    reached = misses[0]["reached"]
+    print("target %.6g, sweep %s, reached %.6g" % (target, nus, reached))
+    if min(abs(reached - nu) for nu in nus) > 1e-12 or abs(reached - target) <= 5e-4:
+        failures.append("the reported nu_M is not the nearer sweep point")
+    check("wanted nu_M reported", misses[0]["wanted"], target, 1e-12)
+
+
 def dynamic_gauge(a):
     with open(os.path.join(a.work, "calibration", "calibration.json")) as f:
         cal = json.load(f)
@@ -195,7 +229,7 @@ def dynamic_gauge(a):
 
 parser = argparse.ArgumentParser()
 parser.add_argument("step", choices=["roundtrip", "validation", "static_vs_dynamic",
-                                     "unreachable", "dynamic_gauge"])
+                                     "unreachable", "missed", "dynamic_gauge"])
 for option in ("--granoo", "--cooker", "--calibrate", "--examples", "--work"):
     parser.add_argument(option, required=True)
 args = parser.parse_args()

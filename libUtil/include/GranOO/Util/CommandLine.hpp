@@ -22,8 +22,18 @@ public:
                    std::size_t index = 0) const;
   double Number(const std::string& flag, std::optional<double> fallback = std::nullopt,
                 std::size_t index = 0) const;
-  // A positive integer (threads, seeds, counts).
-  long Count(const std::string& flag, std::optional<long> fallback = std::nullopt) const;
+  // An integer in [minimum, maximum], checked before any conversion to a narrower type.
+  long Integer(const std::string& flag, std::optional<long> fallback, long minimum,
+               long maximum) const;
+  // A positive integer (seeds, counts).
+  long Count(const std::string& flag, std::optional<long> fallback = std::nullopt) const {
+    return Integer(flag, fallback, 1, 1000000000000000L);
+  }
+  // --threads: 1 to MaxThreads.
+  int Threads(long fallback) const {
+    return static_cast<int>(Integer("--threads", fallback, 1, MaxThreads));
+  }
+  static constexpr long MaxThreads = 4096;
   std::string HelpHint() const { return "run '" + program_ + " --help'"; }
 
 private:
