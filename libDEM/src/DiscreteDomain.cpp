@@ -4,7 +4,6 @@
 #include "GranOO/DEM/Bond.hpp"
 #include "GranOO/DEM/DiscreteElement.hpp"
 #include "GranOO/DEM/Renumbering.hpp"
-#include "GranOO/Util/Contract.hpp"
 #include "GranOO/Util/Error.hpp"
 #include "GranOO/Util/StringConversion.hpp"
 
@@ -175,7 +174,7 @@ std::uint16_t DiscreteDomain::AddMaterial(const Material& material) {
 }
 
 void DiscreteDomain::SetMaterial(std::uint32_t index, std::uint16_t id) {
-  GRANOO_REQUIRE(index < ElementCount(), "element index out of range");
+  CheckElementIndex(index, "SetMaterial");
   if (id == 0 || id > elements_.materials.size())
     throw Util::Error("no material of id " + std::to_string(id));
   elements_.material[index] = id;
@@ -191,11 +190,19 @@ const Material& ElementArrays::MaterialOf(std::uint32_t i) const {
 }
 
 DiscreteElement DiscreteDomain::Element(std::uint32_t index) {
-  GRANOO_REQUIRE(index < ElementCount(), "element index out of range");
-  return DiscreteElement(*this, index);
+  return DiscreteElement(*this, index); // checks the index
+}
+
+void DiscreteDomain::ThrowIndexError(const char* what, std::uint32_t index, std::size_t count,
+                                     const char* call) {
+  throw Util::Error(std::string(call) + ": " + what + " index " + std::to_string(index) +
+                        " out of range (" + std::to_string(count) + " " + what + "s)",
+                    {}, std::string(what) + " indices run from 0 to the count - 1; after " +
+                            "RemoveElements, follow the renumbering");
 }
 
 void DiscreteDomain::SetDensity(std::uint32_t index, double density) {
+  CheckElementIndex(index, "SetDensity");
   if (elements_.IsPlane(index))
     throw Util::Error("element " + std::to_string(index) + " is a plane: its motion is imposed "
                       "and it has no density");
@@ -253,8 +260,7 @@ std::size_t DiscreteDomain::BrokenBondCount() const {
 }
 
 Bond DiscreteDomain::GetBond(std::uint32_t index) {
-  GRANOO_REQUIRE(index < BondCount(), "bond index out of range");
-  return Bond(*this, index);
+  return Bond(*this, index); // checks the index
 }
 
 namespace {
@@ -279,7 +285,7 @@ std::vector<double> WithDefaults(const std::string& law, const std::vector<doubl
 
 void DiscreteDomain::SetBondLaw(std::uint32_t bond, const std::string& law,
                                 const std::vector<double>& parameters) {
-  GRANOO_REQUIRE(bond < BondCount(), "bond index out of range");
+  CheckBondIndex(bond, "SetBondLaw");
   BondArrays& b = bonds_;
   lawCountsValid_ = false;
   if (law == BondLawTable::PlainName) {
@@ -320,6 +326,7 @@ void DiscreteDomain::MakeSpring(std::uint32_t bond, double stiffness) {
 }
 
 void DiscreteDomain::Break(std::uint32_t bond) {
+  CheckBondIndex(bond, "Break");
   BondArrays& b = bonds_;
   if (b.broken[bond]) return;
   b.broken[bond] = 1;
@@ -472,6 +479,7 @@ ElementSet& DiscreteDomain::ElementSetRef(const std::string& id) {
 }
 
 std::vector<std::string> DiscreteDomain::SetsOfElement(std::uint32_t index) const {
+  CheckElementIndex(index, "SetsOfElement");
   std::vector<std::string> ids{GlobalSetId};
   for (const auto& [id, set] : elementSets_)
     if (set.Contains(index)) ids.push_back(id);
@@ -479,6 +487,7 @@ std::vector<std::string> DiscreteDomain::SetsOfElement(std::uint32_t index) cons
 }
 
 std::vector<std::string> DiscreteDomain::SetsOfBond(std::uint32_t index) const {
+  CheckBondIndex(index, "SetsOfBond");
   std::vector<std::string> ids{GlobalSetId};
   for (const auto& [id, set] : bondSets_)
     if (set.Contains(index)) ids.push_back(id);

@@ -595,6 +595,97 @@ void VisitState(IO& io, D& d, unsigned version) {
   }
 }
 
+// ------------------------------------------------------------------------ physical checks
+
+constexpr const char* PhysicsHint =
+    "a run that went unstable, or an edited or damaged file: restore a good copy or re-cook "
+    "the sample";
+
+bool Finite(const Vec3Array& a, std::size_t i) {
+  return std::isfinite(a.x[i]) && std::isfinite(a.y[i]) && std::isfinite(a.z[i]);
+}
+
+bool Finite(const QuaternionArray& q, std::size_t i) {
+  return std::isfinite(q.w[i]) && std::isfinite(q.x[i]) && std::isfinite(q.y[i]) &&
+         std::isfinite(q.z[i]);
+}
+
+std::string Show(double v) {
+  std::ostringstream out;
+  out.imbue(std::locale::classic());
+  out.precision(12);
+  out << v;
+  return out.str();
+}
+
+bool Near(double value, double reference, double tolerance) {
+  return std::abs(value - reference) <= tolerance * std::abs(reference);
+}
+
+std::string What(const char* kind, std::size_t i) { return kind + (" " + std::to_string(i)); }
+
+// The state of element i is finite, its orientations unit quaternions (to 1e-9), and a
+// sphere's radius, density, mass and inertia positive and consistent (m = rho 4/3 pi r^3,
+// I = 2/5 m r^2, and the density of its material, to 1e-9).
+void CheckElement(const ElementArrays& e, std::size_t i) {
+  const std::pair<const char*, const Vec3Array*> vectors[] = {
+      {"position", &e.position},         {"velocity", &e.velocity},
+      {"angular velocity", &e.angularVelocity}, {"acceleration", &e.acceleration},
+      {"angular acceleration", &e.angularAcceleration}, {"force", &e.force},
+      {"torque", &e.torque},             {"initial position", &e.initialPosition}};
+  for (const auto& [name, array] : vectors)
+    if (!Finite(*array, i))
+      throw FormatError(What("element", i) + " has a non-finite " + name, PhysicsHint);
+  const std::pair<const char*, const QuaternionArray*> rotations[] = {
+      {"orientation", &e.orientation}, {"initial orientation", &e.initialOrientation}};
+  for (const auto& [name, q] : rotations) {
+    const double norm = std::sqrt(q->w[i] * q->w[i] + q->x[i] * q->x[i] + q->y[i] * q->y[i] +
+                                  q->z[i] * q->z[i]);
+    if (!Finite(*q, i) || !(std::abs(norm - 1.) <= 1e-9))
+      throw FormatError(What("element", i) + " has an " + name + " quaternion of norm " +
+                            Show(norm) + ", not 1 (to 1e-9)",
+                        PhysicsHint);
+  }
+  if (e.shape[i] != ElementShape::Sphere) return;
+  const double r = e.radius[i], rho = e.density[i], m = e.mass[i];
+  if (!(r > 0.) || !std::isfinite(r) || !(rho > 0.) || !std::isfinite(rho))
+    throw FormatError(What("element", i) + " has radius " + Show(r) +
+                          " m and density " + Show(rho) +
+                          " kg/m^3: both must be positive and finite",
+                      PhysicsHint);
+  if (!Near(m, rho * 4. / 3. * M_PI * r * r * r, 1e-9) || !Near(e.inertia[i], 0.4 * m * r * r, 1e-9))
+    throw FormatError(What("element", i) + " has mass " + Show(m) +
+                          " kg and inertia " + Show(e.inertia[i]) +
+                          " kg m^2, not those of a sphere of its radius and density",
+                      PhysicsHint);
+  if (e.material[i] != 0 && !Near(rho, e.materials[e.material[i] - 1].density, 1e-9))
+    throw FormatError(What("element", i) + " has density " + Show(rho) +
+                          " kg/m^3, not that of its material '" +
+                          e.materials[e.material[i] - 1].name + "'",
+                      PhysicsHint);
+}
+
+// Positive, finite rest lengths, and finite law parameters for the bonds of each law: one
+// bad bond would make every energy and force sum NaN.
+void CheckBonds(const BondArrays& b) {
+  for (std::size_t i = 0; i < b.Size(); ++i)
+    if (!(b.restLength[i] > 0.) || !std::isfinite(b.restLength[i]))
+      throw FormatError(What("bond", i) + " has rest length " +
+                            Show(b.restLength[i]) +
+                            " m: it must be positive and finite",
+                        PhysicsHint);
+  for (std::size_t id = 1; id < b.laws.Size(); ++id) {
+    const BondLaw& law = b.laws.Get(static_cast<std::uint8_t>(id));
+    for (std::size_t c = 0; c < law.ColumnCount(); ++c)
+      for (std::size_t i = 0; i < b.Size(); ++i)
+        if (b.law[i] == id && !std::isfinite(law.Column(c)[i]))
+          throw FormatError(What("bond", i) + " has a non-finite " +
+                                b.laws.Name(static_cast<std::uint8_t>(id)) + " parameter '" +
+                                law.ColumnName(c) + "'",
+                            PhysicsHint);
+  }
+}
+
 // Everything Load must find consistent in memory (whatever the file's version), and Save
 // refuses to write otherwise.
 void Validate(const DiscreteDomain& d) {
@@ -676,6 +767,8 @@ void Validate(const DiscreteDomain& d) {
   };
   checkSets(d.ElementSets(), n, "element");
   checkSets(d.BondSets(), m, "bond");
+  for (std::size_t i = 0; i < n; ++i) CheckElement(e, i);
+  CheckBonds(b);
 }
 
 // ------------------------------------------------------------------------- byte transport
@@ -799,7 +892,8 @@ void DomainFile::Save(const DiscreteDomain& domain, const std::string& path,
     Validate(domain);
   } catch (const FormatError& e) {
     throw Util::Error("not saved: the domain is inconsistent: " + std::string(e.what()), At(path),
-                      "a plugin left the element or bond arrays out of step");
+                      e.hint.empty() ? "a plugin left the element or bond arrays out of step"
+                                     : e.hint);
   }
   std::string bytes;
   try {

@@ -2,7 +2,6 @@
 #include "GranOO/DEM/Bond.hpp"
 #include "GranOO/DEM/DiscreteElement.hpp"
 #include "GranOO/DEM/SpringBond.hpp"
-#include "GranOO/Util/Contract.hpp"
 #include "GranOO/Util/Error.hpp"
 
 namespace DEM {
@@ -26,8 +25,10 @@ std::vector<std::uint32_t> DiscreteElement::GetBondList() const {
 }
 
 std::uint32_t Bond::GetOtherElement(std::uint32_t element) const {
-  GRANOO_REQUIRE(element == GetFirst() || element == GetSecond(),
-                 "the element is not an end of this bond");
+  if (element != GetFirst() && element != GetSecond())
+    throw Util::Error("GetOtherElement: element " + std::to_string(element) +
+                      " is not an end of bond " + std::to_string(index_) + " (" +
+                      std::to_string(GetFirst()) + " - " + std::to_string(GetSecond()) + ")");
   return element == GetFirst() ? GetSecond() : GetFirst();
 }
 
@@ -38,10 +39,7 @@ namespace {
 // The law of a bond as class Law, or a contract failure naming what it is.
 template <class Law> const Law* LawOf(const DiscreteDomain& domain, std::uint32_t index,
                                       const char* what) {
-  const BondArrays& b = domain.Bonds();
-  if (index >= b.Size())
-    throw Util::Error("bond index " + std::to_string(index) + " out of range (" +
-                      std::to_string(b.Size()) + " bonds)");
+  const BondArrays& b = domain.Bonds(); // index checked by Bond
   const Law* law = b.law[index] == BondLawTable::Plain
                        ? nullptr
                        : dynamic_cast<const Law*>(&b.laws.Get(b.law[index]));

@@ -49,6 +49,35 @@ TEST(DiscreteDomain, HandlesAreViewsOverTheArrays) {
   EXPECT_DOUBLE_EQ(beam.GetRestLength(), 2e-3);
 }
 
+// The object API checks its indices in every build (not only with GRANOO_CONTRACTS): a user
+// plugin's bad index is an error naming the call, the index and the count.
+TEST(DiscreteDomain, ObjectApiChecksIndicesInEveryBuild) {
+  DiscreteDomain d = Chain(3); // elements 0-2, bonds 0-1
+  auto expectError = [](auto call, const std::string& needle) {
+    try {
+      call();
+      ADD_FAILURE() << "no error, expected '" << needle << "'";
+    } catch (const Util::Error& e) {
+      EXPECT_NE(e.Message().find(needle), std::string::npos) << e.what();
+    }
+  };
+  expectError([&] { d.Element(3); }, "DiscreteElement: element index 3 out of range (3 elements)");
+  expectError([&] { DEM::DiscreteElement(d, 7); }, "element index 7 out of range");
+  expectError([&] { d.GetBond(2); }, "Bond: bond index 2 out of range (2 bonds)");
+  expectError([&] { d.SetDensity(3, 2000.); }, "SetDensity: element index 3");
+  expectError([&] { d.SetMaterial(5, 1); }, "SetMaterial: element index 5");
+  expectError([&] { d.MakeBeam(2, 1e9, 0.3, 0.5, 1e7); }, "SetBondLaw: bond index 2");
+  expectError([&] { d.MakeSpring(9, 1.); }, "SetBondLaw: bond index 9");
+  expectError([&] { d.Break(2); }, "Break: bond index 2");
+  expectError([&] { d.SetsOfElement(3); }, "SetsOfElement: element index 3");
+  expectError([&] { d.SetsOfBond(4); }, "SetsOfBond: bond index 4");
+  expectError([&] { DEM::BeamBond(d, 2); }, "bond index 2 out of range");
+  expectError([&] { d.GetBond(1).GetOtherElement(0); }, "element 0 is not an end of bond 1");
+  // The last valid indices work.
+  EXPECT_EQ(d.Element(2).GetIndex(), 2u);
+  EXPECT_EQ(d.GetBond(1).GetSecond(), 2u);
+}
+
 TEST(DiscreteDomain, SetsAreUniqueFoundByIdAndListedByTheirObjects) {
   DiscreteDomain d = Chain(5);
   d.CreateElementSet("xMin").Add(0);

@@ -11,6 +11,8 @@
 #include <boost/iostreams/filtering_stream.hpp>
 #include <gtest/gtest.h>
 
+#include <iomanip>
+
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -367,16 +369,13 @@ TEST_F(DomainFileTest, DoublesRoundTripBitExact) {
       L::min(),    L::max(),    L::lowest(),    L::denorm_min(), 1e-310,      -4.9e-320,
       std::nextafter(1., 2.), std::nextafter(1., 0.), 123456789.123456789, 2.2250738585072009e-308,
       L::infinity(), -L::infinity(), L::quiet_NaN(), nanPayload, -L::quiet_NaN()};
+  // Recorded outputs (last axial force and stress ratio of each bond, the energies, the
+  // clock) take any double; the state the physical checks read does not (NonFiniteState...).
   DiscreteDomain d;
-  for (std::size_t i = 0; i < specials.size(); ++i)
-    d.AddSphere({double(i), 0., 0.}, 1., 1.);
-  d.Elements().velocity.x = specials;
-  d.Elements().force.z = specials;
-  std::vector<double> reversed(specials.rbegin(), specials.rend());
-  d.Elements().mass = reversed;
-  d.MakeBeam(d.AddBond(0, 1), 1e9, 0.3, 0.5, 0.);
-  d.FindBondLaw<DEM::BeamLaw>()->Column(DEM::BeamLaw::FailureStress)[0] = L::infinity();
-  d.Bonds().stressRatio[0] = L::quiet_NaN();
+  for (std::size_t i = 0; i <= specials.size(); ++i) d.AddSphere({double(i), 0., 0.}, 1., 1.);
+  for (std::uint32_t i = 0; i < specials.size(); ++i) d.MakeBeam(d.AddBond(i, i + 1), 1e9, 0.3, 0.5, 0.);
+  d.Bonds().axialForce = specials;
+  d.Bonds().stressRatio.assign(specials.rbegin(), specials.rend());
   d.time = L::denorm_min();
   d.timeStep = L::max();
   d.energy.externalWork = -L::infinity();
@@ -390,10 +389,10 @@ TEST_F(DomainFileTest, DoublesRoundTripBitExact) {
 // Many random doubles over the whole finite range, exact to the bit.
 TEST_F(DomainFileTest, RandomDoublesRoundTripBitExact) {
   DiscreteDomain d;
-  for (int i = 0; i < 200; ++i) d.AddSphere({double(i), 0., 0.}, 1., 1.);
+  for (int i = 0; i <= 200; ++i) d.AddSphere({double(i), 0., 0.}, 1., 1.);
+  for (std::uint32_t i = 0; i < 200; ++i) d.AddBond(i, i + 1);
   std::mt19937_64 rng(7);
-  auto& v = d.Elements().angularAcceleration;
-  for (auto* c : {&v.x, &v.y, &v.z})
+  for (auto* c : {&d.Bonds().axialForce, &d.Bonds().stressRatio})
     for (auto& x : *c) {
       std::uint64_t bits = rng();
       std::memcpy(&x, &bits, sizeof x); // any pattern: normals, subnormals, inf, NaN
@@ -873,6 +872,91 @@ TEST_F(DomainFileTest, FailedRenameRemovesTemporary) {
   ExpectSaveFailsKeepingOld(path, "");
   EXPECT_EQ(Entries(), (std::vector<std::string>{"target.gdd"}));
   EXPECT_TRUE(fs::is_directory(path + "/inside"));
+}
+
+// Three spheres of radii 0.25, 0.375, 0.625 m at x = 0, 1, 3 (density 2000), element 1 turned
+// by the unit quaternion (1/2, 1/2, 1/2, 1/2), bonds 0-1 and 1-2 (rest lengths 1 and 2): every
+// value the edits below look for is printed exactly.
+DiscreteDomain MakeThree() {
+  DiscreteDomain d;
+  d.AddSphere({0., 0., 0.}, 0.25, 2000.);
+  d.AddSphere({1., 0., 0.}, 0.375, 2000., Eigen::Quaterniond(0.5, 0.5, 0.5, 0.5));
+  d.AddSphere({3., 0., 0.}, 0.625, 2000.);
+  d.AddBond(0, 1);
+  d.AddBond(1, 2);
+  return d;
+}
+
+// An array of doubles as the text archive writes it: count, values, non-finite patches.
+std::string Array(const std::vector<double>& values, const std::string& patches = "0") {
+  std::ostringstream out;
+  out << std::scientific << std::setprecision(17) << ' ' << values.size();
+  for (double v : values) out << ' ' << v;
+  out << ' ' << patches << ' ';
+  return out.str();
+}
+
+// The physical checks on load name the element or bond, say what is wrong, and give a hint.
+TEST_F(DomainFileTest, NonPhysicalStateIsReported) {
+  const std::string radii = Array({0.25, 0.375, 0.625});
+  const std::string path = SaveEdited(MakeThree(), radii, Array({0.25, -0.375, 0.625}));
+  ExpectLoadError(path, "element 1 has radius -0.375 m and density 2000 kg/m^3");
+  // A NaN radius, stored as a non-finite patch (index 1, the bits of a quiet NaN).
+  SaveEdited(MakeThree(), radii, Array({0.25, 0.375, 0.625}, "1 1 9221120237041090560"));
+  ExpectLoadError(path, "element 1 has radius nan m");
+  // A radius that no longer matches the mass and inertia.
+  SaveEdited(MakeThree(), radii, Array({0.25, 0.5, 0.625}));
+  ExpectLoadError(path, "not those of a sphere of its radius and density");
+  SaveEdited(MakeThree(), Array({1., 2.}), Array({1., 0.}));
+  ExpectLoadError(path, "bond 1 has rest length 0 m");
+}
+
+TEST_F(DomainFileTest, NonUnitOrNonFiniteOrientationIsReported) {
+  const std::string path = Path("edited.gdd");
+  const std::string w = Array({1., 0.5, 1.}); // of the orientation, then the initial one
+  for (const auto& [to, needle] :
+       {std::pair<std::string, std::string>{Array({1., 0.25, 1.}), "quaternion of norm 0.9013"},
+        {Array({1., 0.5, 1.}, "1 1 9218868437227405312"), "quaternion of norm inf"}}) {
+    DomainFile::Save(MakeThree(), path);
+    std::string text = ReadBytes(path);
+    const auto at = text.find(w);
+    ASSERT_NE(at, std::string::npos);
+    WriteBytes(path, text.replace(at, w.size(), to));
+    ExpectLoadError(path, "element 1 has an orientation " + needle);
+  }
+}
+
+TEST_F(DomainFileTest, DensityOtherThanTheMaterialsIsReported) {
+  const std::string path =
+      SaveEdited(MakeTwelve(), Array({2200., 2200., 2200.}), Array({2200., 2200., 2500.}));
+  ExpectLoadError(path, "element 0 has density 2200 kg/m^3, not that of its material 'C'");
+}
+
+// A diverged state (NaN) or a bad law parameter is refused on save: the good file stays.
+TEST_F(DomainFileTest, NonFiniteStateIsNotSaved) {
+  const std::string path = Path("sample.gdd");
+  DomainFile::Save(MakeThree(), path);
+  const std::string old = ReadBytes(path);
+  DiscreteDomain diverged = MakeThree();
+  diverged.Elements().velocity.y[2] = std::numeric_limits<double>::quiet_NaN();
+  DiscreteDomain badLaw = MakeThree();
+  badLaw.MakeBeam(1, 1e9, 0.3, 0.5, 0.);
+  badLaw.FindBondLaw<DEM::BeamLaw>()->Column(DEM::BeamLaw::FailureStress)[1] =
+      std::numeric_limits<double>::infinity();
+  for (const auto& [domain, needle] :
+       {std::pair<const DiscreteDomain*, std::string>{&diverged,
+                                                      "element 2 has a non-finite velocity"},
+        {&badLaw, "bond 1 has a non-finite Beam parameter 'failureStress'"}}) {
+    try {
+      DomainFile::Save(*domain, path);
+      ADD_FAILURE() << "no error for " << needle;
+    } catch (const Util::Error& e) {
+      EXPECT_EQ(e.Where().file, path);
+      EXPECT_NE(e.Message().find(needle), std::string::npos) << e.what();
+      EXPECT_NE(e.Hint().find("unstable"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(ReadBytes(path), old);
+  }
 }
 
 TEST_F(DomainFileTest, InconsistentDomainIsNotSaved) {

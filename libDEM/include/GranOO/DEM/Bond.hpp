@@ -13,7 +13,9 @@ namespace DEM {
 // accessors of their law; the laws run in BondUpdate over all bonds at once.
 class Bond {
 public:
-  Bond(DiscreteDomain& domain, std::uint32_t index) : domain_(&domain), index_(index) {}
+  Bond(DiscreteDomain& domain, std::uint32_t index) : domain_(&domain), index_(index) {
+    domain.CheckBondIndex(index, "Bond");
+  }
 
   std::uint32_t GetIndex() const { return index_; }
   // The name of the bond's law ("Plain" when it has none: the bond only records a tie).

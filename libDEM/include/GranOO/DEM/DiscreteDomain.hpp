@@ -135,7 +135,18 @@ public:
   void Clear();
   bool operator==(const DiscreteDomain& other) const;
 
+  // Util::Error naming `call`, the index and the count unless index < ElementCount()
+  // (BondCount()): the checks of the object API, on in every build.
+  void CheckElementIndex(std::uint32_t index, const char* call) const {
+    if (index >= elements_.Size()) ThrowIndexError("element", index, elements_.Size(), call);
+  }
+  void CheckBondIndex(std::uint32_t index, const char* call) const {
+    if (index >= bonds_.Size()) ThrowIndexError("bond", index, bonds_.Size(), call);
+  }
+
 private:
+  [[noreturn]] static void ThrowIndexError(const char* what, std::uint32_t index,
+                                           std::size_t count, const char* call);
   void CheckPlaneAcrossPeriods(std::uint32_t plane) const;
   void InvalidateAdjacency() { adjacencyValid_ = lawCountsValid_ = false; }
 

@@ -15,7 +15,9 @@ namespace DEM {
 // Geometry is returned as libGeometrical entities in the global frame.
 class DiscreteElement {
 public:
-  DiscreteElement(DiscreteDomain& domain, std::uint32_t index) : domain_(&domain), index_(index) {}
+  DiscreteElement(DiscreteDomain& domain, std::uint32_t index) : domain_(&domain), index_(index) {
+    domain.CheckElementIndex(index, "DiscreteElement");
+  }
 
   std::uint32_t GetIndex() const { return index_; }
   ElementShape GetShape() const { return E().shape[index_]; }
