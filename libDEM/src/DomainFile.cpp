@@ -629,10 +629,14 @@ std::string What(const char* kind, std::size_t i) { return kind + (" " + std::to
 // I = 2/5 m r^2, and the density of its material, to 1e-9).
 void CheckElement(const ElementArrays& e, std::size_t i) {
   const std::pair<const char*, const Vec3Array*> vectors[] = {
-      {"position", &e.position},         {"velocity", &e.velocity},
-      {"angular velocity", &e.angularVelocity}, {"acceleration", &e.acceleration},
-      {"angular acceleration", &e.angularAcceleration}, {"force", &e.force},
-      {"torque", &e.torque},             {"initial position", &e.initialPosition}};
+      {"position", &e.position},
+      {"velocity", &e.velocity},
+      {"angular velocity", &e.angularVelocity},
+      {"acceleration", &e.acceleration},
+      {"angular acceleration", &e.angularAcceleration},
+      {"force", &e.force},
+      {"torque", &e.torque},
+      {"initial position", &e.initialPosition}};
   for (const auto& [name, array] : vectors)
     if (!Finite(*array, i))
       throw FormatError(What("element", i) + " has a non-finite " + name, PhysicsHint);
@@ -649,13 +653,13 @@ void CheckElement(const ElementArrays& e, std::size_t i) {
   if (e.shape[i] != ElementShape::Sphere) return;
   const double r = e.radius[i], rho = e.density[i], m = e.mass[i];
   if (!(r > 0.) || !std::isfinite(r) || !(rho > 0.) || !std::isfinite(rho))
-    throw FormatError(What("element", i) + " has radius " + Show(r) +
-                          " m and density " + Show(rho) +
-                          " kg/m^3: both must be positive and finite",
+    throw FormatError(What("element", i) + " has radius " + Show(r) + " m and density " +
+                          Show(rho) + " kg/m^3: both must be positive and finite",
                       PhysicsHint);
-  if (!Near(m, rho * 4. / 3. * M_PI * r * r * r, 1e-9) || !Near(e.inertia[i], 0.4 * m * r * r, 1e-9))
-    throw FormatError(What("element", i) + " has mass " + Show(m) +
-                          " kg and inertia " + Show(e.inertia[i]) +
+  if (!Near(m, rho * 4. / 3. * M_PI * r * r * r, 1e-9) ||
+      !Near(e.inertia[i], 0.4 * m * r * r, 1e-9))
+    throw FormatError(What("element", i) + " has mass " + Show(m) + " kg and inertia " +
+                          Show(e.inertia[i]) +
                           " kg m^2, not those of a sphere of its radius and density",
                       PhysicsHint);
   if (e.material[i] != 0 && !Near(rho, e.materials[e.material[i] - 1].density, 1e-9))
@@ -670,8 +674,7 @@ void CheckElement(const ElementArrays& e, std::size_t i) {
 void CheckBonds(const BondArrays& b) {
   for (std::size_t i = 0; i < b.Size(); ++i)
     if (!(b.restLength[i] > 0.) || !std::isfinite(b.restLength[i]))
-      throw FormatError(What("bond", i) + " has rest length " +
-                            Show(b.restLength[i]) +
+      throw FormatError(What("bond", i) + " has rest length " + Show(b.restLength[i]) +
                             " m: it must be positive and finite",
                         PhysicsHint);
   for (std::size_t id = 1; id < b.laws.Size(); ++id) {

@@ -31,6 +31,9 @@ public:
 
   void Run(DEM::ComputeProblem& problem) override {
     DEM::DiscreteDomain& domain = problem.Domain();
+    if (domain.ElementCount() == 0)
+      throw Util::Error("the domain has no element, so there is no critical time step", {},
+                        "check the <SampleFile> (granoo info FILE.gdd counts its elements)");
     const double critical = DEM::CriticalTimeStep::Compute(domain);
     if (!std::isfinite(critical))
       throw Util::Error("no bond has a stiffness, so there is no critical time step",

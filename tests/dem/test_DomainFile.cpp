@@ -373,7 +373,8 @@ TEST_F(DomainFileTest, DoublesRoundTripBitExact) {
   // clock) take any double; the state the physical checks read does not (NonFiniteState...).
   DiscreteDomain d;
   for (std::size_t i = 0; i <= specials.size(); ++i) d.AddSphere({double(i), 0., 0.}, 1., 1.);
-  for (std::uint32_t i = 0; i < specials.size(); ++i) d.MakeBeam(d.AddBond(i, i + 1), 1e9, 0.3, 0.5, 0.);
+  for (std::uint32_t i = 0; i < specials.size(); ++i)
+    d.MakeBeam(d.AddBond(i, i + 1), 1e9, 0.3, 0.5, 0.);
   d.Bonds().axialForce = specials;
   d.Bonds().stressRatio.assign(specials.rbegin(), specials.rend());
   d.time = L::denorm_min();

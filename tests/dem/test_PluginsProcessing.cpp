@@ -92,6 +92,37 @@ TEST(PluginsApplyLoad, EachElementOfTheSetGetsTheTotalForceOverN) {
   EXPECT_EQ(e.force.Get(0), Eigen::Vector3d::Zero());
 }
 
+// Plugins that divide by a count refuse an empty set or domain before the first step, saying
+// which set or that the domain is empty.
+TEST(PluginsEmpty, EmptySetsAndDomainsGiveClearErrors) {
+  DEM::DiscreteDomain withEmptySet = FourSpheres();
+  withEmptySet.CreateElementSet("None");
+  const DEM::DiscreteDomain empty;
+  auto errorOf = [](const DEM::DiscreteDomain& d, double dt, const char* phase,
+                    const std::string& plugin, const std::string& more = "") {
+    return Case(d, General(1, dt) + Phase(phase, {plugin}) + more).Error();
+  };
+  const std::string load = R"(
+ <Load Id="Pull" DiscreteElement3DSetId="None">
+   <TotalForce><Vector3D X="3" Y="0" Z="0"/></TotalForce>
+ </Load>)";
+  EXPECT_TRUE(Contains(errorOf(withEmptySet, 1e-3, "Processing", "<PlugIn Id=\"ApplyLoad\"/>", load),
+                       "the element set 'None' of Load 'Pull' is empty"));
+  auto sensor = [](const std::string& type, const std::string& set) {
+    return "<PlugIn Id=\"WriteSensors\"><Sensor Type=\"" + type + "\" Set=\"" + set +
+           "\"/></PlugIn>";
+  };
+  for (const char* type : {"MeanDisplacement", "MeanRotation", "TotalForce", "TotalTorque"})
+    EXPECT_TRUE(Contains(errorOf(withEmptySet, 1e-3, "Processing", sensor(type, "None")),
+                         "the element set 'None' is empty"))
+        << type;
+  EXPECT_TRUE(Contains(errorOf(empty, 1e-3, "Processing", sensor("MeanDisplacement", "Global")),
+                       "the element set 'Global' is empty"));
+  EXPECT_TRUE(Contains(errorOf(empty, 0., "PreProcessing",
+                               "<PlugIn Id=\"ComputeOptimalTimeStep\" Ratio=\"0.1\"/>"),
+                       "the domain has no element"));
+}
+
 TEST(PluginsApplyLoad, ExternalWorkIsTheTrapezoidalRuleOnEachElementsPath) {
   // Two free spheres of different masses share a ramp F_n = 2 n N along x.
   DEM::DiscreteDomain d;
