@@ -36,6 +36,29 @@ using Util::XmlElement;
 
 namespace {
 
+// Options::threads for the duration of Execute only: the caller's OpenMP setting is restored
+// afterwards (also when Execute throws), so a library user keeps their own.
+class ThreadCountScope {
+public:
+  explicit ThreadCountScope(int threads) : set_(threads > 0) {
+#ifdef _OPENMP
+    previous_ = omp_get_max_threads();
+    if (set_) omp_set_num_threads(threads);
+#endif
+  }
+  ~ThreadCountScope() {
+#ifdef _OPENMP
+    if (set_) omp_set_num_threads(previous_);
+#endif
+  }
+  ThreadCountScope(const ThreadCountScope&) = delete;
+  ThreadCountScope& operator=(const ThreadCountScope&) = delete;
+
+private:
+  bool set_;
+  int previous_ = 1;
+};
+
 // The root element. "Gran00" is an OCR misprint of "GranOO" in the thesis's Appendix B.8,
 // accepted so that the B.8 listing reads as printed (its <!DOCTYPE> is ignored, like any
 // DOCTYPE; docs/input-reference.md).
@@ -552,9 +575,7 @@ void ComputeProblem::RunSequence(std::vector<ScheduledPlugIn>& sequence, bool ev
 }
 
 void ComputeProblem::Execute() {
-#ifdef _OPENMP
-  if (options_.threads > 0) omp_set_num_threads(options_.threads);
-#endif
+  const ThreadCountScope threads(options_.threads);
   // Everything is read and validated before anything runs.
   Read();
   const bool verbose = !options_.quiet;

@@ -6,8 +6,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <map>
-#include <mutex>
 #include <optional>
 
 namespace Plugins {
@@ -129,15 +127,6 @@ Eigen::Vector3d RotationVector(const Eigen::Quaterniond& quaternion) {
   const double s = v.norm(); // sin(angle/2)
   if (s < 1e-8) return 2. * v; // angle = 2 asin(s) = 2 s (1 + s^2/6 + ...): exact to 1e-17
   return v * (2. * std::atan2(s, q.w()) / s);
-}
-
-DiscreteShape& DiscreteShapeOf(const DEM::ComputeProblem& problem) {
-  // One entry per problem. Every plugin using it resets it in Init (before any Run), so a later
-  // problem at the same address never sees a stale cylinder.
-  static std::map<const DEM::ComputeProblem*, DiscreteShape> shapes;
-  static std::mutex lock;
-  const std::lock_guard<std::mutex> guard(lock);
-  return shapes[&problem];
 }
 
 } // namespace Plugins

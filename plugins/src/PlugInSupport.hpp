@@ -71,14 +71,13 @@ void SumKineticEnergy(DEM::DiscreteDomain& domain);
 // DEM::RotationMath::FromRotationVector.
 Eigen::Vector3d RotationVector(const Eigen::Quaterniond& q);
 
-// The equivalent cylinder last computed by UpdateDiscreteShape for a problem, shared with the
-// sensors. valid is false until UpdateDiscreteShape has run once in this problem; the plugins
-// that use it reset it in their Init.
+// The equivalent cylinder last computed by UpdateDiscreteShape, shared with the sensors as
+// the problem's service problem.Service<DiscreteShape>(). valid is false until
+// UpdateDiscreteShape has run once in this problem.
 struct DiscreteShape {
   bool valid = false;
   std::int64_t iteration = -1;
   DEM::EquivalentCylinder cylinder;
 };
-DiscreteShape& DiscreteShapeOf(const DEM::ComputeProblem& problem);
 
 } // namespace Plugins

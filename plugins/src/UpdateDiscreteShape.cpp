@@ -28,7 +28,6 @@ public:
   }
 
   void Init(DEM::ComputeProblem& problem) override {
-    DiscreteShapeOf(problem) = DiscreteShape{};
     const DEM::DiscreteDomain& domain = problem.Domain();
     usable_ = true;
     for (const std::string* id : {&minSet_, &maxSet_, &radiusSet_})
@@ -47,7 +46,7 @@ public:
   void Run(DEM::ComputeProblem& problem) override {
     if (!usable_) return;
     const DEM::DiscreteDomain& domain = problem.Domain();
-    DiscreteShape& shape = DiscreteShapeOf(problem);
+    DiscreteShape& shape = problem.Service<DiscreteShape>();
     shape.cylinder = DEM::EquivalentCylinder::Compute(domain, minElements_, maxElements_,
                                                       radiusElements_, false);
     shape.iteration = domain.iteration;

@@ -211,7 +211,6 @@ public:
                sensor.info->kind == Kind::EquivalentRadius;
     }
     if (shaped) {
-      DiscreteShapeOf(problem) = DiscreteShape{};
       fallbackShape_ = true;
       for (const char* id : {"xMin", "xMax", "radius"})
         fallbackShape_ = fallbackShape_ && domain.HasElementSet(id) &&
@@ -274,7 +273,7 @@ private:
     Append(v.z());
   }
 
-  void Measure(const DEM::ComputeProblem& problem, DEM::DiscreteDomain& domain,
+  void Measure(DEM::ComputeProblem& problem, DEM::DiscreteDomain& domain,
                const Sensor& sensor) {
     const DEM::ElementArrays& e = domain.Elements();
     const double count = static_cast<double>(sensor.items.size());
@@ -402,9 +401,9 @@ private:
 
   // The cylinder of the last UpdateDiscreteShape, else one computed now from the default face
   // sets (at most once per row), else nothing.
-  const DEM::EquivalentCylinder* Cylinder(const DEM::ComputeProblem& problem,
+  const DEM::EquivalentCylinder* Cylinder(DEM::ComputeProblem& problem,
                                           const DEM::DiscreteDomain& domain) {
-    const DiscreteShape& shape = DiscreteShapeOf(problem);
+    const DiscreteShape& shape = problem.Service<DiscreteShape>();
     if (shape.valid) return &shape.cylinder;
     if (!fallbackShape_) return nullptr;
     if (fallbackIteration_ != domain.iteration) {

@@ -2,6 +2,7 @@
 // boundary conditions, results.json and the Run(argc, argv) entry point. The plugins used are
 // the test-only ones of ComputeProblemSupport.cpp.
 #include "ComputeProblemSupport.hpp"
+#include "WorkingDirectory.hpp"
 
 #include "GranOO/DEM/ComputeProblem.hpp"
 #include "GranOO/Util/Error.hpp"
@@ -9,8 +10,13 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 namespace {
 
@@ -207,13 +213,11 @@ TEST_F(ComputeProblemTest, SampleIsRelativeToTheInputAndOutDirToTheCurrentDirect
   fs::copy_file(Input("relative_sample.inp"), temp / "case/relative_sample.inp");
   WriteSample(temp / "case/sample.gdd");
   fs::create_directories(temp.Path() / "work");
-  const fs::path previous = fs::current_path();
-  fs::current_path(temp.Path() / "work");
+  const WorkingDirectory work(temp.Path() / "work");
   DEM::ComputeProblem::Options options;
   options.quiet = true;
   DEM::ComputeProblem problem("../case/relative_sample.inp", options);
   EXPECT_NO_THROW(problem.Execute());
-  fs::current_path(previous);
   EXPECT_TRUE(fs::exists(temp.Path() / "work/Results/results.json"));
   EXPECT_FALSE(fs::exists(temp.Path() / "case/Results"));
   EXPECT_EQ(problem.Domain().ElementCount(), 4u);
@@ -289,3 +293,51 @@ TEST_F(ComputeProblemTest, RunHelpPrintsUsage) {
 }
 
 } // namespace
+
+namespace {
+
+struct Counter {
+  int value = 0;
+};
+
+std::string WriteEmptyInput(const TempDir& temp, const std::string& name, long iterations) {
+  const std::string path = temp / name;
+  std::ofstream(path) << "<GranOO><ComputeProblem TotIteration=\"" << iterations
+                      << "\" OutDir=\"" << (temp / "out") << "\"/></GranOO>\n";
+  return path;
+}
+
+} // namespace
+
+// A service is one default-constructed object per problem, the same on every call.
+TEST(ComputeProblemService, OnePerProblemMadeOnFirstUse) {
+  TempDir temp;
+  const std::string input = WriteEmptyInput(temp, "empty.inp", 0);
+  DEM::ComputeProblem first(input, {}), second(input, {});
+  EXPECT_EQ(first.Service<Counter>().value, 0);
+  first.Service<Counter>().value = 7;
+  EXPECT_EQ(first.Service<Counter>().value, 7);
+  EXPECT_EQ(&first.Service<Counter>(), &first.Service<Counter>());
+  EXPECT_EQ(second.Service<Counter>().value, 0); // no state shared between problems
+  EXPECT_EQ(first.Service<std::string>(), "");  // one slot per type
+}
+
+#ifdef _OPENMP
+// Options::threads holds during Execute only: the caller's OpenMP setting comes back, also
+// after a failed run.
+TEST(ComputeProblemThreads, CallersThreadCountIsRestored) {
+  TempDir temp;
+  const int before = omp_get_max_threads();
+  omp_set_num_threads(3);
+  DEM::ComputeProblem::Options options;
+  options.threads = 1;
+  options.quiet = true;
+  DEM::ComputeProblem(WriteEmptyInput(temp, "ok.inp", 0), options).Execute();
+  EXPECT_EQ(omp_get_max_threads(), 3);
+  // TotIteration > 0 with no time step: an error after the thread count was set.
+  EXPECT_THROW(DEM::ComputeProblem(WriteEmptyInput(temp, "bad.inp", 5), options).Execute(),
+               Util::Error);
+  EXPECT_EQ(omp_get_max_threads(), 3);
+  omp_set_num_threads(before);
+}
+#endif

@@ -14,6 +14,8 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -307,7 +309,8 @@ TEST(Periodicity, UnusableBoxesAreRefused) {
 TEST(Periodicity, SavedAndLoadedWithTheDomain) {
   DiscreteDomain d = PeriodicCrystal(3);
   const std::filesystem::path path =
-      std::filesystem::temp_directory_path() / "granoo_periodic_roundtrip.gdd";
+      std::filesystem::temp_directory_path() /
+      ("granoo_periodic_roundtrip_" + std::to_string(::getpid()) + ".gdd");
   DEM::DomainFile::Save(d, path.string());
   const DiscreteDomain back = DEM::DomainFile::Load(path.string());
   std::filesystem::remove(path);

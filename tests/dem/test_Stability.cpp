@@ -7,6 +7,7 @@
 #include "GranOO/Util/Error.hpp"
 
 #include "CubicSample.hpp"
+#include "WorkingDirectory.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,6 +15,8 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+
+#include <unistd.h>
 
 namespace {
 
@@ -46,11 +49,11 @@ std::string Input(const std::string& timeStep) {
 
 TEST(Stability, AboveTheCriticalStepCheckStopsWithADiagnosisAndTheLastGoodState) {
   ASSERT_FALSE(Plugins::StandardPlugInNames().empty());
-  const fs::path dir = fs::temp_directory_path() / "granoo-test-stability";
+  const fs::path dir =
+      fs::temp_directory_path() / ("granoo-test-stability-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
-  const fs::path previous = fs::current_path();
-  fs::current_path(dir);
+  const WorkingDirectory work(dir);
   DEM::DiscreteDomain sample = DisorderedCubicSample(10, 9);
   DEM::DomainFile::Save(sample, "sample.gdd");
   // The critical step of the beam sample (the same micro parameters as the .inp).
@@ -80,8 +83,8 @@ TEST(Stability, AboveTheCriticalStepCheckStopsWithADiagnosisAndTheLastGoodState)
       saved = true;
     }
   EXPECT_TRUE(saved);
-  fs::current_path(previous);
-  fs::remove_all(dir);
+  std::error_code ignored;
+  fs::remove_all(dir, ignored);
 }
 
 } // namespace

@@ -12,6 +12,8 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <typeindex>
+#include <typeinfo>
 #include <vector>
 
 namespace DEM {
@@ -105,6 +107,15 @@ public:
   void SetResult(const std::string& key, const std::string& value);
   const std::map<std::string, std::string>& Results() const { return results_; } // JSON texts
 
+  // State that plugins of this problem share (e.g. the equivalent cylinder of
+  // UpdateDiscreteShape read by WriteSensors): one default-constructed T per problem, made on
+  // first use, destroyed with the problem. Not thread-safe: plugins run one at a time.
+  template <class T> T& Service() {
+    std::shared_ptr<void>& slot = services_[std::type_index(typeid(T))];
+    if (!slot) slot = std::make_shared<T>();
+    return *static_cast<T*>(slot.get());
+  }
+
 private:
   struct ScheduledPlugIn {
     std::string name;
@@ -129,6 +140,7 @@ private:
   std::map<std::string, std::string> resultDisplay_; // "key = value" texts for stdout
   Util::SourceLocation computeProblemWhere_;         // the <ComputeProblem> element
   std::string sampleFile_;                           // resolved path; empty without a sample
+  std::map<std::type_index, std::shared_ptr<void>> services_;
 };
 
 } // namespace DEM
