@@ -12,6 +12,7 @@ granoo_add_library(granoo_util Util
     src/MathFunction.cpp
     src/NameRegistry.cpp
     src/PiecewiseLinearFunction.cpp
+    src/ResourceLimits.cpp
     src/ProgressBar.cpp
     src/RampAndConstant.cpp
     src/SinusoidFunction.cpp

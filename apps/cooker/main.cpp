@@ -12,6 +12,7 @@
 #include "GranOO/DEM/PeriodicBox.hpp"
 #include "GranOO/DEM/SampleMetrics.hpp"
 #include "GranOO/Util/Error.hpp"
+#include "GranOO/Util/ResourceLimits.hpp"
 #include "GranOO/Util/StringConversion.hpp"
 
 #ifdef _OPENMP
@@ -142,8 +143,14 @@ struct Arguments {
     return static_cast<long>(n);
   }
 
+  // A count the machine's memory can cook: about 8.2 kB per element were measured at the
+  // peak of a random packing (3,000 and 12,000 elements, docs/performance.md), 8.5 kB kept.
   int Count() const {
     const long n = Integer("--count");
+    if (n > 0)
+      Util::ResourceLimits::RequireMemory(8.5e3 * static_cast<double>(n),
+                                          "cooking " + Text("--count") + " elements",
+                                          "cook fewer elements, or on a larger machine");
     if (n > 2'000'000'000L || n < -2'000'000'000L) throw Util::Error("--count is out of range");
     return static_cast<int>(n);
   }

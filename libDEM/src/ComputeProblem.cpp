@@ -6,6 +6,7 @@
 #include "GranOO/DEM/DomainFile.hpp"
 #include "GranOO/Util/Logger.hpp"
 #include "GranOO/Util/ProgressBar.hpp"
+#include "GranOO/Util/ResourceLimits.hpp"
 #include "GranOO/Util/StringConversion.hpp"
 #include "GranOO/Util/StringDistance.hpp"
 #include "GranOO/Util/XmlDocument.hpp"
@@ -17,6 +18,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <set>
 #include <sstream>
@@ -584,6 +586,8 @@ void ComputeProblem::Execute() {
         << "sample '" << sampleFile_ << "': " << domain_.ElementCount() << " elements, "
         << domain_.BondCount() << " bonds";
 
+  CheckDiskSpace(); // before anything is written
+
   // OutDir is relative to the current directory (the thesis: "relative or absolute").
   std::error_code status;
   fs::create_directories(outDir_, status);
@@ -643,6 +647,36 @@ void ComputeProblem::Execute() {
   if (verbose)
     for (const auto& [key, value] : resultDisplay_) std::cout << key << " = " << value << '\n';
   std::cout.flush();
+}
+
+// The output of the whole run, from each plugin's estimate per Run and its number of runs,
+// against the free space of OutDir: an IterLoop too small for the run's length is refused
+// before it fills the disk, naming the plugin that writes most.
+void ComputeProblem::CheckDiskSpace() const {
+  double total = 0., largest = -1.;
+  const ScheduledPlugIn* heaviest = nullptr;
+  double heaviestRuns = 0., heaviestBytes = 0.;
+  for (const auto* sequence : {&preProcessing_, &processing_, &postProcessing_})
+    for (const ScheduledPlugIn& scheduled : *sequence) {
+      const double runs = sequence != &processing_
+                              ? 1.
+                              : std::ceil(static_cast<double>(totalIterations_) /
+                                          static_cast<double>(scheduled.iterLoop));
+      const double bytes = scheduled.plugin->OutputBytesPerRun(*this);
+      total += runs * bytes;
+      if (runs * bytes > largest)
+        largest = runs * bytes, heaviest = &scheduled, heaviestRuns = runs, heaviestBytes = bytes;
+    }
+  const double free = Util::ResourceLimits::FreeDisk(outDir_);
+  if (!(total > free)) return;
+  std::ostringstream runs;
+  runs << std::setprecision(3) << heaviestRuns;
+  throw Error("this run would write about " + Util::ResourceLimits::Bytes(total) + " to '" +
+                  outDir_ + "', whose filesystem has " + Util::ResourceLimits::Bytes(free) +
+                  " free: plugin '" + heaviest->name + "' alone " + runs.str() + " times " +
+                  Util::ResourceLimits::Bytes(heaviestBytes),
+              heaviest->where,
+              "give it a larger IterLoop (or fewer TotIteration), or free space in OutDir");
 }
 
 // ----------------------------------------------------------------------------- accessors

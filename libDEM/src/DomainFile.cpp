@@ -182,6 +182,40 @@ private:
   boost::archive::text_oarchive& ar_;
 };
 
+// The characters the writer would produce, without writing them (DomainFile::EstimatedSize).
+class ByteCount {
+public:
+  double bytes = 0.;
+
+  template <class T>
+  void Integer(const std::string&, const T& value) {
+    bytes += Digits(static_cast<double>(value));
+  }
+  void Text(const std::string&, const std::string& text) { bytes += text.size() + 21.; }
+  template <class... D>
+  void Scalars(const std::string& name, const D&... values) {
+    Doubles(name, std::vector<double>{values...});
+  }
+  void Doubles(const std::string&, const std::vector<double>& values) {
+    bytes += 25. * static_cast<double>(values.size()) + 4.; // "-1.23456789012345678e-05 "
+  }
+  template <class T>
+  void Integers(const std::string&, const std::vector<T>& values) {
+    bytes += 21.;
+    for (const T& v : values) bytes += Digits(static_cast<double>(v));
+  }
+  void Texts(const std::string& name, const std::vector<std::string>& texts) {
+    for (const std::string& text : texts) Text(name, text);
+  }
+  template <class Set>
+  void Sets(const std::string& name, const std::map<std::string, Set>& sets) {
+    for (const auto& [id, set] : sets) Text(name, id), Integers(name, set.Items());
+  }
+
+private:
+  static double Digits(double v) { return v < 10. ? 2. : std::floor(std::log10(v)) + 2.; }
+};
+
 // ---------------------------------------------------------------------------------- reader
 
 class Reader {
@@ -407,7 +441,8 @@ void VisitBonds(IO& io, B& b, unsigned version, LegacyBondColumns* legacy = null
 }
 
 // Version 3 on: the bond laws by name, each followed by its named parameter columns.
-void VisitLaws(Writer& w, const BondArrays& b) {
+template <class IO>
+void VisitLaws(IO& w, const BondArrays& b) {
   w.Integer("bond law count", static_cast<std::uint64_t>(b.laws.Size() - 1));
   for (std::size_t id = 1; id < b.laws.Size(); ++id) {
     const BondLaw& law = b.laws.Get(static_cast<std::uint8_t>(id));
@@ -921,6 +956,14 @@ void DomainFile::Save(const DiscreteDomain& domain, const std::string& path,
                       "the machine may be short of memory");
   }
   Util::WriteFileAtomically(path, bytes);
+}
+
+double DomainFile::EstimatedSize(const DiscreteDomain& domain) {
+  ByteCount count;
+  VisitState(count, domain, WriteVersion);
+  count.Sets("element set", domain.ElementSets());
+  count.Sets("bond set", domain.BondSets());
+  return count.bytes + 100.; // magic line, archive header, end marker
 }
 
 DiscreteDomain DomainFile::Load(const std::string& path) {

@@ -97,6 +97,17 @@ PlaneCorners CornersOfPlanes(const ElementArrays& e) {
 
 } // namespace
 
+double VtkFile::EstimatedSize(const DiscreteDomain& domain, Options options) {
+  const double n = static_cast<double>(domain.ElementCount());
+  const double m = options.bonds ? static_cast<double>(domain.BondCount()) : 0.;
+  // A point: Points, Radius, Velocity, AngularVelocity, Displacement (104 bytes), one byte per
+  // set, 12 of wrap counts when periodic; an element cell: connectivity, offset, type,
+  // CellKind, AxialForce, StressRatio, Broken (35 + 8); a bond cell: the same with two points.
+  const double perElement = 104. + 43. + static_cast<double>(domain.ElementSets().size()) +
+                            (domain.Periodicity().Any() ? 12. : 0.);
+  return n * perElement + m * 51. + 4096.;
+}
+
 void VtkFile::Save(const DiscreteDomain& domain, const std::string& path, Options options) {
   const ElementArrays& e = domain.Elements();
   const BondArrays& b = domain.Bonds();

@@ -30,6 +30,12 @@ public:
     DEM::DomainFile::Save(domain, IterationFile(problem, name_, domain.iteration), compression_);
   }
 
+  // gzip shrinks the text archive about threefold (0.3 kept).
+  double OutputBytesPerRun(const DEM::ComputeProblem& problem) const override {
+    const double plain = DEM::DomainFile::EstimatedSize(problem.Domain());
+    return compression_ == DEM::DomainFile::Compression::Gzip ? 0.3 * plain : plain;
+  }
+
 private:
   std::string name_;
   DEM::DomainFile::Compression compression_ = DEM::DomainFile::Compression::None;

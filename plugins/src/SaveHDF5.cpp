@@ -188,6 +188,14 @@ public:
     Check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "flush the file");
   }
 
+  // A frame uncompressed: position, orientation, velocity, angular velocity (13 doubles) per
+  // element, broken flag and axial force (9 bytes) per bond; deflate only shrinks it.
+  double OutputBytesPerRun(const DEM::ComputeProblem& problem) const override {
+    const DEM::DiscreteDomain& domain = problem.Domain();
+    return 104. * static_cast<double>(domain.ElementCount()) +
+           9. * static_cast<double>(domain.BondCount()) + 16.;
+  }
+
   // Before the first frame the datasets do not exist yet: a removal then changes nothing (a
   // SaveHDF5 in PostProcessing writes the final state of a run that deleted elements).
   void ElementsRemoved(DEM::ComputeProblem&) override {

@@ -42,6 +42,10 @@ public:
     collection_->Add(domain.time, path);
   }
 
+  double OutputBytesPerRun(const DEM::ComputeProblem& problem) const override {
+    return DEM::VtkFile::EstimatedSize(problem.Domain(), options_);
+  }
+
 private:
   std::string name_;
   DEM::VtkFile::Options options_;

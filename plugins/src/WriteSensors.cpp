@@ -144,6 +144,7 @@ public:
     for (const KindInfo& k : Kinds()) kindNames.push_back(k.name);
     std::set<std::string> columnNames{"Iteration[-]", "Time[s]"};
     header_ = "Iteration[-]\tTime[s]";
+    columns_ = 0;
     for (const Util::XmlElement& child : element.Children("Sensor")) {
       child.CheckAttributes({"Type", "Set", "Id", "Load"});
       Sensor sensor;
@@ -180,6 +181,7 @@ public:
           throw Util::Error("a second column '" + column + "'", child.Where(),
                             "give this sensor another Id");
         header_ += "\t" + column;
+        ++columns_;
       }
       sensors_.push_back(std::move(sensor));
     }
@@ -230,6 +232,11 @@ public:
     std::fprintf(file_.get(), "%s\n", header_.c_str());
     std::fflush(file_.get());
     row_.reserve(32 * (2 + header_.size() / 8));
+  }
+
+  // A row: Iteration, Time and the columns, 25 characters each at most (%.17g and a tab).
+  double OutputBytesPerRun(const DEM::ComputeProblem&) const override {
+    return 25. * static_cast<double>(columns_ + 2);
   }
 
   void Run(DEM::ComputeProblem& problem) override {
@@ -418,6 +425,7 @@ private:
   };
 
   std::string fileName_, header_, row_;
+  std::size_t columns_ = 0; // the sensors' columns, Iteration and Time aside
   std::vector<std::uint32_t> all_;     // LiveItems of Global
   std::vector<std::uint8_t> member_;   // ContactForce: per element, in the set
   std::vector<Sensor> sensors_;

@@ -94,6 +94,9 @@ TEST(CookerCommand, BadArgumentsGiveClearErrors) {
        "--periodic compacts by radius growth"},
       {"cylinder --length 0.01 --radius 0.0025 --count 1000 --periodic x --out x.gdd",
        "unknown option --periodic"},
+      // 8.5 kB per element: 8.5 PB, refused up front with what it would need.
+      {"cylinder --length 0.02 --radius 0.0025 --count 1e12 --out x.gdd",
+       "cooking 1e12 elements would need about 8.5 PB of memory; this machine has .* available"},
   };
   for (const Bad& b : cases) {
     const Outcome r = Execute(b.arguments);

@@ -960,6 +960,26 @@ TEST_F(DomainFileTest, NonFiniteStateIsNotSaved) {
   }
 }
 
+// The size estimate that the disk check of a run uses against the file Save writes.
+TEST_F(DomainFileTest, EstimatedSizeIsWithinFivePercentOfTheFile) {
+  DiscreteDomain chain;
+  Noise noise(5);
+  for (int i = 0; i < 2000; ++i)
+    chain.AddSphere({1e-3 * i, 1e-5 * noise(), 0.}, 5e-4, 2200.);
+  for (std::uint32_t i = 0; i + 1 < 2000; ++i) chain.MakeBeam(chain.AddBond(i, i + 1), 7e10, 0.3, 0.6, 1e8);
+  noise.Fill(chain.Elements().velocity);
+  chain.CreateElementSet("xMin").Add(0);
+  for (const DiscreteDomain* d : {&chain}) {
+    DomainFile::Save(*d, Path("sized.gdd"));
+    const double actual = static_cast<double>(fs::file_size(Path("sized.gdd")));
+    EXPECT_NEAR(DomainFile::EstimatedSize(*d) / actual, 1., 0.05) << actual << " bytes";
+  }
+  DomainFile::Save(MakeRich(), Path("rich.gdd")); // small: headers weigh; within 15 %
+  EXPECT_NEAR(DomainFile::EstimatedSize(MakeRich()) /
+                  static_cast<double>(fs::file_size(Path("rich.gdd"))),
+              1., 0.15);
+}
+
 TEST_F(DomainFileTest, InconsistentDomainIsNotSaved) {
   const std::string path = Path("sample.gdd");
   DomainFile::Save(MakeChain(), path);

@@ -123,6 +123,24 @@ TEST(PluginsEmpty, EmptySetsAndDomainsGiveClearErrors) {
                        "the domain has no element"));
 }
 
+// An output that cannot fit on the disk is refused before anything is written: 1e18 saves of
+// the domain, each about DomainFile::EstimatedSize.
+TEST(PluginsDiskSpace, ARunThatWouldFillTheDiskIsRefusedUpFront) {
+  Case run(FourSpheres(), General(1000000000000000000L, 1e-3) +
+                              Phase("Processing", {"<PlugIn Id=\"SaveDomain\"/>",
+                                                   "<PlugIn Id=\"SaveVTK\" IterLoop=\"10\"/>"}));
+  const std::string error = run.Error();
+  EXPECT_TRUE(Contains(error, "this run would write about ")) << error;
+  EXPECT_TRUE(Contains(error, "plugin 'SaveDomain' alone 1e+18 times")) << error;
+  EXPECT_TRUE(Contains(error, "larger IterLoop")) << error;
+  EXPECT_FALSE(std::filesystem::exists(run.OutDir())); // nothing written
+  // The same plugins over 10 iterations fit.
+  Case small(FourSpheres(), General(10, 1e-3) +
+                                Phase("Processing", {"<PlugIn Id=\"SaveDomain\"/>",
+                                                     "<PlugIn Id=\"SaveVTK\" IterLoop=\"10\"/>"}));
+  EXPECT_EQ(small.Error(), "<no error>");
+}
+
 TEST(PluginsApplyLoad, ExternalWorkIsTheTrapezoidalRuleOnEachElementsPath) {
   // Two free spheres of different masses share a ramp F_n = 2 n N along x.
   DEM::DiscreteDomain d;

@@ -7,7 +7,8 @@ set(_granoo_util_tests
   test_ProgressBar
   test_MathFunction
   test_Statistics
-  test_CommandLine)
+  test_CommandLine
+  test_ResourceLimits)
 
 foreach(_test IN LISTS _granoo_util_tests)
   granoo_add_test(${_test} SOURCES ${_test}.cpp DEPENDS GranOO::Util)

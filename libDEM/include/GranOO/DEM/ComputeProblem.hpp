@@ -89,6 +89,7 @@ public:
   void Execute(); // throws Util::Error
 
   DiscreteDomain& Domain() { return domain_; }
+  const DiscreteDomain& Domain() const { return domain_; }
   const std::string& InputFile() const { return inputFile_; }
   const std::string& SampleFile() const { return sampleFile_; } // resolved; empty if none
   const std::string& OutDir() const { return outDir_; }         // created before plugins run
@@ -126,6 +127,7 @@ private:
   void Read();
   void RunSequence(std::vector<ScheduledPlugIn>& sequence, bool everyIterLoop);
   void WriteResults() const;
+  void CheckDiskSpace() const;
 
   std::string inputFile_;
   Options options_;

@@ -19,6 +19,9 @@ public:
   static void Save(const DiscreteDomain& domain, const std::string& path,
                    Compression compression = Compression::None);
   static DiscreteDomain Load(const std::string& path);
+  // The size of the uncompressed file Save would write, within a few percent (every array
+  // counted; a double takes 25 characters, an integer its digits), bytes.
+  static double EstimatedSize(const DiscreteDomain& domain);
 };
 
 } // namespace DEM

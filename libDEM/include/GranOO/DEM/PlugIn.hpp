@@ -35,6 +35,12 @@ public:
   // one that keeps element or bond indices renumbers them with the domain's
   // LastElementRenumbering / LastBondRenumbering, or throws Util::Error when it cannot follow.
   virtual void ElementsRemoved(ComputeProblem& problem) { (void)problem; }
+  // About how many bytes one Run writes to disk, for the check, before the run, that all its
+  // output fits on the output filesystem; 0 for a plugin that writes nothing (or little).
+  virtual double OutputBytesPerRun(const ComputeProblem& problem) const {
+    (void)problem;
+    return 0.;
+  }
 };
 
 using PlugInFactory = Util::Factory<PlugIn>;

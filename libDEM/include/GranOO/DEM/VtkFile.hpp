@@ -31,6 +31,8 @@ public:
   };
   void Save(const DiscreteDomain& domain, const std::string& path, Options options);
   void Save(const DiscreteDomain& domain, const std::string& path) { Save(domain, path, {}); }
+  // The size of the file Save writes (its arrays counted, planes and headers aside), bytes.
+  static double EstimatedSize(const DiscreteDomain& domain, Options options);
 
 private:
   std::string header_, buffer_;
