@@ -254,8 +254,9 @@ def step_crash(args):
     part = os.path.join(out, "Frames.h5.part")
     shutil.rmtree(out, ignore_errors=True)
     sample = os.path.join(args.work, "cylinder.gdd")
+    # 500 frames (about 1.7 GB, within the run's disk check), killed after the fourth.
     process = subprocess.Popen([args.granoo, "run", args.input, "-D", "sample=" + sample, "-D",
-                                "out=" + out, "-D", "iterations=1000000", "-D", "every=20",
+                                "out=" + out, "-D", "iterations=10000", "-D", "every=20",
                                 "--threads", "1", "--quiet"],
                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     try:
