@@ -11,6 +11,7 @@
 #include "GranOO/DEM/DomainFile.hpp"
 #include "GranOO/DEM/PeriodicBox.hpp"
 #include "GranOO/DEM/SampleMetrics.hpp"
+#include "GranOO/Util/CommandLine.hpp"
 #include "GranOO/Util/Error.hpp"
 #include "GranOO/Util/ResourceLimits.hpp"
 #include "GranOO/Util/StringConversion.hpp"
@@ -82,85 +83,26 @@ const char* Usage =
     "lattice: a face-centred cubic packing cut to the shape (no compaction; an ordered packing).\n"
     "Lengths in m, density in kg/m^3.\n";
 
-// Flags with their values: "--size" takes 3, "--json", "--verbose", "--help" none, others 1.
-struct Arguments {
-  std::vector<std::string> positional;
-  std::map<std::string, std::vector<std::string>> flags;
+// Every option of every command with its number of values; each command allows its own.
+const std::map<std::string, int> Flags = {
+    {"--length", 1},  {"--radius", 1},     {"--size", 3},     {"--count", 1},
+    {"--dispersion", 1}, {"--method", 1},  {"--surface", 1},  {"--seed", 1},
+    {"--density", 1}, {"--threads", 1},    {"--contact-tolerance", 1},
+    {"--target-coordination", 1},          {"--periodic", 1}, {"--set", 1},
+    {"--out", 1},     {"--json", 0},       {"--verbose", 0},  {"--help", 0},
+    {"--counts", 1},  {"--steps", 1},      {"--repeats", 1}};
 
-  static Arguments Parse(int argc, char* argv[], int from) {
-    Arguments a;
-    for (int i = from; i < argc; ++i) {
-      const std::string word = argv[i];
-      if (word.rfind("--", 0) != 0) {
-        a.positional.push_back(word);
-        continue;
-      }
-      const bool bare = word == "--json" || word == "--help" || word == "--verbose";
-      const int values = word == "--size" ? 3 : bare ? 0 : 1;
-      if (i + values >= argc)
-        throw Util::Error("option " + word + " needs " + std::to_string(values) + " value(s)", {},
-                          "run 'cooker --help'");
-      std::vector<std::string>& v = a.flags[word];
-      v.clear();
-      for (int k = 0; k < values; ++k) {
-        const std::string value = argv[++i];
-        if (value.rfind("--", 0) == 0)
-          throw Util::Error("option " + word + " needs " + std::to_string(values) + " value(s)",
-                            {}, "run 'cooker --help'");
-        v.push_back(value);
-      }
-    }
-    return a;
-  }
+using Arguments = Util::CommandLine;
 
-  bool Has(const std::string& flag) const { return flags.count(flag) > 0; }
-
-  std::string Text(const std::string& flag, std::optional<std::string> fallback = {}) const {
-    auto it = flags.find(flag);
-    if (it == flags.end()) {
-      if (fallback) return *fallback;
-      throw Util::Error("missing option " + flag, {}, "run 'cooker --help'");
-    }
-    return it->second.at(0);
-  }
-
-  double Number(const std::string& flag, std::optional<double> fallback = {}, int index = 0) const {
-    auto it = flags.find(flag);
-    if (it == flags.end()) {
-      if (fallback) return *fallback;
-      throw Util::Error("missing option " + flag, {}, "run 'cooker --help'");
-    }
-    const auto value = Util::StringConversion::ToDouble(it->second.at(index));
-    if (!value) throw Util::Error("option " + flag + ": '" + it->second.at(index) + "' is not a number");
-    return *value;
-  }
-
-  long Integer(const std::string& flag, std::optional<long> fallback = {}) const {
-    if (!Has(flag) && fallback) return *fallback;
-    const double n = Number(flag);
-    if (!std::isfinite(n) || n != std::floor(n) || std::abs(n) > 9e15)
-      throw Util::Error(flag + " must be an integer, got '" + Text(flag) + "'");
-    return static_cast<long>(n);
-  }
-
-  // A count the machine's memory can cook: about 8.2 kB per element were measured at the
-  // peak of a random packing (3,000 and 12,000 elements, docs/performance.md), 8.5 kB kept.
-  int Count() const {
-    const long n = Integer("--count");
-    if (n > 0)
-      Util::ResourceLimits::RequireMemory(8.5e3 * static_cast<double>(n),
-                                          "cooking " + Text("--count") + " elements",
-                                          "cook fewer elements, or on a larger machine");
-    if (n > 2'000'000'000L || n < -2'000'000'000L) throw Util::Error("--count is out of range");
-    return static_cast<int>(n);
-  }
-
-  void Allow(const std::vector<std::string>& allowed) const {
-    for (const auto& [flag, values] : flags)
-      if (std::find(allowed.begin(), allowed.end(), flag) == allowed.end())
-        throw Util::Error("unknown option " + flag, {}, "run 'cooker --help'");
-  }
-};
+// A count the machine's memory can cook: about 8.2 kB per element were measured at the
+// peak of a random packing (3,000 and 12,000 elements, docs/performance.md), 8.5 kB kept.
+int Count(const Arguments& a) {
+  const double n = a.Number("--count");
+  if (n > 0.)
+    Util::ResourceLimits::RequireMemory(8.5e3 * n, "cooking " + a.Text("--count") + " elements",
+                                        "cook fewer elements, or on a larger machine");
+  return static_cast<int>(a.Integer("--count", std::nullopt, 1, 2'000'000'000L));
+}
 
 std::string Json(double v) {
   if (!std::isfinite(v)) return "null";
@@ -181,10 +123,11 @@ std::string JsonText(const std::string& s) {
 // Without --threads, OpenMP's default (all cores); --threads T asks for exactly T.
 void SetThreads(const Arguments& a) {
   if (!a.Has("--threads")) return;
-  const long t = a.Integer("--threads");
-  if (t < 1 || t > 1024) throw Util::Error("--threads must be in [1, 1024], got " + std::to_string(t));
+  const int t = a.Threads(1);
 #ifdef _OPENMP
-  omp_set_num_threads(static_cast<int>(t));
+  omp_set_num_threads(t);
+#else
+  (void)t;
 #endif
 }
 
@@ -214,13 +157,13 @@ CookOptions ParseCook(const std::string& shape, const Arguments& a) {
   if (shape == "cylinder") {
     o.shape = Container::Kind::Cylinder;
     allowed.insert(allowed.end(), {"--length", "--radius"});
-    a.Allow(allowed);
+    a.Allow(allowed, "cooker cylinder");
     o.length = a.Number("--length");
     o.radius = a.Number("--radius");
   } else {
     o.shape = Container::Kind::Box;
     allowed.insert(allowed.end(), {"--size", "--periodic"});
-    a.Allow(allowed);
+    a.Allow(allowed, "cooker box");
     o.size = Eigen::Vector3d(a.Number("--size", {}, 0), a.Number("--size", {}, 1), a.Number("--size", {}, 2));
     if (a.Has("--periodic")) {
       const auto axes = DEM::PeriodicBox::ParseAxes(a.Text("--periodic"));
@@ -230,12 +173,9 @@ CookOptions ParseCook(const std::string& shape, const Arguments& a) {
       o.periodic = *axes;
     }
   }
-  if (!a.positional.empty())
-    throw Util::Error("unexpected argument '" + a.positional[0] + "'", {}, "run 'cooker --help'");
-  o.count = a.Count();
+  o.count = Count(a);
   o.dispersion = a.Number("--dispersion", 0.25);
-  const long seed = a.Integer("--seed", 1);
-  if (seed < 0) throw Util::Error("--seed must be an integer >= 0, got " + std::to_string(seed));
+  const long seed = a.Integer("--seed", 1, 0, 1'000'000'000'000'000L);
   o.seed = static_cast<std::uint64_t>(seed);
   o.density = a.Number("--density", 2201.);
   o.contactTolerance = a.Number("--contact-tolerance", o.contactTolerance);
@@ -362,24 +302,25 @@ int CookCommand(const std::string& shape, const Arguments& a) {
 
 // --- chain and lattice (unchanged behaviour)
 
-DEM::DiscreteDomain CookLattice(const std::string& command, const Arguments& a) {
+DEM::DiscreteDomain CookLattice(const std::string& command, const std::string& shape,
+                                const Arguments& a) {
   const double density = a.Number("--density", 2201.);
   if (command == "chain") {
-    a.Allow({"--count", "--radius", "--density", "--out", "--json"});
-    return LatticeCooker::Chain(a.Count(), a.Number("--radius"), density);
+    a.Allow({"--count", "--radius", "--density", "--out", "--json"}, "cooker chain");
+    return LatticeCooker::Chain(Count(a), a.Number("--radius"), density);
   }
-  if (a.positional.size() != 1)
+  if (shape.empty())
     throw Util::Error("lattice needs a shape: cylinder or box", {}, "run 'cooker --help'");
-  const std::string& shape = a.positional[0];
   if (shape == "cylinder") {
-    a.Allow({"--length", "--radius", "--count", "--density", "--out", "--json"});
-    return LatticeCooker::Cylinder(a.Number("--length"), a.Number("--radius"), a.Count(), density);
+    a.Allow({"--length", "--radius", "--count", "--density", "--out", "--json"},
+            "cooker lattice cylinder");
+    return LatticeCooker::Cylinder(a.Number("--length"), a.Number("--radius"), Count(a), density);
   }
   if (shape == "box") {
-    a.Allow({"--size", "--count", "--density", "--out", "--json"});
+    a.Allow({"--size", "--count", "--density", "--out", "--json"}, "cooker lattice box");
     const Eigen::Vector3d size(a.Number("--size", {}, 0), a.Number("--size", {}, 1),
                                a.Number("--size", {}, 2));
-    return LatticeCooker::Box(size, a.Count(), density);
+    return LatticeCooker::Box(size, Count(a), density);
   }
   throw Util::Error("unknown shape '" + shape + "'", {}, "shapes: cylinder, box");
 }
@@ -400,7 +341,7 @@ void ReportLattice(const DEM::DiscreteDomain& d, const std::string& out, bool js
 // --- bench-detection
 
 int BenchCommand(const Arguments& a) {
-  a.Allow({"--counts", "--steps", "--repeats", "--threads", "--json"});
+  a.Allow({"--counts", "--steps", "--repeats", "--threads", "--json"}, "cooker bench-detection");
   SetThreads(a);
   std::vector<long> counts;
   std::stringstream list(a.Text("--counts", std::string("10000,30000,100000")));
@@ -409,8 +350,8 @@ int BenchCommand(const Arguments& a) {
     if (!v || *v < 10 || *v != std::floor(*v)) throw Util::Error("--counts: bad count '" + item + "'");
     counts.push_back(static_cast<long>(*v));
   }
-  const long steps = a.Integer("--steps", 200), repeats = a.Integer("--repeats", 3);
-  if (steps < 1 || repeats < 1) throw Util::Error("--steps and --repeats must be >= 1");
+  const long steps = a.Integer("--steps", 200, 1, 1'000'000'000L);
+  const long repeats = a.Integer("--repeats", 3, 1, 1'000'000L);
   const auto rows = DetectionBenchmark::Run(counts, static_cast<int>(steps), static_cast<int>(repeats));
   if (a.Has("--json")) {
     std::printf("[");
@@ -452,7 +393,10 @@ int main(int argc, char* argv[]) {
       return argc < 2 ? 1 : 0;
     }
     const std::string command = argv[1];
-    const Arguments a = Arguments::Parse(argc, argv, 2);
+    // lattice SHAPE: the shape is the word after the command.
+    const bool shaped = command == "lattice" && argc > 2 && argv[2][0] != '-';
+    const std::string latticeShape = shaped ? argv[2] : "";
+    const Arguments a("cooker", Flags, argc, argv, shaped ? 3 : 2);
     if (a.Has("--help")) {
       std::cout << Usage;
       return 0;
@@ -463,7 +407,7 @@ int main(int argc, char* argv[]) {
       throw Util::Error("unknown shape or command '" + command + "'", {},
                         "shapes: cylinder, box; other commands: chain, lattice (run 'cooker --help')");
     const std::string out = a.Text("--out");
-    const DEM::DiscreteDomain domain = CookLattice(command, a);
+    const DEM::DiscreteDomain domain = CookLattice(command, latticeShape, a);
     DEM::DomainFile::Save(domain, out);
     ReportLattice(domain, out, a.Has("--json"));
     return 0;

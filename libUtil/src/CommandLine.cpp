@@ -3,6 +3,7 @@
 #include "GranOO/Util/Error.hpp"
 #include "GranOO/Util/StringConversion.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace Util {
@@ -16,13 +17,19 @@ CommandLine::CommandLine(std::string program, const std::map<std::string, int>& 
     if (it == flags.end()) throw Error("unknown option '" + flag + "'", {}, HelpHint());
     std::vector<std::string> values;
     for (int k = 0; k < it->second; ++k) {
-      if (i + 1 >= argc)
+      if (i + 1 >= argc || flags.count(argv[i + 1]))
         throw Error("option " + flag + " needs " + std::to_string(it->second) + " value(s)", {},
                     HelpHint());
       values.push_back(argv[++i]);
     }
     values_[flag] = values;
   }
+}
+
+void CommandLine::Allow(const std::vector<std::string>& allowed, const std::string& what) const {
+  for (const auto& [flag, values] : values_)
+    if (std::find(allowed.begin(), allowed.end(), flag) == allowed.end())
+      throw Error("unknown option '" + flag + "' for " + what, {}, HelpHint());
 }
 
 const std::vector<std::string>* CommandLine::Values(const std::string& flag) const {

@@ -9,8 +9,9 @@ namespace Util {
 
 // The options of an application's command line: each `--flag` takes a declared number of
 // values. Errors are Util::Error with the hint "run '<program> --help'": an undeclared flag, a
-// missing value, a missing option asked for, a value that is not a finite number (or not a
-// positive integer where one is asked for).
+// missing value (a declared flag where a value is due counts as one missing), a missing option
+// asked for, a value that is not a finite number (or not an integer in range where one is
+// asked for).
 class CommandLine {
 public:
   // flags: each option and how many values follow it. Arguments from argv[first] on.
@@ -35,6 +36,9 @@ public:
   }
   static constexpr long MaxThreads = 4096;
   std::string HelpHint() const { return "run '" + program_ + " --help'"; }
+  // Util::Error "unknown option '--x' for <what>" for a given flag outside `allowed` (a program
+  // whose commands take different options declares their union, then allows each its own).
+  void Allow(const std::vector<std::string>& allowed, const std::string& what) const;
 
 private:
   const std::vector<std::string>* Values(const std::string& flag) const;
