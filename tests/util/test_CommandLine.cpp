@@ -66,3 +66,25 @@ TEST(CommandLine, CountIsPositive) {
   EXPECT_THROW(Parse({"--count", "1e16"}).Count("--count"), Util::Error);
   EXPECT_THROW(Parse({}).Count("--count"), Util::Error); // missing, no fallback
 }
+
+// "--x --threads 2": --x lacks its value, rather than taking "--threads" as it.
+TEST(CommandLine, DeclaredFlagWhereAValueIsDueIsAMissingValue) {
+  try {
+    Parse({"--x", "--threads", "2"});
+    FAIL() << "no error";
+  } catch (const Util::Error& e) {
+    EXPECT_EQ(e.Message(), "option --x needs 1 value(s)");
+  }
+  EXPECT_EQ(Parse({"--x", "-0.5"}).Number("--x"), -0.5); // a negative number is a value
+}
+
+TEST(CommandLine, AllowRefusesTheOptionsOfOtherCommands) {
+  const Util::CommandLine c = Parse({"--x", "1", "--count", "3"});
+  EXPECT_NO_THROW(c.Allow({"--x", "--count"}, "tool a"));
+  try {
+    c.Allow({"--x"}, "tool b");
+    FAIL() << "no error";
+  } catch (const Util::Error& e) {
+    EXPECT_EQ(e.Message(), "unknown option '--count' for tool b");
+  }
+}
