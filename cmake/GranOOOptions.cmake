@@ -30,3 +30,13 @@ if(GRANOO_NATIVE)
   endif()
 endif()
 set(GRANOO_WARNING_FLAGS -Wall -Wextra -Wpedantic)
+
+# Sanitizers for the whole build, e.g. -DGRANOO_SANITIZE=address,undefined (scripts/test.sh runs
+# the suite so after the Release one): every object and link, frame pointers kept for the
+# reports, undefined behaviour fatal so that a test fails on it.
+set(GRANOO_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list (empty: none)")
+if(GRANOO_SANITIZE)
+  add_compile_options(-fsanitize=${GRANOO_SANITIZE} -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${GRANOO_SANITIZE})
+endif()

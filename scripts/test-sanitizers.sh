@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# The suite under AddressSanitizer and UndefinedBehaviorSanitizer (run by scripts/test.sh after
+# the Release suite): a second build in ./build-sanitize (-O1, -fsanitize=address,undefined,
+# any report fatal), then every test but the long end-to-end examples (labels examples, docs).
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="$root/build-sanitize"
+jobs="$(nproc 2>/dev/null || echo 2)"
+cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
+  -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
+  -DGRANOO_SANITIZE=address,undefined -DGRANOO_BUILD_BENCHMARKS=OFF >/dev/null
+cmake --build "$build" -j "$jobs"
+export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}"
+export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+export OMP_WAIT_POLICY="${OMP_WAIT_POLICY:-PASSIVE}"
+ctest --test-dir "$build" --output-on-failure -j "$jobs" -LE "examples|docs"
