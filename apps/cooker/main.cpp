@@ -13,6 +13,7 @@
 #include "GranOO/DEM/SampleMetrics.hpp"
 #include "GranOO/Util/CommandLine.hpp"
 #include "GranOO/Util/Error.hpp"
+#include "GranOO/Util/Json.hpp"
 #include "GranOO/Util/ResourceLimits.hpp"
 #include "GranOO/Util/StringConversion.hpp"
 
@@ -93,6 +94,7 @@ const std::map<std::string, int> Flags = {
     {"--counts", 1},  {"--steps", 1},      {"--repeats", 1}};
 
 using Arguments = Util::CommandLine;
+using Util::Json;
 
 // A count the machine's memory can cook: about 8.2 kB per element were measured at the
 // peak of a random packing (3,000 and 12,000 elements, docs/performance.md), 8.5 kB kept.
@@ -102,22 +104,6 @@ int Count(const Arguments& a) {
     Util::ResourceLimits::RequireMemory(8.5e3 * n, "cooking " + a.Text("--count") + " elements",
                                         "cook fewer elements, or on a larger machine");
   return static_cast<int>(a.Integer("--count", std::nullopt, 1, 2'000'000'000L));
-}
-
-std::string Json(double v) {
-  if (!std::isfinite(v)) return "null";
-  char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%.10g", v);
-  return buffer;
-}
-
-std::string JsonText(const std::string& s) {
-  std::string out = "\"";
-  for (char ch : s) {
-    if (ch == '"' || ch == '\\') out += '\\';
-    out += ch;
-  }
-  return out + "\"";
 }
 
 // Without --threads, OpenMP's default (all cores); --threads T asks for exactly T.
@@ -245,44 +231,44 @@ int CookCommand(const std::string& shape, const Arguments& a) {
   const double ratio = m.anisotropyNoise > 0. ? m.anisotropy / m.anisotropyNoise : 0.;
   if (a.Has("--json")) {
     std::ostringstream j;
-    j << "{\"file\": " << JsonText(out) << ", \"shape\": \"" << shape << "\", \"method\": \""
+    j << "{\"file\": " << Json::String(out) << ", \"shape\": \"" << shape << "\", \"method\": \""
       << method << "\", \"surface\": \"" << (o.surface == CookOptions::Surface::Cut ? "cut" : "walls")
       << "\", \"seed\": " << o.seed << ", \"threads\": " << Threads()
-      << ", \"requested_count\": " << o.count << ", \"requested_dispersion\": " << Json(o.dispersion)
+      << ", \"requested_count\": " << o.count << ", \"requested_dispersion\": " << Json::Number(o.dispersion)
       << ",\n \"elements\": " << m.elements << ", \"bonds\": " << m.bonds
-      << ", \"coordination\": " << Json(m.coordination)
-      << ", \"volume_fraction\": " << Json(m.volumeFraction)
-      << ", \"interior_volume_fraction\": " << Json(m.interiorVolumeFraction)
-      << ", \"anisotropy\": " << Json(m.anisotropy)
-      << ", \"anisotropy_noise\": " << Json(m.anisotropyNoise)
-      << ", \"anisotropy_ratio\": " << Json(ratio)
-      << ",\n \"radius\": {\"mean\": " << Json(m.radiusMean) << ", \"min\": " << Json(m.radiusMin)
-      << ", \"max\": " << Json(m.radiusMax) << ", \"dispersion\": " << Json(m.dispersion) << "}";
+      << ", \"coordination\": " << Json::Number(m.coordination)
+      << ", \"volume_fraction\": " << Json::Number(m.volumeFraction)
+      << ", \"interior_volume_fraction\": " << Json::Number(m.interiorVolumeFraction)
+      << ", \"anisotropy\": " << Json::Number(m.anisotropy)
+      << ", \"anisotropy_noise\": " << Json::Number(m.anisotropyNoise)
+      << ", \"anisotropy_ratio\": " << Json::Number(ratio)
+      << ",\n \"radius\": {\"mean\": " << Json::Number(m.radiusMean) << ", \"min\": " << Json::Number(m.radiusMin)
+      << ", \"max\": " << Json::Number(m.radiusMax) << ", \"dispersion\": " << Json::Number(m.dispersion) << "}";
     if (m.shape == DEM::SampleMetrics::Shape::Cylinder)
-      j << ", \"equivalent\": {\"length\": " << Json(m.length) << ", \"radius\": " << Json(m.radius)
-        << ", \"volume\": " << Json(m.volume) << "}";
+      j << ", \"equivalent\": {\"length\": " << Json::Number(m.length) << ", \"radius\": " << Json::Number(m.radius)
+        << ", \"volume\": " << Json::Number(m.volume) << "}";
     else
-      j << ", \"equivalent\": {\"size\": [" << Json(m.size.x()) << ", " << Json(m.size.y()) << ", "
-        << Json(m.size.z()) << "], \"volume\": " << Json(m.volume) << "}";
+      j << ", \"equivalent\": {\"size\": [" << Json::Number(m.size.x()) << ", " << Json::Number(m.size.y()) << ", "
+        << Json::Number(m.size.z()) << "], \"volume\": " << Json::Number(m.volume) << "}";
     j << ", \"target_volume\": "
-      << Json(o.shape == Container::Kind::Cylinder ? M_PI * o.radius * o.radius * o.length : o.size.prod())
-      << ", \"contact_tolerance\": " << Json(o.contactTolerance)
+      << Json::Number(o.shape == Container::Kind::Cylinder ? M_PI * o.radius * o.radius * o.length : o.size.prod())
+      << ", \"contact_tolerance\": " << Json::Number(o.contactTolerance)
       << ",\n \"sets\": {";
     bool first = true;
     for (const auto& [id, set] : r.domain.ElementSets()) {
-      j << (first ? "" : ", ") << JsonText(id) << ": " << set.Size();
+      j << (first ? "" : ", ") << Json::String(id) << ": " << set.Size();
       first = false;
     }
-    j << "}, \"steps\": " << c.steps << ", \"seconds\": " << Json(seconds)
-      << ", \"compaction_seconds\": " << Json(r.seconds) << ", \"stable\": " << (c.stable ? "true" : "false")
-      << ", \"time_step\": " << Json(c.timeStep) << ", \"kinetic_ratio\": " << Json(c.kineticRatio)
-      << ", \"mean_overlap\": " << Json(c.meanOverlap) << ", \"neighbour_builds\": " << c.neighbourBuilds
-      << ", \"detection_seconds\": " << Json(c.detectionSeconds) << ", \"force_seconds\": " << Json(c.forceSeconds)
-      << ", \"radius_scale\": " << Json(c.radiusScale) << ", \"cut_scale\": " << Json(r.cutScale)
+    j << "}, \"steps\": " << c.steps << ", \"seconds\": " << Json::Number(seconds)
+      << ", \"compaction_seconds\": " << Json::Number(r.seconds) << ", \"stable\": " << (c.stable ? "true" : "false")
+      << ", \"time_step\": " << Json::Number(c.timeStep) << ", \"kinetic_ratio\": " << Json::Number(c.kineticRatio)
+      << ", \"mean_overlap\": " << Json::Number(c.meanOverlap) << ", \"neighbour_builds\": " << c.neighbourBuilds
+      << ", \"detection_seconds\": " << Json::Number(c.detectionSeconds) << ", \"force_seconds\": " << Json::Number(c.forceSeconds)
+      << ", \"radius_scale\": " << Json::Number(c.radiusScale) << ", \"cut_scale\": " << Json::Number(r.cutScale)
       << ", \"compacted_elements\": " << (r.domain.ElementCount() + r.dropped) << ",\n \"phases\": [";
     for (std::size_t k = 0; k < c.phases.size(); ++k)
       j << (k ? ", " : "") << "{\"name\": \"" << c.phases[k].name << "\", \"steps\": " << c.phases[k].steps
-        << ", \"time\": " << Json(c.phases[k].time) << "}";
+        << ", \"time\": " << Json::Number(c.phases[k].time) << "}";
     j << "]}\n";
     std::cout << j.str();
   } else {
@@ -359,9 +345,9 @@ int BenchCommand(const Arguments& a) {
       const auto& r = rows[k];
       std::printf("%s{\"elements\": %ld, \"threads\": %d, \"build_seconds\": %s, \"step_seconds\": %s, "
                   "\"detection_per_step_seconds\": %s, \"builds\": %ld, \"steps\": %ld, \"pairs_per_element\": %s}",
-                  k ? ", " : "", r.elements, Threads(), Json(r.buildSeconds).c_str(),
-                  Json(r.stepSeconds).c_str(), Json(r.detectionPerStep).c_str(), r.builds, r.steps,
-                  Json(r.pairs).c_str());
+                  k ? ", " : "", r.elements, Threads(), Json::Number(r.buildSeconds).c_str(),
+                  Json::Number(r.stepSeconds).c_str(), Json::Number(r.detectionPerStep).c_str(), r.builds, r.steps,
+                  Json::Number(r.pairs).c_str());
     }
     std::printf("]\n");
     return 0;

@@ -1,5 +1,6 @@
 #include "GranOO/DEM/ComputeProblem.hpp"
 
+#include "GranOO/Util/AtomicFile.hpp"
 #include "GranOO/Util/Json.hpp"
 #include "GranOO/Util/StringConversion.hpp"
 
@@ -17,7 +18,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <set>
@@ -91,8 +91,6 @@ std::string Suggest(const std::string& word, const std::vector<std::string>& can
 }
 
 std::string NumberText(double value) { return Util::StringConversion::ToText(value); }
-std::string JsonString(const std::string& text) { return Util::Json::String(text); }
-
 // The only child called name, or nothing; a second one is an error at its line.
 std::optional<XmlElement> UniqueChild(const XmlElement& parent, const std::string& name,
                                       bool required) {
@@ -715,7 +713,7 @@ void ComputeProblem::SetResult(const std::string& key, double value) {
 
 void ComputeProblem::SetResult(const std::string& key, const std::string& value) {
   if (key.empty()) throw Error("a result needs a non-empty key");
-  results_[key] = JsonString(value);
+  results_[key] = Util::Json::String(value);
   resultDisplay_[key] = value;
 }
 
@@ -724,28 +722,13 @@ void ComputeProblem::WriteResults() const {
   json << "{";
   bool first = true;
   for (const auto& [key, value] : results_) {
-    json << (first ? "\n  " : ",\n  ") << JsonString(key) << ": " << value;
+    json << (first ? "\n  " : ",\n  ") << Util::Json::String(key) << ": " << value;
     first = false;
   }
   json << (first ? "}\n" : "\n}\n");
 
   // Atomic: a reader never sees a half-written results.json.
-  const std::string path = OutputPath("results.json");
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out << json.str();
-    out.close();
-    if (!out)
-      throw Error("cannot write '" + temporary + "'", {}, "check the disk space and permissions");
-  }
-  std::error_code status;
-  fs::rename(temporary, path, status);
-  if (status) {
-    const std::string reason = status.message();
-    fs::remove(temporary, status);
-    throw Error("cannot rename '" + temporary + "' to '" + path + "'", {}, reason);
-  }
+  Util::WriteFileAtomically(OutputPath("results.json"), json.str());
 }
 
 } // namespace DEM
