@@ -49,7 +49,12 @@ TEST(PluginsRegistry, EveryStandardPlugInIsRegisteredWithItsThesisAlias) {
       "ApplyCouetteDrag", "ApplyTopWall", "CreatePlane",    "DetectSurface",
       "DetectWear",       "DriveAbrasives", "MeasureSubsurfaceDamage", "SaveHDF5", "SaveOnEvent",
       "SaveVTK",          "SetMaterial",  "SetPeriodicity", "WriteBrokenBonds"};
-  EXPECT_EQ(names.size(), 20u + withoutThesisAlias.size());
+  // The names the build found in the sources are those registered at run time (the test-only
+  // plugins of this binary aside).
+  std::vector<std::string> registered;
+  for (const auto* entry : factory.Entries())
+    if (entry->name.rfind("Test", 0) != 0) registered.push_back(entry->name);
+  EXPECT_EQ(names, registered);
   for (const std::string& name : names) {
     ASSERT_TRUE(factory.Has(name)) << name;
     if (std::find(withoutThesisAlias.begin(), withoutThesisAlias.end(), name) ==
