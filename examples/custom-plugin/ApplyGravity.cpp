@@ -11,12 +11,13 @@
 //
 //   <PlugIn Id="ApplyGravity" Acceleration="9.81" Direction="-Z" Set="Global"/>
 //
-// The plugin is written against the public headers only (GranOO/DEM/...), as any user plugin.
+// The plugin is written against the installed headers only (GranOO/DEM/..., GranOO/Plugins/...),
+// as any user plugin.
 
 #include "GranOO/DEM/ComputeProblem.hpp"
 #include "GranOO/DEM/DiscreteDomain.hpp"
 #include "GranOO/DEM/PlugIn.hpp"
-#include "GranOO/Util/Error.hpp"
+#include "GranOO/Plugins/PlugInSupport.hpp"
 #include "GranOO/Util/XmlElement.hpp"
 
 #include <Eigen/Core>
@@ -39,26 +40,25 @@ const std::vector<Util::AttributeSpec> attributes = {
 
 class ApplyGravity final : public DEM::PlugIn {
 public:
-  // Reads and checks the attributes. A non-physical value is reported with the file, line and
-  // attribute by throwing Util::Error(message, element.Where(attribute), hint).
+  // Reads and checks the attributes with the helpers of GranOO/Plugins/PlugInSupport.hpp:
+  // ReadDouble/ReadString give the value written in the input, else the declared default (so
+  // each default is written once, above), and Require reports a non-physical value with the
+  // file, line and attribute.
   void ReadXml(const Util::XmlElement& element) override {
-    // Get(name, default): the value written in the input, else the declared default.
-    acceleration_ = element.Get<double>("Acceleration", 9.81);
-    if (!(acceleration_ >= 0.) || !std::isfinite(acceleration_))
-      throw Util::Error("the acceleration must be a finite number >= 0, not " +
-                            element.Get<std::string>("Acceleration"),
-                        element.Where("Acceleration"),
-                        "Acceleration is in m/s^2 (9.81 on Earth); Direction gives the sign");
-    const std::string direction = element.Get<std::string>("Direction", std::string("-Z"));
+    acceleration_ = Plugins::ReadDouble(element, attributes, "Acceleration");
+    Plugins::Require(acceleration_ >= 0. && std::isfinite(acceleration_), element, "Acceleration",
+                     "the acceleration must be a finite number >= 0, not " +
+                         Plugins::Text(acceleration_),
+                     "Acceleration is in m/s^2 (9.81 on Earth); Direction gives the sign");
+    const std::string direction = Plugins::ReadString(element, attributes, "Direction");
     const bool negative = !direction.empty() && direction[0] == '-';
     const std::string axis = negative ? direction.substr(1) : direction;
     const int index = axis == "X" ? 0 : axis == "Y" ? 1 : axis == "Z" ? 2 : -1;
-    if (index < 0)
-      throw Util::Error("unknown direction '" + direction + "'", element.Where("Direction"),
-                        "write X, Y, Z, -X, -Y or -Z");
+    Plugins::Require(index >= 0, element, "Direction", "unknown direction '" + direction + "'",
+                     "write X, Y, Z, -X, -Y or -Z");
     direction_ = Eigen::Vector3d::Zero();
     direction_[index] = negative ? -1. : 1.;
-    setId_ = element.Get<std::string>("Set", std::string(DEM::DiscreteDomain::GlobalSetId));
+    setId_ = Plugins::ReadString(element, attributes, "Set");
   }
 
   // Called once the sample is loaded: look the set up now, so that a wrong Id fails before the

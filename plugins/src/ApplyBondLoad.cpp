@@ -1,8 +1,7 @@
 // ApplyBondLoad (ApplyBondLoad3D): computes the bond reactions and adds them to the elements'
 // forces and torques, breaking the beams that reach their failure stress (DEM::BondUpdate).
 
-#include "PlugInSupport.hpp"
-
+#include "GranOO/Plugins/PlugInSupport.hpp"
 #include "GranOO/DEM/BondUpdate.hpp"
 #include "GranOO/DEM/ComputeProblem.hpp"
 #include "GranOO/DEM/PlugIn.hpp"

@@ -24,8 +24,7 @@
 // and likewise with the torques and rotation increments when the rotation is imposed; it is
 // added to domain.energy.externalWork.
 
-#include "PlugInSupport.hpp"
-
+#include "GranOO/Plugins/PlugInSupport.hpp"
 #include "GranOO/DEM/ComputeProblem.hpp"
 #include "GranOO/DEM/PlugIn.hpp"
 #include "GranOO/DEM/RotationMath.hpp"

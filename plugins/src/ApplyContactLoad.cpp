@@ -8,8 +8,7 @@
 //   </PlugIn>
 // Place it with the force plugins (after ResetLoad).
 
-#include "PlugInSupport.hpp"
-
+#include "GranOO/Plugins/PlugInSupport.hpp"
 #include "GranOO/DEM/ComputeProblem.hpp"
 #include "GranOO/DEM/ContactUpdate.hpp"
 #include "GranOO/DEM/LawParameters.hpp"

@@ -5,8 +5,7 @@
 // or to the mean height of the centres of SurfaceSet (the abraded surface, thesis Fig 4.8).
 // Place it with the force plugins (after ResetLoad).
 
-#include "PlugInSupport.hpp"
-
+#include "GranOO/Plugins/PlugInSupport.hpp"
 #include "GranOO/DEM/ComputeProblem.hpp"
 #include "GranOO/DEM/CouetteDrag.hpp"
 #include "GranOO/DEM/PlugIn.hpp"

@@ -7,8 +7,7 @@
 // where c is the centroid of the set (all elements carry the same force), so one vector per load
 // is kept instead of every element's previous position.
 
-#include "PlugInSupport.hpp"
-
+#include "GranOO/Plugins/PlugInSupport.hpp"
 #include "GranOO/DEM/ComputeProblem.hpp"
 #include "GranOO/DEM/PlugIn.hpp"
 

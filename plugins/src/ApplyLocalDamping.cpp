@@ -13,8 +13,7 @@
 // velocity Verlet update to v_n needs the very forces being damped); for a slowly varying
 // motion its sign is that of v_n.
 
-#include "PlugInSupport.hpp"
-
+#include "GranOO/Plugins/PlugInSupport.hpp"
 #include "GranOO/DEM/ComputeProblem.hpp"
 #include "GranOO/DEM/PlugIn.hpp"
 

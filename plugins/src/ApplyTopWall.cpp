@@ -17,8 +17,7 @@
 // M_pr g over its face of radius R_s, on the block's section L_X L_Z (the periodic cell's
 // periods along the two other axes when PreloadMass is given).
 
-#include "PlugInSupport.hpp"
-
+#include "GranOO/Plugins/PlugInSupport.hpp"
 #include "GranOO/DEM/ComputeProblem.hpp"
 #include "GranOO/DEM/PlugIn.hpp"
 

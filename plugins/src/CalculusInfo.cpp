@@ -3,8 +3,7 @@
 // and OpenMP threads. The clock starts when the plugins are initialised, just before the
 // PreProcessing sequence.
 
-#include "PlugInSupport.hpp"
-
+#include "GranOO/Plugins/PlugInSupport.hpp"
 #include "GranOO/DEM/ComputeProblem.hpp"
 #include "GranOO/DEM/PlugIn.hpp"
 #include "GranOO/Util/Logger.hpp"

@@ -18,8 +18,7 @@
 // Place it first in <Processing>: it then sees the placement x_n, the velocity v_{n-1} and the
 // forces of step n-1, a consistent state to restart from.
 
-#include "PlugInSupport.hpp"
-
+#include "GranOO/Plugins/PlugInSupport.hpp"
 #include "GranOO/DEM/ComputeProblem.hpp"
 #include "GranOO/DEM/CriticalTimeStep.hpp"
 #include "GranOO/DEM/DomainFile.hpp"

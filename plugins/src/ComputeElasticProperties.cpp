@@ -15,7 +15,7 @@
 // gauge_young_modulus = F / (S0 eps_a), gauge_poisson_ratio = -eps_r / eps_a, gauge_length,
 // gauge_axial_strain, gauge_lateral_strain.
 
-#include "PlugInSupport.hpp"
+#include "GranOO/Plugins/PlugInSupport.hpp"
 #include "TensionTest.hpp"
 
 #include "GranOO/DEM/ComputeProblem.hpp"

@@ -1,8 +1,7 @@
 // ComputeOptimalTimeStep (ComputeOptimalTimeStep3D): dt = Ratio * min_i sqrt(M_i / K_i)
 // (thesis eq 4.13, GAP-21), the minimum taken by DEM::CriticalTimeStep.
 
-#include "PlugInSupport.hpp"
-
+#include "GranOO/Plugins/PlugInSupport.hpp"
 #include "GranOO/DEM/ComputeProblem.hpp"
 #include "GranOO/DEM/CriticalTimeStep.hpp"
 #include "GranOO/DEM/PlugIn.hpp"

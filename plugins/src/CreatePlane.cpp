@@ -3,8 +3,7 @@
 // imposed (infinite mass): give it a velocity with SetVelocity or a BoundaryCondition, and its
 // contacts with spheres a law in ApplyContactLoad (Hertz plane/sphere, thesis eq 4.7).
 
-#include "PlugInSupport.hpp"
-
+#include "GranOO/Plugins/PlugInSupport.hpp"
 #include "GranOO/DEM/ComputeProblem.hpp"
 #include "GranOO/DEM/PlugIn.hpp"
 #include "GranOO/Util/Logger.hpp"

@@ -5,8 +5,7 @@
 // then after every step that broke bonds (the surface only changes when material leaves).
 // Results: the surface's element count and mean height along the direction's axis.
 
-#include "PlugInSupport.hpp"
-
+#include "GranOO/Plugins/PlugInSupport.hpp"
 #include "GranOO/DEM/ComputeProblem.hpp"
 #include "GranOO/DEM/ExternalSurface.hpp"
 #include "GranOO/DEM/PlugIn.hpp"

@@ -10,8 +10,7 @@
 // deleted at every call (thesis §4.3.2: evacuated through the tool's grooves, where abrasives
 // recirculate); every plugin follows the renumbering (PlugIn::ElementsRemoved).
 
-#include "PlugInSupport.hpp"
-
+#include "GranOO/Plugins/PlugInSupport.hpp"
 #include "GranOO/DEM/BondClusters.hpp"
 #include "GranOO/DEM/ComputeProblem.hpp"
 #include "GranOO/DEM/PlugIn.hpp"

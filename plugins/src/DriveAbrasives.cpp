@@ -8,8 +8,7 @@
 // The imposed components get the tool's velocity (or zero) and zero acceleration; the kinetic
 // energy is summed again. The supports' work is not counted in the external work.
 
-#include "PlugInSupport.hpp"
-
+#include "GranOO/Plugins/PlugInSupport.hpp"
 #include "GranOO/DEM/ComputeProblem.hpp"
 #include "GranOO/DEM/PlugIn.hpp"
 

@@ -9,8 +9,7 @@
 // atomically in OutDir/<Name>Cracks.txt and <Name>Surface.txt. Results: damage_* of the last
 // call. The block must be periodic along X and Z (the lapping block). Cost per call: O(N + M).
 
-#include "PlugInSupport.hpp"
-
+#include "GranOO/Plugins/PlugInSupport.hpp"
 #include "GranOO/DEM/ComputeProblem.hpp"
 #include "GranOO/DEM/DamageProfile.hpp"
 #include "GranOO/DEM/PlugIn.hpp"

@@ -1,5 +1,4 @@
-#include "PlugInSupport.hpp"
-
+#include "GranOO/Plugins/PlugInSupport.hpp"
 #include "GranOO/DEM/PeriodicBox.hpp"
 
 #include "GranOO/Util/StringConversion.hpp"

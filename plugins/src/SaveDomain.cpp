@@ -2,8 +2,7 @@
 // the iteration zero-padded to 8 digits so that the files sort in time order. With
 // IterLoop="100" it saves every 100 iterations.
 
-#include "PlugInSupport.hpp"
-
+#include "GranOO/Plugins/PlugInSupport.hpp"
 #include "GranOO/DEM/ComputeProblem.hpp"
 #include "GranOO/DEM/DomainFile.hpp"
 #include "GranOO/DEM/PlugIn.hpp"

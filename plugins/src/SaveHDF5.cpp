@@ -13,8 +13,7 @@
 // WriteSensors plugin of this run wrote OutDir/<Sensors> (default Sensors.txt), its columns are
 // added as /sensors/<column> (one value per sensor row) with the column's unit.
 
-#include "PlugInSupport.hpp"
-
+#include "GranOO/Plugins/PlugInSupport.hpp"
 #include "GranOO/DEM/ComputeProblem.hpp"
 #include "GranOO/DEM/PlugIn.hpp"
 

@@ -8,8 +8,7 @@
 // frames are listed in OutDir/<Name>.pvd), and a row in OutDir/<Name>.txt: iteration, time,
 // the largest stress ratio, the broken bonds so far.
 
-#include "PlugInSupport.hpp"
-
+#include "GranOO/Plugins/PlugInSupport.hpp"
 #include "GranOO/DEM/ComputeProblem.hpp"
 #include "GranOO/DEM/DomainFile.hpp"
 #include "GranOO/DEM/PlugIn.hpp"

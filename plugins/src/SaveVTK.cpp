@@ -6,8 +6,7 @@
 // built in one pass into a buffer kept between frames and written atomically; the .pvd is
 // rewritten atomically after each frame.
 
-#include "PlugInSupport.hpp"
-
+#include "GranOO/Plugins/PlugInSupport.hpp"
 #include "GranOO/DEM/ComputeProblem.hpp"
 #include "GranOO/DEM/PlugIn.hpp"
 #include "GranOO/DEM/VtkCollection.hpp"

@@ -1,8 +1,7 @@
 // SetDensity (SetDensity3D): sets the density of the spheres of a set; their mass
 // (4/3 pi r^3 rho) and inertia (2/5 m r^2; docs/decisions.md, "Strain energy") follow.
 
-#include "PlugInSupport.hpp"
-
+#include "GranOO/Plugins/PlugInSupport.hpp"
 #include "GranOO/DEM/ComputeProblem.hpp"
 #include "GranOO/DEM/PlugIn.hpp"
 #include "GranOO/Util/Logger.hpp"

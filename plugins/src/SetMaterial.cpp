@@ -4,8 +4,7 @@
 // E and nu from it, so that two bodies of different materials meet with the E* of thesis
 // eq 4.6 (standard form, docs/decisions.md).
 
-#include "PlugInSupport.hpp"
-
+#include "GranOO/Plugins/PlugInSupport.hpp"
 #include "GranOO/DEM/ComputeProblem.hpp"
 #include "GranOO/DEM/PlugIn.hpp"
 #include "GranOO/Util/Logger.hpp"

@@ -3,8 +3,7 @@
 // join the nearest images. A sample cooked with `cooker box --periodic` carries its box
 // already; this plugin sets or changes it from the .inp.
 
-#include "PlugInSupport.hpp"
-
+#include "GranOO/Plugins/PlugInSupport.hpp"
 #include "GranOO/DEM/ComputeProblem.hpp"
 #include "GranOO/DEM/PeriodicBox.hpp"
 #include "GranOO/DEM/PlugIn.hpp"

@@ -7,8 +7,7 @@
 // The kinetic energy of the domain (eq D.8, sphere inertia 2/5 m r^2) is summed again so that
 // the Energy sensor and Check start from the state it creates.
 
-#include "PlugInSupport.hpp"
-
+#include "GranOO/Plugins/PlugInSupport.hpp"
 #include "GranOO/DEM/ComputeProblem.hpp"
 #include "GranOO/DEM/PlugIn.hpp"
 #include "GranOO/Util/Logger.hpp"

@@ -17,8 +17,7 @@
 // OutDir/static_failure.csv, the peak to results.json (static_peak_measure, static_peak_factor,
 // static_broken_at_peak, static_broken_final).
 
-#include "PlugInSupport.hpp"
-
+#include "GranOO/Plugins/PlugInSupport.hpp"
 #include "GranOO/DEM/ComputeProblem.hpp"
 #include "GranOO/DEM/PlugIn.hpp"
 #include "GranOO/DEM/RotationMath.hpp"

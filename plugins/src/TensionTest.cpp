@@ -1,7 +1,6 @@
 #include "TensionTest.hpp"
 
-#include "PlugInSupport.hpp"
-
+#include "GranOO/Plugins/PlugInSupport.hpp"
 #include "GranOO/DEM/TensionSpecimen.hpp"
 #include "GranOO/Util/Error.hpp"
 

@@ -3,8 +3,9 @@
 // (EquivalentLength, EquivalentRadius). The thesis lists the plugin without describing it
 // (GAP-8); this is our reading. Without the face sets it does nothing and warns once.
 
-#include "PlugInSupport.hpp"
+#include "DiscreteShape.hpp"
 
+#include "GranOO/Plugins/PlugInSupport.hpp"
 #include "GranOO/DEM/ComputeProblem.hpp"
 #include "GranOO/DEM/EquivalentCylinder.hpp"
 #include "GranOO/DEM/PlugIn.hpp"

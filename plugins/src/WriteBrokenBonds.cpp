@@ -6,8 +6,7 @@
 // inside the periodic cell in a periodic domain). Bonds already broken when the run starts are
 // logged at its first call. A call without a new break scans nothing but the break count.
 
-#include "PlugInSupport.hpp"
-
+#include "GranOO/Plugins/PlugInSupport.hpp"
 #include "GranOO/DEM/ComputeProblem.hpp"
 #include "GranOO/DEM/PlugIn.hpp"
 

@@ -36,12 +36,13 @@
 // differences of positions (dL/L ~ 1e-4 and below) and post-processing divides them, so no
 // digit is dropped. Each row is flushed; after the first row, writing one allocates nothing.
 
-#include "PlugInSupport.hpp"
+#include "DiscreteShape.hpp"
 #include "TensionTest.hpp"
 
 #include "GranOO/DEM/ComputeProblem.hpp"
 #include "GranOO/DEM/EquivalentCylinder.hpp"
 #include "GranOO/DEM/PlugIn.hpp"
+#include "GranOO/Plugins/PlugInSupport.hpp"
 #include "GranOO/Util/StringDistance.hpp"
 
 #include <cerrno>

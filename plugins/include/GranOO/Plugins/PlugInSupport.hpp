@@ -1,9 +1,10 @@
 #pragma once
 
-// Helpers shared by the standard plugins (internal to the plugins library, not installed).
+// Helpers for writing plugins, shared by the standard ones and installed for users' own
+// (examples/custom-plugin): attributes read with their declared defaults, checks that name
+// the attribute, file names in OutDir, set lookups, renumbering after removals.
 
 #include "GranOO/DEM/ComputeProblem.hpp"
-#include "GranOO/DEM/EquivalentCylinder.hpp"
 #include "GranOO/DEM/Renumbering.hpp"
 #include "GranOO/Util/AttributeSpec.hpp"
 #include "GranOO/Util/Error.hpp"
@@ -70,14 +71,5 @@ void SumKineticEnergy(DEM::DiscreteDomain& domain);
 // Rotation vector (axis * angle, angle in [0, pi]) of a unit quaternion: the inverse of
 // DEM::RotationMath::FromRotationVector.
 Eigen::Vector3d RotationVector(const Eigen::Quaterniond& q);
-
-// The equivalent cylinder last computed by UpdateDiscreteShape, shared with the sensors as
-// the problem's service problem.Service<DiscreteShape>(). valid is false until
-// UpdateDiscreteShape has run once in this problem.
-struct DiscreteShape {
-  bool valid = false;
-  std::int64_t iteration = -1;
-  DEM::EquivalentCylinder cylinder;
-};
 
 } // namespace Plugins
