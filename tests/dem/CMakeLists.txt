@@ -97,6 +97,8 @@ granoo_add_test(test_Periodicity SOURCES test_Periodicity.cpp DEPENDS GranOO::DE
 granoo_add_test(test_ExternalSurface SOURCES test_ExternalSurface.cpp DEPENDS GranOO::DEM)
 granoo_add_test(test_DiscreteDomain SOURCES test_DiscreteDomain.cpp DEPENDS GranOO::DEM)
 granoo_add_test(test_Stability SOURCES test_Stability.cpp DEPENDS GranOO::Plugins)
+granoo_add_test(test_ParallelDeterminism SOURCES test_ParallelDeterminism.cpp
+                DEPENDS GranOO::Plugins)
 # Regression against beam theory (cantilever statics, 1D chain periods, helical spring):
 # simulations driven through the core API.
 granoo_add_test(test_BeamTheory SOURCES test_BeamTheory.cpp DEPENDS GranOO::DEM)
