@@ -4,6 +4,7 @@
 
 #include "GranOO/Util/AtomicFile.hpp"
 #include "GranOO/Util/Error.hpp"
+#include "GranOO/Util/ResourceLimits.hpp"
 
 #include <boost/archive/archive_exception.hpp>
 #include <boost/archive/text_iarchive.hpp>
@@ -873,6 +874,17 @@ std::string ReadFile(const std::string& path) {
     ::close(fd);
     throw Util::Error("is a directory, not a .gdd file", At(path),
                       "check the SampleFile path, or run cooker to build the sample");
+  }
+  // The file's bytes, the archive's copy and the arrays (8 bytes per 25 characters of text):
+  // about 2.5 times the file, refused up front when the memory is not there.
+  const double needed = 2.5 * static_cast<double>(info.st_size);
+  if (needed > Util::ResourceLimits::AvailableMemory()) {
+    ::close(fd);
+    throw Util::Error("loading it would need about " + Util::ResourceLimits::Bytes(needed) +
+                          " of memory; this machine has " +
+                          Util::ResourceLimits::Bytes(Util::ResourceLimits::AvailableMemory()) +
+                          " available",
+                      At(path), "load it on a larger machine");
   }
   std::string bytes;
   if (info.st_size > 0) bytes.reserve(static_cast<std::size_t>(info.st_size));

@@ -5,6 +5,7 @@
 #include "GranOO/DEM/SpringLaw.hpp"
 
 #include "GranOO/Util/Error.hpp"
+#include "GranOO/Util/ResourceLimits.hpp"
 
 #include <boost/iostreams/device/back_inserter.hpp>
 #include <boost/iostreams/filter/gzip.hpp>
@@ -978,6 +979,17 @@ TEST_F(DomainFileTest, EstimatedSizeIsWithinFivePercentOfTheFile) {
   EXPECT_NEAR(DomainFile::EstimatedSize(MakeRich()) /
                   static_cast<double>(fs::file_size(Path("rich.gdd"))),
               1., 0.15);
+}
+
+// A file larger than what memory can load is refused before it is read (a sparse 1 TB file).
+TEST_F(DomainFileTest, FileTooLargeForTheMemoryIsRefusedUpFront) {
+  if (Util::ResourceLimits::AvailableMemory() >= 2.5e12) GTEST_SKIP() << "2.5 TB available";
+  const std::string path = Path("huge.gdd");
+  WriteBytes(path, "GranOO-gdd 5\n");
+  std::error_code status;
+  fs::resize_file(path, 1000000000000ULL, status);
+  if (status) GTEST_SKIP() << "no sparse file here: " << status.message();
+  ExpectLoadError(path, "loading it would need about 2.5 TB of memory");
 }
 
 TEST_F(DomainFileTest, InconsistentDomainIsNotSaved) {
