@@ -7,6 +7,7 @@
 #include "SampleBuilder.hpp"
 
 #include "GranOO/Util/Error.hpp"
+#include "GranOO/Util/ResourceLimits.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -174,4 +175,9 @@ CompactionCooker::Result CompactionCooker::Cook(const CookOptions& o) {
   result.outcome.packing = Packing();
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
+}
+
+void CompactionCooker::RequireMemory(double count, const std::string& countText) {
+  Util::ResourceLimits::RequireMemory(8.5e3 * count, "cooking " + countText + " elements",
+                                      "cook fewer elements, or on a larger machine");
 }

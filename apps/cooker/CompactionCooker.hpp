@@ -24,6 +24,10 @@ struct CompactionCooker {
   // count < 2 or too small for the shape, dispersion outside [0, 1], bad density.
   static void Check(const CookOptions& options);
   static Result Cook(const CookOptions& options);
+  // Util::Error naming what would be needed and what is there unless the memory available
+  // can cook `count` elements: about 8.2 kB per element were measured at the peak of a cook
+  // (3,000 and 12,000 elements, docs/performance.md), 8.5 kB kept. `count` is the text asked.
+  static void RequireMemory(double count, const std::string& countText);
 
   // The global volume fraction expected over the equivalent shape: the bulk random close
   // packing fraction less a wall layer of depleted density (calibrated on cooked samples).

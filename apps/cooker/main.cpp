@@ -14,7 +14,6 @@
 #include "GranOO/Util/CommandLine.hpp"
 #include "GranOO/Util/Error.hpp"
 #include "GranOO/Util/Json.hpp"
-#include "GranOO/Util/ResourceLimits.hpp"
 #include "GranOO/Util/StringConversion.hpp"
 
 #ifdef _OPENMP
@@ -96,13 +95,10 @@ const std::map<std::string, int> Flags = {
 using Arguments = Util::CommandLine;
 using Util::Json;
 
-// A count the machine's memory can cook: about 8.2 kB per element were measured at the
-// peak of a random packing (3,000 and 12,000 elements, docs/performance.md), 8.5 kB kept.
+// A count the machine's memory can cook.
 int Count(const Arguments& a) {
   const double n = a.Number("--count");
-  if (n > 0.)
-    Util::ResourceLimits::RequireMemory(8.5e3 * n, "cooking " + a.Text("--count") + " elements",
-                                        "cook fewer elements, or on a larger machine");
+  if (n > 0.) CompactionCooker::RequireMemory(n, a.Text("--count"));
   return static_cast<int>(a.Integer("--count", std::nullopt, 1, 2'000'000'000L));
 }
 

@@ -5,6 +5,7 @@
 #include "GranOO/Util/Error.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 namespace Lapping {
 
@@ -39,6 +40,9 @@ long LappingBlock::ElementCount(const BlockOptions& b) {
   // weakly on N (the wall layers), so a few fixed-point steps from the bulk estimate.
   double count = 0.63 * std::pow(b.size, 3) /
                  (4. / 3. * M_PI * std::pow(b.radius, 3) * (1. + b.dispersion * b.dispersion / 4.));
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", count);
+  CompactionCooker::RequireMemory(count, text);
   for (int it = 0; it < 5; ++it)
     count *= std::pow(CompactionCooker::MeanRadius(Options(b, std::lround(count))) / b.radius, 3);
   return std::lround(count);

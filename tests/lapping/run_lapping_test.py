@@ -11,7 +11,8 @@ scene:          runs the reduced scene (the reference run's parameters, 120 us, 
                 the tool, eq 4.17's speed); the maximum-likelihood c90 finite (the least-
                 squares fit needs 10 cracks); the force peaks; the figures drawn.
 bad_arguments:  negative sizes, a concentration that does not fit one abrasive layer, a block
-                that is not periodic, an unknown option: each a clear error and exit status 1.
+                that is not periodic, an unknown option, a block too large for the memory: each a
+                clear error and exit status 1.
 campaign:       a two-run campaign of very short runs, resumed: the finished runs are not
                 redone and the tables list them.
 """
@@ -108,6 +109,9 @@ def bad_arguments(a):
     cases = [
         ([a.lapping, "block", "--size", "-1e-4", "--out", os.path.join(a.work, "x.gdd")],
          "--size must be a positive"),
+        # a 10 cm block of 4.7 um elements: 1.4e12 elements, refused with the memory it needs
+        ([a.lapping, "block", "--size", "0.1", "--out", os.path.join(a.work, "x.gdd")],
+         "cooking 1.43e+12 elements would need about 12.1 PB of memory"),
         ([a.lapping, "run", "--block", block_path(a), "--concentration", "0.5", "--out",
           os.path.join(a.work, "x")], "do not fit one layer"),
         ([a.lapping, "run", "--block", block_path(a), "--abrasive-radius", "-1e-5", "--out",
