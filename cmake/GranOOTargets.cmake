@@ -22,6 +22,10 @@ function(granoo_add_library name export_name)
   if(GRANOO_CONTRACTS)
     target_compile_definitions(${name} PUBLIC GRANOO_CONTRACTS=1)
   endif()
+  # A sanitized library needs its runtime first in whatever links it (an outside project too).
+  if(GRANOO_SANITIZE)
+    target_link_options(${name} INTERFACE -fsanitize=${GRANOO_SANITIZE})
+  endif()
   target_link_libraries(${name} PUBLIC ${ARG_PUBLIC_DEPENDS} PRIVATE ${ARG_PRIVATE_DEPENDS})
   install(TARGETS ${name} EXPORT GranOOTargets
           LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

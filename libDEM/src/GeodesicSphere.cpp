@@ -97,19 +97,22 @@ const GeodesicSphere& GeodesicSphere::Standard() {
 }
 
 std::size_t GeodesicSphere::FacetOf(const Eigen::Vector3d& direction) const {
+  // Depths within 1e-12 of the direction's length are ties, so that a direction on an edge or
+  // a vertex goes to the same facet whatever its length and the rounding of the products.
+  const double tie = 1e-12 * direction.norm();
   std::size_t best = 0;
   double bestDepth = -std::numeric_limits<double>::infinity();
   const std::vector<Node>& top = nodes_[0];
   for (std::size_t f = 0; f < top.size(); ++f) {
     const double depth = Depth(top[f].edgeNormal, direction);
-    if (depth > bestDepth) bestDepth = depth, best = f;
+    if (depth > bestDepth + tie) bestDepth = depth, best = f;
   }
   for (int l = 1; l <= levels_; ++l) {
     const std::size_t first = nodes_[l - 1][best].firstChild;
     bestDepth = -std::numeric_limits<double>::infinity();
     for (std::size_t c = first; c < first + 4; ++c) {
       const double depth = Depth(nodes_[l][c].edgeNormal, direction);
-      if (depth > bestDepth) bestDepth = depth, best = c;
+      if (depth > bestDepth + tie) bestDepth = depth, best = c;
     }
   }
   return best;

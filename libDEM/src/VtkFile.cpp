@@ -27,6 +27,11 @@ struct Array {
   std::size_t Bytes() const { return tuples * static_cast<std::size_t>(components) * valueSize; }
 };
 
+// memcpy, whose pointers must not be null even for no bytes (the data() of an empty vector).
+void CopyBytes(void* to, const void* from, std::size_t bytes) {
+  if (bytes > 0) std::memcpy(to, from, bytes);
+}
+
 // Writes the components of `v` interleaved (x0 y0 z0 x1 ...) starting at `out`.
 void Interleave(char* out, const Vec3Array& v) {
   double* d = reinterpret_cast<double*>(out);
@@ -136,7 +141,7 @@ void VtkFile::Save(const DiscreteDomain& domain, const std::string& path, Option
   std::vector<Array> point{
       {"Float64", "Radius", 1, points, 8,
        [&](char* out) {
-         std::memcpy(out, e.radius.data(), 8 * n);
+         CopyBytes(out, e.radius.data(), 8 * n);
          std::fill(reinterpret_cast<double*>(out) + n, reinterpret_cast<double*>(out) + points, 0.);
        }},
       perPoint("Velocity", e.velocity),
@@ -164,7 +169,7 @@ void VtkFile::Save(const DiscreteDomain& domain, const std::string& path, Option
     return [&, v = &values](char* out) {
       double* d = reinterpret_cast<double*>(out);
       std::fill(d, d + cells, nan);
-      std::memcpy(d + n, v->data(), 8 * m);
+      CopyBytes(d + n, v->data(), 8 * m);
     };
   };
   std::vector<Array> cell{
@@ -179,7 +184,7 @@ void VtkFile::Save(const DiscreteDomain& domain, const std::string& path, Option
       {"UInt8", "Broken", 1, cells, 1,
        [&](char* out) {
          std::memset(out, 0, cells);
-         std::memcpy(out + n, b.broken.data(), m);
+         CopyBytes(out + n, b.broken.data(), m);
        }},
   };
   // A periodic domain draws its elements inside the base box, with their wrap counts.
@@ -261,11 +266,15 @@ void VtkFile::Save(const DiscreteDomain& domain, const std::string& path, Option
   char* out = buffer_.data();
   std::memcpy(out, header_.data(), header_.size());
   out += header_.size();
+  // Each array is filled in an aligned scratch and copied: in the raw appended data an array
+  // starts wherever the one before ended (after UInt8 arrays, at odd addresses).
   for (const std::vector<Array>* arrays : {&field, &point, &cell, &coordinates, &topology})
     for (const Array& a : *arrays) {
       const std::uint64_t bytes = a.Bytes();
+      if (scratch_.size() * 8 < bytes) scratch_.resize(bytes / 8 + 1);
+      a.fill(reinterpret_cast<char*>(scratch_.data()));
       std::memcpy(out, &bytes, 8);
-      a.fill(out + 8);
+      std::memcpy(out + 8, scratch_.data(), bytes);
       out += 8 + bytes;
     }
   std::memcpy(out, footer, std::strlen(footer));

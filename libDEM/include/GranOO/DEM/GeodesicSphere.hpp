@@ -30,7 +30,8 @@ public:
   std::size_t Antipode(std::size_t facet) const { return antipode_[facet]; }
   // The facet whose cone holds the direction (any non-zero vector): a descent through the
   // subdivision levels, 20 + 4 per level triangle tests. A direction on an edge goes to the
-  // facet that holds it most deeply, ties to the lowest index: deterministic.
+  // facet that holds it most deeply, ties (depths within 1e-12 of its length) to the lowest
+  // index: deterministic, whatever the direction's length.
   std::size_t FacetOf(const Eigen::Vector3d& direction) const;
 
 private:

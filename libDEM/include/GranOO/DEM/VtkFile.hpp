@@ -3,6 +3,7 @@
 #include "GranOO/DEM/DiscreteDomain.hpp"
 
 #include <string>
+#include <vector>
 
 namespace DEM {
 
@@ -36,6 +37,7 @@ public:
 
 private:
   std::string header_, buffer_;
+  std::vector<double> scratch_; // one array at a time, aligned
 };
 
 } // namespace DEM
