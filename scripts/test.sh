@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# README command B: set up, build, and run the whole test suite with CTest.
+# README command B: set up, build, and run the whole test suite with CTest, then again under
+# the sanitizers (scripts/test-sanitizers.sh).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/build.sh"
@@ -8,3 +9,4 @@ jobs="$(nproc 2>/dev/null || echo 2)"
 # spinning against the other test process.
 export OMP_WAIT_POLICY="${OMP_WAIT_POLICY:-PASSIVE}"
 ctest --test-dir "$root/build" --output-on-failure -j "$jobs"
+"$root/scripts/test-sanitizers.sh"
