@@ -5,12 +5,15 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <regex>
 #include <sstream>
 #include <vector>
 #include <string>
+
+#include <unistd.h>
 
 namespace {
 
@@ -41,6 +44,29 @@ double JsonValue(const std::string& json, const std::string& key) {
   if (!std::regex_search(json, m, std::regex("\"" + key + "\": ([-0-9.eE+]+)"))) return std::nan("");
   return std::stod(m[1]);
 }
+
+// The files the commands write go to a temporary folder of this process, the current one
+// while the tests run (and removed after), whichever folder the binary is started from.
+class TemporaryWorkingDirectory : public ::testing::Environment {
+public:
+  void SetUp() override {
+    previous_ = std::filesystem::current_path();
+    dir_ = std::filesystem::temp_directory_path() /
+           ("granoo_cooker_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir_);
+    std::filesystem::current_path(dir_);
+  }
+  void TearDown() override {
+    std::error_code ignored;
+    std::filesystem::current_path(previous_, ignored);
+    std::filesystem::remove_all(dir_, ignored);
+  }
+
+private:
+  std::filesystem::path previous_, dir_;
+};
+const ::testing::Environment* const temporaryWorkingDirectory =
+    ::testing::AddGlobalTestEnvironment(new TemporaryWorkingDirectory);
 
 const std::string SmallBox = "box --size 0.01 0.01 0.01 --count 800 ";
 // Large enough for the parallel loops (compacted elements above DEM::ParallelThreshold = 2048).
