@@ -665,16 +665,17 @@ void ComputeProblem::CheckDiskSpace() const {
       if (runs * bytes > largest)
         largest = runs * bytes, heaviest = &scheduled, heaviestRuns = runs, heaviestBytes = bytes;
     }
-  const double free = Util::ResourceLimits::FreeDisk(outDir_);
-  if (!(total > free)) return;
-  std::ostringstream runs;
-  runs << std::setprecision(3) << heaviestRuns;
-  throw Error("this run would write about " + Util::ResourceLimits::Bytes(total) + " to '" +
-                  outDir_ + "', whose filesystem has " + Util::ResourceLimits::Bytes(free) +
-                  " free: plugin '" + heaviest->name + "' alone " + runs.str() + " times " +
-                  Util::ResourceLimits::Bytes(heaviestBytes),
-              heaviest->where,
-              "give it a larger IterLoop (or fewer TotIteration), or free space in OutDir");
+  try {
+    Util::ResourceLimits::RequireDisk(
+        total, outDir_, "this run",
+        "give it a larger IterLoop (or fewer TotIteration), or free space in OutDir");
+  } catch (const Error& e) {
+    std::ostringstream runs;
+    runs << std::setprecision(3) << heaviestRuns;
+    throw Error(e.Message() + ": plugin '" + heaviest->name + "' alone " + runs.str() +
+                    " times " + Util::ResourceLimits::Bytes(heaviestBytes),
+                heaviest->where, e.Hint());
+  }
 }
 
 // ----------------------------------------------------------------------------- accessors

@@ -877,14 +877,12 @@ std::string ReadFile(const std::string& path) {
   }
   // The file's bytes, the archive's copy and the arrays (8 bytes per 25 characters of text):
   // about 2.5 times the file, refused up front when the memory is not there.
-  const double needed = 2.5 * static_cast<double>(info.st_size);
-  if (needed > Util::ResourceLimits::AvailableMemory()) {
+  try {
+    Util::ResourceLimits::RequireMemory(2.5 * static_cast<double>(info.st_size), "loading it",
+                                        "load it on a larger machine");
+  } catch (const Util::Error& e) {
     ::close(fd);
-    throw Util::Error("loading it would need about " + Util::ResourceLimits::Bytes(needed) +
-                          " of memory; this machine has " +
-                          Util::ResourceLimits::Bytes(Util::ResourceLimits::AvailableMemory()) +
-                          " available",
-                      At(path), "load it on a larger machine");
+    throw Util::Error(e.Message(), At(path), e.Hint());
   }
   std::string bytes;
   if (info.st_size > 0) bytes.reserve(static_cast<std::size_t>(info.st_size));
