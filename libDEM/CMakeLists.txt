@@ -27,6 +27,7 @@ granoo_add_library(granoo_dem DEM
     src/SampleMetrics.cpp
     src/LawParameters.cpp
     src/SpringLaw.cpp
+    src/StateRecord.cpp
     src/StaticFailure.cpp
     src/StaticSolver.cpp
     src/SubsurfaceDamage.cpp

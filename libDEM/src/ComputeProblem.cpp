@@ -5,6 +5,7 @@
 #include "GranOO/Util/StringConversion.hpp"
 
 #include "GranOO/DEM/DomainFile.hpp"
+#include "GranOO/DEM/StateRecord.hpp"
 #include "GranOO/Util/Logger.hpp"
 #include "GranOO/Util/ProgressBar.hpp"
 #include "GranOO/Util/ResourceLimits.hpp"
@@ -14,6 +15,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -59,6 +61,38 @@ public:
 private:
   bool set_;
   int previous_ = 1;
+};
+
+// SIGINT and SIGTERM, while a run that writes checkpoints is in its Processing loop, only
+// set a flag: the loop writes its checkpoint at the end of the step, then stops. The previous
+// handlers are restored afterwards. (A signal handler is process-wide by nature.)
+volatile std::sig_atomic_t stopSignal = 0;
+
+extern "C" void RequestStop(int signal) { stopSignal = signal; }
+
+class StopSignalScope {
+public:
+  explicit StopSignalScope(bool active) : active_(active) {
+    if (!active_) return;
+    stopSignal = 0;
+    struct sigaction action {};
+    action.sa_handler = RequestStop;
+    sigemptyset(&action.sa_mask);
+    sigaction(SIGINT, &action, &previousInt_);
+    sigaction(SIGTERM, &action, &previousTerm_);
+  }
+  ~StopSignalScope() {
+    if (!active_) return;
+    sigaction(SIGINT, &previousInt_, nullptr);
+    sigaction(SIGTERM, &previousTerm_, nullptr);
+  }
+  StopSignalScope(const StopSignalScope&) = delete;
+  StopSignalScope& operator=(const StopSignalScope&) = delete;
+  static int Requested() { return stopSignal; }
+
+private:
+  bool active_;
+  struct sigaction previousInt_ {}, previousTerm_ {};
 };
 
 // The root element. "Gran00" is an OCR misprint of "GranOO" in the thesis's Appendix B.8,
@@ -138,7 +172,8 @@ std::string SpecDescription(const Util::AttributeSpec& spec) {
 
 std::string Usage(const std::string& program) {
   return "usage: " + program +
-         " FILE.inp [-D name=value]... [--threads N] [--quiet] [--help]\n"
+         " FILE.inp [-D name=value]... [--threads N] [--quiet]\n"
+         "       [--checkpoint-every N] [--restart OutDir/checkpoint.gdd] [--help]\n"
          "\n"
          "Runs the simulation described by the input file FILE.inp (thesis Appendix B).\n"
          "\n"
@@ -146,6 +181,11 @@ std::string Usage(const std::string& program) {
          "                  also written -Dname=value; may be repeated\n"
          "  --threads N     number of OpenMP threads (default: the OpenMP default)\n"
          "  --quiet         no progress line, no informational messages, no result lines\n"
+         "  --checkpoint-every N\n"
+         "                  writes OutDir/checkpoint.gdd every N iterations and on SIGINT or\n"
+         "                  SIGTERM (then stops, exit status 128 + the signal)\n"
+         "  --restart FILE  continues the run that wrote the checkpoint FILE, from its\n"
+         "                  iteration (same input; the output files are continued)\n"
          "  --help          prints this help\n"
          "\n"
          "Results are written to OutDir/results.json and printed as 'key = value'.\n";
@@ -179,6 +219,19 @@ Arguments ParseArguments(int argc, char* argv[]) {
       AddOverride(next("-D"), parsed.options);
     } else if (arg.size() > 2 && arg.compare(0, 2, "-D") == 0) {
       AddOverride(arg.substr(2), parsed.options);
+    } else if (arg == "--checkpoint-every") {
+      const std::string text = next(arg);
+      const std::optional<long> every = Util::StringConversion::ToLong(text);
+      if (!every || *every < 1)
+        throw Error("--checkpoint-every takes a positive whole number of iterations, not '" +
+                        text + "'",
+                    {}, "e.g. --checkpoint-every 10000");
+      parsed.options.checkpointEvery = *every;
+    } else if (arg == "--restart") {
+      parsed.options.restartFile = next(arg);
+      if (parsed.options.restartFile.empty())
+        throw Error("--restart needs the checkpoint's path", {},
+                    "e.g. --restart out/checkpoint.gdd");
     } else if (arg == "--threads" || arg.compare(0, 10, "--threads=") == 0) {
       const std::string text = arg == "--threads" ? next("--threads") : arg.substr(10);
       const std::optional<int> threads = Util::StringConversion::ToInt(text);
@@ -187,7 +240,8 @@ Arguments ParseArguments(int argc, char* argv[]) {
       parsed.options.threads = *threads;
     } else if (!arg.empty() && arg[0] == '-') {
       throw Error("unknown option '" + arg + "'",
-                  {}, WithHint(Suggest(arg, {"--help", "--quiet", "--threads", "-D"}),
+                  {}, WithHint(Suggest(arg, {"--help", "--quiet", "--threads", "-D",
+                                                "--checkpoint-every", "--restart"}),
                                "see --help"));
     } else if (parsed.input.empty()) {
       parsed.input = arg;
@@ -244,6 +298,14 @@ int ComputeProblem::Run(int argc, char* argv[]) {
       Util::Logger::SetLevel(Util::Logger::Level::Warning);
     ComputeProblem problem(arguments.input, arguments.options);
     problem.Execute();
+    if (const int signal = problem.InterruptedBy()) {
+      std::cerr << program << ": stopped by signal " << signal << " at iteration "
+                << problem.Domain().iteration << "; checkpoint '" << problem.CheckpointPath()
+                << "' written. Continue with: " << program << ' ' << arguments.input
+                << " --restart " << problem.CheckpointPath() << " (and the same -D options)"
+                << std::endl;
+      return 128 + signal;
+    }
     return 0;
   } catch (const Error& error) {
     std::cerr << "granoo: error: " << error.what() << std::endl;
@@ -576,13 +638,16 @@ void ComputeProblem::RunSequence(std::vector<ScheduledPlugIn>& sequence, bool ev
 
 void ComputeProblem::Execute() {
   const ThreadCountScope threads(options_.threads);
+  interruptedBy_ = 0;
   // Everything is read and validated before anything runs.
   Read();
+  CheckCheckpointing();
+  const RunState state = Restarting() ? LoadCheckpoint() : RunState{};
   const bool verbose = !options_.quiet;
   if (verbose && !sampleFile_.empty())
     Util::Log(Util::Logger::Level::Info)
-        << "sample '" << sampleFile_ << "': " << domain_.ElementCount() << " elements, "
-        << domain_.BondCount() << " bonds";
+        << (Restarting() ? "checkpoint '" + options_.restartFile : "sample '" + sampleFile_)
+        << "': " << domain_.ElementCount() << " elements, " << domain_.BondCount() << " bonds";
 
   CheckDiskSpace(); // before anything is written
 
@@ -597,21 +662,20 @@ void ComputeProblem::Execute() {
                 where, "check the path and its permissions");
   }
 
-  for (auto* sequence : {&preProcessing_, &processing_, &postProcessing_})
-    for (ScheduledPlugIn& scheduled : *sequence) {
-      try {
-        scheduled.plugin->Init(*this);
-      } catch (const Error& failure) {
-        if (!failure.Where().file.empty()) throw;
-        throw Error("plugin '" + scheduled.name + "' cannot start: " + failure.Message(),
-                    scheduled.where, failure.Hint());
-      } catch (const std::exception& failure) {
-        throw Error("plugin '" + scheduled.name + "' cannot start: " + failure.what(),
-                    scheduled.where);
+  if (Restarting()) {
+    // PreProcessing ran before the checkpoint: its effects are in the checkpoint's domain.
+    for (const auto& [phase, sequence] : CheckpointedPhases(*this))
+      for (std::size_t k = 0; k < sequence->size(); ++k) {
+        const StateRecord& record = state.at(StateKey(phase, k, (*sequence)[k]));
+        StartPlugIn((*sequence)[k], "cannot restart",
+                    [&](PlugIn& p) { p.Restore(*this, record); });
       }
-    }
-
-  RunSequence(preProcessing_, false);
+  } else {
+    for (auto* sequence : {&preProcessing_, &processing_, &postProcessing_})
+      for (ScheduledPlugIn& scheduled : *sequence)
+        StartPlugIn(scheduled, "cannot start", [&](PlugIn& p) { p.Init(*this); });
+    RunSequence(preProcessing_, false);
+  }
 
   if (totalIterations_ > 0 && !(std::isfinite(domain_.timeStep) && domain_.timeStep > 0.)) {
     SourceLocation where = computeProblemWhere_;
@@ -620,31 +684,136 @@ void ComputeProblem::Execute() {
                 where,
                 "write TimeStep=\"...\" (s) or run ComputeOptimalTimeStep3D in <PreProcessing>");
   }
-  if (verbose && totalIterations_ > 0)
+  if (verbose && totalIterations_ > domain_.iteration)
     Util::Log(Util::Logger::Level::Info)
-        << totalIterations_ << " iterations of " << NumberText(domain_.timeStep) << " s";
+        << totalIterations_ - domain_.iteration << " iterations of "
+        << NumberText(domain_.timeStep) << " s";
 
-  {
-    Util::ProgressBar::Options progressOptions;
-    progressOptions.quiet = options_.quiet;
-    Util::ProgressBar progress(totalIterations_, progressOptions);
-    for (std::int64_t n = 0; n < totalIterations_; ++n) {
-      // Clock convention: the plugins of iteration n see domain.iteration == n and
-      // domain.time == n·dt (the state at the start of the step); the clock advances after the
-      // whole Processing sequence has run.
-      RunSequence(processing_, true);
-      domain_.iteration += 1;
-      domain_.time += domain_.timeStep;
-      progress.Update(n + 1);
-    }
-    progress.Finish();
-  }
+  RunProcessing();
+  if (interruptedBy_ != 0) return;
 
   RunSequence(postProcessing_, false);
   WriteResults();
   if (verbose)
     for (const auto& [key, value] : resultDisplay_) std::cout << key << " = " << value << '\n';
   std::cout.flush();
+}
+
+void ComputeProblem::RunProcessing() {
+  const std::int64_t every = options_.checkpointEvery;
+  const StopSignalScope signals(every > 0);
+  Util::ProgressBar::Options progressOptions;
+  progressOptions.quiet = options_.quiet;
+  Util::ProgressBar progress(totalIterations_, progressOptions);
+  for (std::int64_t n = domain_.iteration; n < totalIterations_; ++n) {
+    // Clock convention: the plugins of iteration n see domain.iteration == n and
+    // domain.time == n·dt (the state at the start of the step); the clock advances after the
+    // whole Processing sequence has run.
+    RunSequence(processing_, true);
+    domain_.iteration += 1;
+    domain_.time += domain_.timeStep;
+    progress.Update(n + 1);
+    if (every == 0) continue;
+    const int signal = StopSignalScope::Requested();
+    if (domain_.iteration % every == 0 || signal != 0) WriteCheckpoint();
+    if (signal != 0) {
+      interruptedBy_ = signal;
+      break;
+    }
+  }
+  progress.Finish();
+}
+
+template <class Start>
+void ComputeProblem::StartPlugIn(ScheduledPlugIn& scheduled, const char* failed, Start start) {
+  try {
+    start(*scheduled.plugin);
+  } catch (const Error& failure) {
+    if (!failure.Where().file.empty()) throw;
+    throw Error("plugin '" + scheduled.name + "' " + failed + ": " + failure.Message(),
+                scheduled.where, failure.Hint());
+  } catch (const std::exception& failure) {
+    throw Error("plugin '" + scheduled.name + "' " + failed + ": " + failure.what(),
+                scheduled.where);
+  }
+}
+
+// ----------------------------------------------------------------------------- checkpoints
+
+std::string ComputeProblem::StateKey(const char* phase, std::size_t index,
+                                     const ScheduledPlugIn& scheduled) {
+  return std::string(phase) + '.' + std::to_string(index) + '.' + scheduled.name;
+}
+
+// The plugins a checkpoint has state for, in order: a restart needs the same.
+std::string ComputeProblem::PlugInNames() const {
+  std::string names;
+  for (const auto& [phase, sequence] : CheckpointedPhases(*this))
+    for (const ScheduledPlugIn& scheduled : *sequence)
+      names += (names.empty() ? "" : " ") + scheduled.name;
+  return names;
+}
+
+// A run that writes or reads checkpoints must be able to save the state of every plugin that
+// runs after PreProcessing.
+void ComputeProblem::CheckCheckpointing() const {
+  if (options_.checkpointEvery == 0 && !Restarting()) return;
+  for (const auto& [phase, sequence] : CheckpointedPhases(*this))
+    for (const ScheduledPlugIn& scheduled : *sequence)
+      if (const std::string why = scheduled.plugin->CheckpointLimitation(); !why.empty())
+        throw Error("plugin '" + scheduled.name + "' cannot be checkpointed: " + why,
+                    scheduled.where, "run without --checkpoint-every and --restart");
+}
+
+void ComputeProblem::WriteCheckpoint() const {
+  RunState state;
+  StateRecord& problem = state["ComputeProblem"];
+  problem.PutText("plugins", PlugInNames());
+  problem.PutText("input", inputFile_);
+  for (const auto& [key, value] : results_) {
+    problem.PutText("result " + key, value);
+    problem.PutText("display " + key, resultDisplay_.at(key));
+  }
+  for (const auto& [phase, sequence] : CheckpointedPhases(*this))
+    for (std::size_t k = 0; k < sequence->size(); ++k)
+      (*sequence)[k].plugin->SaveState(state[StateKey(phase, k, (*sequence)[k])]);
+  DomainFile::Save(domain_, CheckpointPath(), DomainFile::Compression::None, &state);
+}
+
+RunState ComputeProblem::LoadCheckpoint() {
+  const std::string& file = options_.restartFile;
+  RunState state;
+  try {
+    domain_ = DomainFile::Load(file, &state);
+  } catch (const Error& failure) {
+    throw Error("cannot restart from '" + file + "': " + failure.Message(), failure.Where(),
+                failure.Hint());
+  }
+  const auto problem = state.find("ComputeProblem");
+  if (problem == state.end())
+    throw Error("'" + file + "' is a sample, not a checkpoint", SourceLocation{file, 0, {}, {}},
+                "a checkpoint is the OutDir/checkpoint.gdd of a run with --checkpoint-every; "
+                "to start from a sample, name it in <SampleFile>");
+  const std::string written = problem->second.Text("plugins");
+  if (written != PlugInNames())
+    throw Error("the checkpoint was written by a run with other plugins",
+                SourceLocation{file, 0, {}, {}},
+                "its Processing and PostProcessing plugins are '" + written + "', those of '" +
+                    inputFile_ + "' are '" + PlugInNames() +
+                    "': restart with the input that wrote it");
+  for (const auto& [name, text] : problem->second.texts) // results set before the checkpoint
+    if (name.compare(0, 7, "result ") == 0) {
+      const std::string key = name.substr(7);
+      results_[key] = text;
+      resultDisplay_[key] = problem->second.Text("display " + key);
+    }
+  if (domain_.iteration > totalIterations_)
+    throw Error("the checkpoint is at iteration " + std::to_string(domain_.iteration) +
+                    ", beyond TotIteration " + std::to_string(totalIterations_),
+                SourceLocation{file, 0, {}, {}}, "give a TotIteration of at least its iteration");
+  for (const auto& [phase, sequence] : CheckpointedPhases(*this)) // stateless ones saved none
+    for (std::size_t k = 0; k < sequence->size(); ++k) state[StateKey(phase, k, (*sequence)[k])];
+  return state;
 }
 
 // The output of the whole run, from each plugin's estimate per Run and its number of runs,
@@ -665,11 +834,14 @@ void ComputeProblem::CheckDiskSpace() const {
       if (runs * bytes > largest)
         largest = runs * bytes, heaviest = &scheduled, heaviestRuns = runs, heaviestBytes = bytes;
     }
+  if (options_.checkpointEvery > 0) // the new checkpoint beside the old one while it is written
+    total += 2. * DomainFile::EstimatedSize(domain_);
   try {
     Util::ResourceLimits::RequireDisk(
         total, outDir_, "this run",
         "give it a larger IterLoop (or fewer TotIteration), or free space in OutDir");
   } catch (const Error& e) {
+    if (!heaviest || largest <= 0.) throw;
     std::ostringstream runs;
     runs << std::setprecision(3) << heaviestRuns;
     throw Error(e.Message() + ": plugin '" + heaviest->name + "' alone " + runs.str() +

@@ -1,6 +1,7 @@
 #include "GranOO/DEM/DomainFile.hpp"
 
 #include "GranOO/DEM/SpringLaw.hpp"
+#include "GranOO/DEM/StateRecord.hpp"
 
 #include "GranOO/Util/AtomicFile.hpp"
 #include "GranOO/Util/Error.hpp"
@@ -49,7 +50,7 @@
 //     [v4] material table   [v5] periodicity
 //     bond arrays (BondArrays order)   [v3] bond law table
 //     [v2] contact arrays (ContactArrays order)
-//     element sets   [v2] bond sets      end marker "end-of-gdd"
+//     element sets   [v2] bond sets   [v6] run state   end marker "end-of-gdd"
 // Arrays: a count then the values. Doubles are written by the archive with max_digits10
 // significant digits (exact round trip); non-finite values (a text archive cannot read them
 // back) are written as 0 and listed after the values as (index, IEEE-754 bits) pairs.
@@ -84,6 +85,9 @@
 //      contact.normal). Older files load with no materials and unstretched springs.
 //   5: the periodicity after the material table: `periodic` (three 0/1 flags, x y z) and
 //      `periodic.box` (the lower corner, then the three periods). Older files load aperiodic.
+//   6: the run state after the bond sets: a count (0 in a sample), then per record its key and
+//      its named number arrays, integer arrays and texts, each group a count then name and
+//      value pairs (a checkpoint of `granoo run --checkpoint-every`, docs/checkpoint.md).
 
 namespace DEM {
 
@@ -631,6 +635,62 @@ void VisitState(IO& io, D& d, unsigned version) {
   }
 }
 
+// Version 6 on: the records of a checkpoint's run state (none in a sample).
+void WriteRunState(Writer& w, const RunState& state) {
+  w.Integer("run state count", static_cast<std::uint64_t>(state.size()));
+  for (const auto& [key, record] : state) {
+    w.Text("run state", key);
+    w.Integer("state numbers", static_cast<std::uint64_t>(record.doubles.size()));
+    for (const auto& [name, values] : record.doubles) {
+      w.Text("state name", name);
+      w.Doubles(name, values);
+    }
+    w.Integer("state integers", static_cast<std::uint64_t>(record.integers.size()));
+    for (const auto& [name, values] : record.integers) {
+      w.Text("state name", name);
+      w.Integers(name, values);
+    }
+    w.Integer("state texts", static_cast<std::uint64_t>(record.texts.size()));
+    for (const auto& [name, text] : record.texts) {
+      w.Text("state name", name);
+      w.Text(name, text);
+    }
+  }
+}
+
+void ReadRunState(Reader& r, RunState& state) {
+  std::uint64_t records = 0;
+  r.Integer("run state count", records);
+  const auto count = [&](const char* what) {
+    std::uint64_t n = 0;
+    r.Integer(what, n);
+    return n;
+  };
+  const auto name = [&]() {
+    std::string text;
+    r.Text("state name", text);
+    return text;
+  };
+  for (std::uint64_t k = 0; k < records; ++k) {
+    std::string key;
+    r.Text("run state", key);
+    if (key.empty() || state.count(key)) throw FormatError("its run state repeats a key");
+    StateRecord& record = state[key];
+    for (std::uint64_t n = count("state numbers"); n > 0; --n) {
+      const std::string field = name();
+      r.Doubles(field, record.doubles[field]);
+    }
+    for (std::uint64_t n = count("state integers"); n > 0; --n) {
+      const std::string field = name();
+      r.Integers(field, record.integers[field]);
+    }
+    for (std::uint64_t n = count("state texts"); n > 0; --n) {
+      const std::string field = name();
+      r.Text(field, record.texts[field]);
+    }
+  }
+}
+
 // ------------------------------------------------------------------------ physical checks
 
 constexpr const char* PhysicsHint =
@@ -935,7 +995,7 @@ unsigned ReadMagicLine(const std::string& plain, std::size_t& archiveStart) {
 // ------------------------------------------------------------------------------ interface
 
 void DomainFile::Save(const DiscreteDomain& domain, const std::string& path,
-                      Compression compression) {
+                      Compression compression, const RunState* runState) {
   try {
     Validate(domain);
   } catch (const FormatError& e) {
@@ -955,7 +1015,8 @@ void DomainFile::Save(const DiscreteDomain& domain, const std::string& path,
       w.Text("units", Units);
       VisitState(w, domain, WriteVersion);
       w.Sets("element set", domain.ElementSets());
-      if (WriteVersion >= 2) w.Sets("bond set", domain.BondSets());
+      w.Sets("bond set", domain.BondSets());
+      WriteRunState(w, runState ? *runState : RunState{});
       w.Text("end marker", EndMarker);
     } // the archive writes its final newline when destroyed
     if (!out) throw std::runtime_error("the archive stream failed");
@@ -976,7 +1037,7 @@ double DomainFile::EstimatedSize(const DiscreteDomain& domain) {
   return count.bytes + 100.; // magic line, archive header, end marker
 }
 
-DiscreteDomain DomainFile::Load(const std::string& path) {
+DiscreteDomain DomainFile::Load(const std::string& path, RunState* runState) {
   const std::string raw = ReadFile(path);
   const char* corruptHint =
       "the file is incomplete or damaged (interrupted write or copy, full disk); "
@@ -1015,6 +1076,9 @@ DiscreteDomain DomainFile::Load(const std::string& path) {
           r.Sets("bond set", bondSets);
           for (auto& [id, set] : bondSets) d.CreateBondSet(id) = std::move(set);
         }
+        RunState state;
+        if (version >= 6) ReadRunState(r, state);
+        if (runState) *runState = std::move(state);
         std::string marker;
         r.Text("end marker", marker);
         if (marker != EndMarker) throw FormatError("its end marker is missing");

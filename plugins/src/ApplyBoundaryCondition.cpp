@@ -128,6 +128,59 @@ public:
     if (!conditions_.empty()) RefreshKineticEnergy(domain);
   }
 
+  // Per condition: the prescribed elements with their last placements and reactions (the
+  // reaction work's trapezoid needs them), the reference centroid and the clock of the state.
+  void SaveState(DEM::StateRecord& state) const override {
+    for (std::size_t j = 0; j < conditions_.size(); ++j) {
+      const Condition& c = conditions_[j];
+      const std::string key = "condition" + std::to_string(j);
+      std::vector<std::int64_t> indices;
+      std::vector<double> values;
+      for (const Prescribed& p : c.elements) {
+        indices.push_back(p.index);
+        for (const Eigen::Vector3d* v : {&p.position, &p.positionAtReaction, &p.reaction,
+                                         &p.reactionTorque})
+          values.insert(values.end(), v->data(), v->data() + 3);
+        for (const Eigen::Quaterniond* q : {&p.orientation, &p.orientationAtReaction})
+          values.insert(values.end(), q->coeffs().data(), q->coeffs().data() + 4);
+      }
+      state.Put(key + ".elements", std::move(indices));
+      state.Put(key + ".state", std::move(values));
+      state.Put(key + ".centroid", std::vector<double>(c.centroid.data(), c.centroid.data() + 3));
+      state.Put(key + ".clock", std::vector<std::int64_t>{c.stateIteration, c.started ? 1 : 0});
+    }
+  }
+
+  void Restore(DEM::ComputeProblem& problem, const DEM::StateRecord& state) override {
+    Init(problem);
+    for (std::size_t j = 0; j < conditions_.size(); ++j) {
+      Condition& c = conditions_[j];
+      const std::string key = "condition" + std::to_string(j);
+      const std::vector<std::int64_t>& indices = state.Integers(key + ".elements");
+      const std::vector<double>& values = state.Doubles(key + ".state");
+      const std::vector<double>& centroid = state.Doubles(key + ".centroid");
+      const std::vector<std::int64_t>& clock = state.Integers(key + ".clock");
+      if (values.size() != 20 * indices.size() || centroid.size() != 3 || clock.size() != 2)
+        throw Util::Error("the saved state of BoundaryCondition '" + c.input->id +
+                          "' is inconsistent");
+      c.elements.assign(indices.size(), Prescribed{});
+      const double* v = values.data();
+      for (std::size_t k = 0; k < indices.size(); ++k, v += 20) {
+        Prescribed& p = c.elements[k];
+        p.index = static_cast<std::uint32_t>(indices[k]);
+        p.position = Eigen::Vector3d(v);
+        p.positionAtReaction = Eigen::Vector3d(v + 3);
+        p.reaction = Eigen::Vector3d(v + 6);
+        p.reactionTorque = Eigen::Vector3d(v + 9);
+        p.orientation.coeffs() = Eigen::Vector4d(v + 12);
+        p.orientationAtReaction.coeffs() = Eigen::Vector4d(v + 16);
+      }
+      c.centroid = Eigen::Vector3d(centroid.data());
+      c.stateIteration = clock[0];
+      c.started = clock[1] != 0;
+    }
+  }
+
   void ElementsRemoved(DEM::ComputeProblem& problem) override {
     const std::vector<std::uint32_t>& renumbered = problem.Domain().LastElementRenumbering();
     for (Condition& c : conditions_)

@@ -121,6 +121,37 @@ public:
     problem.SetResult("top_wall_displacement", mean);
   }
 
+  // The wall's members with their start positions, and the degrees of freedom (the rigid
+  // wall's, or each member's) with their Verlet state.
+  void SaveState(DEM::StateRecord& state) const override {
+    std::vector<std::int64_t> indices;
+    std::vector<double> values;
+    for (const Member& m : wall_) {
+      indices.push_back(m.index);
+      values.insert(values.end(), m.start.data(), m.start.data() + 3);
+      Append(values, m.dof);
+    }
+    Append(values, wallDof_);
+    state.Put("members", std::move(indices));
+    state.Put("state", std::move(values));
+  }
+
+  void Restore(DEM::ComputeProblem& problem, const DEM::StateRecord& state) override {
+    Init(problem);
+    const std::vector<std::int64_t>& indices = state.Integers("members");
+    const std::vector<double>& values = state.Doubles("state");
+    if (values.size() != 7 * indices.size() + 4)
+      throw Util::Error("the saved state of the top wall is inconsistent");
+    wall_.clear();
+    const double* v = values.data();
+    for (const std::int64_t i : indices) {
+      wall_.push_back({static_cast<std::uint32_t>(i), Eigen::Vector3d(v), Read(v + 3)});
+      v += 7;
+    }
+    wallDof_ = Read(v);
+    wallMass_ = WallMass(problem.Domain());
+  }
+
   void ElementsRemoved(DEM::ComputeProblem& problem) override {
     KeepRenumbered(wall_, problem.Domain().LastElementRenumbering(),
                    [](Member& m) -> std::uint32_t& { return m.index; });
@@ -154,6 +185,10 @@ private:
     s.offset += step;
     return step;
   }
+  static void Append(std::vector<double>& values, const Dof& s) {
+    values.insert(values.end(), {s.offset, s.velocity, s.acceleration, s.started ? 1. : 0.});
+  }
+  static Dof Read(const double* v) { return {v[0], v[1], v[2], v[3] != 0.}; }
   double WallMass(const DEM::DiscreteDomain& domain) const {
     double mass = 0.;
     for (const Member& m : wall_) mass += domain.Elements().mass[m.index];

@@ -75,6 +75,25 @@ public:
     previousKinetic_.reset();
   }
 
+  // The energy-jump test's memory. The last good state is not saved: after a restart it is the
+  // checkpoint's own (valid, and saved by the checkpoint itself) until the next snapshot.
+  void SaveState(DEM::StateRecord& state) const override {
+    if (!previousKinetic_) return;
+    state.Put("energy", std::vector<double>{*previousKinetic_, floor_});
+    state.PutInteger("previousIteration", previousIteration_);
+  }
+
+  void Restore(DEM::ComputeProblem& problem, const DEM::StateRecord& state) override {
+    Init(problem);
+    lastGood_ = problem.Domain();
+    if (state.doubles.count("energy") == 0) return;
+    const std::vector<double>& energy = state.Doubles("energy");
+    if (energy.size() != 2) throw Util::Error("the saved state of Check is inconsistent");
+    previousKinetic_ = energy[0];
+    floor_ = energy[1];
+    previousIteration_ = state.Integer("previousIteration");
+  }
+
   // Sum over intact bonds of 1/2 k (1e-6 L0)^2, k the bond's translational stiffness.
   static double MicroStrainEnergy(const DEM::DiscreteDomain& domain) {
     const DEM::BondArrays& b = domain.Bonds();

@@ -49,6 +49,18 @@ public:
     where_ = element.Where("DirectionY");
   }
 
+  // The break count of the last detection: the surface set is in the domain, found at that
+  // time's positions, and is not found again until a bond breaks.
+  void SaveState(DEM::StateRecord& state) const override {
+    state.PutInteger("lastBroken", lastBroken_ == SIZE_MAX ? -1 : std::int64_t(lastBroken_));
+  }
+
+  void Restore(DEM::ComputeProblem& problem, const DEM::StateRecord& state) override {
+    Init(problem);
+    const std::int64_t last = state.Integer("lastBroken");
+    lastBroken_ = last < 0 ? SIZE_MAX : static_cast<std::size_t>(last);
+  }
+
   void Run(DEM::ComputeProblem& problem) override {
     DEM::DiscreteDomain& domain = problem.Domain();
     const std::size_t broken = domain.BrokenBondCount();

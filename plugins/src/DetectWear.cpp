@@ -60,6 +60,21 @@ public:
     lastBroken_ = problem.Domain().BrokenBondCount(); // the sets were renumbered with it
   }
 
+  void SaveState(DEM::StateRecord& state) const override {
+    state.Put("counts", std::vector<std::int64_t>{
+                            lastBroken_ == SIZE_MAX ? -1 : std::int64_t(lastBroken_),
+                            std::int64_t(removed_), std::int64_t(lastReported_)});
+  }
+
+  void Restore(DEM::ComputeProblem& problem, const DEM::StateRecord& state) override {
+    Init(problem);
+    const std::vector<std::int64_t>& counts = state.Integers("counts");
+    if (counts.size() != 3) throw Util::Error("the saved state of DetectWear is inconsistent");
+    lastBroken_ = counts[0] < 0 ? SIZE_MAX : static_cast<std::size_t>(counts[0]);
+    removed_ = static_cast<std::size_t>(counts[1]);
+    lastReported_ = static_cast<std::size_t>(counts[2]);
+  }
+
 private:
   // The wear elements whose centre has crossed a periodic face since the reference state.
   void RemoveEscaped(DEM::ComputeProblem& problem) {

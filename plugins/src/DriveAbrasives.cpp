@@ -90,6 +90,32 @@ public:
     SumKineticEnergy(domain);
   }
 
+  // The start positions of Init (the tool's and each abrasive's).
+  void SaveState(DEM::StateRecord& state) const override {
+    std::vector<std::int64_t> indices{tool_};
+    std::vector<double> starts(toolStart_.data(), toolStart_.data() + 3);
+    for (const Abrasive& a : abrasives_) {
+      indices.push_back(a.index);
+      starts.insert(starts.end(), a.start.data(), a.start.data() + 3);
+    }
+    state.Put("elements", std::move(indices));
+    state.Put("starts", std::move(starts));
+  }
+
+  void Restore(DEM::ComputeProblem& problem, const DEM::StateRecord& state) override {
+    Init(problem);
+    const std::vector<std::int64_t>& indices = state.Integers("elements");
+    const std::vector<double>& starts = state.Doubles("starts");
+    if (indices.empty() || starts.size() != 3 * indices.size())
+      throw Util::Error("the saved state of the abrasives is inconsistent");
+    tool_ = static_cast<std::uint32_t>(indices[0]);
+    toolStart_ = Eigen::Vector3d(starts.data());
+    abrasives_.clear();
+    for (std::size_t k = 1; k < indices.size(); ++k)
+      abrasives_.push_back({static_cast<std::uint32_t>(indices[k]),
+                            Eigen::Vector3d(starts.data() + 3 * k)});
+  }
+
   void ElementsRemoved(DEM::ComputeProblem& problem) override {
     const std::vector<std::uint32_t>& renumbered = problem.Domain().LastElementRenumbering();
     if (renumbered[tool_] == UINT32_MAX)

@@ -10,6 +10,7 @@
 // call. The block must be periodic along X and Z (the lapping block). Cost per call: O(N + M).
 
 #include "GranOO/Plugins/PlugInSupport.hpp"
+#include "GranOO/Plugins/TableFile.hpp"
 #include "GranOO/DEM/ComputeProblem.hpp"
 #include "GranOO/DEM/DamageProfile.hpp"
 #include "GranOO/DEM/PlugIn.hpp"
@@ -61,16 +62,16 @@ public:
   }
 
   void Init(DEM::ComputeProblem& problem) override {
-    const std::string path = problem.OutputPath(fileName_);
-    file_.reset(std::fopen(path.c_str(), "w"));
-    if (!file_)
-      throw Util::Error("cannot write the damage log '" + path + "': " + std::strerror(errno),
-                        {}, "check OutDir and its permissions");
-    std::fprintf(file_.get(),
+    file_.Create(problem.OutputPath(fileName_),
                  "Iteration[-]\tTime[s]\tBlock[-]\tCracks[-]\tClipped[-]\tSurfaceHeight[m]\t"
                  "Rms[m]\tPv[m]\tA[-]\tB[1/m]\tRSquared[-]\tBLikelihood[1/m]\tC90[m]\t"
                  "C90Likelihood[m]\tC90Empirical[m]\tMeanDepth[m]\n");
-    std::fflush(file_.get());
+  }
+
+  void SaveState(DEM::StateRecord& state) const override { file_.SaveSize(state, "file"); }
+
+  void Restore(DEM::ComputeProblem& problem, const DEM::StateRecord& state) override {
+    file_.Reopen(problem.OutputPath(fileName_), state, "file");
   }
 
   void Run(DEM::ComputeProblem& problem) override {
@@ -85,15 +86,15 @@ public:
       throw Util::Error(error.Message(), where_, error.Hint());
     }
     const DEM::DamageProfile p = DEM::DamageProfile::Of(damage.Depths(), binWidth_);
-    std::fprintf(file_.get(), "%lld\t%.17g\t%zu\t%zu\t%zu", static_cast<long long>(domain.iteration),
-                 domain.time, damage.BlockElements(), damage.Cracks().size(),
-                 damage.ClippedCracks());
+    file_.Print("%lld\t%.17g\t%zu\t%zu\t%zu", static_cast<long long>(domain.iteration),
+                domain.time, damage.BlockElements(), damage.Cracks().size(),
+                damage.ClippedCracks());
     for (const double v : {damage.MeanHeight(), damage.Rms(), damage.PeakToValley(), p.a, p.b,
                            p.rSquared, p.bLikelihood, p.c90, p.c90Likelihood, p.c90Empirical,
                            p.meanDepth})
-      std::fprintf(file_.get(), "\t%.17g", v);
-    std::fprintf(file_.get(), "\n");
-    std::fflush(file_.get());
+      file_.Print("\t%.17g", v);
+    file_.Write("\n");
+    file_.Flush();
     WriteLastState(problem, damage);
     problem.SetResult("damage_cracks", static_cast<double>(damage.Cracks().size()));
     problem.SetResult("damage_rms", damage.Rms());
@@ -117,13 +118,10 @@ private:
     Util::WriteFileAtomically(problem.OutputPath(name_ + "Surface.txt"), surface, false);
   }
 
-  struct FileCloser {
-    void operator()(std::FILE* file) const { std::fclose(file); }
-  };
   std::string among_, fileName_, name_;
   double binWidth_ = 2.5e-6, spacing_ = 0., probeRatio_ = 1.;
   Util::SourceLocation where_;
-  std::unique_ptr<std::FILE, FileCloser> file_;
+  TableFile file_;
 };
 
 } // namespace

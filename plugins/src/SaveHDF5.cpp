@@ -195,6 +195,12 @@ public:
            9. * static_cast<double>(domain.BondCount()) + 16.;
   }
 
+  std::string CheckpointLimitation() const override {
+    return "its HDF5 file (written as a .part file, renamed at the end) cannot be continued "
+           "after a restart yet: in a checkpointed run, record with WriteSensors, SaveVTK or "
+           "SaveDomain";
+  }
+
   // Before the first frame the datasets do not exist yet: a removal then changes nothing (a
   // SaveHDF5 in PostProcessing writes the final state of a run that deleted elements).
   void ElementsRemoved(DEM::ComputeProblem&) override {

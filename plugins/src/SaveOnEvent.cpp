@@ -9,6 +9,7 @@
 // the largest stress ratio, the broken bonds so far.
 
 #include "GranOO/Plugins/PlugInSupport.hpp"
+#include "GranOO/Plugins/TableFile.hpp"
 #include "GranOO/DEM/ComputeProblem.hpp"
 #include "GranOO/DEM/DomainFile.hpp"
 #include "GranOO/DEM/PlugIn.hpp"
@@ -54,15 +55,27 @@ public:
 
   void Init(DEM::ComputeProblem& problem) override {
     if (vtk_) collection_ = std::make_unique<DEM::VtkCollection>(problem.OutputPath(name_ + ".pvd"));
-    const std::string path = problem.OutputPath(name_ + ".txt");
-    log_.reset(std::fopen(path.c_str(), "w"));
-    if (!log_)
-      throw Util::Error("cannot write the event log '" + path + "': " + std::strerror(errno), {},
-                        "check OutDir and its permissions");
-    std::fprintf(log_.get(), "Iteration[-]\tTime[s]\tLargestStressRatio[-]\tBrokenBonds[-]\n");
-    std::fflush(log_.get());
+    log_.Create(problem.OutputPath(name_ + ".txt"),
+                "Iteration[-]\tTime[s]\tLargestStressRatio[-]\tBrokenBonds[-]\n");
     last_ = -1;
     broken_ = problem.Domain().BrokenBondCount();
+  }
+
+  void SaveState(DEM::StateRecord& state) const override {
+    if (vtk_) collection_->SaveState(state, "pvd");
+    log_.SaveSize(state, "log");
+    state.PutInteger("last", last_);
+    state.PutInteger("broken", static_cast<std::int64_t>(broken_));
+  }
+
+  void Restore(DEM::ComputeProblem& problem, const DEM::StateRecord& state) override {
+    if (vtk_) {
+      collection_ = std::make_unique<DEM::VtkCollection>(problem.OutputPath(name_ + ".pvd"));
+      collection_->Restore(state, "pvd");
+    }
+    log_.Reopen(problem.OutputPath(name_ + ".txt"), state, "log");
+    last_ = state.Integer("last");
+    broken_ = static_cast<std::size_t>(state.Integer("broken"));
   }
 
   void Run(DEM::ComputeProblem& problem) override {
@@ -83,9 +96,9 @@ public:
       file_.Save(domain, path, {});
       collection_->Add(domain.time, path);
     }
-    std::fprintf(log_.get(), "%lld\t%.17g\t%.17g\t%zu\n", static_cast<long long>(domain.iteration),
-                 domain.time, largest, broken);
-    std::fflush(log_.get());
+    log_.Print("%lld\t%.17g\t%.17g\t%zu\n", static_cast<long long>(domain.iteration), domain.time,
+               largest, broken);
+    log_.Flush();
   }
 
   void ElementsRemoved(DEM::ComputeProblem& problem) override {
@@ -93,9 +106,6 @@ public:
   }
 
 private:
-  struct FileCloser {
-    void operator()(std::FILE* file) const { std::fclose(file); }
-  };
   std::string name_;
   double threshold_ = 0.9;
   bool onBreak_ = true, gdd_ = true, vtk_ = true;
@@ -104,7 +114,7 @@ private:
   std::size_t broken_ = 0;
   DEM::VtkFile file_;
   std::unique_ptr<DEM::VtkCollection> collection_;
-  std::unique_ptr<std::FILE, FileCloser> log_;
+  TableFile log_;
 };
 
 } // namespace

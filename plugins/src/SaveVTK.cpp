@@ -34,6 +34,13 @@ public:
     collection_ = std::make_unique<DEM::VtkCollection>(problem.OutputPath(name_ + ".pvd"));
   }
 
+  void SaveState(DEM::StateRecord& state) const override { collection_->SaveState(state, "pvd"); }
+
+  void Restore(DEM::ComputeProblem& problem, const DEM::StateRecord& state) override {
+    Init(problem);
+    collection_->Restore(state, "pvd");
+  }
+
   void Run(DEM::ComputeProblem& problem) override {
     const DEM::DiscreteDomain& domain = problem.Domain();
     const std::string path = IterationFile(problem, name_, domain.iteration, ".vtu");

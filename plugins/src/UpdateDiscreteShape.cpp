@@ -44,10 +44,35 @@ public:
     radiusElements_ = domain.GetElementSet(radiusSet_);
   }
 
+  // The shared cylinder, which sensors of later iterations read until the next Run.
+  void SaveState(DEM::StateRecord& state) const override {
+    if (!usable_ || !shape_ || !shape_->valid) return;
+    const DEM::EquivalentCylinder& c = shape_->cylinder;
+    state.Put("cylinder", std::vector<double>{c.length, c.radius, c.axisOrigin.x(),
+                                              c.axisOrigin.y(), c.axisOrigin.z(), c.volume});
+    state.PutInteger("iteration", shape_->iteration);
+  }
+
+  void Restore(DEM::ComputeProblem& problem, const DEM::StateRecord& state) override {
+    Init(problem);
+    if (!usable_ || state.doubles.count("cylinder") == 0) return;
+    const std::vector<double>& v = state.Doubles("cylinder");
+    if (v.size() != 6) throw Util::Error("the saved equivalent cylinder is inconsistent");
+    DiscreteShape& shape = problem.Service<DiscreteShape>();
+    shape.cylinder.length = v[0];
+    shape.cylinder.radius = v[1];
+    shape.cylinder.axisOrigin = Eigen::Vector3d(v[2], v[3], v[4]);
+    shape.cylinder.volume = v[5];
+    shape.iteration = state.Integer("iteration");
+    shape.valid = true;
+    shape_ = &shape;
+  }
+
   void Run(DEM::ComputeProblem& problem) override {
     if (!usable_) return;
     const DEM::DiscreteDomain& domain = problem.Domain();
     DiscreteShape& shape = problem.Service<DiscreteShape>();
+    shape_ = &shape;
     shape.cylinder = DEM::EquivalentCylinder::Compute(domain, minElements_, maxElements_,
                                                       radiusElements_, false);
     shape.iteration = domain.iteration;
@@ -58,6 +83,7 @@ private:
   std::string minSet_, maxSet_, radiusSet_;
   DEM::ElementSet minElements_, maxElements_, radiusElements_;
   bool usable_ = false;
+  const DiscreteShape* shape_ = nullptr; // the problem's, once Run or Restore found it
 };
 
 } // namespace

@@ -7,6 +7,7 @@
 // logged at its first call. A call without a new break scans nothing but the break count.
 
 #include "GranOO/Plugins/PlugInSupport.hpp"
+#include "GranOO/Plugins/TableFile.hpp"
 #include "GranOO/DEM/ComputeProblem.hpp"
 #include "GranOO/DEM/PlugIn.hpp"
 
@@ -29,16 +30,26 @@ public:
   }
 
   void Init(DEM::ComputeProblem& problem) override {
-    const std::string path = problem.OutputPath(fileName_);
-    file_.reset(std::fopen(path.c_str(), "w"));
-    if (!file_)
-      throw Util::Error("cannot write the broken-bond log '" + path + "': " +
-                            std::strerror(errno),
-                        {}, "check OutDir and its permissions");
-    std::fprintf(file_.get(), "Iteration[-]\tTime[s]\tBond[-]\tFirst[-]\tSecond[-]\tPositionX[m]"
-                              "\tPositionY[m]\tPositionZ[m]\n");
-    std::fflush(file_.get());
+    file_.Create(problem.OutputPath(fileName_),
+                 "Iteration[-]\tTime[s]\tBond[-]\tFirst[-]\tSecond[-]\tPositionX[m]"
+                 "\tPositionY[m]\tPositionZ[m]\n");
     logged_.clear();
+  }
+
+  void SaveState(DEM::StateRecord& state) const override {
+    file_.SaveSize(state, "file");
+    std::vector<std::int64_t> logged;
+    for (std::size_t k = 0; k < logged_.size(); ++k)
+      if (logged_[k]) logged.push_back(static_cast<std::int64_t>(k));
+    state.Put("logged", std::move(logged));
+    state.PutInteger("count", static_cast<std::int64_t>(count_));
+  }
+
+  void Restore(DEM::ComputeProblem& problem, const DEM::StateRecord& state) override {
+    file_.Reopen(problem.OutputPath(fileName_), state, "file");
+    logged_.assign(problem.Domain().BondCount(), 0);
+    for (std::int64_t k : state.Integers("logged")) logged_.at(static_cast<std::size_t>(k)) = 1;
+    count_ = static_cast<std::size_t>(state.Integer("count"));
   }
 
   void Run(DEM::ComputeProblem& problem) override {
@@ -52,11 +63,11 @@ public:
       if (!b.broken[k] || logged_[k]) continue;
       logged_[k] = 1;
       const Eigen::Vector3d p = domain.Periodicity().Wrapped(b.brokenPosition.Get(k));
-      std::fprintf(file_.get(), "%lld\t%.17g\t%zu\t%u\t%u\t%.17g\t%.17g\t%.17g\n",
-                   static_cast<long long>(b.brokenIteration[k]), b.brokenTime[k], k, b.first[k],
-                   b.second[k], p.x(), p.y(), p.z());
+      file_.Print("%lld\t%.17g\t%zu\t%u\t%u\t%.17g\t%.17g\t%.17g\n",
+                  static_cast<long long>(b.brokenIteration[k]), b.brokenTime[k], k, b.first[k],
+                  b.second[k], p.x(), p.y(), p.z());
     }
-    std::fflush(file_.get());
+    file_.Flush();
   }
 
   void ElementsRemoved(DEM::ComputeProblem& problem) override {
@@ -67,11 +78,8 @@ public:
   }
 
 private:
-  struct FileCloser {
-    void operator()(std::FILE* file) const { std::fclose(file); }
-  };
   std::string fileName_;
-  std::unique_ptr<std::FILE, FileCloser> file_;
+  TableFile file_;
   std::vector<std::uint8_t> logged_;
   std::size_t count_ = 0;
 };

@@ -43,6 +43,7 @@
 #include "GranOO/DEM/EquivalentCylinder.hpp"
 #include "GranOO/DEM/PlugIn.hpp"
 #include "GranOO/Plugins/PlugInSupport.hpp"
+#include "GranOO/Plugins/TableFile.hpp"
 #include "GranOO/Util/StringDistance.hpp"
 
 #include <cerrno>
@@ -192,6 +193,55 @@ public:
   }
 
   void Init(DEM::ComputeProblem& problem) override {
+    FindItems(problem);
+    file_.Create(problem.OutputPath(fileName_), header_ + '\n');
+    row_.reserve(32 * (2 + header_.size() / 8));
+  }
+
+  void SaveState(DEM::StateRecord& state) const override { file_.SaveSize(state, "file"); }
+
+  void Restore(DEM::ComputeProblem& problem, const DEM::StateRecord& state) override {
+    FindItems(problem);
+    file_.Reopen(problem.OutputPath(fileName_), state, "file");
+    row_.reserve(32 * (2 + header_.size() / 8));
+  }
+
+  // A row: Iteration, Time and the columns, 25 characters each at most (%.17g and a tab).
+  double OutputBytesPerRun(const DEM::ComputeProblem&) const override {
+    return 25. * static_cast<double>(columns_ + 2);
+  }
+
+  void Run(DEM::ComputeProblem& problem) override {
+    DEM::DiscreteDomain& domain = problem.Domain();
+    row_.clear();
+    Append(static_cast<double>(domain.iteration), true);
+    Append(domain.time);
+    for (const Sensor& sensor : sensors_) Measure(problem, domain, sensor);
+    row_ += '\n';
+    file_.Write(row_);
+    file_.Flush();
+  }
+
+  void ElementsRemoved(DEM::ComputeProblem& problem) override {
+    const DEM::DiscreteDomain& domain = problem.Domain();
+    for (Sensor& sensor : sensors_) {
+      if (sensor.tension)
+        throw CannotFollowRemoval("WriteSensors", "an ElasticProperties sensor keeps its faces");
+      if (sensor.info->set == SetUse::Elements)
+        KeepRenumbered(sensor.items, domain.LastElementRenumbering());
+      if (sensor.info->set == SetUse::Bonds && !sensor.allBonds)
+        KeepRenumbered(sensor.items, domain.LastBondRenumbering());
+    }
+    if (fallbackShape_) {
+      xMin_ = domain.GetElementSet("xMin");
+      xMax_ = domain.GetElementSet("xMax");
+      radius_ = domain.GetElementSet("radius");
+    }
+  }
+
+private:
+  // The elements and bonds each sensor reads, from the domain's sets.
+  void FindItems(DEM::ComputeProblem& problem) {
     const DEM::DiscreteDomain& domain = problem.Domain();
     bool shaped = false;
     for (Sensor& sensor : sensors_) {
@@ -224,51 +274,8 @@ public:
         radius_ = domain.GetElementSet("radius");
       }
     }
-
-    const std::string path = problem.OutputPath(fileName_);
-    file_.reset(std::fopen(path.c_str(), "w"));
-    if (!file_)
-      throw Util::Error("cannot write the sensor file '" + path + "': " + std::strerror(errno), {},
-                        "check OutDir and its permissions");
-    std::fprintf(file_.get(), "%s\n", header_.c_str());
-    std::fflush(file_.get());
-    row_.reserve(32 * (2 + header_.size() / 8));
   }
 
-  // A row: Iteration, Time and the columns, 25 characters each at most (%.17g and a tab).
-  double OutputBytesPerRun(const DEM::ComputeProblem&) const override {
-    return 25. * static_cast<double>(columns_ + 2);
-  }
-
-  void Run(DEM::ComputeProblem& problem) override {
-    DEM::DiscreteDomain& domain = problem.Domain();
-    row_.clear();
-    Append(static_cast<double>(domain.iteration), true);
-    Append(domain.time);
-    for (const Sensor& sensor : sensors_) Measure(problem, domain, sensor);
-    row_ += '\n';
-    std::fwrite(row_.data(), 1, row_.size(), file_.get());
-    std::fflush(file_.get());
-  }
-
-  void ElementsRemoved(DEM::ComputeProblem& problem) override {
-    const DEM::DiscreteDomain& domain = problem.Domain();
-    for (Sensor& sensor : sensors_) {
-      if (sensor.tension)
-        throw CannotFollowRemoval("WriteSensors", "an ElasticProperties sensor keeps its faces");
-      if (sensor.info->set == SetUse::Elements)
-        KeepRenumbered(sensor.items, domain.LastElementRenumbering());
-      if (sensor.info->set == SetUse::Bonds && !sensor.allBonds)
-        KeepRenumbered(sensor.items, domain.LastBondRenumbering());
-    }
-    if (fallbackShape_) {
-      xMin_ = domain.GetElementSet("xMin");
-      xMax_ = domain.GetElementSet("xMax");
-      radius_ = domain.GetElementSet("radius");
-    }
-  }
-
-private:
   void Append(double value, bool first = false) {
     char text[32];
     const int n = std::snprintf(text, sizeof text, "%.17g", value);
@@ -421,16 +428,12 @@ private:
     return &fallback_;
   }
 
-  struct FileCloser {
-    void operator()(std::FILE* file) const { std::fclose(file); }
-  };
-
   std::string fileName_, header_, row_;
   std::size_t columns_ = 0; // the sensors' columns, Iteration and Time aside
   std::vector<std::uint32_t> all_;     // LiveItems of Global
   std::vector<std::uint8_t> member_;   // ContactForce: per element, in the set
   std::vector<Sensor> sensors_;
-  std::unique_ptr<std::FILE, FileCloser> file_;
+  TableFile file_;
   bool fallbackShape_ = false;
   DEM::ElementSet xMin_, xMax_, radius_;
   DEM::EquivalentCylinder fallback_;

@@ -99,6 +99,12 @@ granoo_add_test(test_DiscreteDomain SOURCES test_DiscreteDomain.cpp DEPENDS Gran
 granoo_add_test(test_Stability SOURCES test_Stability.cpp DEPENDS GranOO::Plugins)
 granoo_add_test(test_ParallelDeterminism SOURCES test_ParallelDeterminism.cpp
                 DEPENDS GranOO::Plugins)
+# Checkpoint and restart of runs of the granoo executable, killed and restarted.
+if(TARGET granoo)
+  granoo_add_test(test_Checkpoint SOURCES test_Checkpoint.cpp DEPENDS GranOO::DEM)
+  target_compile_definitions(test_Checkpoint PRIVATE GRANOO_EXECUTABLE="$<TARGET_FILE:granoo>")
+  add_dependencies(test_Checkpoint granoo)
+endif()
 # Regression against beam theory (cantilever statics, 1D chain periods, helical spring):
 # simulations driven through the core API.
 granoo_add_test(test_BeamTheory SOURCES test_BeamTheory.cpp DEPENDS GranOO::DEM)

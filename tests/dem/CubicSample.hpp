@@ -33,3 +33,14 @@ inline DEM::DiscreteDomain DisorderedCubicSample(int n, unsigned seed) {
   }
   return d;
 }
+
+// The sets Bottom (the spheres of k = 0) and Top (k = n - 1) of DisorderedCubicSample(n, ...).
+inline void AddBottomAndTop(DEM::DiscreteDomain& d, int n) {
+  auto& bottom = d.CreateElementSet("Bottom");
+  auto& top = d.CreateElementSet("Top");
+  const auto side = static_cast<std::uint32_t>(n);
+  for (std::uint32_t i = 0; i < d.ElementCount(); ++i) {
+    if (i % side == 0) bottom.Add(i);
+    if (i % side == side - 1) top.Add(i);
+  }
+}

@@ -58,12 +58,7 @@ protected:
     dir_ = fs::temp_directory_path() / ("granoo_parallel_" + std::to_string(::getpid()));
     fs::create_directories(dir_);
     DEM::DiscreteDomain sample = DisorderedCubicSample(17, 3); // 4913 elements, 13872 bonds
-    auto& bottom = sample.CreateElementSet("Bottom");
-    auto& top = sample.CreateElementSet("Top");
-    for (std::uint32_t i = 0; i < sample.ElementCount(); ++i) {
-      if (i % 17 == 0) bottom.Add(i); // k = 0
-      if (i % 17 == 16) top.Add(i);   // k = n - 1
-    }
+    AddBottomAndTop(sample, 17);
     DEM::DomainFile::Save(sample, (dir_ / "sample.gdd").string());
   }
   void TearDown() override {

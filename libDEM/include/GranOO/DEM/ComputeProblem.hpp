@@ -14,6 +14,7 @@
 #include <string>
 #include <typeindex>
 #include <typeinfo>
+#include <utility>
 #include <vector>
 
 namespace DEM {
@@ -67,8 +68,8 @@ struct BoundaryConditionInput {
 //  * <Load>/<BoundaryCondition> name their set with DiscreteElement3DSetId (the thesis) or its
 //    alias DiscreteElementSet, not both; "Cylinder-xMax" finds the sample's "xMax".
 //  * A -D override naming no parameter of the input is an error (a likely typo).
-//  * Clock: a run starts at iteration 0, time 0. The plugins of iteration n see
-//    domain.iteration == n and domain.time == n·dt; the clock advances after the Processing
+//  * Clock: a run starts at iteration 0, time 0 (a restart at its checkpoint's). The plugins
+//    of iteration n see domain.iteration == n and domain.time == n·dt; the clock advances after the Processing
 //    sequence, so PostProcessing sees TotIteration and TotIteration·dt.
 //  * Processing plugin p runs at the iterations n with n % IterLoop(p) == 0 (0, n, 2n, ...).
 class ComputeProblem {
@@ -77,11 +78,18 @@ public:
     std::map<std::string, std::string> parameters; // -D name=value
     int threads = 0;                               // 0 = OpenMP default
     bool quiet = false;                            // no progress line, fewer messages
+    // Checkpoint and restart (docs/checkpoint.md): OutDir/checkpoint.gdd is written atomically
+    // every checkpointEvery iterations (0: never) and, when it is set, on SIGINT or SIGTERM,
+    // after which Execute returns early (InterruptedBy()). A restartFile continues the run it
+    // was written by, from its iteration.
+    std::int64_t checkpointEvery = 0;
+    std::string restartFile;
   };
 
   // The thesis's Main.cpp pattern: `return DEM::ComputeProblem::Run(argc, argv);` with
-  // arguments FILE.inp [-D name=value]... [--threads N] [--quiet]. Returns the exit code; prints
-  // errors to stderr.
+  // arguments FILE.inp [-D name=value]... [--threads N] [--quiet] [--checkpoint-every N]
+  // [--restart FILE]. Returns the exit code (128 + the signal when interrupted); prints errors
+  // to stderr.
   static int Run(int argc, char* argv[]);
 
   ComputeProblem(const std::string& inputFile, Options options);
@@ -96,6 +104,11 @@ public:
   std::string OutputPath(const std::string& fileName) const;    // OutDir/fileName
   std::int64_t TotalIterations() const { return totalIterations_; }
   bool Quiet() const { return options_.quiet; }
+  // True while Restore, not Init, starts the plugins (a run continued from a checkpoint).
+  bool Restarting() const { return !options_.restartFile.empty(); }
+  std::string CheckpointPath() const { return OutputPath("checkpoint.gdd"); }
+  // The signal (SIGINT, SIGTERM) that stopped the last Execute after its checkpoint, or 0.
+  int InterruptedBy() const { return interruptedBy_; }
 
   const Util::MathFunction& Function(const std::string& id) const;
   double Evaluate(const ScalarInput& input) const; // at the domain's iteration and time
@@ -128,6 +141,20 @@ private:
   void RunSequence(std::vector<ScheduledPlugIn>& sequence, bool everyIterLoop);
   void WriteResults() const;
   void CheckDiskSpace() const;
+  void CheckCheckpointing() const;
+  // start(plugin) (Init or Restore), its errors naming the plugin and its line.
+  template <class Start>
+  void StartPlugIn(ScheduledPlugIn& scheduled, const char* failed, Start start);
+  // The sequences whose plugins a checkpoint saves, with their names: {name, &sequence}.
+  template <class Self> static auto CheckpointedPhases(Self& self) {
+    return std::array{std::pair{"Processing", &self.processing_},
+                      std::pair{"PostProcessing", &self.postProcessing_}};
+  }
+  void RunProcessing();
+  void WriteCheckpoint() const;
+  RunState LoadCheckpoint();
+  static std::string StateKey(const char* phase, std::size_t index, const ScheduledPlugIn& p);
+  std::string PlugInNames() const;
 
   std::string inputFile_;
   Options options_;
@@ -143,6 +170,7 @@ private:
   Util::SourceLocation computeProblemWhere_;         // the <ComputeProblem> element
   std::string sampleFile_;                           // resolved path; empty without a sample
   std::map<std::type_index, std::shared_ptr<void>> services_;
+  int interruptedBy_ = 0;
 };
 
 } // namespace DEM

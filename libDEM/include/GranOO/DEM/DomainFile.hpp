@@ -1,6 +1,7 @@
 #pragma once
 
 #include "GranOO/DEM/DiscreteDomain.hpp"
+#include "GranOO/DEM/StateRecord.hpp"
 
 #include <string>
 
@@ -14,11 +15,14 @@ namespace DEM {
 class DomainFile {
 public:
   enum class Compression { None, Gzip };
-  static constexpr unsigned CurrentVersion = 5;
+  static constexpr unsigned CurrentVersion = 6;
 
+  // runState: the records of a checkpoint (ComputeProblem), written after the sets; a sample
+  // has none. Load fills *runState when given (empty for a plain sample).
   static void Save(const DiscreteDomain& domain, const std::string& path,
-                   Compression compression = Compression::None);
-  static DiscreteDomain Load(const std::string& path);
+                   Compression compression = Compression::None,
+                   const RunState* runState = nullptr);
+  static DiscreteDomain Load(const std::string& path, RunState* runState = nullptr);
   // The size of the uncompressed file Save would write, within a few percent (every array
   // counted; a double takes 25 characters, an integer its digits), bytes.
   static double EstimatedSize(const DiscreteDomain& domain);

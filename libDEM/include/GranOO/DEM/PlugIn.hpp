@@ -5,6 +5,10 @@
 #include "GranOO/Util/FactoryRegistration.hpp"
 #include "GranOO/Util/XmlElement.hpp"
 
+#include "GranOO/DEM/StateRecord.hpp"
+
+#include <string>
+
 namespace DEM {
 
 class ComputeProblem;
@@ -41,6 +45,20 @@ public:
     (void)problem;
     return 0.;
   }
+
+  // Checkpoint and restart (docs/checkpoint.md). A checkpoint holds the whole domain and, from
+  // SaveState, what else the plugin's later Runs depend on (state carried from step to step,
+  // the size of the files it appends to). A restarted run calls Restore instead of Init, on the
+  // checkpoint's domain, with what SaveState wrote. The defaults suit a plugin whose Init
+  // derives everything from the input and the domain: nothing saved, Init called again.
+  virtual void SaveState(StateRecord& state) const { (void)state; }
+  virtual void Restore(ComputeProblem& problem, const StateRecord& state) {
+    (void)state;
+    Init(problem);
+  }
+  // Why this plugin cannot be checkpointed yet (a run that asks for checkpoints is refused
+  // before it starts); empty when it can.
+  virtual std::string CheckpointLimitation() const { return {}; }
 };
 
 using PlugInFactory = Util::Factory<PlugIn>;

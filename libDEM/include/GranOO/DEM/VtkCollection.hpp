@@ -1,5 +1,7 @@
 #pragma once
 
+#include "GranOO/DEM/StateRecord.hpp"
+
 #include <string>
 #include <utility>
 #include <vector>
@@ -15,8 +17,14 @@ public:
   // Appends the frame `file` (a path in the collection's folder, or just a name) at `time`.
   void Add(double time, const std::string& file);
   const std::string& Path() const { return path_; }
+  // Checkpoint and restart: the frames so far as state[name.times], state[name.files]; Restore
+  // takes them back and rewrites the collection (forgetting frames added after the checkpoint).
+  void SaveState(StateRecord& state, const std::string& name) const;
+  void Restore(const StateRecord& state, const std::string& name);
 
 private:
+  void Write() const;
+
   std::string path_;
   std::vector<std::pair<double, std::string>> frames_;
 };
