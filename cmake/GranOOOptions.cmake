@@ -40,3 +40,15 @@ if(GRANOO_SANITIZE)
                       -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${GRANOO_SANITIZE})
 endif()
+
+# libFuzzer targets of the parsers (tests/fuzz), clang only: every object is instrumented for
+# the fuzzer's coverage; CTest runs each target GRANOO_FUZZ_SECONDS (scripts/test-sanitizers.sh
+# turns it on, with the sanitizers, when clang is installed).
+option(GRANOO_FUZZ "Build the libFuzzer targets of the parsers (needs clang)" OFF)
+set(GRANOO_FUZZ_SECONDS 60 CACHE STRING "Seconds of each fuzz target's CTest run")
+if(GRANOO_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "GRANOO_FUZZ needs clang: configure with CC=clang CXX=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()

@@ -2,6 +2,7 @@
 // macroscopic properties, by the thesis's three-step procedure (thesis §3.4.2-3.4.3, §3.5,
 // §3.6.3) on static tests. See Calibration.hpp and docs/calibration.md.
 #include "Calibration.hpp"
+#include "CalibrateArguments.hpp"
 #include "CalibrationReport.hpp"
 #include "SampleTests.hpp"
 
@@ -71,53 +72,16 @@ const char* Usage =
 
 using Arguments = Util::CommandLine;
 
-Arguments Parse(int argc, char* argv[]) {
-  return Arguments("granoo-calibrate",
-                   {{"--sample", 1},   {"--young", 1},   {"--poisson", 1},       {"--density", 1},
-                    {"--strength", 1}, {"--out", 1},     {"--threads", 1},       {"--quick", 0},
-                    {"--quiet", 0},    {"--help", 0},    {"--micro-poisson", 1}, {"--radius-range", 2},
-                    {"--ends", 1},     {"--measure", 2}, {"--micro-strength", 1},
-                    {"--bending-section", 1}, {"--refinements", 1}},
-                   argc, argv);
-}
-
-void Require(bool ok, const std::string& message, const std::string& hint) {
-  if (!ok) throw Util::Error(message, {}, hint);
-}
-
-double BendingSection(const Arguments& a) {
-  const double x = a.Number("--bending-section", 0.);
-  Require(x >= 0. && x <= 1., "--bending-section must lie in [0, 1]",
-          "0 reads the bending moment at mid-span (the thesis), 1 at the ends");
-  return x;
-}
-
-Calibrate::ElasticEnds EndsOf(const Arguments& a) {
-  if (!a.Has("--ends")) return Calibrate::ElasticEnds::Frictionless;
-  const std::string ends = a.Text("--ends");
-  if (ends == "clamped-plate") return Calibrate::ElasticEnds::ClampedPlate;
-  if (ends == "clamped-force") return Calibrate::ElasticEnds::ClampedForce;
-  if (ends == "frictionless") return Calibrate::ElasticEnds::Frictionless;
-  throw Util::Error("--ends: unknown supports '" + ends + "'", {},
-                    "use clamped-plate, clamped-force or frictionless");
-}
-
 // --measure: the elastic test alone, gauge section and whole length.
-int Measure(const Arguments& a, const Calibrate::SampleTests& tests) {
-  Calibrate::MicroParameters micro;
-  micro.youngModulus = a.Number("--measure", std::nullopt, 0);
-  micro.radiusRatio = a.Number("--measure", std::nullopt, 1);
-  micro.poissonRatio = a.Number("--micro-poisson", 0.3);
-  micro.bendingSection = BendingSection(a);
-  Require(micro.youngModulus > 0. && micro.radiusRatio > 0.,
-          "--measure needs a positive E_MU [Pa] and R_MU", "e.g. --measure 2.8e11 0.65");
+int Measure(Calibrate::MicroParameters micro, const Calibrate::SampleTests& tests) {
+  const double strength = micro.failureStress;
+  micro.failureStress = 0.;
   const Calibrate::ElasticResponse r = tests.Elastic(micro);
   std::cout << "gauge section: E_M = " << r.youngModulus << " Pa, nu_M = " << r.poissonRatio
             << "\nwhole length (eqs 3.11-3.12): E_M = " << r.wholeYoungModulus
             << " Pa, nu_M = " << r.wholePoissonRatio << '\n';
-  if (!a.Has("--micro-strength")) return 0;
-  micro.failureStress = a.Number("--micro-strength");
-  Require(micro.failureStress > 0., "--micro-strength must be positive (Pa)", "e.g. 2.4e8");
+  if (strength == 0.) return 0;
+  micro.failureStress = strength;
   const Calibrate::StrengthResponse s = tests.Strength(micro);
   std::cout << "strength: sigma_Mf = " << s.failureStress << " Pa, crack started at x/L0 = "
             << s.crackStart << " (" << s.crackStartDepth << " D from the nearer face)\n";
@@ -137,44 +101,24 @@ int main(int argc, char* argv[]) {
   if (!std::getenv("OMP_WAIT_POLICY") && setenv("OMP_WAIT_POLICY", "PASSIVE", 1) == 0)
     execv("/proc/self/exe", argv);
   try {
-    const Arguments a = Parse(argc, argv);
+    const Arguments a = Calibrate::ParseArguments(argc, argv);
     if (a.Has("--help") || argc < 2) {
       std::cout << Usage;
       return argc < 2 ? 1 : 0;
     }
-    if (a.Has("--measure"))
-      return Measure(a, Calibrate::SampleTests(a.Text("--sample"), EndsOf(a)));
-    Calibrate::Targets targets;
-    targets.youngModulus = a.Number("--young");
-    targets.poissonRatio = a.Number("--poisson");
-    targets.density = a.Number("--density");
-    targets.failureStress = a.Number("--strength");
-    Require(targets.youngModulus > 0., "--young must be positive (Pa)", "silica: 72.5e9");
-    Require(targets.poissonRatio > -1. && targets.poissonRatio < 0.5,
-            "--poisson must lie in (-1, 0.5)", "silica: 0.17");
-    Require(targets.density > 0., "--density must be positive (kg/m^3)", "silica: 2201");
-    Require(targets.failureStress > 0., "--strength must be positive (Pa)", "silica: 50e6");
-    Calibrate::Settings settings;
-    settings.quick = a.Has("--quick");
-    settings.threads = a.Threads(Cores());
-    settings.microPoissonRatio = a.Number("--micro-poisson", 0.3);
-    settings.bendingSection = BendingSection(a);
-    Require(settings.microPoissonRatio > -1. && settings.microPoissonRatio <= 0.5,
-            "--micro-poisson must lie in (-1, 0.5]", "the thesis fixes 0.3 (thesis §3.4.2)");
-    settings.refinements = static_cast<int>(a.Integer("--refinements", 8, 0, 1000));
-    settings.radiusRatioMin = a.Number("--radius-range", 0.3, 0);
-    settings.radiusRatioMax = a.Number("--radius-range", 1.0, 1);
-    Require(settings.radiusRatioMin > 0. && settings.radiusRatioMax > settings.radiusRatioMin,
-            "--radius-range needs 0 < A < B", "the default is 0.3 1.0");
-    const std::string out = a.Text("--out");
-    Require(out.find('\'') == std::string::npos, "--out must not contain a quote (')",
-            "choose another directory name");
+    if (a.Has("--measure")) { // every value checked before the sample is read
+      const Calibrate::MicroParameters micro = Calibrate::MeasuredOf(a);
+      return Measure(micro, Calibrate::SampleTests(a.Text("--sample"), Calibrate::EndsOf(a)));
+    }
+    const Calibrate::Targets targets = Calibrate::TargetsOf(a);
+    const Calibrate::Settings settings = Calibrate::SettingsOf(a, Cores());
+    const std::string out = Calibrate::OutOf(a);
     const std::string samplePath = a.Text("--sample");
 #ifdef _OPENMP
     omp_set_max_active_levels(1); // runs in parallel, each single-threaded inside
 #endif
     const bool quiet = a.Has("--quiet");
-    const Calibrate::SampleTests tests(samplePath, EndsOf(a));
+    const Calibrate::SampleTests tests(samplePath, Calibrate::EndsOf(a));
     if (!quiet)
       std::cerr << "granoo-calibrate: " << tests.ElementCount() << " elements, "
                 << tests.BondCount() << " bonds, " << settings.threads << " thread(s)"

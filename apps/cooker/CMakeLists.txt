@@ -4,6 +4,7 @@ add_library(granoo_cooker_core STATIC
   CompactionCooker.cpp
   CompactionEngine.cpp
   CompactionParameters.cpp
+  CookerArguments.cpp
   DetectionBenchmark.cpp
   DynamicCompaction.cpp
   GridPlacement.cpp

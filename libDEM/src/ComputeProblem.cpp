@@ -173,7 +173,7 @@ std::string SpecDescription(const Util::AttributeSpec& spec) {
 std::string Usage(const std::string& program) {
   return "usage: " + program +
          " FILE.inp [-D name=value]... [--threads N] [--quiet]\n"
-         "       [--checkpoint-every N] [--restart OutDir/checkpoint.gdd] [--help]\n"
+         "       [--checkpoint-every N] [--restart OutDir/checkpoint.gdd] [--check] [--help]\n"
          "\n"
          "Runs the simulation described by the input file FILE.inp (thesis Appendix B).\n"
          "\n"
@@ -186,23 +186,23 @@ std::string Usage(const std::string& program) {
          "                  SIGTERM (then stops, exit status 128 + the signal)\n"
          "  --restart FILE  continues the run that wrote the checkpoint FILE, from its\n"
          "                  iteration (same input; the output files are continued)\n"
+         "  --check         reads and checks the input, its sample and its plugins, then\n"
+         "                  stops without running or writing anything\n"
          "  --help          prints this help\n"
          "\n"
          "Results are written to OutDir/results.json and printed as 'key = value'.\n";
 }
 
-struct Arguments {
-  std::string input;
-  ComputeProblem::Options options;
-  bool help = false;
-};
+using Arguments = ComputeProblem::CommandLine;
 
 void AddOverride(const std::string& assignment, ComputeProblem::Options& options) {
   const auto [name, value] = Util::XmlDocument::ParseOverride(assignment);
   options.parameters[name] = value;
 }
 
-Arguments ParseArguments(int argc, char* argv[]) {
+} // namespace
+
+ComputeProblem::CommandLine ComputeProblem::ParseCommandLine(int argc, char* argv[]) {
   Arguments parsed;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -213,6 +213,8 @@ Arguments ParseArguments(int argc, char* argv[]) {
     };
     if (arg == "--help" || arg == "-h") {
       parsed.help = true;
+    } else if (arg == "--check") {
+      parsed.check = true;
     } else if (arg == "--quiet" || arg == "-q") {
       parsed.options.quiet = true;
     } else if (arg == "-D") {
@@ -240,7 +242,7 @@ Arguments ParseArguments(int argc, char* argv[]) {
       parsed.options.threads = *threads;
     } else if (!arg.empty() && arg[0] == '-') {
       throw Error("unknown option '" + arg + "'",
-                  {}, WithHint(Suggest(arg, {"--help", "--quiet", "--threads", "-D",
+                  {}, WithHint(Suggest(arg, {"--help", "--quiet", "--threads", "-D", "--check",
                                                 "--checkpoint-every", "--restart"}),
                                "see --help"));
     } else if (parsed.input.empty()) {
@@ -254,6 +256,8 @@ Arguments ParseArguments(int argc, char* argv[]) {
     throw Error("no input file given", {}, "usage: FILE.inp [-D name=value]... (see --help)");
   return parsed;
 }
+
+namespace {
 
 // <Displacement Free="YZ">: the letters of the components left free; bits of the others.
 std::uint8_t ReadPrescribedAxes(const XmlElement& displacement) {
@@ -288,7 +292,7 @@ int ComputeProblem::Run(int argc, char* argv[]) {
   const std::string program =
       argc > 0 && argv[0] != nullptr ? fs::path(argv[0]).filename().string() : "granoo";
   try {
-    const Arguments arguments = ParseArguments(argc, argv);
+    const Arguments arguments = ParseCommandLine(argc, argv);
     if (arguments.help) {
       std::cout << Usage(program);
       return 0;
@@ -297,6 +301,11 @@ int ComputeProblem::Run(int argc, char* argv[]) {
     if (arguments.options.quiet && Util::Logger::IsEnabled(Util::Logger::Level::Info))
       Util::Logger::SetLevel(Util::Logger::Level::Warning);
     ComputeProblem problem(arguments.input, arguments.options);
+    if (arguments.check) {
+      problem.Check();
+      std::cout << arguments.input << ": no error found\n";
+      return 0;
+    }
     problem.Execute();
     if (const int signal = problem.InterruptedBy()) {
       std::cerr << program << ": stopped by signal " << signal << " at iteration "
@@ -640,16 +649,12 @@ void ComputeProblem::Execute() {
   const ThreadCountScope threads(options_.threads);
   interruptedBy_ = 0;
   // Everything is read and validated before anything runs.
-  Read();
-  CheckCheckpointing();
-  const RunState state = Restarting() ? LoadCheckpoint() : RunState{};
+  const RunState state = ReadAndCheck();
   const bool verbose = !options_.quiet;
   if (verbose && !sampleFile_.empty())
     Util::Log(Util::Logger::Level::Info)
         << (Restarting() ? "checkpoint '" + options_.restartFile : "sample '" + sampleFile_)
         << "': " << domain_.ElementCount() << " elements, " << domain_.BondCount() << " bonds";
-
-  CheckDiskSpace(); // before anything is written
 
   // OutDir is relative to the current directory (the thesis: "relative or absolute").
   std::error_code status;
@@ -697,6 +702,19 @@ void ComputeProblem::Execute() {
   if (verbose)
     for (const auto& [key, value] : resultDisplay_) std::cout << key << " = " << value << '\n';
   std::cout.flush();
+}
+
+void ComputeProblem::Check() {
+  const ThreadCountScope threads(options_.threads);
+  (void)ReadAndCheck();
+}
+
+RunState ComputeProblem::ReadAndCheck() {
+  Read();
+  CheckCheckpointing();
+  RunState state = Restarting() ? LoadCheckpoint() : RunState{};
+  CheckDiskSpace(); // before anything is written
+  return state;
 }
 
 void ComputeProblem::RunProcessing() {

@@ -31,6 +31,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <vector>
 
@@ -96,6 +97,7 @@ namespace {
 constexpr const char* Magic = "GranOO-gdd";
 constexpr const char* EndMarker = "end-of-gdd";
 constexpr const char* Units = "SI";
+constexpr std::string_view ArchiveSignature = "22 serialization::archive ";
 constexpr unsigned WriteVersion = DomainFile::CurrentVersion;
 
 // A defect of the file's content, turned into a Util::Error naming the file by Load.
@@ -1049,6 +1051,12 @@ DiscreteDomain DomainFile::Load(const std::string& path, RunState* runState) {
     std::size_t archiveStart = 0;
     const unsigned version = ReadMagicLine(plain, archiveStart);
 
+    // Boost reads its header's signature as a length and a text: a damaged length would make
+    // it allocate that much (found by fuzzing), so the signature is checked first.
+    field = "archive header";
+    if (plain.compare(archiveStart, ArchiveSignature.size(), ArchiveSignature) != 0)
+      throw FormatError("has a damaged archive header (it does not start with '" +
+                        std::string(ArchiveSignature) + "')");
     std::istringstream in(plain.substr(archiveStart));
     in.imbue(std::locale::classic());
     DiscreteDomain d;

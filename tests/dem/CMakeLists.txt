@@ -73,6 +73,14 @@ if(TARGET granoo)
     EXPECT "^{\n  \"" "\n}\n$" REQUIRES granoo_cli_run)
   granoo_cli_test(run_quiet RC 0 ARGS run ${_granoo_inputs}/cli_run.inp --quiet --threads 1 -Dout=cli_run_quiet
     EXPECT "^$")
+  # --check: everything read and checked, nothing run or written.
+  granoo_cli_test(run_check RC 0 ARGS run ${_granoo_inputs}/cli_run.inp -Dout=cli_run_check
+    --check EXPECT "cli_run.inp: no error found" REJECT "iterations of")
+  granoo_cli_test(run_check_writes_nothing RC 1 PROGRAM ${CMAKE_COMMAND}
+    ARGS -E cat ${CMAKE_CURRENT_BINARY_DIR}/cli_run_check/results.json EXPECT "Error")
+  set_tests_properties(granoo.cli.run_check_writes_nothing PROPERTIES DEPENDS granoo.cli.run_check)
+  granoo_cli_test(run_check_error RC 1 ARGS run ${_granoo_inputs}/unknown_plugin.inp --check
+    EXPECT "granoo: error: [^\n]*unknown_plugin.inp:[0-9]+: ")
   # Errors: exit code 1 and the message naming file, line and item.
   granoo_cli_test(run_error RC 1 ARGS run ${_granoo_inputs}/unknown_element.inp
     EXPECT "granoo: error: [^\n]*unknown_element.inp:3: <ComputeProblme> unknown element"

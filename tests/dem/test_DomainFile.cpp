@@ -654,6 +654,18 @@ TEST_F(DomainFileTest, TruncatedFilesAreReported) {
   }
 }
 
+// The length of Boost's archive signature damaged into a huge number: refused, without
+// allocating it (a finding of tests/fuzz/fuzz_sample).
+TEST_F(DomainFileTest, DamagedArchiveSignatureIsRefusedWithoutAllocating) {
+  DomainFile::Save(MakeChain(), Path("whole.gdd"));
+  std::string bytes = ReadBytes(Path("whole.gdd"));
+  const std::size_t at = bytes.find("22 serialization::archive");
+  ASSERT_NE(at, std::string::npos);
+  bytes.replace(at, 2, "2200000000000000");
+  WriteBytes(Path("damaged.gdd"), bytes);
+  ExpectLoadError(Path("damaged.gdd"), "damaged archive header");
+}
+
 // Same, at every single byte of the committed v1 sample.
 TEST_F(DomainFileTest, TruncatedVersion1SampleIsReportedAtEveryByte) {
   const std::string whole = ReadBytes(SampleV1);

@@ -88,13 +88,24 @@ public:
 
   // The thesis's Main.cpp pattern: `return DEM::ComputeProblem::Run(argc, argv);` with
   // arguments FILE.inp [-D name=value]... [--threads N] [--quiet] [--checkpoint-every N]
-  // [--restart FILE]. Returns the exit code (128 + the signal when interrupted); prints errors
-  // to stderr.
+  // [--restart FILE] [--check]. Returns the exit code (128 + the signal when interrupted);
+  // prints errors to stderr.
   static int Run(int argc, char* argv[]);
+  // Those arguments (argv[0] is the program), checked and converted; Util::Error otherwise.
+  struct CommandLine {
+    std::string input;
+    Options options;
+    bool help = false;
+    bool check = false; // --check: read and check everything, run nothing
+  };
+  static CommandLine ParseCommandLine(int argc, char* argv[]);
 
   ComputeProblem(const std::string& inputFile, Options options);
   ~ComputeProblem();
   void Execute(); // throws Util::Error
+  // What Execute does before it writes anything: the input, the sample (or the checkpoint), the
+  // plugins' checks and the disk space, without creating OutDir or running a plugin.
+  void Check();
 
   DiscreteDomain& Domain() { return domain_; }
   const DiscreteDomain& Domain() const { return domain_; }
@@ -142,6 +153,7 @@ private:
   void WriteResults() const;
   void CheckDiskSpace() const;
   void CheckCheckpointing() const;
+  RunState ReadAndCheck(); // the checkpoint's run state when restarting
   // start(plugin) (Init or Restore), its errors naming the plugin and its line.
   template <class Start>
   void StartPlugIn(ScheduledPlugIn& scheduled, const char* failed, Start start);
