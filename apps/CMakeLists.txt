@@ -1,3 +1,5 @@
+add_subdirectory(run)
+
 # granoo: the command-line application (run, info, dump, plugins, export, render).
 granoo_add_executable(granoo
   SOURCES
@@ -11,7 +13,7 @@ granoo_add_executable(granoo
     granoo/Render.cpp
     granoo/SphereRenderer.cpp
   DEPENDS
-    GranOO::DEM GranOO::Plugins PNG::PNG)
+    GranOO::DEM GranOO::Plugins GranOO::Run PNG::PNG)
 target_compile_definitions(granoo PRIVATE GRANOO_VERSION="${PROJECT_VERSION}")
 # The standard plugins register themselves from static initialisers and granoo references no
 # symbol of their library: keep it linked even where the linker defaults to --as-needed.

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-// The granoo subcommands besides `run` (which is DEM::ComputeProblem::Run). Each takes the
+// The granoo subcommands besides `run` (which is Run::Main, GranOO::Run). Each takes the
 // arguments after its name, writes its result on stdout and returns the exit code; errors are
 // thrown as Util::Error and reported by main.
 namespace App {

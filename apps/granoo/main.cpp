@@ -1,5 +1,5 @@
 // granoo: the command-line front end of GranOO.
-//   granoo run FILE.inp [-D name=value]... [--threads N] [--quiet]   (DEM::ComputeProblem)
+//   granoo run FILE.inp [-D name=value]... [--threads N] [--quiet] ...   (Run::Main)
 //   granoo info FILE.gdd [--json]
 //   granoo dump FILE.gdd [--bonds] [--csv|--json]
 //   granoo plugins [--markdown]
@@ -7,7 +7,7 @@
 //   granoo render FILE.gdd --out PICTURE.png [--color-by FIELD] [--view x|y|z|iso] ...
 #include "Commands.hpp"
 
-#include "GranOO/DEM/ComputeProblem.hpp"
+#include "GranOO/Run/RunCommand.hpp"
 #include "GranOO/DEM/PlugIn.hpp"
 #include "GranOO/Util/Error.hpp"
 #include "GranOO/Util/StringDistance.hpp"
@@ -93,7 +93,7 @@ int main(int argc, char* argv[]) {
       std::vector<char*> runArguments{program.data()};
       for (int i = 2; i < argc; ++i) runArguments.push_back(argv[i]);
       runArguments.push_back(nullptr);
-      return DEM::ComputeProblem::Run(argc - 1, runArguments.data());
+      return Run::Main(argc - 1, runArguments.data());
     }
     if (command == "info") return App::InfoCommand(rest);
     if (command == "dump") return App::DumpCommand(rest);

@@ -13,7 +13,7 @@ add_executable(my-granoo
   main.cpp
   ApplyGravity.cpp     # a user plugin
   HardeningSpring.cpp) # a user bond law; add yours here, one .cpp each
-target_link_libraries(my-granoo PRIVATE GranOO::DEM GranOO::Plugins)
+target_link_libraries(my-granoo PRIVATE GranOO::Run GranOO::Plugins)
 # The standard plugins register themselves from static initialisers and main.cpp uses no symbol
 # of their library: keep it linked where the linker defaults to --as-needed (Ubuntu, ...).
 target_link_options(my-granoo PRIVATE "LINKER:--no-as-needed")

@@ -9,7 +9,6 @@
 #include "GranOO/Util/Logger.hpp"
 #include "GranOO/Util/ProgressBar.hpp"
 #include "GranOO/Util/ResourceLimits.hpp"
-#include "GranOO/Util/StringConversion.hpp"
 #include "GranOO/Util/StringDistance.hpp"
 #include "GranOO/Util/XmlDocument.hpp"
 
@@ -170,95 +169,6 @@ std::string SpecDescription(const Util::AttributeSpec& spec) {
   return text;
 }
 
-std::string Usage(const std::string& program) {
-  return "usage: " + program +
-         " FILE.inp [-D name=value]... [--threads N] [--quiet]\n"
-         "       [--checkpoint-every N] [--restart OutDir/checkpoint.gdd] [--check] [--help]\n"
-         "\n"
-         "Runs the simulation described by the input file FILE.inp (thesis Appendix B).\n"
-         "\n"
-         "  -D name=value   sets the parameter ${name} (overrides <Parameter Name=\"name\"/>);\n"
-         "                  also written -Dname=value; may be repeated\n"
-         "  --threads N     number of OpenMP threads (default: the OpenMP default)\n"
-         "  --quiet         no progress line, no informational messages, no result lines\n"
-         "  --checkpoint-every N\n"
-         "                  writes OutDir/checkpoint.gdd every N iterations and on SIGINT or\n"
-         "                  SIGTERM (then stops, exit status 128 + the signal)\n"
-         "  --restart FILE  continues the run that wrote the checkpoint FILE, from its\n"
-         "                  iteration (same input; the output files are continued)\n"
-         "  --check         reads and checks the input, its sample and its plugins, then\n"
-         "                  stops without running or writing anything\n"
-         "  --help          prints this help\n"
-         "\n"
-         "Results are written to OutDir/results.json and printed as 'key = value'.\n";
-}
-
-using Arguments = ComputeProblem::CommandLine;
-
-void AddOverride(const std::string& assignment, ComputeProblem::Options& options) {
-  const auto [name, value] = Util::XmlDocument::ParseOverride(assignment);
-  options.parameters[name] = value;
-}
-
-} // namespace
-
-ComputeProblem::CommandLine ComputeProblem::ParseCommandLine(int argc, char* argv[]) {
-  Arguments parsed;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    const auto next = [&](const std::string& option) -> std::string {
-      if (i + 1 >= argc)
-        throw Error("option " + option + " needs a value", {}, "see --help");
-      return argv[++i];
-    };
-    if (arg == "--help" || arg == "-h") {
-      parsed.help = true;
-    } else if (arg == "--check") {
-      parsed.check = true;
-    } else if (arg == "--quiet" || arg == "-q") {
-      parsed.options.quiet = true;
-    } else if (arg == "-D") {
-      AddOverride(next("-D"), parsed.options);
-    } else if (arg.size() > 2 && arg.compare(0, 2, "-D") == 0) {
-      AddOverride(arg.substr(2), parsed.options);
-    } else if (arg == "--checkpoint-every") {
-      const std::string text = next(arg);
-      const std::optional<long> every = Util::StringConversion::ToLong(text);
-      if (!every || *every < 1)
-        throw Error("--checkpoint-every takes a positive whole number of iterations, not '" +
-                        text + "'",
-                    {}, "e.g. --checkpoint-every 10000");
-      parsed.options.checkpointEvery = *every;
-    } else if (arg == "--restart") {
-      parsed.options.restartFile = next(arg);
-      if (parsed.options.restartFile.empty())
-        throw Error("--restart needs the checkpoint's path", {},
-                    "e.g. --restart out/checkpoint.gdd");
-    } else if (arg == "--threads" || arg.compare(0, 10, "--threads=") == 0) {
-      const std::string text = arg == "--threads" ? next("--threads") : arg.substr(10);
-      const std::optional<int> threads = Util::StringConversion::ToInt(text);
-      if (!threads || *threads < 1)
-        throw Error("--threads takes a positive whole number, not '" + text + "'");
-      parsed.options.threads = *threads;
-    } else if (!arg.empty() && arg[0] == '-') {
-      throw Error("unknown option '" + arg + "'",
-                  {}, WithHint(Suggest(arg, {"--help", "--quiet", "--threads", "-D", "--check",
-                                                "--checkpoint-every", "--restart"}),
-                               "see --help"));
-    } else if (parsed.input.empty()) {
-      parsed.input = arg;
-    } else {
-      throw Error("a second input file '" + arg + "' (the first is '" + parsed.input + "')",
-                  {}, "give one FILE.inp");
-    }
-  }
-  if (!parsed.help && parsed.input.empty())
-    throw Error("no input file given", {}, "usage: FILE.inp [-D name=value]... (see --help)");
-  return parsed;
-}
-
-namespace {
-
 // <Displacement Free="YZ">: the letters of the components left free; bits of the others.
 std::uint8_t ReadPrescribedAxes(const XmlElement& displacement) {
   if (!displacement.Has("Free")) return 7;
@@ -287,42 +197,6 @@ ComputeProblem::ComputeProblem(const std::string& inputFile, Options options)
 }
 
 ComputeProblem::~ComputeProblem() = default;
-
-int ComputeProblem::Run(int argc, char* argv[]) {
-  const std::string program =
-      argc > 0 && argv[0] != nullptr ? fs::path(argv[0]).filename().string() : "granoo";
-  try {
-    const Arguments arguments = ParseCommandLine(argc, argv);
-    if (arguments.help) {
-      std::cout << Usage(program);
-      return 0;
-    }
-    // --quiet also silences the informational log lines of the plugins (warnings remain).
-    if (arguments.options.quiet && Util::Logger::IsEnabled(Util::Logger::Level::Info))
-      Util::Logger::SetLevel(Util::Logger::Level::Warning);
-    ComputeProblem problem(arguments.input, arguments.options);
-    if (arguments.check) {
-      problem.Check();
-      std::cout << arguments.input << ": no error found\n";
-      return 0;
-    }
-    problem.Execute();
-    if (const int signal = problem.InterruptedBy()) {
-      std::cerr << program << ": stopped by signal " << signal << " at iteration "
-                << problem.Domain().iteration << "; checkpoint '" << problem.CheckpointPath()
-                << "' written. Continue with: " << program << ' ' << arguments.input
-                << " --restart " << problem.CheckpointPath() << " (and the same -D options)"
-                << std::endl;
-      return 128 + signal;
-    }
-    return 0;
-  } catch (const Error& error) {
-    std::cerr << "granoo: error: " << error.what() << std::endl;
-  } catch (const std::exception& error) {
-    std::cerr << "granoo: error: " << error.what() << std::endl;
-  }
-  return 1;
-}
 
 // ----------------------------------------------------------------------------- reading
 

@@ -2,28 +2,82 @@
 
 #include "GranOO/Util/Error.hpp"
 #include "GranOO/Util/StringConversion.hpp"
+#include "GranOO/Util/StringDistance.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 namespace Util {
 
+namespace {
+
+// The flag of "--flag=value" or "-Xvalue" when it takes one value, else nothing.
+std::optional<std::pair<std::string, std::string>> Joined(const std::map<std::string, int>& flags,
+                                                          const std::string& arg) {
+  const auto single = [&](const std::string& flag) {
+    const auto it = flags.find(flag);
+    return it != flags.end() && (it->second == 1 || it->second == CommandLine::Repeatable);
+  };
+  const std::size_t equals = arg.find('=');
+  if (arg.compare(0, 2, "--") == 0 && equals != std::string::npos &&
+      single(arg.substr(0, equals)))
+    return std::pair{arg.substr(0, equals), arg.substr(equals + 1)};
+  if (arg.size() > 2 && arg[0] == '-' && arg[1] != '-' && single(arg.substr(0, 2)))
+    return std::pair{arg.substr(0, 2), arg.substr(2)};
+  return std::nullopt;
+}
+
+} // namespace
+
 CommandLine::CommandLine(std::string program, const std::map<std::string, int>& flags, int argc,
-                         char* argv[], int first)
+                         char* argv[], int first, std::size_t positionals)
     : program_(std::move(program)) {
   for (int i = first; i < argc; ++i) {
-    const std::string flag = argv[i];
-    const auto it = flags.find(flag);
-    if (it == flags.end()) throw Error("unknown option '" + flag + "'", {}, HelpHint());
+    const std::string arg = argv[i];
+    if (const auto joined = Joined(flags, arg)) {
+      Add(flags, joined->first, {joined->second});
+      continue;
+    }
+    const auto it = flags.find(arg);
+    if (it == flags.end()) {
+      if (!arg.empty() && arg[0] != '-' && positionals_.size() < positionals) {
+        positionals_.push_back(arg);
+        continue;
+      }
+      std::vector<std::string> names;
+      for (const auto& [name, count] : flags) names.push_back(name);
+      const std::string guess =
+          StringDistance::DidYouMean(StringDistance::ClosestNames(arg, names));
+      throw Error(!arg.empty() && arg[0] == '-'
+                      ? "unknown option '" + arg + "'"
+                      : "unexpected argument '" + arg + "'" +
+                            (positionals_.empty() ? std::string()
+                                                  : " (after '" + positionals_.back() + "')"),
+                  {}, (guess.empty() ? std::string() : guess + ' ') + HelpHint());
+    }
+    const int count = it->second == Repeatable ? 1 : it->second;
     std::vector<std::string> values;
-    for (int k = 0; k < it->second; ++k) {
+    for (int k = 0; k < count; ++k) {
       if (i + 1 >= argc || flags.count(argv[i + 1]))
-        throw Error("option " + flag + " needs " + std::to_string(it->second) + " value(s)", {},
+        throw Error("option " + arg + " needs " + std::to_string(count) + " value(s)", {},
                     HelpHint());
       values.push_back(argv[++i]);
     }
-    values_[flag] = values;
+    Add(flags, arg, values);
   }
+}
+
+void CommandLine::Add(const std::map<std::string, int>& flags, const std::string& flag,
+                      const std::vector<std::string>& values) {
+  std::vector<std::string>& stored = values_[flag];
+  if (!stored.empty() && flags.at(flag) != Repeatable)
+    throw Error("option " + flag + " is given twice", {}, "give it once; " + HelpHint());
+  stored.insert(stored.end(), values.begin(), values.end());
+}
+
+std::vector<std::string> CommandLine::All(const std::string& flag) const {
+  const std::vector<std::string>* v = Values(flag);
+  return v ? *v : std::vector<std::string>{};
 }
 
 void CommandLine::Allow(const std::vector<std::string>& allowed, const std::string& what) const {

@@ -10,7 +10,7 @@ granoo_add_test(test_DomainFile SOURCES test_DomainFile.cpp DEPENDS GranOO::DEM)
 # the .inp fixtures are in data/inputs.
 granoo_add_test(test_ComputeProblem
   SOURCES test_ComputeProblem.cpp test_InputErrors.cpp ComputeProblemSupport.cpp
-  DEPENDS GranOO::DEM)
+  DEPENDS GranOO::DEM GranOO::Run)
 granoo_add_test(test_Dynamics SOURCES test_Dynamics.cpp DEPENDS GranOO::DEM)
 
 # End-to-end tests of the granoo executable: exit code and output are both checked by

@@ -320,7 +320,7 @@ TEST_F(Checkpoint, WrongRestartsAreRefused) {
   };
   refused({"scene.inp", "--quiet", "--restart", "sample.gdd"}, "is a sample, not a checkpoint");
   refused({"scene.inp", "--quiet", "--restart", "missing.gdd"}, "cannot restart from");
-  refused({"scene.inp", "--quiet", "--checkpoint-every", "0"}, "positive whole number");
+  refused({"scene.inp", "--quiet", "--checkpoint-every", "0"}, "is not an integer in [1, ");
 
   std::string hdf5 = Bytes(dir_ / "scene.inp");
   hdf5 = Replaced(hdf5, "<PlugIn Id=\"WriteBrokenBonds\"/>", "<PlugIn Id=\"SaveHDF5\"/>");

@@ -5,6 +5,7 @@
 #include "WorkingDirectory.hpp"
 
 #include "GranOO/DEM/ComputeProblem.hpp"
+#include "GranOO/Run/RunCommand.hpp"
 #include "GranOO/Util/Error.hpp"
 
 #include <gtest/gtest.h>
@@ -232,7 +233,7 @@ TEST_F(ComputeProblemTest, PluginFailureNamesThePluginItsLineAndTheIteration) {
   EXPECT_EQ(RunIterations("each"), (std::vector<std::int64_t>{0, 1, 2}));
 }
 
-// ---------------------------------------------------------------- Run(argc, argv)
+// ---------------------------------------------------------------- Run::Main(argc, argv)
 
 int CallRun(std::vector<std::string> arguments, std::string* out = nullptr,
             std::string* err = nullptr) {
@@ -241,7 +242,7 @@ int CallRun(std::vector<std::string> arguments, std::string* out = nullptr,
   argv.push_back(nullptr);
   ::testing::internal::CaptureStdout();
   ::testing::internal::CaptureStderr();
-  const int code = DEM::ComputeProblem::Run(static_cast<int>(arguments.size()), argv.data());
+  const int code = Run::Main(static_cast<int>(arguments.size()), argv.data());
   const std::string capturedOut = ::testing::internal::GetCapturedStdout();
   const std::string capturedErr = ::testing::internal::GetCapturedStderr();
   if (out) *out = capturedOut;
@@ -279,7 +280,7 @@ TEST_F(ComputeProblemTest, RunReportsErrorsOnStderrWithExitCode1) {
   EXPECT_EQ(CallRun({"granoo", "a.inp", "-D", "novalue"}, nullptr, &err), 1);
   EXPECT_TRUE(Contains(err, "'novalue' is not a parameter assignment")) << err;
   EXPECT_EQ(CallRun({"granoo", "a.inp", "b.inp"}, nullptr, &err), 1);
-  EXPECT_TRUE(Contains(err, "a second input file")) << err;
+  EXPECT_TRUE(Contains(err, "unexpected argument 'b.inp' (after 'a.inp')")) << err;
   EXPECT_EQ(CallRun({"granoo", temp / "nowhere.inp"}, nullptr, &err), 1);
   EXPECT_TRUE(Contains(err, "nowhere.inp")) << err;
 }

@@ -46,6 +46,6 @@ granoo_add_fuzzer(fuzz_sample SOURCES fuzz_sample.cpp DEPENDS GranOO::Plugins
 
 granoo_add_fuzzer(fuzz_command_line
   SOURCES fuzz_command_line.cpp ${PROJECT_SOURCE_DIR}/apps/calibrate/CalibrateArguments.cpp
-  DEPENDS GranOO::DEM granoo_cooker_core
+  DEPENDS GranOO::Run granoo_cooker_core
   SEEDS ${CMAKE_CURRENT_SOURCE_DIR}/seeds/command_line)
 target_include_directories(fuzz_command_line PRIVATE ${PROJECT_SOURCE_DIR}/apps/calibrate)

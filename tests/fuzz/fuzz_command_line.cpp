@@ -5,7 +5,7 @@
 #include "CalibrateArguments.hpp"
 #include "CookerArguments.hpp"
 
-#include "GranOO/DEM/ComputeProblem.hpp"
+#include "GranOO/Run/RunCommand.hpp"
 
 #include <exception>
 #include <string>
@@ -53,7 +53,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const int argc = static_cast<int>(arguments.size());
   Refusing([&] {
     switch (data[0] % 3) {
-    case 0: (void)DEM::ComputeProblem::ParseCommandLine(argc, argv.data()); break;
+    case 0: (void)Run::Parse(argc, argv.data()); break;
     case 1: CookerCommand(argc, argv.data()); break;
     default: CalibrateCommand(argc, argv.data());
     }

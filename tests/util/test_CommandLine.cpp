@@ -3,19 +3,26 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
 #include <string>
 #include <vector>
 
 namespace {
 
-// A command line "tool ARGS..." with the flags --threads, --count, --refinements, --x (1 value).
-Util::CommandLine Parse(std::vector<std::string> args) {
-  args.insert(args.begin(), "tool");
+// The command line "program ARGS...".
+Util::CommandLine Parsed(const std::string& program, const std::map<std::string, int>& flags,
+                         std::vector<std::string> args, std::size_t positionals = 0) {
+  args.insert(args.begin(), program);
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
-  return Util::CommandLine(
-      "tool", {{"--threads", 1}, {"--count", 1}, {"--refinements", 1}, {"--x", 1}},
-      static_cast<int>(argv.size()), argv.data());
+  return Util::CommandLine(program, flags, static_cast<int>(argv.size()), argv.data(), 1,
+                           positionals);
+}
+
+// "tool ARGS..." with the flags --threads, --count, --refinements, --x (1 value).
+Util::CommandLine Parse(std::vector<std::string> args) {
+  return Parsed("tool", {{"--threads", 1}, {"--count", 1}, {"--refinements", 1}, {"--x", 1}},
+                std::move(args));
 }
 
 std::string ErrorOf(const Util::CommandLine& c, long (*read)(const Util::CommandLine&)) {
@@ -87,4 +94,45 @@ TEST(CommandLine, AllowRefusesTheOptionsOfOtherCommands) {
   } catch (const Util::Error& e) {
     EXPECT_EQ(e.Message(), "unknown option '--count' for tool b");
   }
+}
+
+namespace {
+
+// "run FILE [-D a=b]... [--threads N] [--quiet]": one positional, a repeatable short flag.
+Util::CommandLine ParseRun(std::vector<std::string> args) {
+  return Parsed("run", {{"-D", Util::CommandLine::Repeatable}, {"--threads", 1}, {"--quiet", 0}},
+                std::move(args), 1);
+}
+
+std::string ParseError(const std::vector<std::string>& args) {
+  try {
+    ParseRun(args);
+  } catch (const Util::Error& e) {
+    return e.Message() + " | " + e.Hint();
+  }
+  return "";
+}
+
+} // namespace
+
+TEST(CommandLine, RepeatableJoinedAndPositionalArguments) {
+  const Util::CommandLine c =
+      ParseRun({"-D", "a=1", "in.inp", "-Db=2", "--threads=3", "-D", "c=x=y", "--quiet"});
+  EXPECT_EQ(c.All("-D"), (std::vector<std::string>{"a=1", "b=2", "c=x=y"}));
+  EXPECT_EQ(c.Threads(1), 3);
+  EXPECT_TRUE(c.Has("--quiet"));
+  EXPECT_EQ(c.Positionals(), (std::vector<std::string>{"in.inp"}));
+  EXPECT_TRUE(ParseRun({}).All("-D").empty());
+  EXPECT_TRUE(ParseRun({}).Positionals().empty());
+}
+
+TEST(CommandLine, SurplusTwiceGivenAndMisspeltArgumentsAreRefused) {
+  EXPECT_NE(ParseError({"a.inp", "b.inp"}).find("unexpected argument 'b.inp' (after 'a.inp')"),
+            std::string::npos);
+  EXPECT_NE(ParseError({"--threads", "2", "--threads", "3"}).find("--threads is given twice"),
+            std::string::npos);
+  EXPECT_NE(ParseError({"--quite"}).find("unknown option '--quite' | did you mean '--quiet'?"),
+            std::string::npos)
+      << ParseError({"--quite"});
+  EXPECT_THROW(ParseRun({"--threads="}).Threads(1), Util::Error); // an empty joined value
 }

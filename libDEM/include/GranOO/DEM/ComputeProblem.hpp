@@ -51,7 +51,8 @@ struct BoundaryConditionInput {
   std::optional<std::array<ScalarInput, 3>> rotationVector;
 };
 
-// Runs an .inp file (thesis §2.4.2, Appendix B): reads it, loads the sample, runs the
+// Runs an .inp file (thesis §2.4.2, Appendix B; its command line is GranOO::Run's
+// Run::Main, `granoo run`): reads it, loads the sample, runs the
 // PreProcessing sequence once, the Processing sequence TotIteration times (each plugin every
 // IterLoop iterations) and the PostProcessing sequence once. Errors in the input stop it before
 // any simulation, with file, line and attribute.
@@ -85,20 +86,6 @@ public:
     std::int64_t checkpointEvery = 0;
     std::string restartFile;
   };
-
-  // The thesis's Main.cpp pattern: `return DEM::ComputeProblem::Run(argc, argv);` with
-  // arguments FILE.inp [-D name=value]... [--threads N] [--quiet] [--checkpoint-every N]
-  // [--restart FILE] [--check]. Returns the exit code (128 + the signal when interrupted);
-  // prints errors to stderr.
-  static int Run(int argc, char* argv[]);
-  // Those arguments (argv[0] is the program), checked and converted; Util::Error otherwise.
-  struct CommandLine {
-    std::string input;
-    Options options;
-    bool help = false;
-    bool check = false; // --check: read and check everything, run nothing
-  };
-  static CommandLine ParseCommandLine(int argc, char* argv[]);
 
   ComputeProblem(const std::string& inputFile, Options options);
   ~ComputeProblem();
