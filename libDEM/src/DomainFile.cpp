@@ -500,6 +500,7 @@ void ConvertLegacyKinds(BondArrays& b, LegacyBondColumns& legacy) {
   const std::size_t m = b.Size();
   for (const auto& column : legacy.values)
     if (column.size() != m) throw FormatError("a bond parameter array has the wrong length");
+  if (b.law.size() != m) throw FormatError("its bond kinds have the wrong length");
   std::uint8_t beam = BondLawTable::NotFound, spring = BondLawTable::NotFound;
   for (std::size_t i = 0; i < m; ++i) {
     if (b.law[i] > 2)
@@ -587,6 +588,9 @@ void VisitPeriodicity(IO& io, E& e) {
 
 // Version 2 contacts: kind 0 was the linear spring, 1 Hertz; their tangent is recomputed.
 void ConvertLegacyContacts(ContactArrays& c) {
+  const std::size_t n = c.Size();
+  if (c.law.size() != n || c.stiffness.size() != n || c.overlap.size() != n)
+    throw FormatError("its contact arrays differ in length");
   c.lawNames = {"LinearSpring", "Hertz"};
   c.tangent.resize(c.Size());
   for (std::size_t k = 0; k < c.Size(); ++k) {

@@ -666,6 +666,23 @@ TEST_F(DomainFileTest, DamagedArchiveSignatureIsRefusedWithoutAllocating) {
   ExpectLoadError(Path("damaged.gdd"), "damaged archive header");
 }
 
+// The inputs that crashed the loader under tests/fuzz/fuzz_sample, kept in
+// tests/fuzz/regressions/fuzz_sample (a leading 'Z' asks the fuzz target to gzip the rest; the
+// plain rest reaches the same parser): each is now a Util::Error naming the file.
+TEST_F(DomainFileTest, FuzzFindingsAreRefused) {
+  const std::filesystem::path findings =
+      std::filesystem::path(GRANOO_TEST_DATA_DIR) / "../../fuzz/regressions/fuzz_sample";
+  int count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(findings)) {
+    std::string bytes = ReadBytes(entry.path().string());
+    if (!bytes.empty() && bytes[0] == 'Z') bytes.erase(0, 1);
+    WriteBytes(Path("finding.gdd"), bytes);
+    EXPECT_THROW((void)DomainFile::Load(Path("finding.gdd")), Util::Error) << entry.path();
+    ++count;
+  }
+  EXPECT_GE(count, 2);
+}
+
 // Same, at every single byte of the committed v1 sample.
 TEST_F(DomainFileTest, TruncatedVersion1SampleIsReportedAtEveryByte) {
   const std::string whole = ReadBytes(SampleV1);
