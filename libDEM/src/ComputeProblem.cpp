@@ -546,13 +546,13 @@ void ComputeProblem::Execute() {
     for (const auto& [phase, sequence] : CheckpointedPhases(*this))
       for (std::size_t k = 0; k < sequence->size(); ++k) {
         const StateRecord& record = state.at(StateKey(phase, k, (*sequence)[k]));
-        StartPlugIn((*sequence)[k], "cannot restart",
+        CallPlugIn((*sequence)[k], "cannot restart",
                     [&](PlugIn& p) { p.Restore(*this, record); });
       }
   } else {
     for (auto* sequence : {&preProcessing_, &processing_, &postProcessing_})
       for (ScheduledPlugIn& scheduled : *sequence)
-        StartPlugIn(scheduled, "cannot start", [&](PlugIn& p) { p.Init(*this); });
+        CallPlugIn(scheduled, "cannot start", [&](PlugIn& p) { p.Init(*this); });
     RunSequence(preProcessing_, false);
   }
 
@@ -572,6 +572,9 @@ void ComputeProblem::Execute() {
   if (interruptedBy_ != 0) return;
 
   RunSequence(postProcessing_, false);
+  for (auto* sequence : {&preProcessing_, &processing_, &postProcessing_})
+    for (ScheduledPlugIn& scheduled : *sequence)
+      CallPlugIn(scheduled, "cannot finish", [&](PlugIn& p) { p.Finish(*this); });
   WriteResults();
   if (verbose)
     for (const auto& [key, value] : resultDisplay_) std::cout << key << " = " << value << '\n';
@@ -616,10 +619,10 @@ void ComputeProblem::RunProcessing() {
   progress.Finish();
 }
 
-template <class Start>
-void ComputeProblem::StartPlugIn(ScheduledPlugIn& scheduled, const char* failed, Start start) {
+template <class Call>
+void ComputeProblem::CallPlugIn(ScheduledPlugIn& scheduled, const char* failed, Call call) {
   try {
-    start(*scheduled.plugin);
+    call(*scheduled.plugin);
   } catch (const Error& failure) {
     if (!failure.Where().file.empty()) throw;
     throw Error("plugin '" + scheduled.name + "' " + failed + ": " + failure.Message(),

@@ -9,7 +9,8 @@
 // While the run goes the file is OutDir/<File>.part and is flushed after each frame, so a crash
 // leaves a readable file holding the frames written so far (the datasets are created, at the
 // size of the domain then, by the first frame); when the plugin is destroyed at the
-// end of the run, the file is closed and renamed to OutDir/<File> (atomic). Then, when a
+// end of the run, the file is closed and renamed to OutDir/<File> (atomic). A run restarted from
+// a checkpoint reopens the .part file and cuts its series back to the checkpoint's frames. Then, when a
 // WriteSensors plugin of this run wrote OutDir/<Sensors> (default Sensors.txt), its columns are
 // added as /sensors/<column> (one value per sensor row) with the column's unit.
 
@@ -22,6 +23,8 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <cstdio>
 #include <ctime>
 #include <fstream>
@@ -38,10 +41,14 @@ const std::vector<Util::AttributeSpec> attributeSpecs = {
      "deflate level of the frame datasets (0: none, much faster on large samples)"},
 };
 
+// ": <the system's reason>" after a failed HDF5 call that set errno (a full disk), else "".
+std::string Cause() { return errno != 0 ? std::string(": ") + std::strerror(errno) : ""; }
+
 // Throws when an HDF5 call failed (negative id or status).
 hid_t Check(hid_t result, const std::string& what) {
   if (result < 0)
-    throw Util::Error("HDF5: cannot " + what, {}, "check OutDir, its permissions and free space");
+    throw Util::Error("HDF5: cannot " + what + Cause(), {},
+                      "check OutDir, its permissions and free space");
   return result;
 }
 
@@ -92,7 +99,24 @@ public:
     H5Sclose(space);
     Describe(id_, units, description);
   }
+  // The dataset `name` of a file being continued after a restart, cut back to its first
+  // `frames` frames (those of the checkpoint).
+  Series(hid_t parent, const char* name, hid_t type, hsize_t frames) : type_(type) {
+    id_ = Check(H5Dopen2(parent, name, H5P_DEFAULT), std::string("open the dataset ") + name);
+    const hid_t space = Check(H5Dget_space(id_), "get a data space");
+    std::vector<hsize_t> size(static_cast<std::size_t>(H5Sget_simple_extent_ndims(space)));
+    H5Sget_simple_extent_dims(space, size.data(), nullptr);
+    H5Sclose(space);
+    if (size.empty() || size[0] < frames)
+      throw Util::Error(std::string("the HDF5 dataset ") + name + " holds fewer frames than at "
+                        "the checkpoint", {}, "keep OutDir as the run left it, or start again");
+    dims_.assign(size.begin() + 1, size.end());
+    for (hsize_t d : dims_) empty_ = empty_ || d == 0;
+    frames_ = size[0] = frames;
+    Check(H5Dset_extent(id_, size.data()), std::string("cut back the dataset ") + name);
+  }
   ~Series() { H5Dclose(id_); }
+  hsize_t Frames() const { return frames_; }
   Series(const Series&) = delete;
   Series& operator=(const Series&) = delete;
 
@@ -139,13 +163,11 @@ void WriteArray(hid_t parent, const char* name, hid_t type, hsize_t n, const voi
 
 class SaveHDF5 final : public DEM::PlugIn {
 public:
+  // A run that did not finish (an error, a signal) leaves its frames in the .part file.
   ~SaveHDF5() override {
     if (file_ < 0) return;
-    try {
-      Close();
-    } catch (const std::exception& error) {
-      std::fprintf(stderr, "SaveHDF5: %s\n", error.what());
-    }
+    ReleaseSeries();
+    H5Fclose(file_);
   }
 
   void ReadXml(const Util::XmlElement& element) override {
@@ -158,15 +180,42 @@ public:
   }
 
   void Init(DEM::ComputeProblem& problem) override {
-    path_ = problem.OutputPath(fileName_);
-    sensorsPath_ = problem.OutputPath(sensorsName_);
-    start_ = std::time(nullptr);
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); // errors become Util::Error, not stderr noise
+    Paths(problem);
     file_ = Check(H5Fcreate((path_ + ".part").c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
                   "create '" + path_ + ".part'");
     StringAttribute(file_, "format", "GranOO HDF5 results 1 (docs/output-formats.md)");
     StringAttribute(file_, "input", problem.InputFile());
     StringAttribute(file_, "sample", problem.SampleFile());
+  }
+
+  // The frame count: a restart continues OutDir/<File>.part from it (flushed after each frame).
+  void SaveState(DEM::StateRecord& state) const override {
+    state.PutInteger("frames", time_ ? static_cast<std::int64_t>(time_->Frames()) : 0);
+  }
+
+  void Restore(DEM::ComputeProblem& problem, const DEM::StateRecord& state) override {
+    const std::int64_t frames = state.Integer("frames");
+    if (frames == 0) return Init(problem); // no frame yet: the datasets come with the first
+    Paths(problem);
+    const std::string part = path_ + ".part";
+    // A run stopped by a signal or an error closed its file and renamed it: continue that one.
+    struct stat info {};
+    if (::stat(part.c_str(), &info) != 0 && std::rename(path_.c_str(), part.c_str()) != 0)
+      throw Util::Error("neither '" + part + "' nor '" + path_ + "' is there to continue", {},
+                        "a restart continues the run's files: keep OutDir as the run left it");
+    file_ = Check(H5Fopen(part.c_str(), H5F_ACC_RDWR, H5P_DEFAULT),
+                  "open '" + part + "' to continue it (a restart continues the run's file)");
+    const hsize_t f = static_cast<hsize_t>(frames);
+    const hid_t d = H5T_NATIVE_DOUBLE;
+    time_ = std::make_unique<Series>(file_, "time", d, f);
+    iteration_ = std::make_unique<Series>(file_, "iteration", H5T_NATIVE_INT64, f);
+    position_ = std::make_unique<Series>(file_, "elements/position", d, f);
+    orientation_ = std::make_unique<Series>(file_, "elements/orientation", d, f);
+    velocity_ = std::make_unique<Series>(file_, "elements/velocity", d, f);
+    angularVelocity_ = std::make_unique<Series>(file_, "elements/angular_velocity", d, f);
+    broken_ = std::make_unique<Series>(file_, "bonds/broken", H5T_NATIVE_UINT8, f);
+    axialForce_ = std::make_unique<Series>(file_, "bonds/axial_force", d, f);
+    buffer_.resize(4 * problem.Domain().ElementCount());
   }
 
   void Run(DEM::ComputeProblem& problem) override {
@@ -184,6 +233,7 @@ public:
         Interleaved({&e.angularVelocity.x, &e.angularVelocity.y, &e.angularVelocity.z}));
     broken_->Append(b.broken.data());
     axialForce_->Append(b.axialForce.data());
+    errno = 0;
     Check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "flush the file");
   }
 
@@ -195,10 +245,26 @@ public:
            9. * static_cast<double>(domain.BondCount()) + 16.;
   }
 
-  std::string CheckpointLimitation() const override {
-    return "its HDF5 file (written as a .part file, renamed at the end) cannot be continued "
-           "after a restart yet: in a checkpointed run, record with WriteSensors, SaveVTK or "
-           "SaveDomain";
+  // The run is over: the sensors, then the file closed and renamed. The file is closed
+  // whatever happens (a full disk may fail the sensors or the close); then it keeps its .part
+  // name, with the frames written so far.
+  void Finish(DEM::ComputeProblem&) override {
+    ReleaseSeries();
+    std::string failure;
+    try {
+      AddSensors();
+    } catch (const std::exception& error) {
+      failure = error.what();
+    }
+    const hid_t file = file_;
+    file_ = -1;
+    errno = 0;
+    if (H5Fclose(file) < 0 && failure.empty())
+      failure = "HDF5: cannot close the file" + Cause();
+    if (!failure.empty())
+      throw Util::Error(failure + "; its frames so far are in '" + path_ + ".part'");
+    if (std::rename((path_ + ".part").c_str(), path_.c_str()) != 0)
+      throw Util::Error("cannot rename '" + path_ + ".part' to '" + path_ + "'");
   }
 
   // Before the first frame the datasets do not exist yet: a removal then changes nothing (a
@@ -210,6 +276,16 @@ public:
   }
 
 private:
+  void Paths(const DEM::ComputeProblem& problem) {
+    path_ = problem.OutputPath(fileName_);
+    sensorsPath_ = problem.OutputPath(sensorsName_);
+    start_ = std::time(nullptr);
+    // HDF5 1.10's exit handler crashes on a file whose close failed (a full disk): without it
+    // the process exits cleanly and the file keeps what its last successful flush wrote.
+    H5dont_atexit();
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); // errors become Util::Error, not stderr noise
+  }
+
   // The static arrays and the frame series, sized by the domain of the first frame.
   void CreateDatasets(const DEM::DiscreteDomain& domain) {
     const hsize_t n = domain.ElementCount(), m = domain.BondCount();
@@ -289,6 +365,8 @@ private:
       if (row.size() != values.size()) break; // a partly written last row
       for (std::size_t c = 0; c < row.size(); ++c) values[c].push_back(row[c]);
     }
+    if (H5Lexists(file_, "sensors", H5P_DEFAULT) > 0) // a restarted run's file: written again
+      Check(H5Ldelete(file_, "sensors", H5P_DEFAULT), "replace /sensors");
     const hid_t sensors = Group("sensors");
     StringAttribute(sensors, "source", sensorsName_);
     for (std::size_t c = 0; c < names.size(); ++c)
@@ -298,21 +376,10 @@ private:
     H5Gclose(sensors);
   }
 
-  void Close() {
-    time_.reset();
-    iteration_.reset();
-    position_.reset();
-    orientation_.reset();
-    velocity_.reset();
-    angularVelocity_.reset();
-    broken_.reset();
-    axialForce_.reset();
-    AddSensors();
-    const hid_t file = file_;
-    file_ = -1;
-    Check(H5Fclose(file), "close the file");
-    if (std::rename((path_ + ".part").c_str(), path_.c_str()) != 0)
-      throw Util::Error("cannot rename '" + path_ + ".part' to '" + path_ + "'");
+  void ReleaseSeries() {
+    for (auto* series : {&time_, &iteration_, &position_, &orientation_, &velocity_,
+                         &angularVelocity_, &broken_, &axialForce_})
+      series->reset();
   }
 
   std::string fileName_, sensorsName_, path_, sensorsPath_;

@@ -109,7 +109,9 @@ granoo_add_test(test_ParallelDeterminism SOURCES test_ParallelDeterminism.cpp
                 DEPENDS GranOO::Plugins)
 # Checkpoint and restart of runs of the granoo executable, killed and restarted.
 if(TARGET granoo)
-  granoo_add_test(test_Checkpoint SOURCES test_Checkpoint.cpp DEPENDS GranOO::DEM)
+  granoo_add_test(test_Checkpoint SOURCES test_Checkpoint.cpp
+                  DEPENDS GranOO::DEM ${HDF5_C_LIBRARIES})
+  target_include_directories(test_Checkpoint SYSTEM PRIVATE ${HDF5_C_INCLUDE_DIRS})
   target_compile_definitions(test_Checkpoint PRIVATE GRANOO_EXECUTABLE="$<TARGET_FILE:granoo>")
   add_dependencies(test_Checkpoint granoo)
 endif()

@@ -119,6 +119,13 @@ private:
   int at_ = 0;
 };
 
+// A plugin that declares it cannot be checkpointed.
+class TestUncheckpointable : public DEM::PlugIn {
+public:
+  void Run(DEM::ComputeProblem&) override {}
+  std::string CheckpointLimitation() const override { return "it keeps a secret (test only)"; }
+};
+
 class Noop : public DEM::PlugIn {
 public:
   void Run(DEM::ComputeProblem&) override {}
@@ -141,6 +148,8 @@ GRANOO_REGISTER_PLUGIN(TestProbe, "TestProbe", ({}),
                        "Evaluates the first load and boundary condition (test only)", ({}));
 GRANOO_REGISTER_PLUGIN(TestThrow, "TestThrow", ({}), "Throws at an iteration (test only)",
                        ({{"At", "int", "0", "", "the iteration"}}));
+GRANOO_REGISTER_PLUGIN(TestUncheckpointable, "TestUncheckpointable", ({}),
+                       "Cannot be checkpointed (test only)", ({}));
 
 namespace {
 // A stand-in "ApplyLoad" so that the misspelling "ApplyLoda" has its intended neighbour; the

@@ -1,7 +1,7 @@
 // Checkpoint and restart (granoo run --checkpoint-every / --restart): a run killed by SIGKILL at
 // a random moment, then restarted from its last checkpoint, ends with the same bits as the
 // uninterrupted run: final state, sensor file, broken-bond log, ParaView collection and
-// results. Two scenes: a tension test whose beams break (boundary-condition reaction work,
+// results, HDF5 series. Two scenes: a tension test whose beams break (boundary-condition reaction work,
 // damping, the Check plugin's memory), and the same with frictional contacts between the
 // broken pairs, which still overlap (friction springs carried from step to step, Verlet lists
 // rebuilt after the restart). The runs are the granoo executable's, as a user starts and kills them.
@@ -10,6 +10,7 @@
 #include "CubicSample.hpp"
 
 #include <gtest/gtest.h>
+#include <hdf5.h>
 
 #include <chrono>
 #include <csignal>
@@ -67,6 +68,7 @@ const char* const Scene = R"(<GranOO>
     </PlugIn>
     <PlugIn Id="WriteBrokenBonds"/>
     <PlugIn Id="SaveVTK" IterLoop="500"/>
+    <PlugIn Id="SaveHDF5" IterLoop="100"/>
     <PlugIn Id="ApplyLocalDamping" Coefficient="0.1"/>
     <PlugIn Id="IntegrateAccelerationLinear"/>
     <PlugIn Id="IntegrateAccelerationAngular"/>
@@ -116,7 +118,10 @@ int Wait(pid_t pid) {
   return status;
 }
 
-int ExitCode(int status) { return WIFEXITED(status) ? WEXITSTATUS(status) : -1; }
+// The exit status, or minus the signal that ended the process.
+int ExitCode(int status) {
+  return WIFEXITED(status) ? WEXITSTATUS(status) : WIFSIGNALED(status) ? -WTERMSIG(status) : -1000;
+}
 
 class Checkpoint : public ::testing::Test {
 protected:
@@ -169,6 +174,32 @@ protected:
     return iteration;
   }
 
+  // Every frame series of Results.h5 holds the same values.
+  void ExpectSameSeries() {
+    for (const char* series : {"time", "elements/position", "elements/orientation",
+                               "elements/velocity", "elements/angular_velocity",
+                               "bonds/axial_force"}) {
+      const std::vector<double> a = Series(dir_ / "reference" / "Results.h5", series);
+      EXPECT_EQ(a.size() % 30, 0u) << series; // 30 frames
+      EXPECT_FALSE(a.empty()) << series;
+      EXPECT_TRUE(a == Series(dir_ / "restarted" / "Results.h5", series)) << series << " differs";
+    }
+  }
+
+  static std::vector<double> Series(const fs::path& file, const char* name) {
+    std::vector<double> values;
+    const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (f < 0) return values;
+    const hid_t d = H5Dopen2(f, name, H5P_DEFAULT);
+    const hid_t space = H5Dget_space(d);
+    values.resize(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
+    H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data());
+    H5Sclose(space);
+    H5Dclose(d);
+    H5Fclose(f);
+    return values;
+  }
+
   void ExpectSameOutputs() {
     for (const char* file : {"Final_00003000.gdd", "Sensors.txt", "BrokenBonds.txt",
                              "Domain.pvd", "Domain_00002500.vtu", "results.json"}) {
@@ -176,6 +207,7 @@ protected:
       EXPECT_FALSE(a.empty()) << file;
       EXPECT_TRUE(a == Bytes(dir_ / "restarted" / file)) << file << " differs";
     }
+    ExpectSameSeries();
   }
 
   fs::path dir_;
@@ -321,11 +353,6 @@ TEST_F(Checkpoint, WrongRestartsAreRefused) {
   refused({"scene.inp", "--quiet", "--restart", "sample.gdd"}, "is a sample, not a checkpoint");
   refused({"scene.inp", "--quiet", "--restart", "missing.gdd"}, "cannot restart from");
   refused({"scene.inp", "--quiet", "--checkpoint-every", "0"}, "is not an integer in [1, ");
-
-  std::string hdf5 = Bytes(dir_ / "scene.inp");
-  hdf5 = Replaced(hdf5, "<PlugIn Id=\"WriteBrokenBonds\"/>", "<PlugIn Id=\"SaveHDF5\"/>");
-  std::ofstream(dir_ / "hdf5.inp") << hdf5;
-  refused({"hdf5.inp", "--quiet", "--checkpoint-every", "10"}, "cannot be checkpointed");
 
   // A checkpoint of this scene, then an input with another plugin sequence, and an output
   // file cut short.

@@ -285,6 +285,22 @@ TEST_F(ComputeProblemTest, RunReportsErrorsOnStderrWithExitCode1) {
   EXPECT_TRUE(Contains(err, "nowhere.inp")) << err;
 }
 
+// A plugin that cannot be checkpointed makes a checkpointed run (or a restart) fail before it
+// starts, naming the plugin, its line and its reason; without checkpoints the run goes on.
+TEST_F(ComputeProblemTest, CheckpointingAPluginThatCannotBeIsRefusedUpFront) {
+  std::string err;
+  const std::string out = "-Dout=" + (temp / "out"), sample = "-Dsample=" + (temp / "sample.gdd");
+  EXPECT_EQ(CallRun({"granoo", Input("uncheckpointable.inp"), out, sample, "--quiet",
+                     "--checkpoint-every", "2"},
+                    nullptr, &err),
+            1);
+  EXPECT_TRUE(Contains(err, "uncheckpointable.inp:7: <PlugIn> plugin 'TestUncheckpointable' "
+                            "cannot be checkpointed: it keeps a secret"))
+      << err;
+  EXPECT_FALSE(fs::exists(temp / "out"));
+  EXPECT_EQ(CallRun({"granoo", Input("uncheckpointable.inp"), out, sample, "--quiet"}), 0);
+}
+
 TEST_F(ComputeProblemTest, RunHelpPrintsUsage) {
   std::string out;
   EXPECT_EQ(CallRun({"granoo", "--help"}, &out), 0);

@@ -966,8 +966,8 @@ TEST(PluginsDetectWear, WearLeavingThePeriodicCellIsRemovedAndThePluginsFollow) 
   const DEM::DiscreteDomain& end = problem.Domain();
   ASSERT_EQ(end.ElementCount(), 6u);
   // SaveHDF5 in PostProcessing had written no frame when the elements went: it follows, and
-  // its frame is in the file (renamed from .part when the problem ends).
-  EXPECT_TRUE(std::filesystem::exists(run.OutDir() + "/End.h5.part"));
+  // its frame is in the file (renamed from .part when the run finishes).
+  EXPECT_TRUE(std::filesystem::exists(run.OutDir() + "/End.h5"));
   EXPECT_EQ(problem.Results().at("wear_removed"), "2");
   EXPECT_EQ(end.GetElementSet("Fixed").Items(), (std::vector<std::uint32_t>{4}));
   EXPECT_EQ(end.Elements().position.Get(4), Eigen::Vector3d(18 * R, 0., 0.));

@@ -141,9 +141,9 @@ private:
   void CheckDiskSpace() const;
   void CheckCheckpointing() const;
   RunState ReadAndCheck(); // the checkpoint's run state when restarting
-  // start(plugin) (Init or Restore), its errors naming the plugin and its line.
-  template <class Start>
-  void StartPlugIn(ScheduledPlugIn& scheduled, const char* failed, Start start);
+  // call(plugin) (Init, Restore or Finish), its errors naming the plugin and its line.
+  template <class Call>
+  void CallPlugIn(ScheduledPlugIn& scheduled, const char* failed, Call call);
   // The sequences whose plugins a checkpoint saves, with their names: {name, &sequence}.
   template <class Self> static auto CheckpointedPhases(Self& self) {
     return std::array{std::pair{"Processing", &self.processing_},

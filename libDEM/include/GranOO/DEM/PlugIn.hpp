@@ -35,6 +35,9 @@ public:
   // Called once, after the sample is loaded and all plugins are read, before any sequence runs.
   virtual void Init(ComputeProblem& problem) { (void)problem; }
   virtual void Run(ComputeProblem& problem) = 0;
+  // Called on every plugin once the PostProcessing sequence has run (not after an error or an
+  // interruption): a plugin completes its files there, so that a failure is the run's.
+  virtual void Finish(ComputeProblem& problem) { (void)problem; }
   // Called on every plugin after a plugin removed elements (DiscreteDomain::RemoveElements):
   // one that keeps element or bond indices renumbers them with the domain's
   // LastElementRenumbering / LastBondRenumbering, or throws Util::Error when it cannot follow.
