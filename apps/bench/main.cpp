@@ -10,6 +10,9 @@
 #include "GranOO/DEM/ContactUpdate.hpp"
 #include "GranOO/DEM/DomainFile.hpp"
 #include "GranOO/DEM/VelocityVerlet.hpp"
+#include "GranOO/Util/CommandLine.hpp"
+#include "GranOO/Util/Error.hpp"
+#include "GranOO/Util/StringConversion.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -20,8 +23,10 @@
 #include <iostream>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <random>
 #include <algorithm>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -283,38 +288,46 @@ void BenchGranular(const fs::path& dir, int elements, int steps, const std::vect
   }
 }
 
+// --threads T1,T2,...: each a thread count in [1, Util::CommandLine::MaxThreads].
+std::vector<int> ThreadCounts(const std::string& list) {
+  std::vector<int> counts;
+  std::stringstream items(list);
+  for (std::string item; std::getline(items, item, ',');) {
+    const std::optional<int> t = Util::StringConversion::ToInt(item);
+    if (!t || *t < 1 || *t > Util::CommandLine::MaxThreads)
+      throw Util::Error("--threads: '" + item + "' is not a thread count in [1, " +
+                            std::to_string(Util::CommandLine::MaxThreads) + "]",
+                        {}, "e.g. --threads 1,2");
+    counts.push_back(*t);
+  }
+  if (counts.empty()) throw Util::Error("--threads lists no thread count", {}, "e.g. --threads 1,2");
+  return counts;
+}
+
 } // namespace
 
 int main(int argc, char* argv[]) {
   int elements = 10000, steps = 2000;
   std::vector<int> threads{1, 2};
   std::string scene = "bonded";
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--help" || a == "-h") {
+  try {
+    const Util::CommandLine a("granoo-bench",
+                              {{"--scene", 1}, {"--elements", 1}, {"--steps", 1},
+                               {"--threads", 1}, {"--help", 0}, {"-h", 0}},
+                              argc, argv);
+    if (a.Has("--help") || a.Has("-h")) {
       std::cout << Usage;
       return 0;
-    } else if (a == "--scene" && i + 1 < argc) {
-      scene = argv[++i];
-      if (scene != "bonded" && scene != "granular") {
-        std::cerr << "granoo-bench: --scene takes bonded or granular, not '" << scene << "'\n";
-        return 1;
-      }
-    } else if (a == "--elements" && i + 1 < argc) {
-      elements = std::atoi(argv[++i]);
-    } else if (a == "--steps" && i + 1 < argc) {
-      steps = std::atoi(argv[++i]);
-    } else if (a == "--threads" && i + 1 < argc) {
-      threads.clear();
-      for (std::string list = argv[++i]; !list.empty();) {
-        const auto comma = list.find(',');
-        threads.push_back(std::atoi(list.substr(0, comma).c_str()));
-        list = comma == std::string::npos ? "" : list.substr(comma + 1);
-      }
-    } else {
-      std::cerr << "granoo-bench: unknown argument '" << a << "'\n" << Usage;
-      return 1;
     }
+    scene = a.Text("--scene", scene);
+    if (scene != "bonded" && scene != "granular")
+      throw Util::Error("--scene takes bonded or granular, not '" + scene + "'");
+    elements = static_cast<int>(a.Integer("--elements", elements, 1, 100'000'000L));
+    steps = static_cast<int>(a.Integer("--steps", steps, 1, 1'000'000'000L));
+    if (a.Has("--threads")) threads = ThreadCounts(a.Text("--threads"));
+  } catch (const std::exception& e) {
+    std::cerr << "granoo-bench: error: " << e.what() << '\n';
+    return 1;
   }
   try {
     const fs::path dir = fs::temp_directory_path() / ("granoo-bench-" + std::to_string(::getpid()));

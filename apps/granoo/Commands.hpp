@@ -1,5 +1,8 @@
 #pragma once
 
+#include "GranOO/Util/CommandLine.hpp"
+
+#include <map>
 #include <string>
 #include <vector>
 
@@ -14,8 +17,10 @@ int PluginsCommand(const std::vector<std::string>& arguments);
 int ExportCommand(const std::vector<std::string>& arguments);
 int RenderCommand(const std::vector<std::string>& arguments);
 
-// Throws the Util::Error for an argument the subcommand does not take, with a suggestion.
-[[noreturn]] void UnknownArgument(const std::string& command, const std::string& argument,
-                                  const std::vector<std::string>& options);
+// The arguments of `granoo <command>` (Util::CommandLine: its errors name the option, suggest
+// the closest one and point to `granoo <command> --help`); --help and -h are added to flags.
+Util::CommandLine ParseArguments(const std::string& command,
+                                 const std::vector<std::string>& arguments,
+                                 std::map<std::string, int> flags, std::size_t positionals);
 
 } // namespace App

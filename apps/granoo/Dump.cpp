@@ -122,33 +122,21 @@ Table Bonds(const DEM::DiscreteDomain& domain) {
 } // namespace
 
 int DumpCommand(const std::vector<std::string>& arguments) {
-  std::string file, format;
-  bool bonds = false;
-  for (const std::string& argument : arguments) {
-    if (argument == "--help" || argument == "-h") {
-      std::cout << DumpUsage;
-      return 0;
-    }
-    if (argument == "--bonds") {
-      bonds = true;
-    } else if (argument == "--csv" || argument == "--json") {
-      if (!format.empty() && format != argument)
-        throw Util::Error("give one of --csv and --json, not both");
-      format = argument;
-    } else if (!argument.empty() && argument[0] == '-') {
-      UnknownArgument("dump", argument, {"--bonds", "--csv", "--json", "--help"});
-    } else if (file.empty()) {
-      file = argument;
-    } else {
-      throw Util::Error("dump takes one FILE.gdd, got '" + file + "' and '" + argument + "'");
-    }
+  const Util::CommandLine a =
+      ParseArguments("dump", arguments, {{"--bonds", 0}, {"--csv", 0}, {"--json", 0}}, 1);
+  if (a.Has("--help") || a.Has("-h")) {
+    std::cout << DumpUsage;
+    return 0;
   }
-  if (file.empty())
-    throw Util::Error("no sample file given", {}, "usage: granoo dump FILE.gdd [--bonds] [--csv|--json]");
-  const DEM::DiscreteDomain domain = DEM::DomainFile::Load(file);
-  const Table table = bonds ? Bonds(domain) : Elements(domain);
+  if (a.Has("--csv") && a.Has("--json"))
+    throw Util::Error("give one of --csv and --json, not both");
+  if (a.Positionals().empty())
+    throw Util::Error("no sample file given", {},
+                      "usage: granoo dump FILE.gdd [--bonds] [--csv|--json]");
+  const DEM::DiscreteDomain domain = DEM::DomainFile::Load(a.Positionals().front());
+  const Table table = a.Has("--bonds") ? Bonds(domain) : Elements(domain);
   std::ostringstream out;
-  if (format == "--json") table.WriteJson(out);
+  if (a.Has("--json")) table.WriteJson(out);
   else table.WriteCsv(out);
   std::cout << out.str();
   return 0;

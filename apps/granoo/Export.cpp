@@ -32,31 +32,20 @@ bool EndsWith(const std::string& text, const std::string& end) {
 } // namespace
 
 int ExportCommand(const std::vector<std::string>& arguments) {
-  std::vector<std::string> files;
-  std::string out;
-  DEM::VtkFile::Options options;
-  for (std::size_t k = 0; k < arguments.size(); ++k) {
-    const std::string& argument = arguments[k];
-    if (argument == "--help" || argument == "-h") {
-      std::cout << ExportUsage;
-      return 0;
-    }
-    if (argument == "--vtk") {
-      if (k + 1 == arguments.size() || arguments[k + 1].empty())
-        throw Util::Error("--vtk needs the output path", {}, "e.g. --vtk sample.vtu");
-      out = arguments[++k];
-    } else if (argument == "--no-bonds") {
-      options.bonds = false;
-    } else if (!argument.empty() && argument[0] == '-') {
-      UnknownArgument("export", argument, {"--vtk", "--no-bonds", "--help"});
-    } else {
-      files.push_back(argument);
-    }
+  const Util::CommandLine a = ParseArguments("export", arguments,
+                                             {{"--vtk", 1}, {"--no-bonds", 0}}, SIZE_MAX);
+  if (a.Has("--help") || a.Has("-h")) {
+    std::cout << ExportUsage;
+    return 0;
   }
+  const std::vector<std::string>& files = a.Positionals();
   if (files.empty())
     throw Util::Error("no .gdd file given", {}, "usage: granoo export FILE.gdd... --vtk OUT");
+  const std::string out = a.Text("--vtk", std::string());
   if (out.empty())
     throw Util::Error("no output given", {}, "add --vtk OUT (the .vtu file to write)");
+  DEM::VtkFile::Options options;
+  options.bonds = !a.Has("--no-bonds");
 
   DEM::VtkFile vtk;
   if (files.size() == 1) {

@@ -210,19 +210,15 @@ void PrintText(const std::string& file, const Summary& s) {
 } // namespace
 
 int InfoCommand(const std::vector<std::string>& arguments) {
-  std::string file;
-  bool json = false;
-  for (const std::string& argument : arguments) {
-    if (argument == "--help" || argument == "-h") {
-      std::cout << InfoUsage;
-      return 0;
-    }
-    if (argument == "--json") json = true;
-    else if (!argument.empty() && argument[0] == '-') UnknownArgument("info", argument, {"--json", "--help"});
-    else if (file.empty()) file = argument;
-    else throw Util::Error("info takes one FILE.gdd, got '" + file + "' and '" + argument + "'");
+  const Util::CommandLine a = ParseArguments("info", arguments, {{"--json", 0}}, 1);
+  if (a.Has("--help") || a.Has("-h")) {
+    std::cout << InfoUsage;
+    return 0;
   }
-  if (file.empty()) throw Util::Error("no sample file given", {}, "usage: granoo info FILE.gdd [--json]");
+  if (a.Positionals().empty())
+    throw Util::Error("no sample file given", {}, "usage: granoo info FILE.gdd [--json]");
+  const std::string& file = a.Positionals().front();
+  const bool json = a.Has("--json");
   const Summary summary = Summarise(DEM::DomainFile::Load(file));
   if (json) PrintJson(file, summary);
   else PrintText(file, summary);

@@ -153,15 +153,12 @@ void WriteMarkdown(std::ostream& out) {
 } // namespace
 
 int PluginsCommand(const std::vector<std::string>& arguments) {
-  bool markdown = false;
-  for (const std::string& argument : arguments) {
-    if (argument == "--help" || argument == "-h") {
-      std::cout << PluginsUsage;
-      return 0;
-    }
-    if (argument == "--markdown") markdown = true;
-    else UnknownArgument("plugins", argument, {"--markdown", "--help"});
+  const Util::CommandLine a = ParseArguments("plugins", arguments, {{"--markdown", 0}}, 0);
+  if (a.Has("--help") || a.Has("-h")) {
+    std::cout << PluginsUsage;
+    return 0;
   }
+  const bool markdown = a.Has("--markdown");
   // Entries() is sorted by canonical name, so the output is deterministic.
   std::ostringstream out;
   if (markdown) WriteMarkdown(out);

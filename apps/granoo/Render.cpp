@@ -76,36 +76,27 @@ const std::string& CheckField(const std::string& field) {
 } // namespace
 
 int RenderCommand(const std::vector<std::string>& arguments) {
-  std::string file, out, field;
-  SphereRenderer::View view = SphereRenderer::View::Iso;
-  int width = 800, height = 600;
-  bool brokenBonds = false;
-  for (std::size_t k = 0; k < arguments.size(); ++k) {
-    const std::string& argument = arguments[k];
-    auto value = [&]() -> const std::string& {
-      if (k + 1 == arguments.size())
-        throw Util::Error(argument + " needs a value", {}, "see granoo render --help");
-      return arguments[++k];
-    };
-    if (argument == "--help" || argument == "-h") {
-      std::cout << RenderUsage;
-      return 0;
-    }
-    if (argument == "--out") out = value();
-    else if (argument == "--color-by") field = CheckField(value());
-    else if (argument == "--view") view = ParseView(value());
-    else if (argument == "--size") ParseSize(value(), width, height);
-    else if (argument == "--broken-bonds") brokenBonds = true;
-    else if (!argument.empty() && argument[0] == '-')
-      UnknownArgument("render", argument,
-                      {"--out", "--color-by", "--view", "--size", "--broken-bonds", "--help"});
-    else if (file.empty()) file = argument;
-    else throw Util::Error("render takes one FILE.gdd, got '" + file + "' and '" + argument + "'");
+  const Util::CommandLine a =
+      ParseArguments("render", arguments,
+                     {{"--out", 1}, {"--color-by", 1}, {"--view", 1}, {"--size", 1},
+                      {"--broken-bonds", 0}},
+                     1);
+  if (a.Has("--help") || a.Has("-h")) {
+    std::cout << RenderUsage;
+    return 0;
   }
-  if (file.empty())
-    throw Util::Error("no sample file given", {}, "usage: granoo render FILE.gdd --out PICTURE.png");
-  if (out.empty())
-    throw Util::Error("no output given", {}, "add --out PICTURE.png");
+  if (a.Positionals().empty())
+    throw Util::Error("no sample file given", {},
+                      "usage: granoo render FILE.gdd --out PICTURE.png");
+  const std::string& file = a.Positionals().front();
+  const std::string out = a.Text("--out", std::string());
+  if (out.empty()) throw Util::Error("no output given", {}, "add --out PICTURE.png");
+  const std::string field = a.Has("--color-by") ? CheckField(a.Text("--color-by")) : "";
+  const SphereRenderer::View view =
+      a.Has("--view") ? ParseView(a.Text("--view")) : SphereRenderer::View::Iso;
+  int width = 800, height = 600;
+  if (a.Has("--size")) ParseSize(a.Text("--size"), width, height);
+  const bool brokenBonds = a.Has("--broken-bonds");
 
   const DEM::DiscreteDomain domain = DEM::DomainFile::Load(file);
   const DEM::ElementArrays& e = domain.Elements();

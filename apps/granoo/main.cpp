@@ -54,13 +54,16 @@ int Fail(const std::string& message) {
 
 namespace App {
 
-void UnknownArgument(const std::string& command, const std::string& argument,
-                     const std::vector<std::string>& options) {
-  const std::string hint = Util::StringDistance::DidYouMean(
-      Util::StringDistance::ClosestNames(argument, options));
-  throw Util::Error("granoo " + command + " has no option '" + argument + "'", {},
-                    (hint.empty() ? std::string() : hint + ' ') + "see granoo " + command +
-                        " --help");
+Util::CommandLine ParseArguments(const std::string& command,
+                                 const std::vector<std::string>& arguments,
+                                 std::map<std::string, int> flags, std::size_t positionals) {
+  flags.insert({{"--help", 0}, {"-h", 0}});
+  std::vector<std::string> all{"granoo " + command};
+  all.insert(all.end(), arguments.begin(), arguments.end());
+  std::vector<char*> argv;
+  for (std::string& a : all) argv.push_back(a.data());
+  return Util::CommandLine(all.front(), flags, static_cast<int>(argv.size()), argv.data(), 1,
+                           positionals);
 }
 
 } // namespace App

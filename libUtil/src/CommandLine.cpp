@@ -44,11 +44,12 @@ CommandLine::CommandLine(std::string program, const std::map<std::string, int>& 
         positionals_.push_back(arg);
         continue;
       }
+      const bool option = !arg.empty() && arg[0] == '-';
       std::vector<std::string> names;
       for (const auto& [name, count] : flags) names.push_back(name);
       const std::string guess =
-          StringDistance::DidYouMean(StringDistance::ClosestNames(arg, names));
-      throw Error(!arg.empty() && arg[0] == '-'
+          option ? StringDistance::DidYouMean(StringDistance::ClosestNames(arg, names)) : "";
+      throw Error(option
                       ? "unknown option '" + arg + "'"
                       : "unexpected argument '" + arg + "'" +
                             (positionals_.empty() ? std::string()

@@ -87,6 +87,12 @@ if(TARGET granoo)
            "did you mean 'ComputeProblem'")
   granoo_cli_test(info_missing_file RC 1 ARGS info ${CMAKE_CURRENT_BINARY_DIR}/nowhere.gdd
     EXPECT "granoo: error: [^\n]*nowhere.gdd")
+  # The subcommands parse with Util::CommandLine: a misspelt option gets a suggestion, a
+  # second file is refused.
+  granoo_cli_test(dump_misspelt_option RC 1 ARGS dump ${_granoo_chain} --jsn
+    EXPECT "unknown option '--jsn'" "did you mean '--json'" "granoo dump --help")
+  granoo_cli_test(info_two_files RC 1 ARGS info ${_granoo_chain} ${_granoo_chain}
+    EXPECT "unexpected argument")
   granoo_cli_test(unknown_command RC 1 ARGS inof
     EXPECT "granoo: error: unknown command 'inof'" "did you mean 'info'")
 endif()
