@@ -12,7 +12,7 @@
 namespace Lapping {
 
 LappingRun LappingRun::Execute(const LappingScene& scene, const std::string& out, int threads,
-                               bool quiet) {
+                               bool quiet, const RunCheckpoints& checkpoints) {
   std::filesystem::create_directories(out);
   const std::string out_ = std::filesystem::absolute(out).string();
   DEM::DomainFile::Save(scene.domain, out_ + "/scene.gdd");
@@ -23,6 +23,8 @@ LappingRun LappingRun::Execute(const LappingScene& scene, const std::string& out
   options.parameters["out"] = out_;
   options.threads = threads;
   options.quiet = quiet;
+  options.checkpointEvery = checkpoints.every;
+  if (checkpoints.restart) options.restartFile = out_ + "/checkpoint.gdd";
   std::string defines;
   for (const auto& [name, value] : options.parameters) defines += "-D " + name + "=" + value + "\n";
   Util::WriteFileAtomically(out_ + "/parameters.txt", defines);
@@ -32,6 +34,7 @@ LappingRun LappingRun::Execute(const LappingScene& scene, const std::string& out
   LappingRun run;
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   run.results = problem.Results();
+  run.interruptedBy = problem.InterruptedBy();
   return run;
 }
 

@@ -38,7 +38,8 @@ const char* Usage =
     "  granoo-lapping run --block block.gdd [--preload-kg M | --preload-force F]\n"
     "                     [--tool-rpm W | --tool-speed V] [--abrasive-radius R]\n"
     "                     [--concentration C | --abrasives N] [--abrasive-mode MODE]\n"
-    "                     [--duration T] [--seed S] [--threads T] [--frames N] --out DIR\n"
+    "                     [--duration T] [--seed S] [--threads T] [--frames N]\n"
+    "                     [--checkpoint-every N] [--restart] --out DIR\n"
     "  granoo-lapping campaign --block block.gdd [--seeds K] [--key-seeds K2]\n"
     "                          [--runs all|NAME,...] [--jobs J] [--block-seeds] --out DIR\n"
     "\n"
@@ -75,6 +76,9 @@ const char* Usage =
     "                      (each of its elements alone, F_pr / N each; eq 4.14)\n"
     "  --time-step-ratio Q dt = Q min sqrt(M/K) over the interactions (eq 4.13; default\n"
     "                      1/(2 pi), the thesis's k = 2 pi)\n"
+    "  --checkpoint-every N  DIR/checkpoint.gdd every N steps and on SIGINT/SIGTERM (then\n"
+    "                      stops, exit status 128 + the signal; docs/checkpoint.md)\n"
+    "  --restart           continues the run of DIR from DIR/checkpoint.gdd (same options)\n"
     "\n"
     "campaign: the nine runs of thesis Table 4.8 (reference, pressure-minus, pressure-plus,\n"
     "  speed-minus, speed-plus, radius-minus, radius-plus, concentration-plus,\n"
@@ -156,7 +160,7 @@ int RunCommand(int argc, char* argv[]) {
        {"--tool-speed", 1}, {"--abrasive-radius", 1}, {"--concentration", 1}, {"--abrasives", 1},
        {"--abrasive-mode", 1}, {"--duration", 1}, {"--seed", 1}, {"--threads", 1},
        {"--frames", 1}, {"--time-step-ratio", 1}, {"--top-wall", 1}, {"--out", 1},
-       {"--quiet", 0}},
+       {"--quiet", 0}, {"--checkpoint-every", 1}, {"--restart", 0}},
       argc, argv, 2);
   const auto exclusive = [&](const char* x, const char* y) {
     if (a.Has(x) && a.Has(y))
@@ -194,7 +198,16 @@ int RunCommand(int argc, char* argv[]) {
               << scene.timeStep / scene.stabilityLimit << " of the stability limit), "
               << scene.iterations << " steps\n";
   const int threads = a.Threads(Cores());
-  const Lapping::LappingRun run = Lapping::LappingRun::Execute(scene, out, threads, quiet);
+  Lapping::RunCheckpoints checkpoints;
+  checkpoints.every = a.Integer("--checkpoint-every", 0, 1, 1'000'000'000'000L);
+  checkpoints.restart = a.Has("--restart");
+  const Lapping::LappingRun run =
+      Lapping::LappingRun::Execute(scene, out, threads, quiet, checkpoints);
+  if (run.interruptedBy != 0) {
+    std::cerr << "granoo-lapping run: stopped by signal " << run.interruptedBy
+              << "; continue with the same options and --restart\n";
+    return 128 + run.interruptedBy;
+  }
   Lapping::LappingAnalysis::Context context;
   context.toolSpeed = o.toolSpeed;
   context.elementRadius = scene.elementRadius;

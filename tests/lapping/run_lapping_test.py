@@ -143,9 +143,37 @@ def campaign(a):
           "| speed-plus | vitesse + | 2 |" in t, t)
 
 
+def restart(a):
+    """A run continued from its last checkpoint (checkpoints every 4000 steps, the last one
+    before the end) ends as the uninterrupted run: every table and result but the wall time (the top
+    wall, the abrasives' drive, the wear detection and the damage log carry their state)."""
+    common = ["--block", block_path(a), "--duration", "1e-5", "--time-step-ratio", "0.5",
+              "--seed", "2", "--threads", "1", "--quiet"]
+    ref, cont = os.path.join(a.work, "restart-reference"), os.path.join(a.work, "restart")
+    run([a.lapping, "run"] + common + ["--out", ref])
+    run([a.lapping, "run"] + common + ["--out", cont, "--checkpoint-every", "4000"])
+    checkpoint = json.loads(run([a.granoo, "info", os.path.join(cont, "checkpoint.gdd"), "--json"]))
+    steps = json.load(open(os.path.join(ref, "results.json")))["steps"]
+    check("the last checkpoint lies before the end", 0 < checkpoint["iteration"] < steps,
+          "%d of %d" % (checkpoint["iteration"], steps))
+    run([a.lapping, "run"] + common + ["--out", cont, "--restart"])
+    for name in ("Sensors.txt", "BrokenBonds.txt", "Damage.txt", "FinalCracks.txt",
+                 "FinalSurface.txt"):
+        same = open(os.path.join(ref, name), "rb").read() == open(os.path.join(cont, name), "rb").read()
+        check("%s as the uninterrupted run's" % name, same)
+    r, c = (json.load(open(os.path.join(d, "results.json"))) for d in (ref, cont))
+    for results in (r, c):  # the clocks, this invocation's
+        for key in ("seconds", "ns_per_element_step"):
+            results.pop(key, None)
+        for key in ("cpu_time_s", "wall_time_s", "ns_per_element_step"):
+            results["run"].pop(key, None)
+    check("results.json as the uninterrupted run's (but the wall time)", r == c,
+          str({k: (r.get(k), c.get(k)) for k in set(r) | set(c) if r.get(k) != c.get(k)}))
+
+
 def main():
     p = argparse.ArgumentParser()
-    p.add_argument("step", choices=["block", "scene", "bad_arguments", "campaign"])
+    p.add_argument("step", choices=["block", "scene", "bad_arguments", "campaign", "restart"])
     p.add_argument("--lapping", required=True)
     p.add_argument("--granoo", required=True)
     p.add_argument("--cooker", required=True)
