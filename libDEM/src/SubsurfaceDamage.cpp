@@ -79,8 +79,11 @@ void SubsurfaceDamage::MeasureSurface(const DiscreteDomain& domain,
       for (long kz = z0; kz <= std::min(z1, z0 + grid_.countZ - 1); ++kz) {
         const double dx = p[X] - (grid_.lowerX + static_cast<double>(kx) * grid_.stepX);
         const double dz = p[Z] - (grid_.lowerZ + static_cast<double>(kz) * grid_.stepZ);
+        // A line that only grazes the reach (tangent, to rounding) is a miss: whether it
+        // touched would otherwise depend on how the compiler fused these products (found by
+        // the clang build on the exactly tangent lines of a lattice).
         const double gap = reach * reach - dx * dx - dz * dz;
-        if (gap <= 0.) continue;
+        if (gap <= 1e-12 * reach * reach) continue;
         double& h = height_[static_cast<std::size_t>(Wrap(kz, grid_.countZ) * grid_.countX +
                                                      Wrap(kx, grid_.countX))];
         h = std::min(h, p[Y] - std::sqrt(gap) + probe);
