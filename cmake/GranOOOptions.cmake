@@ -42,8 +42,8 @@ if(GRANOO_SANITIZE)
 endif()
 
 # libFuzzer targets of the parsers (tests/fuzz), clang only: every object is instrumented for
-# the fuzzer's coverage; CTest runs each target GRANOO_FUZZ_SECONDS (scripts/test-sanitizers.sh
-# turns it on, with the sanitizers, when clang is installed).
+# the fuzzer's coverage; CTest runs each target GRANOO_FUZZ_SECONDS (scripts/test-fuzz.sh turns
+# it on, with the sanitizers, when clang is installed).
 option(GRANOO_FUZZ "Build the libFuzzer targets of the parsers (needs clang)" OFF)
 set(GRANOO_FUZZ_SECONDS 60 CACHE STRING "Seconds of each fuzz target's CTest run")
 if(GRANOO_FUZZ)

@@ -1,20 +1,19 @@
 #!/usr/bin/env bash
 # Long fuzzing runs of the parsers' libFuzzer targets (tests/fuzz), one after the other, each
-# for SECONDS (default 3600), in the clang sanitizer build that scripts/test-sanitizers.sh makes
-# (built here if missing). Each target's corpus grows in
-# build-sanitize-clang/tests/fuzz/fuzz-<target>/corpus, so a second run goes on from the
+# for SECONDS (default 3600), in the clang build that scripts/test-fuzz.sh makes (built here if
+# missing). Each target's corpus grows in build-fuzz/tests/fuzz/fuzz-<target>/corpus, so a second run goes on from the
 # first's; crashes, leaks and timeouts are left there as crash-*, leak-*, timeout-*.
 # Prints, per target: executions, coverage (libFuzzer's cov and ft), corpus size and findings.
 #   scripts/fuzz.sh [SECONDS] [TARGET...]
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-build="$root/build-sanitize-clang"
+build="$root/build-fuzz"
 seconds="${1:-3600}"
 shift || true
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=(fuzz_input fuzz_sample fuzz_command_line)
 if [ ! -x "$build/tests/fuzz/${targets[0]}" ]; then
-  GRANOO_SANITIZE_BUILD_ONLY=1 "$root/scripts/test-sanitizers.sh"
+  GRANOO_FUZZ_BUILD_ONLY=1 "$root/scripts/test-fuzz.sh"
 fi
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"

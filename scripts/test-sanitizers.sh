@@ -1,26 +1,16 @@
 #!/usr/bin/env bash
 # The suite under AddressSanitizer and UndefinedBehaviorSanitizer (run by scripts/test.sh after
-# the Release suite): a second build (-O1, -fsanitize=address,undefined, any report fatal),
-# then every test but the long end-to-end examples (labels examples, docs). With clang
-# installed the build is clang's, in ./build-sanitize-clang, and includes the libFuzzer targets
-# of the parsers, each fuzzed GRANOO_FUZZ_SECONDS (60) by CTest; otherwise GCC's, in
-# ./build-sanitize, without them.
+# the Release suite): a second build in ./build-sanitize (-O1, -fsanitize=address,undefined,
+# any report fatal), then every test but the long end-to-end examples (labels examples, docs).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="$root/build-sanitize"
 jobs="$(nproc 2>/dev/null || echo 2)"
-if command -v clang++ >/dev/null 2>&1 && command -v clang >/dev/null 2>&1; then
-  build="$root/build-sanitize-clang"
-  compiler=(-DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ -DGRANOO_FUZZ=ON)
-else
-  build="$root/build-sanitize"
-  compiler=()
-fi
-cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "${compiler[@]}" \
+cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
   -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
   -DGRANOO_SANITIZE=address,undefined -DGRANOO_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build "$build" -j "$jobs"
-[ -z "${GRANOO_SANITIZE_BUILD_ONLY:-}" ] || exit 0
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 export OMP_WAIT_POLICY="${OMP_WAIT_POLICY:-PASSIVE}"

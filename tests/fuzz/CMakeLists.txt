@@ -1,6 +1,7 @@
 # libFuzzer targets of the parsers (GRANOO_FUZZ=ON, clang; cmake/GranOOOptions.cmake): the .inp
 # reader, the .gdd loader (plain and gzip) and the command lines. Each is run by CTest for
-# GRANOO_FUZZ_SECONDS from its seed corpus (label fuzz); scripts/fuzz.sh runs them for an hour.
+# GRANOO_FUZZ_SECONDS from its seed corpus (label fuzz; scripts/test-fuzz.sh builds and runs
+# them); scripts/fuzz.sh runs them for an hour.
 # A crash, a sanitizer report, a leak or a hang fails the test and leaves the input as
 # fuzz-<target>/crash-* (or leak-*, timeout-*) in this build folder: fix it, and keep the input
 # in regressions/<target>/, which CTest replays (fuzz.<target>.regressions).
@@ -28,6 +29,7 @@ function(granoo_add_fuzzer name)
   if(_found)
     add_test(NAME fuzz.${name}.regressions COMMAND ${name} ${_found}
              WORKING_DIRECTORY ${_work})
+    set_tests_properties(fuzz.${name}.regressions PROPERTIES LABELS fuzz)
   endif()
 endfunction()
 
