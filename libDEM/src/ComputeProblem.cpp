@@ -461,7 +461,7 @@ void ComputeProblem::Read() {
       throw Error("sample file '" + sampleFile_ + "' is a directory", sample->Where("File"),
                   "give the path of a .gdd file");
     try {
-      domain_ = DomainFile::Load(sampleFile_);
+      if (!Restarting()) domain_ = DomainFile::Load(sampleFile_); // a restart reads its checkpoint
     } catch (const Error& failure) {
       std::string message = "cannot load sample file '" + sampleFile_ + "': " + failure.Message();
       if (failure.Where().line > 0) message += " (line " + std::to_string(failure.Where().line) + ")";
@@ -474,6 +474,7 @@ void ComputeProblem::Read() {
   } else {
     domain_ = DiscreteDomain();
   }
+  if (Restarting()) restartState_ = LoadCheckpoint();
 
   // The set ids of loads and boundary conditions must exist in the sample ("Cylinder-xMax"
   // finds "xMax", see DiscreteDomain::GetElementSet).
@@ -489,7 +490,8 @@ void ComputeProblem::Read() {
 
   // A new run starts its clock at iteration 0, time 0 (the sample is its initial state). The
   // time step is TimeStep when given, else the sample's, and a PreProcessing plugin
-  // (ComputeOptimalTimeStep) may set it.
+  // (ComputeOptimalTimeStep) may set it. A restart goes on with the checkpoint's clock.
+  if (Restarting()) return;
   domain_.iteration = 0;
   domain_.time = 0.;
   if (timeStep) domain_.timeStep = *timeStep;
@@ -589,9 +591,8 @@ void ComputeProblem::Check() {
 RunState ComputeProblem::ReadAndCheck() {
   Read();
   CheckCheckpointing();
-  RunState state = Restarting() ? LoadCheckpoint() : RunState{};
   CheckDiskSpace(); // before anything is written
-  return state;
+  return std::move(restartState_);
 }
 
 void ComputeProblem::RunProcessing() {

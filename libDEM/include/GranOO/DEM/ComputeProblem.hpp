@@ -170,6 +170,7 @@ private:
   std::string sampleFile_;                           // resolved path; empty without a sample
   std::map<std::type_index, std::shared_ptr<void>> services_;
   int interruptedBy_ = 0;
+  RunState restartState_; // the checkpoint's, read with its domain by Read
 };
 
 } // namespace DEM
