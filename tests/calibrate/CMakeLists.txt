@@ -16,3 +16,6 @@ set_tests_properties(calibrate.roundtrip PROPERTIES FIXTURES_SETUP calibrate_rou
 set_tests_properties(calibrate.validation calibrate.unreachable calibrate.missed
                      calibrate.dynamic_gauge
                      PROPERTIES FIXTURES_REQUIRED calibrate_roundtrip)
+# The longest runs: the sanitizer stage skips them (scripts/test-sanitizers.sh), whose code
+# paths it runs in roundtrip and dynamic_gauge.
+set_tests_properties(calibrate.validation calibrate.missed PROPERTIES LABELS slow)

@@ -8,6 +8,7 @@
 #include "GranOO/DEM/DomainFile.hpp"
 
 #include "CubicSample.hpp"
+#include "SmallFileSystem.hpp"
 
 #include <gtest/gtest.h>
 #include <hdf5.h>
@@ -26,7 +27,6 @@
 
 #include <fcntl.h>
 #include <spawn.h>
-#include <sys/mount.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -258,23 +258,6 @@ TEST_F(Checkpoint, TerminatedRunWritesItsCheckpointAndRestarts) {
   ExpectSameOutputs();
 }
 
-// A small file system of its own for OutDir (tmpfs; needs the right to mount, else skipped).
-class SmallFileSystem {
-public:
-  SmallFileSystem(const fs::path& where, const char* options) : where_(where) {
-    fs::create_directories(where);
-    mounted_ = ::mount("tmpfs", where.c_str(), "tmpfs", 0, options) == 0;
-  }
-  ~SmallFileSystem() {
-    if (mounted_) ::umount2(where_.c_str(), MNT_DETACH);
-  }
-  bool Mounted() const { return mounted_; }
-
-private:
-  fs::path where_;
-  bool mounted_ = false;
-};
-
 // Fills the file system of path until a write fails.
 void Fill(const fs::path& path) {
   std::FILE* file = std::fopen(path.c_str(), "w");
@@ -322,9 +305,7 @@ TEST_F(Checkpoint, ReadOnlyOrVanishedOutputFolderIsAClearError) {
   WriteScene("1.2e-4", "2.5e8", "");
   const SmallFileSystem readOnly(dir_ / "readonly", "size=16m");
   if (!readOnly.Mounted()) GTEST_SKIP() << "cannot mount a tmpfs here (needs root)";
-  ASSERT_EQ(::mount(nullptr, (dir_ / "readonly").c_str(), nullptr, MS_REMOUNT | MS_RDONLY,
-                    nullptr),
-            0);
+  ASSERT_TRUE(readOnly.MakeReadOnly());
   const fs::path errors = dir_ / "errors.txt";
   EXPECT_EQ(ExitCode(Wait(Start(dir_, {"scene.inp", "-D", "out=readonly/out", "--quiet"}, errors))),
             1);

@@ -7,6 +7,8 @@
 #include "GranOO/Util/Error.hpp"
 #include "GranOO/Util/ResourceLimits.hpp"
 
+#include "SmallFileSystem.hpp"
+
 #include <boost/iostreams/device/back_inserter.hpp>
 #include <boost/iostreams/filter/gzip.hpp>
 #include <boost/iostreams/filtering_stream.hpp>
@@ -27,6 +29,7 @@
 #include <functional>
 #include <iterator>
 #include <limits>
+#include <optional>
 #include <random>
 #include <string>
 #include <typeinfo>
@@ -864,19 +867,29 @@ void ExpectSaveFailsKeepingOld(const std::string& path, const std::string& oldBy
   }
 }
 
+// Write permission withdrawn for a user; for root, who ignores permissions, a read-only file
+// system (skipped where it cannot be mounted).
 TEST_F(DomainFileTest, ReadOnlyDirectoryKeepsOldFile) {
   const std::string path = Path("locked/sample.gdd");
+  const bool root = ::geteuid() == 0;
+  std::optional<SmallFileSystem> readOnly;
+  if (root) {
+    readOnly.emplace(Path("locked"), "size=4m");
+    if (!readOnly->Mounted()) GTEST_SKIP() << "root, and cannot mount a tmpfs here";
+  }
   fs::create_directories(Path("locked"));
   DomainFile::Save(MakeChain(), path);
   const std::string old = ReadBytes(path);
-  fs::permissions(Path("locked"), fs::perms::owner_read | fs::perms::owner_exec);
-  if (::access(Path("locked").c_str(), W_OK) == 0) {
-    fs::permissions(Path("locked"), fs::perms::owner_all);
-    GTEST_SKIP() << "permissions do not apply to this user (root); see the tests below";
-  }
+  if (root)
+    ASSERT_TRUE(readOnly->MakeReadOnly());
+  else
+    fs::permissions(Path("locked"), fs::perms::owner_read | fs::perms::owner_exec);
+  ASSERT_NE(::access(Path("locked").c_str(), W_OK), 0);
   ExpectSaveFailsKeepingOld(path, old);
-  fs::permissions(Path("locked"), fs::perms::owner_all);
+  if (!root) fs::permissions(Path("locked"), fs::perms::owner_all);
   EXPECT_EQ(Entries(), (std::vector<std::string>{"locked"}));
+  EXPECT_EQ(std::distance(fs::directory_iterator(Path("locked")), fs::directory_iterator()), 1)
+      << "a temporary file was left beside the old one";
   EXPECT_TRUE(DomainFile::Load(path) == MakeChain());
 }
 

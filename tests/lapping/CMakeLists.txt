@@ -13,3 +13,6 @@ endforeach()
 set_tests_properties(lapping.block PROPERTIES FIXTURES_SETUP lapping_block)
 set_tests_properties(lapping.scene lapping.bad_arguments lapping.campaign lapping.restart PROPERTIES
                      FIXTURES_REQUIRED lapping_block TIMEOUT 600)
+# The longest run: the sanitizer stage skips it (scripts/test-sanitizers.sh); restart runs the
+# same pipeline, shorter.
+set_tests_properties(lapping.scene PROPERTIES LABELS slow)
