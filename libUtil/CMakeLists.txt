@@ -17,6 +17,7 @@ granoo_add_library(granoo_util Util
     src/RampAndConstant.cpp
     src/SinusoidFunction.cpp
     src/Statistics.cpp
+    src/StopSignals.cpp
     src/StringConversion.cpp
     src/StringDistance.cpp
     src/XmlDocument.cpp

@@ -4,14 +4,20 @@
 
 #include "GranOO/Util/AtomicFile.hpp"
 #include "GranOO/Util/Error.hpp"
+#include "GranOO/Util/StopSignals.hpp"
 
 #include <algorithm>
+#include <chrono>
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
+#include <thread>
 
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -23,6 +29,7 @@ namespace {
 
 struct Job {
   std::string dir, command;
+  bool restart = false; // continues from dir/checkpoint.gdd
 };
 
 std::string Quote(const std::string& s) { return "'" + s + "'"; }
@@ -34,19 +41,31 @@ std::string Text(double v) {
   return out.str();
 }
 
+std::string Checkpoints(std::int64_t every, bool restart) {
+  if (every == 0) return {};
+  return " --checkpoint-every " + std::to_string(every) + (restart ? " --restart" : "");
+}
+
 bool KeyRun(const std::string& name) {
   return name == "reference" || name == "radius-minus" || name == "radius-plus";
 }
 
-// Runs the commands, `jobs` at a time (each through /bin/sh, its output in its log).
-void RunAll(const std::vector<Job>& todo, long jobs) {
+// Runs the commands, `jobs` at a time (each through /bin/sh, its output in its log). SIGINT or
+// SIGTERM stops the starts and is passed on to the running commands (a run writes its
+// checkpoint and stops, docs/checkpoint.md); returns that signal, or 0 when all ended.
+int RunAll(const std::vector<Job>& todo, long jobs) {
+  const Util::StopSignals signals;
   std::vector<std::pair<pid_t, const Job*>> running;
   std::size_t next = 0, done = 0;
   std::string failed;
+  int forwarded = 0;
   while (done < todo.size()) {
-    while (next < todo.size() && static_cast<long>(running.size()) < jobs && failed.empty()) {
+    const int stop = Util::StopSignals::Requested();
+    while (next < todo.size() && static_cast<long>(running.size()) < jobs && failed.empty() &&
+           stop == 0) {
       const Job& job = todo[next++];
-      std::cerr << "campaign: start " << job.dir << '\n';
+      std::cerr << "campaign: " << (job.restart ? "continue " : "start ") << job.dir
+                << (job.restart ? " from its checkpoint\n" : "\n");
       const pid_t pid = fork();
       if (pid == 0) {
         execl("/bin/sh", "sh", "-c", job.command.c_str(), static_cast<char*>(nullptr));
@@ -56,22 +75,37 @@ void RunAll(const std::vector<Job>& todo, long jobs) {
       running.push_back({pid, &job});
     }
     if (running.empty()) break;
+    if (stop != 0 && forwarded == 0) {
+      for (const auto& r : running) kill(r.first, stop);
+      forwarded = stop;
+    }
+    // Polled, so that a signal arriving now is passed on within the pause.
     int status = 0;
-    const pid_t pid = wait(&status);
+    const pid_t pid = waitpid(-1, &status, WNOHANG);
+    if (pid < 0 && errno != EINTR)
+      throw Util::Error(std::string("campaign: waiting for the runs failed: ") +
+                        std::strerror(errno));
+    if (pid <= 0) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      continue;
+    }
     const auto it = std::find_if(running.begin(), running.end(),
                                  [pid](const auto& r) { return r.first == pid; });
     if (it == running.end()) continue;
     ++done;
     const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
-    std::cerr << "campaign: " << (ok ? "done " : "FAILED ") << it->second->dir << " (" << done
-              << "/" << todo.size() << ")\n";
-    if (!ok && failed.empty()) failed = it->second->dir;
+    const bool stopped = forwarded != 0 && !ok;
+    std::cerr << "campaign: " << (ok ? "done " : stopped ? "stopped " : "FAILED ")
+              << it->second->dir << " (" << done << "/" << todo.size() << ")\n";
+    if (!ok && !stopped && failed.empty()) failed = it->second->dir;
     running.erase(it);
   }
   if (!failed.empty())
     throw Util::Error("campaign: the run in '" + failed + "' failed", {},
                       "see its log, " + failed + ".log; rerun the campaign to go on (finished "
-                      "runs are kept)");
+                      "runs are kept, stopped ones continue from DIR/checkpoint.gdd: remove it "
+                      "to start a run afresh)");
+  return std::max(forwarded, Util::StopSignals::Requested());
 }
 
 } // namespace
@@ -91,7 +125,7 @@ const std::vector<CampaignRun>& LappingCampaign::Table48() {
   return table;
 }
 
-void LappingCampaign::Execute(const CampaignOptions& o) {
+int LappingCampaign::Execute(const CampaignOptions& o) {
   std::vector<CampaignRun> runs;
   for (const CampaignRun& r : Table48())
     if (o.runs.empty() || std::find(o.runs.begin(), o.runs.end(), r.name) != o.runs.end())
@@ -111,36 +145,46 @@ void LappingCampaign::Execute(const CampaignOptions& o) {
     const std::string path = out + "/blocks/block_seed" + std::to_string(seed) + ".gdd";
     if (fs::exists(path)) continue;
     fs::create_directories(out + "/blocks");
-    blocks.push_back({path, Quote(o.program) + " block --size " + Text(o.blockSize) +
+    blocks.push_back({path, "exec " + Quote(o.program) + " block --size " + Text(o.blockSize) +
                                 " --radius " + Text(o.blockRadius) + " --seed " +
                                 std::to_string(seed) + " --threads " + std::to_string(o.threads) +
                                 " --quiet --out " + Quote(path) + " > " + Quote(path + ".log") +
                                 " 2>&1"});
   }
-  RunAll(blocks, o.jobs);
+  if (const int signal = RunAll(blocks, o.jobs)) return signal;
   for (const CampaignRun& r : runs)
     for (long seed = 1; seed <= (KeyRun(r.name) ? o.keySeeds : o.seeds); ++seed) {
       const std::string dir = out + "/" + r.name + "/seed" + std::to_string(seed);
-      if (fs::exists(dir + "/results.json")) continue;
+      if (fs::exists(dir + "/results.json")) {
+        fs::remove(dir + "/checkpoint.gdd"); // of a run finished after a restart
+        continue;
+      }
       const std::string block = o.blockSeeds
                                     ? out + "/blocks/block_seed" + std::to_string(seed) + ".gdd"
                                     : fs::absolute(o.block).string();
-      todo.push_back({dir, Quote(o.program) + " run --block " + Quote(block) + " --preload-kg " +
-                               Text(r.preloadKg) + " --tool-rpm " + Text(r.rpm) +
-                               " --abrasive-radius " + Text(r.abrasiveRadius) + " --abrasives " +
-                               std::to_string(r.abrasives) + " --duration " +
-                               Text(r.duration * o.durationScale) + " --seed " +
-                               std::to_string(seed) + " --threads " + std::to_string(o.threads) +
-                               " " + o.extra + " --quiet --out " + Quote(dir) + " > " +
-                               Quote(dir + ".log") + " 2>&1"});
+      // exec: the signals passed on reach the run itself, not a shell.
+      const bool restart = o.checkpointEvery > 0 && fs::exists(dir + "/checkpoint.gdd");
+      todo.push_back({dir,
+                      "exec " + Quote(o.program) + " run --block " + Quote(block) +
+                          " --preload-kg " + Text(r.preloadKg) + " --tool-rpm " + Text(r.rpm) +
+                          " --abrasive-radius " + Text(r.abrasiveRadius) + " --abrasives " +
+                          std::to_string(r.abrasives) + " --duration " +
+                          Text(r.duration * o.durationScale) + " --seed " +
+                          std::to_string(seed) + " --threads " + std::to_string(o.threads) +
+                          " " + o.extra + Checkpoints(o.checkpointEvery, restart) +
+                          " --quiet --out " + Quote(dir) + (restart ? " >> " : " > ") +
+                          Quote(dir + ".log") + " 2>&1",
+                      restart});
       fs::create_directories(fs::path(dir).parent_path());
     }
-  RunAll(todo, o.jobs);
+  if (const int signal = RunAll(todo, o.jobs)) return signal;
+  for (const Job& job : todo) fs::remove(job.dir + "/checkpoint.gdd"); // finished: not needed
   Util::WriteFileAtomically(out + "/campaign_lapping.py", CampaignLappingScript);
   const std::string command = "/usr/bin/python3 " + Quote(out + "/campaign_lapping.py") + " " + Quote(out);
   if (std::system(command.c_str()) != 0)
     throw Util::Error("campaign: the tables could not be written", {},
                       "run " + command + " to see why (Debian's python3 and python3-matplotlib)");
+  return 0;
 }
 
 } // namespace Lapping

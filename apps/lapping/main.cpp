@@ -41,7 +41,8 @@ const char* Usage =
     "                     [--duration T] [--seed S] [--threads T] [--frames N]\n"
     "                     [--checkpoint-every N] [--restart] --out DIR\n"
     "  granoo-lapping campaign --block block.gdd [--seeds K] [--key-seeds K2]\n"
-    "                          [--runs all|NAME,...] [--jobs J] [--block-seeds] --out DIR\n"
+    "                          [--runs all|NAME,...] [--jobs J] [--block-seeds]\n"
+    "                          [--checkpoint-every N] --out DIR\n"
     "\n"
     "The lapping of fused silica simulated as in thesis ch.4: a silica block, periodic along X\n"
     "and Z, pressed by its top wall onto one layer of abrasives that the tool, a plane at Y = 0,\n"
@@ -92,6 +93,10 @@ const char* Usage =
     "  --block-seeds       seed S also cooks its own block (--size, --radius as for block)\n"
     "  --duration-scale F  every run's duration x F (quick checks)\n"
     "  --time-step-ratio Q passed to every run\n"
+    "  --checkpoint-every N  each run's DIR/checkpoint.gdd every N steps (default 200000; 0:\n"
+    "                      none). SIGINT/SIGTERM stops the campaign and its runs (exit status\n"
+    "                      128 + the signal); run the same command again to go on: a stopped\n"
+    "                      or killed run continues from its checkpoint\n"
     "\n"
     "Common: --threads T (default: all cores), --quiet (no progress line), --help.\n";
 
@@ -224,7 +229,8 @@ int CampaignCommand(int argc, char* argv[]) {
       "granoo-lapping",
       {{"--block", 1}, {"--seeds", 1}, {"--key-seeds", 1}, {"--runs", 1}, {"--jobs", 1},
        {"--block-seeds", 0}, {"--size", 1}, {"--radius", 1}, {"--duration-scale", 1},
-       {"--time-step-ratio", 1}, {"--threads", 1}, {"--out", 1}, {"--quiet", 0}},
+       {"--time-step-ratio", 1}, {"--threads", 1}, {"--out", 1}, {"--quiet", 0},
+       {"--checkpoint-every", 1}},
       argc, argv, 2);
   Lapping::CampaignOptions o;
   o.blockSeeds = a.Has("--block-seeds");
@@ -247,10 +253,15 @@ int CampaignCommand(int argc, char* argv[]) {
     throw Util::Error("--duration-scale must be positive", {}, a.HelpHint());
   if (a.Has("--time-step-ratio"))
     o.extra = "--time-step-ratio " + std::to_string(a.Number("--time-step-ratio"));
+  o.checkpointEvery = a.Integer("--checkpoint-every", 200'000, 0, 1'000'000'000'000L);
   if (!o.blockSeeds) {
     Lapping::LappingBlock::CheckBlock(DEM::DomainFile::Load(o.block), o.block);
   }
-  Lapping::LappingCampaign::Execute(o);
+  if (const int signal = Lapping::LappingCampaign::Execute(o)) {
+    std::cerr << "granoo-lapping campaign: stopped by signal " << signal
+              << "; the same command continues (stopped runs from their checkpoints)\n";
+    return 128 + signal;
+  }
   std::cout << "campaign -> " << o.out << "/table.md, trends.md, campaign.json\n";
   return 0;
 }

@@ -9,12 +9,12 @@
 #include "GranOO/Util/Logger.hpp"
 #include "GranOO/Util/ProgressBar.hpp"
 #include "GranOO/Util/ResourceLimits.hpp"
+#include "GranOO/Util/StopSignals.hpp"
 #include "GranOO/Util/StringDistance.hpp"
 #include "GranOO/Util/XmlDocument.hpp"
 
 #include <algorithm>
 #include <cctype>
-#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -60,38 +60,6 @@ public:
 private:
   bool set_;
   int previous_ = 1;
-};
-
-// SIGINT and SIGTERM, while a run that writes checkpoints is in its Processing loop, only
-// set a flag: the loop writes its checkpoint at the end of the step, then stops. The previous
-// handlers are restored afterwards. (A signal handler is process-wide by nature.)
-volatile std::sig_atomic_t stopSignal = 0;
-
-extern "C" void RequestStop(int signal) { stopSignal = signal; }
-
-class StopSignalScope {
-public:
-  explicit StopSignalScope(bool active) : active_(active) {
-    if (!active_) return;
-    stopSignal = 0;
-    struct sigaction action {};
-    action.sa_handler = RequestStop;
-    sigemptyset(&action.sa_mask);
-    sigaction(SIGINT, &action, &previousInt_);
-    sigaction(SIGTERM, &action, &previousTerm_);
-  }
-  ~StopSignalScope() {
-    if (!active_) return;
-    sigaction(SIGINT, &previousInt_, nullptr);
-    sigaction(SIGTERM, &previousTerm_, nullptr);
-  }
-  StopSignalScope(const StopSignalScope&) = delete;
-  StopSignalScope& operator=(const StopSignalScope&) = delete;
-  static int Requested() { return stopSignal; }
-
-private:
-  bool active_;
-  struct sigaction previousInt_ {}, previousTerm_ {};
 };
 
 // The root element. "Gran00" is an OCR misprint of "GranOO" in the thesis's Appendix B.8,
@@ -597,7 +565,9 @@ RunState ComputeProblem::ReadAndCheck() {
 
 void ComputeProblem::RunProcessing() {
   const std::int64_t every = options_.checkpointEvery;
-  const StopSignalScope signals(every > 0);
+  // SIGINT and SIGTERM, while a run that writes checkpoints is in this loop, only set a flag:
+  // the loop writes its checkpoint at the end of the step, then stops.
+  const Util::StopSignals signals(every > 0);
   Util::ProgressBar::Options progressOptions;
   progressOptions.quiet = options_.quiet;
   Util::ProgressBar progress(totalIterations_, progressOptions);
@@ -610,7 +580,7 @@ void ComputeProblem::RunProcessing() {
     domain_.time += domain_.timeStep;
     progress.Update(n + 1);
     if (every == 0) continue;
-    const int signal = StopSignalScope::Requested();
+    const int signal = Util::StopSignals::Requested();
     if (domain_.iteration % every == 0 || signal != 0) WriteCheckpoint();
     if (signal != 0) {
       interruptedBy_ = signal;

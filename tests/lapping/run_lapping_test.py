@@ -15,13 +15,20 @@ bad_arguments:  negative sizes, a concentration that does not fit one abrasive l
                 clear error and exit status 1.
 campaign:       a two-run campaign of very short runs, resumed: the finished runs are not
                 redone and the tables list them.
+restart:        a run continued from its last checkpoint ends as the uninterrupted run.
+campaign_restart: the same campaign stopped by SIGTERM and run again: the stopped runs continue
+                from their checkpoints (a damaged one fails its run, named) and every run ends
+                as in the uninterrupted campaign.
 """
 import argparse
 import csv
 import json
 import os
+import shutil
+import signal
 import subprocess
 import sys
+import time
 
 failures = []
 
@@ -128,11 +135,18 @@ def bad_arguments(a):
               "exit %d: %s" % (p.returncode, p.stdout.strip()[-200:]))
 
 
-def campaign(a):
-    out = os.path.join(a.work, "campaign")
-    args = [a.lapping, "campaign", "--block", block_path(a), "--runs", "reference,speed-plus",
+def campaign_arguments(a, out):
+    return [a.lapping, "campaign", "--block", block_path(a), "--runs", "reference,speed-plus",
             "--seeds", "2", "--duration-scale", "0.005", "--time-step-ratio", "0.5", "--jobs", "2",
             "--threads", "2", "--out", out]
+
+
+CAMPAIGN_RUNS = [os.path.join(r, "seed%d" % s) for r in ("reference", "speed-plus") for s in (1, 2)]
+
+
+def campaign(a):
+    out = os.path.join(a.work, "campaign")
+    args = campaign_arguments(a, out)
     run(args)
     stamp = os.path.getmtime(os.path.join(out, "reference", "seed1", "results.json"))
     text = run(args)
@@ -161,19 +175,68 @@ def restart(a):
                  "FinalSurface.txt"):
         same = open(os.path.join(ref, name), "rb").read() == open(os.path.join(cont, name), "rb").read()
         check("%s as the uninterrupted run's" % name, same)
-    r, c = (json.load(open(os.path.join(d, "results.json"))) for d in (ref, cont))
-    for results in (r, c):  # the clocks, this invocation's
-        for key in ("seconds", "ns_per_element_step"):
-            results.pop(key, None)
-        for key in ("cpu_time_s", "wall_time_s", "ns_per_element_step"):
-            results["run"].pop(key, None)
+    r, c = (comparable_results(d) for d in (ref, cont))
     check("results.json as the uninterrupted run's (but the wall time)", r == c,
           str({k: (r.get(k), c.get(k)) for k in set(r) | set(c) if r.get(k) != c.get(k)}))
 
 
+def comparable_results(run_dir):
+    """A run's results.json without its clocks (those of its last invocation)."""
+    results = json.load(open(os.path.join(run_dir, "results.json")))
+    for key in ("seconds", "ns_per_element_step"):
+        results.pop(key, None)
+    for key in ("cpu_time_s", "wall_time_s", "ns_per_element_step"):
+        results["run"].pop(key, None)
+    return results
+
+
+def campaign_restart(a):
+    out = os.path.join(a.work, "campaign-restart")
+    shutil.rmtree(out, ignore_errors=True)
+    args = campaign_arguments(a, out) + ["--checkpoint-every", "500"]
+    checkpoints = [os.path.join(out, r, "checkpoint.gdd") for r in CAMPAIGN_RUNS]
+    print("+", " ".join(args), flush=True)
+    p = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    while p.poll() is None and not any(os.path.exists(c) for c in checkpoints):
+        time.sleep(0.001)
+    p.send_signal(signal.SIGTERM)  # to the campaign only: it passes the signal on
+    text = p.communicate()[0]
+    print(text)
+    check("stopped by SIGTERM: exit status 143", p.returncode == 143, str(p.returncode))
+    check("it says how to go on", "the same command continues" in text)
+    stopped = [c for c in checkpoints if os.path.exists(c)]
+    check("its running runs stopped with a checkpoint", len(stopped) >= 1,
+          "%d checkpoints" % len(stopped))
+    # A damaged checkpoint fails its run, the file named; restored, the run continues from it.
+    damaged = stopped[0]
+    kept = open(damaged, "rb").read()
+    with open(damaged, "wb") as f:
+        f.write(kept[:len(kept) // 2])
+    text = run(args, expect=1)
+    log = open(os.path.dirname(damaged) + ".log").read()
+    check("a damaged checkpoint fails its run, naming the file",
+          "cannot restart from '%s'" % damaged in log, log[-300:])
+    check("the other stopped runs continue from their checkpoints",
+          text.count("from its checkpoint") == len(stopped), "%d stopped" % len(stopped))
+    with open(damaged, "wb") as f:
+        f.write(kept)
+    text = run(args)
+    check("the restored checkpoint's run continues from it",
+          "continue %s from its checkpoint" % os.path.dirname(damaged) in text)
+    check("the finished runs' checkpoints are removed", not any(map(os.path.exists, checkpoints)))
+    reference = os.path.join(a.work, "campaign")
+    for name in CAMPAIGN_RUNS:
+        r, c = (comparable_results(os.path.join(d, name)) for d in (reference, out))
+        check("%s as in the uninterrupted campaign" % name, r == c,
+              str([k for k in set(r) | set(c) if r.get(k) != c.get(k)]))
+        r, c = (open(os.path.join(d, name, "Sensors.txt"), "rb").read() for d in (reference, out))
+        check("%s: Sensors.txt as in the uninterrupted campaign" % name, r == c)
+
+
 def main():
     p = argparse.ArgumentParser()
-    p.add_argument("step", choices=["block", "scene", "bad_arguments", "campaign", "restart"])
+    p.add_argument("step", choices=["block", "scene", "bad_arguments", "campaign", "restart",
+                                    "campaign_restart"])
     p.add_argument("--lapping", required=True)
     p.add_argument("--granoo", required=True)
     p.add_argument("--cooker", required=True)
