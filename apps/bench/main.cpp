@@ -35,12 +35,13 @@
 namespace {
 
 const char* Usage =
-    "usage: granoo-bench [--scene bonded|granular] [--elements N] [--steps S]\n"
-    "                    [--threads T1,T2,...]\n"
+    "usage: granoo-bench [--scene bonded|granular] [--elements N | --sample FILE.gdd]\n"
+    "                    [--steps S] [--threads T1,T2,...]\n"
     "bonded (default): runs the quasi-static tension processing sequence (Check, ResetLoad,\n"
     "ApplyLoad, ApplyBondLoad, IntegrateAccelerationLinear/Angular, ApplyBoundaryCondition) on\n"
-    "a bonded cylinder of about N elements (default 10000) for S steps (default 2000) and prints\n"
-    "ns per element-step and per bond-step for each thread count (default 1,2).\n"
+    "a bonded cylinder of about N elements (default 10000), or on --sample FILE.gdd (a cooked\n"
+    "sample with the element sets xMin and xMax), for S steps (default 2000) and prints ns per\n"
+    "element-step and per bond-step for each thread count (default 1,2).\n"
     "granular: ResetLoad, ApplyContactLoad (Hertz, damped), IntegrateAccelerationLinear/Angular\n"
     "on a dense box of about N spheres in contact (coordination about 5.2) between six plane\n"
     "walls, then on the same box with 5 % of the spheres three times larger; prints ns per\n"
@@ -246,8 +247,17 @@ double LoopTime(const fs::path& dir, const std::string& input, const std::string
          Timed(dir, input, sample, parameters, threads, 0);
 }
 
-void BenchBonded(const fs::path& dir, int elements, int steps, const std::vector<int>& threads) {
-  const DEM::DiscreteDomain sample = Cylinder(elements);
+// On `samplePath` when given (its element sets xMin and xMax are the ends), else on the lattice
+// cylinder of about `elements` elements.
+void BenchBonded(const fs::path& dir, int elements, const std::string& samplePath, int steps,
+                 const std::vector<int>& threads) {
+  const DEM::DiscreteDomain sample =
+      samplePath.empty() ? Cylinder(elements) : DEM::DomainFile::Load(samplePath);
+  for (const char* face : {"xMin", "xMax"})
+    if (!sample.HasElementSet(face))
+      throw Util::Error("the sample has no element set '" + std::string(face) + "'",
+                        Util::SourceLocation{samplePath, 0, {}, {}},
+                        "cook it with `cooker cylinder` or `cooker box`");
   DEM::DomainFile::Save(sample, (dir / "cylinder.gdd").string());
   std::ofstream(dir / "bench.inp") << Input;
   std::printf("sample: %zu elements, %zu beams, %d steps\n", sample.ElementCount(),
@@ -309,11 +319,11 @@ std::vector<int> ThreadCounts(const std::string& list) {
 int main(int argc, char* argv[]) {
   int elements = 10000, steps = 2000;
   std::vector<int> threads{1, 2};
-  std::string scene = "bonded";
+  std::string scene = "bonded", samplePath;
   try {
     const Util::CommandLine a("granoo-bench",
-                              {{"--scene", 1}, {"--elements", 1}, {"--steps", 1},
-                               {"--threads", 1}, {"--help", 0}, {"-h", 0}},
+                              {{"--scene", 1}, {"--elements", 1}, {"--sample", 1},
+                               {"--steps", 1}, {"--threads", 1}, {"--help", 0}, {"-h", 0}},
                               argc, argv);
     if (a.Has("--help") || a.Has("-h")) {
       std::cout << Usage;
@@ -325,6 +335,9 @@ int main(int argc, char* argv[]) {
     elements = static_cast<int>(a.Integer("--elements", elements, 1, 100'000'000L));
     steps = static_cast<int>(a.Integer("--steps", steps, 1, 1'000'000'000L));
     if (a.Has("--threads")) threads = ThreadCounts(a.Text("--threads"));
+    samplePath = a.Text("--sample", std::string());
+    if (!samplePath.empty() && scene != "bonded")
+      throw Util::Error("--sample is for the bonded scene");
   } catch (const std::exception& e) {
     std::cerr << "granoo-bench: error: " << e.what() << '\n';
     return 1;
@@ -333,7 +346,7 @@ int main(int argc, char* argv[]) {
     const fs::path dir = fs::temp_directory_path() / ("granoo-bench-" + std::to_string(::getpid()));
     fs::create_directories(dir);
     if (scene == "granular") BenchGranular(dir, elements, steps, threads);
-    else BenchBonded(dir, elements, steps, threads);
+    else BenchBonded(dir, elements, samplePath, steps, threads);
     fs::remove_all(dir);
     return 0;
   } catch (const std::exception& e) {
