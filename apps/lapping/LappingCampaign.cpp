@@ -156,7 +156,7 @@ int LappingCampaign::Execute(const CampaignOptions& o) {
     for (long seed = 1; seed <= (KeyRun(r.name) ? o.keySeeds : o.seeds); ++seed) {
       const std::string dir = out + "/" + r.name + "/seed" + std::to_string(seed);
       if (fs::exists(dir + "/results.json")) {
-        fs::remove(dir + "/checkpoint.gdd"); // of a run finished after a restart
+        fs::remove(dir + "/checkpoint.gdd"); // left if it finished as its campaign stopped
         continue;
       }
       const std::string block = o.blockSeeds

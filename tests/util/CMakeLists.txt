@@ -8,7 +8,8 @@ set(_granoo_util_tests
   test_MathFunction
   test_Statistics
   test_CommandLine
-  test_ResourceLimits)
+  test_ResourceLimits
+  test_StopSignals)
 
 foreach(_test IN LISTS _granoo_util_tests)
   granoo_add_test(${_test} SOURCES ${_test}.cpp DEPENDS GranOO::Util)
