@@ -1,9 +1,10 @@
 add_subdirectory(run)
 
-# granoo: the command-line application (run, info, dump, plugins, export, render).
+# granoo: the command-line application (run, info, dump, convert, plugins, export, render).
 granoo_add_executable(granoo
   SOURCES
     granoo/main.cpp
+    granoo/Convert.cpp
     granoo/Dump.cpp
     granoo/Info.cpp
     granoo/Output.cpp

@@ -2,6 +2,8 @@
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(tinyxml2 REQUIRED)
 find_package(Boost 1.71 REQUIRED COMPONENTS serialization iostreams)
+# The CRC-32 of binary .gdd files.
+find_package(ZLIB REQUIRED)
 find_package(OpenMP COMPONENTS CXX)
 find_package(Threads REQUIRED)
 # The SaveHDF5 plugin (serial HDF5, C API; a private dependency of the plugins library).

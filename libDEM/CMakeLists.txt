@@ -38,4 +38,5 @@ granoo_add_library(granoo_dem DEM
     src/VtkFile.cpp
   PUBLIC_DEPENDS
     GranOO::Geometrical GranOO::Util Boost::serialization Boost::iostreams
-    $<$<BOOL:${OpenMP_CXX_FOUND}>:OpenMP::OpenMP_CXX>)
+    $<$<BOOL:${OpenMP_CXX_FOUND}>:OpenMP::OpenMP_CXX>
+  PRIVATE_DEPENDS ZLIB::ZLIB)

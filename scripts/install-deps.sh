@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   cmake ninja-build make g++ pkg-config
-  libeigen3-dev libboost-serialization-dev libboost-iostreams-dev
+  libeigen3-dev libboost-serialization-dev libboost-iostreams-dev zlib1g-dev
   libtinyxml2-dev libhdf5-dev libgtest-dev libbenchmark-dev
   python3-matplotlib python3-numpy
   libpng-dev python3-h5py python3-vtk9

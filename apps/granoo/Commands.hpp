@@ -13,6 +13,7 @@ namespace App {
 
 int InfoCommand(const std::vector<std::string>& arguments);
 int DumpCommand(const std::vector<std::string>& arguments);
+int ConvertCommand(const std::vector<std::string>& arguments);
 int PluginsCommand(const std::vector<std::string>& arguments);
 int ExportCommand(const std::vector<std::string>& arguments);
 int RenderCommand(const std::vector<std::string>& arguments);

@@ -2,6 +2,7 @@
 //   granoo run FILE.inp [-D name=value]... [--threads N] [--quiet] ...   (Run::Main)
 //   granoo info FILE.gdd [--json]
 //   granoo dump FILE.gdd [--bonds] [--csv|--json]
+//   granoo convert IN.gdd OUT.gdd [--text] [--gzip]
 //   granoo plugins [--markdown]
 //   granoo export FILE.gdd... --vtk OUT [--no-bonds]
 //   granoo render FILE.gdd --out PICTURE.png [--color-by FIELD] [--view x|y|z|iso] ...
@@ -32,6 +33,8 @@ const char* const Usage =
     "                 summarises a sample: counts, sets, bounding box, radii, clock\n"
     "  dump FILE.gdd [--bonds] [--csv|--json]\n"
     "                 one row per element (or per bond) of a sample\n"
+    "  convert IN.gdd OUT.gdd [--text] [--gzip]\n"
+    "                 writes a sample again, binary (default) or text, in this build's format\n"
     "  plugins [--markdown]\n"
     "                 the registered plugins and their attributes\n"
     "  export FILE.gdd... --vtk OUT [--no-bonds]\n"
@@ -43,7 +46,8 @@ const char* const Usage =
     "  --help         prints this help\n"
     "  --version      prints the version\n";
 
-const std::vector<std::string> Commands{"run", "info", "dump", "plugins", "export", "render"};
+const std::vector<std::string> Commands{"run",     "info",   "dump",  "convert",
+                                        "plugins", "export", "render"};
 
 int Fail(const std::string& message) {
   std::cerr << "granoo: error: " << message << std::endl;
@@ -100,6 +104,7 @@ int main(int argc, char* argv[]) {
     }
     if (command == "info") return App::InfoCommand(rest);
     if (command == "dump") return App::DumpCommand(rest);
+    if (command == "convert") return App::ConvertCommand(rest);
     if (command == "plugins") return App::PluginsCommand(rest);
     if (command == "export") return App::ExportCommand(rest);
     if (command == "render") return App::RenderCommand(rest);

@@ -335,6 +335,19 @@ void BeamLaw::Assign(const ElementArrays& e, BondArrays& b, std::uint32_t i,
   Column(BendingSection)[i] = p[ParamBendingSection];
 }
 
+double BeamLaw::Derive(std::size_t column, const BondArrays& b, std::uint32_t i) const {
+  const BeamStiffness k = BeamStiffness::From(Column(YoungModulus)[i], Column(PoissonRatio)[i],
+                                              Column(Radius)[i], b.restLength[i],
+                                              Column(FailureStress)[i]);
+  switch (column) {
+  case Axial: return k.axial;
+  case Bending: return k.bending;
+  case Shear: return k.shear;
+  case Torsion: return k.torsion;
+  default: return BondLaw::Derive(column, b, i);
+  }
+}
+
 namespace {
 
 BeamColumns ColumnsOf(const BondPass& pass, const BeamLaw& law, std::uint8_t* outOfSeries,

@@ -2,6 +2,7 @@
 
 #include "GranOO/DEM/Renumbering.hpp"
 
+#include "GranOO/DEM/BondArrays.hpp"
 #include "GranOO/DEM/BondLawTable.hpp"
 #include "GranOO/DEM/ComputeProblem.hpp"
 #include "GranOO/DEM/LawParameters.hpp"
@@ -11,6 +12,8 @@
 #include "GranOO/Util/StringConversion.hpp"
 
 #include <algorithm>
+#include <cstring>
+#include <stdexcept>
 
 namespace DEM {
 
@@ -31,6 +34,25 @@ void BondLaw::KeepIf(const std::vector<std::uint32_t>& newIndex) {
 }
 
 bool BondLaw::SameColumns(const BondLaw& other) const { return columns_ == other.columns_; }
+
+double BondLaw::Derive(std::size_t column, const BondArrays&, std::uint32_t) const {
+  throw std::logic_error("bond law column " + ColumnName(column) + " is not derived");
+}
+
+bool BondLaw::HoldsDerivation(std::size_t c, const BondArrays& bonds, std::uint8_t id) const {
+  const std::vector<double>& values = columns_[c].values;
+  for (std::uint32_t i = 0; i < bonds.Size(); ++i) {
+    const double expected = bonds.law[i] == id ? Derive(c, bonds, i) : 0.;
+    if (std::memcmp(&values[i], &expected, sizeof expected) != 0) return false;
+  }
+  return true;
+}
+
+void BondLaw::RestoreDerivation(std::size_t c, const BondArrays& bonds, std::uint8_t id) {
+  std::vector<double>& values = Column(c);
+  for (std::uint32_t i = 0; i < bonds.Size(); ++i)
+    values[i] = bonds.law[i] == id ? Derive(c, bonds, i) : 0.;
+}
 
 // -------------------------------------------------------------------------- BondLawTable
 

@@ -3,20 +3,25 @@
 #include "GranOO/DEM/SpringLaw.hpp"
 #include "GranOO/DEM/StateRecord.hpp"
 
+#include "GddBinaryReader.hpp"
+#include "GddBinaryWriter.hpp"
+#include "GddFormat.hpp"
+#include "GddTextReader.hpp"
+#include "GddTextWriter.hpp"
+
 #include "GranOO/Util/AtomicFile.hpp"
 #include "GranOO/Util/Error.hpp"
 #include "GranOO/Util/ResourceLimits.hpp"
 
 #include <boost/archive/archive_exception.hpp>
-#include <boost/archive/text_iarchive.hpp>
-#include <boost/archive/text_oarchive.hpp>
 #include <boost/iostreams/device/array.hpp>
 #include <boost/iostreams/device/back_inserter.hpp>
 #include <boost/iostreams/filter/gzip.hpp>
 #include <boost/iostreams/filtering_stream.hpp>
-#include <boost/serialization/string.hpp>
+#include <boost/iostreams/stream_buffer.hpp>
 
 #include <fcntl.h>
+#include <zlib.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -25,6 +30,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <iomanip>
 #include <limits>
 #include <locale>
 #include <map>
@@ -40,9 +46,11 @@
 // The file is either plain or one gzip member (RFC 1952, no name, no comment, MTIME 0) of the
 // plain form; Load recognises gzip by its first two bytes (1f 8b), whatever the extension.
 // The plain form is:
-//   line 1   "GranOO-gdd <format version>\n"  (checked before Boost sees anything)
-//   then     a Boost.Serialization text archive (its own "22 serialization::archive N" header),
-//            in the classic "C" locale, holding in order:
+//   line 1   "GranOO-gdd <format version>\n" (text) or "GranOO-gdd <format version> binary\n"
+//            (checked before Boost sees anything)
+//   then     a Boost.Serialization archive, text (its own "22 serialization::archive N"
+//            header, in the classic "C" locale) or binary (its header: signature, library
+//            version, the sizes of int, long, float and double, the byte order), holding in order:
 //     format version (repeats line 1)   units ("SI")
 //     clock doubles {time, timeStep}     iteration
 //     [v2] energy doubles {kineticLinear, kineticAngular, tension, bending, torsion, spring,
@@ -52,14 +60,23 @@
 //     bond arrays (BondArrays order)   [v3] bond law table
 //     [v2] contact arrays (ContactArrays order)
 //     element sets   [v2] bond sets   [v6] run state   end marker "end-of-gdd"
-// Arrays: a count then the values. Doubles are written by the archive with max_digits10
-// significant digits (exact round trip); non-finite values (a text archive cannot read them
-// back) are written as 0 and listed after the values as (index, IEEE-754 bits) pairs.
-// Integers and enums are written as plain decimal numbers. A set is its name then its indices.
+//   binary only: the CRC-32 (IEEE 802.3, gzip's, by zlib) of every byte before it, 4 bytes
+//            little-endian, so that no damaged byte goes unnoticed.
+// Text: arrays are a count then the values. Doubles are written by the archive with
+// max_digits10 significant digits (exact round trip); non-finite values (a text archive cannot
+// read them back) are written as 0 and listed after the values as (index, IEEE-754 bits) pairs.
+// Integers and enums are written as plain decimal numbers.
+// Binary: a single integer is 8 bytes (signed or not as its type); a text its 8-byte length,
+// then its bytes; an array its 8-byte count, a layout byte and its values in their own width
+// (uint32 indices, one byte per flag, 8 per double): layout 0 holds every value, layout 1 one
+// value that every entry has, bit for bit (a sample's zero velocities and responses, a bond
+// set's uniform parameters: a sample's bond then takes about 110 bytes, against ~1 KB in text).
+// A set is its name then its indices.
 // Fields go through the archive one by one (no Boost class serializers), so the archive holds
 // no class-information or tracking tokens; the format version is the first line's and the
 // archive's first number, and each field list below says which version added what. Boost's own
-// header number (18 for Boost 1.74) is checked by Boost: a newer Boost's file is refused.
+// header (library version 18 for Boost 1.74) is checked: a newer Boost's text file, and a
+// binary file from another Boost or another kind of machine, are refused.
 // Load reads the whole file, then bounds every count by the text's size, range-checks every
 // integer, requires the end marker and nothing but white space after it, and validates the
 // domain (array lengths, bond ends, enums, set indices): any defect is a Util::Error naming the
@@ -89,6 +106,7 @@
 //   6: the run state after the bond sets: a count (0 in a sample), then per record its key and
 //      its named number arrays, integer arrays and texts, each group a count then name and
 //      value pairs (a checkpoint of `granoo run --checkpoint-every`, docs/checkpoint.md).
+//   7: the binary encoding (the default) and its CRC-32; the text encoding is version 6's.
 
 namespace DEM {
 
@@ -99,262 +117,45 @@ constexpr const char* EndMarker = "end-of-gdd";
 constexpr const char* Units = "SI";
 constexpr std::string_view ArchiveSignature = "22 serialization::archive ";
 constexpr unsigned WriteVersion = DomainFile::CurrentVersion;
+constexpr unsigned FirstBinaryVersion = 7;
+constexpr std::string_view BinaryTag = " binary";
 
-// A defect of the file's content, turned into a Util::Error naming the file by Load.
-struct FormatError : std::runtime_error {
-  explicit FormatError(const std::string& message, std::string hintText = {})
-      : std::runtime_error(message), hint(std::move(hintText)) {}
-  std::string hint;
-};
+using Gdd::FormatError;
+using Encoding = DomainFile::Encoding;
 
-template <class T, bool = std::is_enum_v<T>>
-struct Underlying {
-  using type = T;
-};
-template <class T>
-struct Underlying<T, true> {
-  using type = std::underlying_type_t<T>;
-};
-
-// Integers travel as 64-bit values of the same signedness, then are range-checked on load.
-template <class T>
-using WideOf = std::conditional_t<std::is_signed_v<typename Underlying<T>::type>, std::int64_t,
-                                  std::uint64_t>;
-
-// ---------------------------------------------------------------------------------- writer
-
-class Writer {
+// The bytes an encoder would produce, without producing them (DomainFile::EstimatedSize):
+// exact for the binary encoding; for the text one, a double counts 25 characters.
+class ByteCount : public Gdd::FieldWriter<ByteCount> {
 public:
-  explicit Writer(boost::archive::text_oarchive& ar) : ar_(ar) {}
-
-  template <class T>
-  void Integer(const std::string&, const T& value) {
-    const WideOf<T> wide = static_cast<WideOf<T>>(value);
-    ar_ << wide;
-  }
-  void Text(const std::string&, const std::string& text) { ar_ << text; }
-
-  template <class... D>
-  void Scalars(const std::string& name, const D&... values) {
-    Doubles(name, std::vector<double>{values...});
-  }
-
-  void Doubles(const std::string&, const std::vector<double>& values) {
-    const std::uint64_t count = values.size();
-    ar_ << count;
-    std::vector<std::uint64_t> nonFinite;
-    for (std::size_t i = 0; i < values.size(); ++i) {
-      const double value = values[i];
-      if (std::isfinite(value)) {
-        ar_ << value;
-      } else {
-        const double zero = 0.;
-        ar_ << zero;
-        nonFinite.push_back(i);
-      }
-    }
-    const std::uint64_t patches = nonFinite.size();
-    ar_ << patches;
-    for (std::uint64_t i : nonFinite) {
-      std::uint64_t bits;
-      std::memcpy(&bits, &values[i], sizeof bits);
-      ar_ << i << bits;
-    }
-  }
-
-  template <class T>
-  void Integers(const std::string& name, const std::vector<T>& values) {
-    const std::uint64_t count = values.size();
-    ar_ << count;
-    for (const T& v : values) Integer(name, v);
-  }
-
-  void Texts(const std::string& name, const std::vector<std::string>& texts) {
-    const std::uint64_t count = texts.size();
-    ar_ << count;
-    for (const std::string& text : texts) Text(name, text);
-  }
-
-  template <class Set>
-  void Sets(const std::string& name, const std::map<std::string, Set>& sets) {
-    const std::uint64_t count = sets.size();
-    ar_ << count;
-    for (const auto& [id, set] : sets) {
-      Text(name, id);
-      Integers(name, set.Items());
-    }
-  }
-
-private:
-  boost::archive::text_oarchive& ar_;
-};
-
-// The characters the writer would produce, without writing them (DomainFile::EstimatedSize).
-class ByteCount {
-public:
+  explicit ByteCount(Encoding encoding) : binary_(encoding == Encoding::Binary) {}
   double bytes = 0.;
 
   template <class T>
   void Integer(const std::string&, const T& value) {
-    bytes += Digits(static_cast<double>(value));
+    bytes += binary_ ? 8. : Digits(static_cast<double>(value));
   }
-  void Text(const std::string&, const std::string& text) { bytes += text.size() + 21.; }
-  template <class... D>
-  void Scalars(const std::string& name, const D&... values) {
-    Doubles(name, std::vector<double>{values...});
+  void Text(const std::string&, const std::string& text) {
+    bytes += static_cast<double>(text.size()) + (binary_ ? 8. : 21.);
   }
-  void Doubles(const std::string&, const std::vector<double>& values) {
+  void Doubles(const std::string& name, const std::vector<double>& values) {
+    if (binary_) return Integers(name, values);
     bytes += 25. * static_cast<double>(values.size()) + 4.; // "-1.23456789012345678e-05 "
   }
   template <class T>
   void Integers(const std::string&, const std::vector<T>& values) {
+    if (binary_) {
+      const bool uniform = Gdd::BinaryWriter::Uniform(values);
+      bytes += 9. + static_cast<double>(sizeof(T) * (uniform ? 1 : values.size()));
+      return;
+    }
     bytes += 21.;
     for (const T& v : values) bytes += Digits(static_cast<double>(v));
-  }
-  void Texts(const std::string& name, const std::vector<std::string>& texts) {
-    for (const std::string& text : texts) Text(name, text);
-  }
-  template <class Set>
-  void Sets(const std::string& name, const std::map<std::string, Set>& sets) {
-    for (const auto& [id, set] : sets) Text(name, id), Integers(name, set.Items());
   }
 
 private:
   static double Digits(double v) { return v < 10. ? 2. : std::floor(std::log10(v)) + 2.; }
+  bool binary_;
 };
-
-// ---------------------------------------------------------------------------------- reader
-
-class Reader {
-public:
-  // `bound` caps every count read (no array can hold more entries than the text has bytes),
-  // so a corrupted count fails cleanly instead of allocating without limit.
-  Reader(boost::archive::text_iarchive& ar, std::istream& in, std::uint64_t bound)
-      : ar_(ar), in_(in), bound_(bound) {}
-
-  const std::string& Field() const { return field_; }
-
-  template <class T>
-  void Integer(const std::string& name, T& value) {
-    field_ = name;
-    value = ReadInteger<T>();
-  }
-
-  void Text(const std::string& name, std::string& text) {
-    field_ = name;
-    // Peek at the length Boost is about to read, so a corrupted one cannot make it allocate.
-    const auto start = in_.tellg();
-    std::uint64_t length = 0;
-    if (!(in_ >> length)) throw FormatError("cannot read the length of text '" + name + "'");
-    if (length > bound_)
-      throw FormatError("implausible length " + std::to_string(length) + " for text '" + name +
-                        "'");
-    in_.clear();
-    in_.seekg(start);
-    ar_ >> text;
-    if (text.size() != length) throw FormatError("text '" + name + "' is cut short");
-  }
-
-  // A fixed group of scalars, stored like an array of doubles (so non-finite values survive).
-  template <class... D>
-  void Scalars(const std::string& name, D&... values) {
-    std::vector<double> stored;
-    Doubles(name, stored);
-    if (stored.size() != sizeof...(values))
-      throw FormatError("'" + name + "' has " + std::to_string(stored.size()) +
-                        " values, expected " + std::to_string(sizeof...(values)));
-    std::size_t i = 0;
-    ((values = stored[i++]), ...);
-  }
-
-  void Doubles(const std::string& name, std::vector<double>& values) {
-    field_ = name;
-    const std::uint64_t count = Count(name);
-    values.clear();
-    values.reserve(count);
-    for (std::uint64_t i = 0; i < count; ++i) {
-      double value;
-      ar_ >> value;
-      values.push_back(value);
-    }
-    const std::uint64_t patches = Count(name);
-    for (std::uint64_t p = 0; p < patches; ++p) {
-      std::uint64_t index, bits;
-      ar_ >> index >> bits;
-      if (index >= count)
-        throw FormatError("non-finite value index " + std::to_string(index) + " out of range in '" +
-                          name + "'");
-      double value;
-      std::memcpy(&value, &bits, sizeof value);
-      if (std::isfinite(value))
-        throw FormatError("non-finite value entry of '" + name + "' holds a finite number");
-      values[index] = value;
-    }
-  }
-
-  template <class T>
-  void Integers(const std::string& name, std::vector<T>& values) {
-    field_ = name;
-    const std::uint64_t count = Count(name);
-    values.clear();
-    values.reserve(count);
-    for (std::uint64_t i = 0; i < count; ++i) values.push_back(ReadInteger<T>());
-  }
-
-  void Texts(const std::string& name, std::vector<std::string>& texts) {
-    field_ = name;
-    const std::uint64_t count = Count(name);
-    texts.assign(count, {});
-    for (std::string& text : texts) Text(name, text);
-  }
-
-  template <class Set>
-  void Sets(const std::string& name, std::map<std::string, Set>& sets) {
-    field_ = name;
-    const std::uint64_t count = Count(name);
-    for (std::uint64_t s = 0; s < count; ++s) {
-      std::string id;
-      Text(name + " name", id);
-      if (id.empty() || id == DiscreteDomain::GlobalSetId)
-        throw FormatError("invalid " + name + " name '" + id + "'");
-      if (sets.count(id)) throw FormatError("duplicate " + name + " '" + id + "'");
-      std::vector<std::uint32_t> items;
-      Integers(name + " '" + id + "'", items);
-      Set set(id);
-      for (auto i : items) set.Add(i);
-      sets.emplace(id, std::move(set));
-    }
-  }
-
-private:
-  std::uint64_t Count(const std::string& name) {
-    std::uint64_t count;
-    ar_ >> count;
-    if (count > bound_)
-      throw FormatError("implausible entry count " + std::to_string(count) + " for '" + name +
-                        "'");
-    return count;
-  }
-
-  template <class T>
-  T ReadInteger() {
-    using U = typename Underlying<T>::type;
-    WideOf<T> wide;
-    ar_ >> wide;
-    bool inRange = wide <= static_cast<WideOf<T>>(std::numeric_limits<U>::max());
-    if constexpr (std::is_signed_v<U>)
-      inRange = inRange && wide >= static_cast<WideOf<T>>(std::numeric_limits<U>::min());
-    if (!inRange)
-      throw FormatError("value " + std::to_string(wide) + " out of range in '" + field_ + "'");
-    return static_cast<T>(static_cast<U>(wide));
-  }
-
-  boost::archive::text_iarchive& ar_;
-  std::istream& in_;
-  std::uint64_t bound_;
-  std::string field_;
-};
-
 // ------------------------------------------------------------- size check (validation pass)
 
 // Visits the arrays like Writer/Reader and records the first one whose length differs.
@@ -447,22 +248,71 @@ void VisitBonds(IO& io, B& b, unsigned version, LegacyBondColumns* legacy = null
   if (version >= 3) io.Doubles("releaseLength", b.releaseLength);
 }
 
-// Version 3 on: the bond laws by name, each followed by its named parameter columns.
+// Version 3 on: the bond laws by name, each followed by its named parameter columns; from
+// version 7 each column's name is followed by a flag, 1 for a derived column that holds its
+// derivation (BondLaw::IsDerived), whose values are then left out.
 template <class IO>
 void VisitLaws(IO& w, const BondArrays& b) {
   w.Integer("bond law count", static_cast<std::uint64_t>(b.laws.Size() - 1));
-  for (std::size_t id = 1; id < b.laws.Size(); ++id) {
-    const BondLaw& law = b.laws.Get(static_cast<std::uint8_t>(id));
-    w.Text("bond law", b.laws.Name(static_cast<std::uint8_t>(id)));
+  for (std::uint8_t id = 1; id < b.laws.Size(); ++id) {
+    const BondLaw& law = b.laws.Get(id);
+    w.Text("bond law", b.laws.Name(id));
     w.Integer("bond law columns", static_cast<std::uint64_t>(law.ColumnCount()));
     for (std::size_t c = 0; c < law.ColumnCount(); ++c) {
       w.Text("bond law column", law.ColumnName(c));
-      w.Doubles(law.ColumnName(c), law.Column(c));
+      const bool derived = law.IsDerived(c) && law.HoldsDerivation(c, b, id);
+      w.Integer("bond law column derived", static_cast<std::uint8_t>(derived ? 1 : 0));
+      if (!derived) w.Doubles(law.ColumnName(c), law.Column(c));
     }
   }
 }
 
-void VisitLaws(Reader& r, BondArrays& b) {
+// The columns of law `name` (a law of this program) that a file holds, version >= 3.
+template <class R>
+void ReadLawColumns(R& r, BondArrays& b, std::uint8_t id, unsigned version) {
+  BondLaw& law = b.laws.Get(id);
+  const std::string& name = b.laws.Name(id);
+  std::uint64_t columns = 0;
+  r.Integer("bond law columns", columns);
+  if (columns > law.ColumnCount())
+    throw FormatError("its bond law '" + name + "' has " + std::to_string(columns) +
+                      " columns; this program's has " + std::to_string(law.ColumnCount()));
+  std::vector<std::size_t> derived;
+  for (std::size_t c = 0; c < columns; ++c) {
+    std::string column;
+    r.Text("bond law column", column);
+    if (column != law.ColumnName(c))
+      throw FormatError("its bond law '" + name + "' has a column '" + column + "' where '" +
+                        law.ColumnName(c) + "' is expected");
+    bool isDerived = false;
+    if (version >= 7) r.Integer("bond law column derived", isDerived);
+    if (isDerived && !law.IsDerived(c))
+      throw FormatError("its bond law '" + name + "' marks column '" + column +
+                        "' derived, which this program's does not derive");
+    if (isDerived)
+      derived.push_back(c);
+    else
+      r.Doubles(name + "." + column, law.Column(c));
+  }
+  // A file written before the law gained a column holds its first columns only: the
+  // others take 0, the value that keeps the law as it was (e.g. Beam's BendingSection).
+  for (std::size_t c = columns; c < law.ColumnCount(); ++c) law.Column(c).assign(b.Size(), 0.);
+  if (derived.empty()) return;
+  for (std::size_t c = 0; c < law.ColumnCount(); ++c)
+    if (law.Column(c).size() != b.Size() && !law.IsDerived(c))
+      throw FormatError("its bond law '" + name + "' column '" + law.ColumnName(c) + "' has " +
+                        std::to_string(law.Column(c).size()) + " entries, expected " +
+                        std::to_string(b.Size()));
+  if (b.law.size() != b.Size() || b.restLength.size() != b.Size())
+    throw FormatError("its bond arrays differ in length");
+  for (std::size_t c : derived) {
+    law.Column(c).resize(b.Size());
+    law.RestoreDerivation(c, b, id);
+  }
+}
+
+template <class R>
+void VisitLaws(R& r, BondArrays& b, unsigned version) { // readers (the overload above: writers)
   std::uint64_t count = 0;
   r.Integer("bond law count", count);
   if (count >= BondLawTable::NotFound) throw FormatError("holds too many bond laws");
@@ -475,23 +325,7 @@ void VisitLaws(Reader& r, BondArrays& b) {
               (BondLawFactory::Instance().Has(name) ? "twice" : "unknown to this program"),
           "the law is registered by the plugin library that defines it: run a program built "
           "with that library (`granoo plugins` lists the known laws)");
-    BondLaw& law = b.laws.Get(b.laws.Require(name, 0));
-    std::uint64_t columns = 0;
-    r.Integer("bond law columns", columns);
-    if (columns > law.ColumnCount())
-      throw FormatError("its bond law '" + name + "' has " + std::to_string(columns) +
-                        " columns; this program's has " + std::to_string(law.ColumnCount()));
-    // A file written before the law gained a column holds its first columns only: the
-    // others take 0, the value that keeps the law as it was (e.g. Beam's BendingSection).
-    for (std::size_t c = 0; c < columns; ++c) {
-      std::string column;
-      r.Text("bond law column", column);
-      if (column != law.ColumnName(c))
-        throw FormatError("its bond law '" + name + "' has a column '" + column + "' where '" +
-                          law.ColumnName(c) + "' is expected");
-      r.Doubles(name + "." + column, law.Column(c));
-    }
-    for (std::size_t c = columns; c < law.ColumnCount(); ++c) law.Column(c).assign(b.Size(), 0.);
+    ReadLawColumns(r, b, b.laws.Require(name, 0), version);
   }
 }
 
@@ -624,7 +458,10 @@ void VisitState(IO& io, D& d, unsigned version) {
   if (version >= 5) VisitPeriodicity(io, d.Elements());
   if (version >= 3) {
     VisitBonds(io, d.Bonds(), version);
-    VisitLaws(io, d.Bonds());
+    if constexpr (std::is_const_v<D>)
+      VisitLaws(io, d.Bonds());
+    else
+      VisitLaws(io, d.Bonds(), version);
   } else if constexpr (!std::is_const_v<D>) { // only Load meets an older version
     LegacyBondColumns legacy;
     VisitBonds(io, d.Bonds(), version, &legacy);
@@ -642,7 +479,8 @@ void VisitState(IO& io, D& d, unsigned version) {
 }
 
 // Version 6 on: the records of a checkpoint's run state (none in a sample).
-void WriteRunState(Writer& w, const RunState& state) {
+template <class W>
+void WriteRunState(W& w, const RunState& state) {
   w.Integer("run state count", static_cast<std::uint64_t>(state.size()));
   for (const auto& [key, record] : state) {
     w.Text("run state", key);
@@ -664,7 +502,8 @@ void WriteRunState(Writer& w, const RunState& state) {
   }
 }
 
-void ReadRunState(Reader& r, RunState& state) {
+template <class R>
+void ReadRunState(R& r, RunState& state) {
   std::uint64_t records = 0;
   r.Integer("run state count", records);
   const auto count = [&](const char* what) {
@@ -941,8 +780,9 @@ std::string ReadFile(const std::string& path) {
     throw Util::Error("is a directory, not a .gdd file", At(path),
                       "check the SampleFile path, or run cooker to build the sample");
   }
-  // The file's bytes, the archive's copy and the arrays (8 bytes per 25 characters of text):
-  // about 2.5 times the file, refused up front when the memory is not there.
+  // The file's bytes and the arrays (text: with the archive's copy, 8 bytes per 25 characters;
+  // binary: about the file's size): at most 2.5 times the file, refused up front when the
+  // memory is not there.
   try {
     Util::ResourceLimits::RequireMemory(2.5 * static_cast<double>(info.st_size), "loading it",
                                         "load it on a larger machine");
@@ -969,8 +809,14 @@ std::string ReadFile(const std::string& path) {
   return bytes;
 }
 
-// "GranOO-gdd <version>\n" -> version, and the offset of the archive.
-unsigned ReadMagicLine(const std::string& plain, std::size_t& archiveStart) {
+// The first line, "GranOO-gdd <version>\n" for text, "GranOO-gdd <version> binary\n" for binary.
+struct MagicLine {
+  unsigned version = 0;
+  Encoding encoding = Encoding::Text;
+  std::size_t end = 0; // where the archive starts
+};
+
+MagicLine ReadMagicLine(const std::string& plain) {
   const std::string prefix = std::string(Magic) + ' ';
   if (plain.empty()) throw FormatError("is empty, not a GranOO .gdd file");
   const auto newline = plain.find('\n');
@@ -981,19 +827,197 @@ unsigned ReadMagicLine(const std::string& plain, std::size_t& archiveStart) {
     throw FormatError("is not a GranOO .gdd file (its first line is not '" + prefix +
                           "<version>')",
                       "give the path of a .gdd sample written by GranOO (cooker or SaveDomain)");
-  const std::string digits = line.substr(prefix.size());
+  MagicLine magic;
+  std::string digits = line.substr(prefix.size());
+  if (digits.size() > BinaryTag.size() &&
+      digits.compare(digits.size() - BinaryTag.size(), BinaryTag.size(), BinaryTag) == 0) {
+    digits.resize(digits.size() - BinaryTag.size());
+    magic.encoding = Encoding::Binary;
+  }
   if (newline == std::string::npos || newline > 64 || digits.empty() || digits.size() > 9 ||
       digits.find_first_not_of("0123456789") != std::string::npos)
     throw FormatError("has a malformed first line '" + line + "'");
-  const unsigned version = static_cast<unsigned>(std::stoul(digits));
-  if (version == 0) throw FormatError("has an invalid format version 0");
-  if (version > DomainFile::CurrentVersion)
+  magic.version = static_cast<unsigned>(std::stoul(digits));
+  if (magic.version == 0) throw FormatError("has an invalid format version 0");
+  if (magic.version > DomainFile::CurrentVersion)
     throw FormatError("was written by a newer GranOO (format version " + digits +
                           "; this build reads versions 1 to " +
                           std::to_string(DomainFile::CurrentVersion) + ")",
                       "upgrade GranOO to read this file");
-  archiveStart = newline + 1;
-  return version;
+  if (magic.encoding == Encoding::Binary && magic.version < FirstBinaryVersion)
+    throw FormatError("has a malformed first line '" + line + "' (format version " + digits +
+                      " has no binary encoding)");
+  magic.end = newline + 1;
+  return magic;
+}
+
+// What a Boost binary archive writes first (its signature and library version, the sizes of
+// int, long, float and double, the byte order): a file whose header differs from this build's
+// comes from another Boost or another kind of machine, and is refused before Boost reads it.
+const std::string& BinaryArchiveHeader() {
+  static const std::string header = [] {
+    std::ostringstream out;
+    { boost::archive::binary_oarchive ar(out); }
+    return out.str();
+  }();
+  return header;
+}
+
+// zlib's CRC-32 (the one gzip uses), several times faster than a byte-wise table.
+std::uint32_t Crc32(const char* data, std::size_t size) {
+  uLong crc = crc32(0L, Z_NULL, 0);
+  for (std::size_t done = 0; done < size;) {
+    const auto chunk = static_cast<uInt>(std::min<std::size_t>(size - done, 1u << 30));
+    crc = crc32(crc, reinterpret_cast<const Bytef*>(data + done), chunk);
+    done += chunk;
+  }
+  return static_cast<std::uint32_t>(crc);
+}
+
+std::string Hex(std::uint32_t value) {
+  std::ostringstream out;
+  out << std::hex << std::setw(8) << std::setfill('0') << value;
+  return out.str();
+}
+
+// The binary archive's body (after its header, before the CRC-32 trailer), once the checksum
+// of everything before the trailer holds.
+std::string_view CheckedBinaryBody(const std::string& plain, std::size_t archiveStart) {
+  const std::string& header = BinaryArchiveHeader();
+  if (plain.size() < archiveStart + header.size() + 4)
+    throw FormatError("is truncated (it ends inside its binary archive header)");
+  const std::size_t end = plain.size() - 4;
+  std::uint32_t stored = 0;
+  for (int k = 3; k >= 0; --k) stored = stored << 8 | static_cast<unsigned char>(plain[end + k]);
+  const std::uint32_t actual = Crc32(plain.data(), end);
+  if (stored != actual)
+    throw FormatError("is truncated or damaged: the CRC-32 of its content is " + Hex(actual) +
+                      ", its trailer says " + Hex(stored));
+  if (plain.compare(archiveStart, header.size(), header) != 0)
+    throw FormatError("holds a binary archive of another Boost.Serialization or another kind "
+                      "of machine (its archive header differs from this build's)",
+                      "convert it to text with the build that wrote it (`granoo convert "
+                      "--text`), which any build reads");
+  return {plain.data() + archiveStart + header.size(), end - archiveStart - header.size()};
+}
+
+template <class W>
+void WriteBody(W& w, const DiscreteDomain& domain, const RunState* runState) {
+  w.Integer("format version", WriteVersion);
+  w.Text("units", Units);
+  VisitState(w, domain, WriteVersion);
+  w.Sets("element set", domain.ElementSets());
+  w.Sets("bond set", domain.BondSets());
+  WriteRunState(w, runState ? *runState : RunState{});
+  w.Text("end marker", EndMarker);
+}
+
+std::string MagicLineOf(Encoding encoding) {
+  return std::string(Magic) + ' ' + std::to_string(WriteVersion) +
+         (encoding == Encoding::Binary ? std::string(BinaryTag) : "") + '\n';
+}
+
+std::string EncodeText(const DiscreteDomain& domain, const RunState* runState) {
+  std::ostringstream out;
+  out.imbue(std::locale::classic());
+  out << MagicLineOf(Encoding::Text);
+  {
+    boost::archive::text_oarchive ar(out);
+    Gdd::TextWriter w(ar);
+    WriteBody(w, domain, runState);
+  } // the archive writes its final newline when destroyed
+  if (!out) throw std::runtime_error("the archive stream failed");
+  return out.str();
+}
+
+std::string EncodeBinary(const DiscreteDomain& domain, const RunState* runState) {
+  namespace io = boost::iostreams;
+  std::string bytes = MagicLineOf(Encoding::Binary);
+  bytes.reserve(static_cast<std::size_t>(DomainFile::EstimatedSize(domain)) + 64);
+  {
+    io::stream_buffer<io::back_insert_device<std::string>> buffer(bytes);
+    boost::archive::binary_oarchive ar(buffer);
+    Gdd::BinaryWriter w(ar);
+    WriteBody(w, domain, runState);
+    buffer.pubsync();
+  }
+  const std::uint32_t crc = Crc32(bytes.data(), bytes.size());
+  for (int k = 0; k < 4; ++k) bytes.push_back(static_cast<char>(crc >> (8 * k) & 0xffu));
+  return bytes;
+}
+
+template <class R>
+DiscreteDomain ReadBody(R& r, unsigned version, RunState* runState) {
+  unsigned archiveVersion = 0;
+  r.Integer("format version", archiveVersion);
+  if (archiveVersion != version)
+    throw FormatError("its archive says format version " + std::to_string(archiveVersion) +
+                      " but its first line says " + std::to_string(version));
+  std::string units;
+  r.Text("units", units);
+  if (units != Units)
+    throw FormatError("uses units '" + units + "'; only '" + Units + "' is supported");
+  DiscreteDomain d;
+  VisitState(r, d, version); // v1: energy stays zero
+  if (version < 2) d.Elements().material.assign(d.Elements().Size(), 0);
+  std::map<std::string, ElementSet> elementSets;
+  r.Sets("element set", elementSets);
+  for (auto& [id, set] : elementSets) d.CreateElementSet(id) = std::move(set);
+  if (version >= 2) {
+    std::map<std::string, BondSet> bondSets;
+    r.Sets("bond set", bondSets);
+    for (auto& [id, set] : bondSets) d.CreateBondSet(id) = std::move(set);
+  }
+  RunState state;
+  if (version >= 6) ReadRunState(r, state);
+  if (runState) *runState = std::move(state);
+  std::string marker;
+  r.Text("end marker", marker);
+  if (marker != EndMarker) throw FormatError("its end marker is missing");
+  return d;
+}
+
+// ReadBody, recording in `field` what it was reading when it failed.
+template <class R>
+DiscreteDomain ReadBody(R& r, unsigned version, RunState* runState, std::string& field) {
+  try {
+    return ReadBody(r, version, runState);
+  } catch (...) {
+    field = r.Field();
+    throw;
+  }
+}
+
+DiscreteDomain DecodeText(const std::string& plain, const MagicLine& magic, RunState* runState,
+                          std::string& field) {
+  // Boost reads its header's signature as a length and a text: a damaged length would make
+  // it allocate that much (found by fuzzing), so the signature is checked first.
+  field = "archive header";
+  if (plain.compare(magic.end, ArchiveSignature.size(), ArchiveSignature) != 0)
+    throw FormatError("has a damaged archive header (it does not start with '" +
+                      std::string(ArchiveSignature) + "')");
+  std::istringstream in(plain.substr(magic.end));
+  in.imbue(std::locale::classic());
+  boost::archive::text_iarchive ar(in);
+  Gdd::TextReader r(ar, in, plain.size());
+  DiscreteDomain d = ReadBody(r, magic.version, runState, field);
+  in >> std::ws;
+  if (in.peek() != std::char_traits<char>::eof())
+    throw FormatError("has unexpected data after its end marker");
+  return d;
+}
+
+DiscreteDomain DecodeBinary(const std::string& plain, const MagicLine& magic,
+                            RunState* runState, std::string& field) {
+  namespace io = boost::iostreams;
+  field = "checksum";
+  const std::string_view body = CheckedBinaryBody(plain, magic.end);
+  io::stream_buffer<io::array_source> buffer(body.data(), body.size());
+  boost::archive::binary_iarchive ar(buffer, boost::archive::no_header);
+  Gdd::BinaryReader r(ar, body.size());
+  DiscreteDomain d = ReadBody(r, magic.version, runState, field);
+  if (r.BytesLeft() != 0) throw FormatError("has unexpected data after its end marker");
+  return d;
 }
 
 } // namespace
@@ -1001,7 +1025,7 @@ unsigned ReadMagicLine(const std::string& plain, std::size_t& archiveStart) {
 // ------------------------------------------------------------------------------ interface
 
 void DomainFile::Save(const DiscreteDomain& domain, const std::string& path,
-                      Compression compression, const RunState* runState) {
+                      Compression compression, const RunState* runState, Encoding encoding) {
   try {
     Validate(domain);
   } catch (const FormatError& e) {
@@ -1011,22 +1035,8 @@ void DomainFile::Save(const DiscreteDomain& domain, const std::string& path,
   }
   std::string bytes;
   try {
-    std::ostringstream out;
-    out.imbue(std::locale::classic());
-    out << Magic << ' ' << WriteVersion << '\n';
-    {
-      boost::archive::text_oarchive ar(out);
-      Writer w(ar);
-      w.Integer("format version", WriteVersion);
-      w.Text("units", Units);
-      VisitState(w, domain, WriteVersion);
-      w.Sets("element set", domain.ElementSets());
-      w.Sets("bond set", domain.BondSets());
-      WriteRunState(w, runState ? *runState : RunState{});
-      w.Text("end marker", EndMarker);
-    } // the archive writes its final newline when destroyed
-    if (!out) throw std::runtime_error("the archive stream failed");
-    bytes = out.str();
+    bytes = encoding == Encoding::Binary ? EncodeBinary(domain, runState)
+                                         : EncodeText(domain, runState);
     if (compression == Compression::Gzip) bytes = Compress(bytes);
   } catch (const std::exception& e) {
     throw Util::Error("cannot encode the domain: " + std::string(e.what()), At(path),
@@ -1035,73 +1045,28 @@ void DomainFile::Save(const DiscreteDomain& domain, const std::string& path,
   Util::WriteFileAtomically(path, bytes);
 }
 
-double DomainFile::EstimatedSize(const DiscreteDomain& domain) {
-  ByteCount count;
-  VisitState(count, domain, WriteVersion);
-  count.Sets("element set", domain.ElementSets());
-  count.Sets("bond set", domain.BondSets());
-  return count.bytes + 100.; // magic line, archive header, end marker
+double DomainFile::EstimatedSize(const DiscreteDomain& domain, Encoding encoding) {
+  ByteCount count(encoding);
+  WriteBody(count, domain, nullptr);
+  const double frame = encoding == Encoding::Binary
+                           ? static_cast<double>(BinaryArchiveHeader().size()) + 4. // CRC-32
+                           : 40.; // archive header, final newline
+  return count.bytes + static_cast<double>(MagicLineOf(encoding).size()) + frame;
 }
 
 DiscreteDomain DomainFile::Load(const std::string& path, RunState* runState) {
-  const std::string raw = ReadFile(path);
+  std::string plain = ReadFile(path);
   const char* corruptHint =
       "the file is incomplete or damaged (interrupted write or copy, full disk); "
       "write it again or restore a copy";
   std::string field = "gzip data";
   try {
-    const std::string plain = IsGzip(raw) ? Decompress(raw) : raw;
+    if (IsGzip(plain)) plain = Decompress(plain);
     field = "first line";
-    std::size_t archiveStart = 0;
-    const unsigned version = ReadMagicLine(plain, archiveStart);
-
-    // Boost reads its header's signature as a length and a text: a damaged length would make
-    // it allocate that much (found by fuzzing), so the signature is checked first.
-    field = "archive header";
-    if (plain.compare(archiveStart, ArchiveSignature.size(), ArchiveSignature) != 0)
-      throw FormatError("has a damaged archive header (it does not start with '" +
-                        std::string(ArchiveSignature) + "')");
-    std::istringstream in(plain.substr(archiveStart));
-    in.imbue(std::locale::classic());
-    DiscreteDomain d;
-    field = "archive header";
-    {
-      boost::archive::text_iarchive ar(in);
-      Reader r(ar, in, plain.size());
-      try {
-        unsigned archiveVersion = 0;
-        r.Integer("format version", archiveVersion);
-        if (archiveVersion != version)
-          throw FormatError("its archive says format version " + std::to_string(archiveVersion) +
-                            " but its first line says " + std::to_string(version));
-        std::string units;
-        r.Text("units", units);
-        if (units != Units)
-          throw FormatError("uses units '" + units + "'; only '" + Units + "' is supported");
-        VisitState(r, d, version); // v1: energy stays zero
-        if (version < 2) d.Elements().material.assign(d.Elements().Size(), 0);
-        std::map<std::string, ElementSet> elementSets;
-        r.Sets("element set", elementSets);
-        for (auto& [id, set] : elementSets) d.CreateElementSet(id) = std::move(set);
-        if (version >= 2) {
-          std::map<std::string, BondSet> bondSets;
-          r.Sets("bond set", bondSets);
-          for (auto& [id, set] : bondSets) d.CreateBondSet(id) = std::move(set);
-        }
-        RunState state;
-        if (version >= 6) ReadRunState(r, state);
-        if (runState) *runState = std::move(state);
-        std::string marker;
-        r.Text("end marker", marker);
-        if (marker != EndMarker) throw FormatError("its end marker is missing");
-      } catch (...) {
-        field = r.Field();
-        throw;
-      }
-    }
-    in >> std::ws;
-    if (in.peek() != std::char_traits<char>::eof())
-      throw FormatError("has unexpected data after its end marker");
+    const MagicLine magic = ReadMagicLine(plain);
+    DiscreteDomain d = magic.encoding == Encoding::Binary
+                           ? DecodeBinary(plain, magic, runState, field)
+                           : DecodeText(plain, magic, runState, field);
     Validate(d);
     return d;
   } catch (const Util::Error&) {

@@ -13,6 +13,8 @@ namespace {
 const std::vector<Util::AttributeSpec> attributeSpecs = {
     {"Name", "string", "Domain", "", "file name prefix: OutDir/<Name>_<iteration>.gdd"},
     {"Compress", "bool", "no", "", "gzip the file (DomainFile detects it when loading)"},
+    {"Text", "bool", "no", "",
+     "the text encoding (readable, portable, about five times larger) instead of binary"},
 };
 
 class SaveDomain final : public DEM::PlugIn {
@@ -22,22 +24,28 @@ public:
     compression_ = ReadBool(element, attributeSpecs, "Compress")
                        ? DEM::DomainFile::Compression::Gzip
                        : DEM::DomainFile::Compression::None;
+    encoding_ = ReadBool(element, attributeSpecs, "Text") ? DEM::DomainFile::Encoding::Text
+                                                          : DEM::DomainFile::Encoding::Binary;
   }
 
   void Run(DEM::ComputeProblem& problem) override {
     const DEM::DiscreteDomain& domain = problem.Domain();
-    DEM::DomainFile::Save(domain, IterationFile(problem, name_, domain.iteration), compression_);
+    DEM::DomainFile::Save(domain, IterationFile(problem, name_, domain.iteration), compression_,
+                          nullptr, encoding_);
   }
 
-  // gzip shrinks the text archive about threefold (0.3 kept).
+  // gzip keeps about 0.15 of a text file and 0.8 of a binary one (a cooked 30,000-element
+  // sample): 0.3 and 0.9 are kept.
   double OutputBytesPerRun(const DEM::ComputeProblem& problem) const override {
-    const double plain = DEM::DomainFile::EstimatedSize(problem.Domain());
-    return compression_ == DEM::DomainFile::Compression::Gzip ? 0.3 * plain : plain;
+    const double plain = DEM::DomainFile::EstimatedSize(problem.Domain(), encoding_);
+    if (compression_ == DEM::DomainFile::Compression::None) return plain;
+    return (encoding_ == DEM::DomainFile::Encoding::Text ? 0.3 : 0.9) * plain;
   }
 
 private:
   std::string name_;
   DEM::DomainFile::Compression compression_ = DEM::DomainFile::Compression::None;
+  DEM::DomainFile::Encoding encoding_ = DEM::DomainFile::Encoding::Binary;
 };
 
 } // namespace

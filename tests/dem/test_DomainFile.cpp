@@ -1,5 +1,6 @@
-// .gdd persistence (thesis §2.4.2): round trips, byte identity, version 1 compatibility,
-// errors on missing, foreign, newer, truncated and corrupted files, and atomic writes.
+// .gdd persistence (thesis §2.4.2): round trips in both encodings, byte identity, the binary
+// layout's size, version 1 compatibility, errors on missing, foreign, newer, truncated and
+// corrupted files, and atomic writes.
 #include "GranOO/DEM/BeamLaw.hpp"
 #include "GranOO/DEM/DomainFile.hpp"
 #include "GranOO/DEM/SpringLaw.hpp"
@@ -9,6 +10,7 @@
 
 #include "SmallFileSystem.hpp"
 
+#include <boost/crc.hpp>
 #include <boost/iostreams/device/back_inserter.hpp>
 #include <boost/iostreams/filter/gzip.hpp>
 #include <boost/iostreams/filtering_stream.hpp>
@@ -40,6 +42,7 @@ using DEM::DiscreteDomain;
 using DEM::DomainFile;
 using DEM::ElementShape;
 using Compression = DEM::DomainFile::Compression;
+using Encoding = DEM::DomainFile::Encoding;
 
 namespace {
 
@@ -69,6 +72,22 @@ std::string Gzip(const std::string& plain) {
   stream << plain;
   stream.reset();
   return out;
+}
+
+constexpr Encoding Encodings[] = {Encoding::Binary, Encoding::Text};
+
+const char* NameOf(Encoding encoding) { return encoding == Encoding::Binary ? "binary" : "text"; }
+
+void SaveText(const DiscreteDomain& d, const std::string& path) {
+  DomainFile::Save(d, path, Compression::None, nullptr, Encoding::Text);
+}
+
+// A binary file's last four bytes: the CRC-32 of the others, little-endian.
+void FixCrc(std::string& bytes) {
+  boost::crc_32_type crc;
+  crc.process_bytes(bytes.data(), bytes.size() - 4);
+  for (int k = 0; k < 4; ++k)
+    bytes[bytes.size() - 4 + k] = static_cast<char>(crc.checksum() >> (8 * k) & 0xffu);
 }
 
 std::uint64_t Bits(double v) {
@@ -300,10 +319,10 @@ protected:
     }
   }
 
-  // Saves `d`, applies `edit` to the plain text, writes it back; returns the path.
+  // Saves `d` as text, replaces `from` by `to`, writes it back; returns the path.
   std::string SaveEdited(const DiscreteDomain& d, const std::string& from, const std::string& to) {
     const std::string path = Path("edited.gdd");
-    DomainFile::Save(d, path);
+    SaveText(d, path);
     std::string text = ReadBytes(path);
     const auto at = text.find(from);
     EXPECT_NE(at, std::string::npos) << "'" << from << "' not in the file";
@@ -327,9 +346,11 @@ protected:
 
 TEST_F(DomainFileTest, RoundTripRestoresEveryField) {
   const DiscreteDomain d = MakeRich();
+  for (auto encoding : Encodings)
   for (auto compression : {Compression::None, Compression::Gzip}) {
+    SCOPED_TRACE(NameOf(encoding));
     const std::string path = Path("rich.gdd");
-    DomainFile::Save(d, path, compression);
+    DomainFile::Save(d, path, compression, nullptr, encoding);
     const DiscreteDomain loaded = DomainFile::Load(path);
     EXPECT_TRUE(loaded == d); // Load(Save(d)) == d
     ExpectIdentical(loaded, d);
@@ -342,11 +363,13 @@ TEST_F(DomainFileTest, RoundTripRestoresEveryField) {
 
 TEST_F(DomainFileTest, EmptyDomainRoundTrips) {
   const DiscreteDomain d;
-  DomainFile::Save(d, Path("empty.gdd"));
-  const DiscreteDomain loaded = DomainFile::Load(Path("empty.gdd"));
-  EXPECT_TRUE(loaded == d);
-  EXPECT_EQ(loaded.ElementCount(), 0u);
-  EXPECT_EQ(loaded.BondCount(), 0u);
+  for (auto encoding : Encodings) {
+    DomainFile::Save(d, Path("empty.gdd"), Compression::None, nullptr, encoding);
+    const DiscreteDomain loaded = DomainFile::Load(Path("empty.gdd"));
+    EXPECT_TRUE(loaded == d) << NameOf(encoding);
+    EXPECT_EQ(loaded.ElementCount(), 0u);
+    EXPECT_EQ(loaded.BondCount(), 0u);
+  }
 }
 
 TEST_F(DomainFileTest, LoadedDomainIsUsable) {
@@ -385,8 +408,10 @@ TEST_F(DomainFileTest, DoublesRoundTripBitExact) {
   d.timeStep = L::max();
   d.energy.externalWork = -L::infinity();
   d.energy.tension = nanPayload;
+  for (auto encoding : Encodings)
   for (auto compression : {Compression::None, Compression::Gzip}) {
-    DomainFile::Save(d, Path("special.gdd"), compression);
+    SCOPED_TRACE(NameOf(encoding));
+    DomainFile::Save(d, Path("special.gdd"), compression, nullptr, encoding);
     ExpectIdentical(DomainFile::Load(Path("special.gdd")), d);
   }
 }
@@ -402,34 +427,94 @@ TEST_F(DomainFileTest, RandomDoublesRoundTripBitExact) {
       std::uint64_t bits = rng();
       std::memcpy(&x, &bits, sizeof x); // any pattern: normals, subnormals, inf, NaN
     }
-  DomainFile::Save(d, Path("random.gdd"));
-  ExpectIdentical(DomainFile::Load(Path("random.gdd")), d);
+  for (auto encoding : Encodings) {
+    SCOPED_TRACE(NameOf(encoding));
+    DomainFile::Save(d, Path("random.gdd"), Compression::None, nullptr, encoding);
+    ExpectIdentical(DomainFile::Load(Path("random.gdd")), d);
+  }
 }
 
 // ---------------------------------------------------------------- bytes: identity, format
 
 TEST_F(DomainFileTest, SaveLoadSaveIsByteIdentical) {
+  for (auto encoding : Encodings)
   for (auto compression : {Compression::None, Compression::Gzip}) {
-    DomainFile::Save(MakeRich(), Path("a.gdd"), compression);
-    DomainFile::Save(DomainFile::Load(Path("a.gdd")), Path("b.gdd"), compression);
+    DomainFile::Save(MakeRich(), Path("a.gdd"), compression, nullptr, encoding);
+    DomainFile::Save(DomainFile::Load(Path("a.gdd")), Path("b.gdd"), compression, nullptr,
+                     encoding);
     const std::string a = ReadBytes(Path("a.gdd")), b = ReadBytes(Path("b.gdd"));
     EXPECT_FALSE(a.empty());
-    EXPECT_EQ(a, b) << (compression == Compression::Gzip ? "gzip" : "plain");
+    EXPECT_EQ(a, b) << (compression == Compression::Gzip ? "gzip " : "plain ")
+                    << NameOf(encoding);
   }
 }
 
 TEST_F(DomainFileTest, SameDomainGivesSameBytes) {
+  for (auto encoding : Encodings)
   for (auto compression : {Compression::None, Compression::Gzip}) {
-    DomainFile::Save(MakeRich(), Path("a.gdd"), compression);
+    DomainFile::Save(MakeRich(), Path("a.gdd"), compression, nullptr, encoding);
     const DiscreteDomain copy = MakeRich();
-    DomainFile::Save(copy, Path("b.gdd"), compression);
-    DomainFile::Save(copy, Path("b.gdd"), compression); // overwriting gives the same again
-    EXPECT_EQ(ReadBytes(Path("a.gdd")), ReadBytes(Path("b.gdd")));
+    DomainFile::Save(copy, Path("b.gdd"), compression, nullptr, encoding);
+    DomainFile::Save(copy, Path("b.gdd"), compression, nullptr, encoding); // the same again
+    EXPECT_EQ(ReadBytes(Path("a.gdd")), ReadBytes(Path("b.gdd"))) << NameOf(encoding);
   }
 }
 
-TEST_F(DomainFileTest, PlainFileStartsWithMagicLineThenBoostTextArchive) {
+// The binary file: its first line, Boost's binary archive header, the values, and the CRC-32
+// of all of it (checked against the standard's check value, CRC-32("123456789") = cbf43926).
+TEST_F(DomainFileTest, BinaryFileHasMagicLineBoostHeaderAndCrc) {
+  boost::crc_32_type check;
+  check.process_bytes("123456789", 9);
+  ASSERT_EQ(check.checksum(), 0xcbf43926u);
   DomainFile::Save(MakeRich(), Path("a.gdd"));
+  const std::string bytes = ReadBytes(Path("a.gdd"));
+  const std::string line =
+      "GranOO-gdd " + std::to_string(DomainFile::CurrentVersion) + " binary\n";
+  ASSERT_EQ(bytes.rfind(line, 0), 0u) << bytes.substr(0, 40);
+  EXPECT_EQ(bytes.find("serialization::archive"), line.size() + 8) << "after its 8-byte length";
+  std::string fixed = bytes;
+  FixCrc(fixed);
+  EXPECT_EQ(fixed, bytes);
+  // "SI" stands right after the header and the format version, as an 8-byte length and text.
+  EXPECT_NE(bytes.find(std::string("\x02\0\0\0\0\0\0\0SI", 10)), std::string::npos);
+}
+
+// A sample's bond, by hand: the two element indices (2 x 4 bytes), the rest frame's four unit
+// vectors (12 doubles), the rest length and the beam radius (the radii differ) are the bond's
+// own; every other array is uniform (intact bonds, no response yet, one set of beam
+// parameters) or derived (the four stiffnesses), and costs nothing per bond: 120 bytes.
+TEST_F(DomainFileTest, BinaryBondOfASampleTakesItsOwnValuesOnly) {
+  Noise noise(3);
+  DiscreteDomain d;
+  for (int i = 0; i < 400; ++i)
+    d.AddSphere({1e-3 * i + 1e-5 * noise(), 1e-4 * noise(), 1e-4 * noise()},
+                5e-4 + 1e-6 * std::abs(noise()), 2200.);
+  const auto bytesWith = [&](std::uint32_t reach) {
+    DiscreteDomain withBonds = d;
+    for (std::uint32_t k = 1; k <= reach; ++k)
+      for (std::uint32_t i = 0; i + k < 400; ++i)
+        withBonds.MakeBeam(withBonds.AddBond(i, i + k), 7.25e10, 0.17, 0.6, 1e8);
+    DomainFile::Save(withBonds, Path("bonds.gdd"));
+    EXPECT_TRUE(DomainFile::Load(Path("bonds.gdd")) == withBonds);
+    return static_cast<double>(fs::file_size(Path("bonds.gdd")));
+  };
+  const double one = bytesWith(1), two = bytesWith(2); // 399 bonds, then 399 + 398
+  EXPECT_EQ((two - one) / 398., 120.);
+}
+
+// A derived column that no longer holds its derivation (edited by hand) is stored, exactly.
+TEST_F(DomainFileTest, EditedDerivedColumnIsKept) {
+  DiscreteDomain d = MakeRich();
+  auto& law = *d.FindBondLaw<DEM::BeamLaw>();
+  law.Column(DEM::BeamLaw::Axial)[2] *= 1.5;
+  for (auto encoding : Encodings) {
+    DomainFile::Save(d, Path("edited.gdd"), Compression::None, nullptr, encoding);
+    ExpectIdentical(DomainFile::Load(Path("edited.gdd")), d);
+  }
+}
+
+TEST_F(DomainFileTest, TextFileStartsWithMagicLineThenBoostTextArchive) {
+  SaveText(MakeRich(), Path("a.gdd"));
   const std::string text = ReadBytes(Path("a.gdd"));
   const auto firstLine = text.substr(0, text.find('\n'));
   EXPECT_EQ(firstLine, "GranOO-gdd " + std::to_string(DomainFile::CurrentVersion));
@@ -537,13 +622,26 @@ TEST_F(DomainFileTest, LoadsCommittedVersion1Sample) {
   EXPECT_EQ(d.energy.externalWork, 0.);
 }
 
+// tests/dem/data/chain_v7_binary.gdd is chain_v1.gdd written again by `granoo convert` when
+// the binary encoding came (format version 7): later builds must keep reading it.
+TEST_F(DomainFileTest, LoadsCommittedBinarySample) {
+  const std::string path = std::string(GRANOO_TEST_DATA_DIR) + "/chain_v7_binary.gdd";
+  ASSERT_EQ(ReadBytes(path).rfind("GranOO-gdd 7 binary\n", 0), 0u)
+      << "the sample must stay a version 7 binary file";
+  ExpectIdentical(DomainFile::Load(path), DomainFile::Load(SampleV1));
+}
+
 TEST_F(DomainFileTest, Version1SampleResavesAsCurrentVersion) {
   const DiscreteDomain v1 = DomainFile::Load(SampleV1);
-  DomainFile::Save(v1, Path("upgraded.gdd"));
-  EXPECT_EQ(ReadBytes(Path("upgraded.gdd")).rfind(
-                "GranOO-gdd " + std::to_string(DomainFile::CurrentVersion) + "\n", 0),
-            0u);
-  ExpectIdentical(DomainFile::Load(Path("upgraded.gdd")), v1);
+  for (auto encoding : Encodings) {
+    DomainFile::Save(v1, Path("upgraded.gdd"), Compression::None, nullptr, encoding);
+    EXPECT_EQ(ReadBytes(Path("upgraded.gdd"))
+                  .rfind("GranOO-gdd " + std::to_string(DomainFile::CurrentVersion) +
+                             (encoding == Encoding::Binary ? " binary\n" : "\n"),
+                         0),
+              0u);
+    ExpectIdentical(DomainFile::Load(Path("upgraded.gdd")), v1);
+  }
 }
 
 // ----------------------------------------------------------------------------------- errors
@@ -586,9 +684,9 @@ TEST_F(DomainFileTest, ForeignFilesAreRecognised) {
 TEST_F(DomainFileTest, GzipOfForeignOrNewerFileIsRecognised) {
   WriteBytes(Path("hello.gz"), Gzip("hello\n"));
   ExpectLoadError(Path("hello.gz"), "is not a GranOO .gdd file");
-  DomainFile::Save(MakeChain(), Path("a.gdd"));
+  SaveText(MakeChain(), Path("a.gdd"));
   std::string text = ReadBytes(Path("a.gdd"));
-  text.replace(0, 13, "GranOO-gdd 7\n");
+  text.replace(0, text.find('\n'), "GranOO-gdd " + std::to_string(DomainFile::CurrentVersion + 1));
   WriteBytes(Path("newer.gdd.gz"), Gzip(text));
   ExpectLoadError(Path("newer.gdd.gz"), "newer GranOO");
   WriteBytes(Path("plain.gdd.gz"), Gzip(ReadBytes(Path("a.gdd")))); // Boost's own gzip: fine
@@ -596,7 +694,7 @@ TEST_F(DomainFileTest, GzipOfForeignOrNewerFileIsRecognised) {
 }
 
 TEST_F(DomainFileTest, NewerVersionIsRefused) {
-  DomainFile::Save(MakeChain(), Path("a.gdd"));
+  SaveText(MakeChain(), Path("a.gdd"));
   std::string text = ReadBytes(Path("a.gdd"));
   const std::string current = "GranOO-gdd " + std::to_string(DomainFile::CurrentVersion) + "\n";
   ASSERT_EQ(text.rfind(current, 0), 0u);
@@ -612,10 +710,15 @@ TEST_F(DomainFileTest, NewerVersionIsRefused) {
   text.replace(0, 13, "GranOO-gdd 999\n");
   WriteBytes(Path("newer.gdd"), text);
   ExpectLoadError(Path("newer.gdd"), "newer GranOO");
+  DomainFile::Save(MakeChain(), Path("a.gdd"));
+  std::string bytes = ReadBytes(Path("a.gdd"));
+  bytes.replace(0, bytes.find(' ', 11), "GranOO-gdd " + next);
+  WriteBytes(Path("newer.gdd"), bytes);
+  ExpectLoadError(Path("newer.gdd"), "newer GranOO");
 }
 
 TEST_F(DomainFileTest, VersionLineMustMatchArchive) {
-  DomainFile::Save(MakeChain(), Path("a.gdd"));
+  SaveText(MakeChain(), Path("a.gdd"));
   std::string text = ReadBytes(Path("a.gdd"));
   text.replace(0, 13, "GranOO-gdd 1\n");
   WriteBytes(Path("mismatch.gdd"), text);
@@ -626,16 +729,24 @@ TEST_F(DomainFileTest, VersionLineMustMatchArchive) {
   text.replace(0, 13, "GranOO-gdd x\n");
   WriteBytes(Path("mismatch.gdd"), text);
   ExpectLoadError(Path("mismatch.gdd"), "malformed first line");
+  DomainFile::Save(MakeChain(), Path("a.gdd"));
+  std::string bytes = ReadBytes(Path("a.gdd"));
+  bytes.replace(0, bytes.find(' ', 11), "GranOO-gdd 6");
+  WriteBytes(Path("mismatch.gdd"), bytes);
+  ExpectLoadError(Path("mismatch.gdd"), "format version 6 has no binary encoding");
 }
 
 // Every 7th cut point of a small file, plain and gzip: always a Util::Error naming the file,
 // never a crash, a hang or a silently partial domain.
 TEST_F(DomainFileTest, TruncatedFilesAreReported) {
+  for (auto encoding : Encodings)
   for (auto compression : {Compression::None, Compression::Gzip}) {
-    DomainFile::Save(MakeChain(), Path("whole.gdd"), compression);
+    SCOPED_TRACE(NameOf(encoding));
+    DomainFile::Save(MakeChain(), Path("whole.gdd"), compression, nullptr, encoding);
     const std::string whole = ReadBytes(Path("whole.gdd"));
-    // The plain form may lose its final newline and still be complete.
-    const std::size_t end = compression == Compression::None ? whole.size() - 1 : whole.size();
+    // The plain text may lose its final newline and still be complete.
+    const bool plainText = compression == Compression::None && encoding == Encoding::Text;
+    const std::size_t end = plainText ? whole.size() - 1 : whole.size();
     const std::string path = Path("cut.gdd");
     int cuts = 0;
     const auto start = std::chrono::steady_clock::now();
@@ -650,8 +761,8 @@ TEST_F(DomainFileTest, TruncatedFilesAreReported) {
     }
     EXPECT_GT(cuts, 50);
     EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(20));
-    WriteBytes(path, whole.substr(0, end)); // the last byte only (plain: the newline)
-    if (compression == Compression::None) {
+    WriteBytes(path, whole.substr(0, end)); // the last byte only (plain text: the newline)
+    if (plainText) {
       EXPECT_TRUE(DomainFile::Load(path) == MakeChain());
     }
   }
@@ -660,13 +771,72 @@ TEST_F(DomainFileTest, TruncatedFilesAreReported) {
 // The length of Boost's archive signature damaged into a huge number: refused, without
 // allocating it (a finding of tests/fuzz/fuzz_sample).
 TEST_F(DomainFileTest, DamagedArchiveSignatureIsRefusedWithoutAllocating) {
-  DomainFile::Save(MakeChain(), Path("whole.gdd"));
+  SaveText(MakeChain(), Path("whole.gdd"));
   std::string bytes = ReadBytes(Path("whole.gdd"));
   const std::size_t at = bytes.find("22 serialization::archive");
   ASSERT_NE(at, std::string::npos);
   bytes.replace(at, 2, "2200000000000000");
   WriteBytes(Path("damaged.gdd"), bytes);
   ExpectLoadError(Path("damaged.gdd"), "damaged archive header");
+}
+
+// A binary archive from another machine (here, its header's sizeof(int) byte changed, the
+// checksum made good): refused before Boost reads it, with the way out.
+TEST_F(DomainFileTest, ForeignBinaryArchiveIsRefused) {
+  DomainFile::Save(MakeChain(), Path("whole.gdd"));
+  std::string bytes = ReadBytes(Path("whole.gdd"));
+  const std::size_t at = bytes.find("serialization::archive");
+  ASSERT_NE(at, std::string::npos);
+  const std::size_t intSize = at + 22 + 2; // after the signature, the library version
+  ASSERT_EQ(bytes[intSize], static_cast<char>(sizeof(int)));
+  bytes[intSize] = 2;
+  FixCrc(bytes);
+  WriteBytes(Path("foreign.gdd"), bytes);
+  ExpectLoadError(Path("foreign.gdd"), "another kind of machine");
+}
+
+// Every single byte of a small binary file damaged in turn: each load is refused, by the
+// checksum once past the first line.
+TEST_F(DomainFileTest, BinaryDamageAtEveryByteIsCaught) {
+  DomainFile::Save(MakeChain(), Path("whole.gdd"));
+  const std::string whole = ReadBytes(Path("whole.gdd"));
+  const std::size_t firstLine = whole.find('\n') + 1;
+  for (std::size_t at = 0; at < whole.size(); ++at) {
+    std::string bytes = whole;
+    bytes[at] = static_cast<char>(bytes[at] ^ 0x10);
+    WriteBytes(Path("damaged.gdd"), bytes);
+    if (at >= firstLine)
+      ExpectLoadError(Path("damaged.gdd"), "the CRC-32 of its content");
+    else
+      EXPECT_THROW((void)DomainFile::Load(Path("damaged.gdd")), Util::Error) << "byte " << at;
+  }
+}
+
+// Damaged counts and lengths behind a good checksum (as a fuzzer makes them): refused, without
+// allocating what they announce.
+TEST_F(DomainFileTest, BinaryImplausibleCountsFailWithoutAllocating) {
+  DomainFile::Save(MakeChain(), Path("whole.gdd"));
+  const std::string whole = ReadBytes(Path("whole.gdd"));
+  const std::size_t units = whole.find(std::string("\x02\0\0\0\0\0\0\0SI", 10));
+  ASSERT_NE(units, std::string::npos);
+  std::string bytes = whole;
+  bytes[units + 7] = 0x40; // the length of "SI" becomes 2^62 + 2
+  FixCrc(bytes);
+  WriteBytes(Path("damaged.gdd"), bytes);
+  ExpectLoadError(Path("damaged.gdd"), "implausible entry count 4611686018427387906 for 'units'");
+  // The first array, position.x: count, layout byte 0, values; its count made 2^40.
+  const std::size_t positions = whole.find(std::string("\x04\0\0\0\0\0\0\0\0", 9), units);
+  ASSERT_NE(positions, std::string::npos);
+  bytes = whole;
+  bytes[positions + 5] = 1;
+  FixCrc(bytes);
+  WriteBytes(Path("damaged.gdd"), bytes);
+  ExpectLoadError(Path("damaged.gdd"), "implausible entry count 1099511627780");
+  bytes = whole;
+  bytes[positions + 8] = 7; // an unknown layout
+  FixCrc(bytes);
+  WriteBytes(Path("damaged.gdd"), bytes);
+  ExpectLoadError(Path("damaged.gdd"), "has an unknown layout 7");
 }
 
 // The inputs that crashed the loader under tests/fuzz/fuzz_sample, kept in
@@ -715,11 +885,13 @@ TEST_F(DomainFileTest, CorruptedGzipIsReported) {
 TEST_F(DomainFileTest, RandomEditsNeverEscapeAsOtherErrors) {
   std::mt19937 rng(99);
   const std::string replacements = "0123456789 -+.eE\nx\x1f\x8b";
+  for (auto encoding : Encodings)
   for (auto compression : {Compression::None, Compression::Gzip}) {
-    DomainFile::Save(MakeRich(), Path("whole.gdd"), compression);
+    SCOPED_TRACE(NameOf(encoding));
+    DomainFile::Save(MakeRich(), Path("whole.gdd"), compression, nullptr, encoding);
     const std::string whole = ReadBytes(Path("whole.gdd"));
     const std::string path = Path("edited.gdd");
-    int loaded = 0, refused = 0;
+    int loaded = 0, refused = 0, unchanged = 0;
     for (int trial = 0; trial < 1500; ++trial) {
       std::string bytes = whole;
       const int edits = 1 + trial % 3;
@@ -730,6 +902,7 @@ TEST_F(DomainFileTest, RandomEditsNeverEscapeAsOtherErrors) {
         else
           bytes[at] = static_cast<char>(bytes[at] ^ (1 << (rng() % 8)));
       }
+      unchanged += bytes == whole;
       WriteBytes(path, bytes);
       try {
         (void)DomainFile::Load(path);
@@ -743,6 +916,11 @@ TEST_F(DomainFileTest, RandomEditsNeverEscapeAsOtherErrors) {
     }
     EXPECT_GT(refused, 0);
     EXPECT_EQ(loaded + refused, 1500);
+    // Plain binary: the CRC-32 catches every change. (A gzip file's MTIME, XFL and OS bytes
+    // are outside gzip's own checks, so an edit there loads.)
+    if (encoding == Encoding::Binary && compression == Compression::None) {
+      EXPECT_EQ(loaded, unchanged);
+    }
   }
 }
 
@@ -787,7 +965,7 @@ TEST_F(DomainFileTest, InvalidEnumValuesAreReported) {
 TEST_F(DomainFileTest, UnknownBondLawIsReported) {
   DiscreteDomain d = MakeTwelve();
   d.MakeSpring(0, 10.);
-  DomainFile::Save(d, Path("law.gdd"));
+  SaveText(d, Path("law.gdd"));
   std::string text = ReadBytes(Path("law.gdd"));
   const auto at = text.find(" 6 Spring ");
   ASSERT_NE(at, std::string::npos);
@@ -801,9 +979,9 @@ TEST_F(DomainFileTest, UnknownBondLawIsReported) {
 TEST_F(DomainFileTest, LawColumnAddedLaterLoadsAsZero) {
   DiscreteDomain d = MakeTwelve();
   d.SetBondLaw(0, "Beam", {72.5e9, 0.6, 0.17, 1e8, 0.01, 0.75});
-  DomainFile::Save(d, Path("beam.gdd"));
+  SaveText(d, Path("beam.gdd"));
   std::string text = ReadBytes(Path("beam.gdd"));
-  const std::string column = " 0 14 bendingSection 1 7.50000000000000000e-01";
+  const std::string column = " 0 14 bendingSection 0 1 7.50000000000000000e-01";
   const auto at = text.find(column), count = text.find(" 4 Beam 10 ");
   ASSERT_NE(at, std::string::npos);
   ASSERT_NE(count, std::string::npos);
@@ -961,7 +1139,7 @@ TEST_F(DomainFileTest, NonUnitOrNonFiniteOrientationIsReported) {
   for (const auto& [to, needle] :
        {std::pair<std::string, std::string>{Array({1., 0.25, 1.}), "quaternion of norm 0.9013"},
         {Array({1., 0.5, 1.}, "1 1 9218868437227405312"), "quaternion of norm inf"}}) {
-    DomainFile::Save(MakeThree(), path);
+    SaveText(MakeThree(), path);
     std::string text = ReadBytes(path);
     const auto at = text.find(w);
     ASSERT_NE(at, std::string::npos);
@@ -1012,15 +1190,19 @@ TEST_F(DomainFileTest, EstimatedSizeIsWithinFivePercentOfTheFile) {
   for (std::uint32_t i = 0; i + 1 < 2000; ++i) chain.MakeBeam(chain.AddBond(i, i + 1), 7e10, 0.3, 0.6, 1e8);
   noise.Fill(chain.Elements().velocity);
   chain.CreateElementSet("xMin").Add(0);
-  for (const DiscreteDomain* d : {&chain}) {
-    DomainFile::Save(*d, Path("sized.gdd"));
-    const double actual = static_cast<double>(fs::file_size(Path("sized.gdd")));
-    EXPECT_NEAR(DomainFile::EstimatedSize(*d) / actual, 1., 0.05) << actual << " bytes";
-  }
-  DomainFile::Save(MakeRich(), Path("rich.gdd")); // small: headers weigh; within 15 %
-  EXPECT_NEAR(DomainFile::EstimatedSize(MakeRich()) /
+  SaveText(chain, Path("sized.gdd"));
+  const double actual = static_cast<double>(fs::file_size(Path("sized.gdd")));
+  EXPECT_NEAR(DomainFile::EstimatedSize(chain, Encoding::Text) / actual, 1., 0.05)
+      << actual << " bytes";
+  SaveText(MakeRich(), Path("rich.gdd")); // small: headers weigh; within 15 %
+  EXPECT_NEAR(DomainFile::EstimatedSize(MakeRich(), Encoding::Text) /
                   static_cast<double>(fs::file_size(Path("rich.gdd"))),
               1., 0.15);
+  // Binary: exact.
+  for (const DiscreteDomain& d : {chain, MakeRich(), DiscreteDomain()}) {
+    DomainFile::Save(d, Path("sized.gdd"));
+    EXPECT_EQ(DomainFile::EstimatedSize(d), static_cast<double>(fs::file_size(Path("sized.gdd"))));
+  }
 }
 
 // A file larger than what memory can load is refused before it is read (a sparse 1 TB file).

@@ -38,11 +38,13 @@ file(GLOB _granoo_input_seeds ${PROJECT_SOURCE_DIR}/examples/*/*.inp
 granoo_add_fuzzer(fuzz_input SOURCES fuzz_input.cpp DEPENDS GranOO::Plugins
                   SEEDS ${_granoo_input_seeds})
 
-# The committed samples as they are, and prefixed with 'Z' (compressed by the target).
+# The committed samples as they are, and the text one prefixed with 'Z' (compressed by the
+# target).
 set(_granoo_sample_seeds ${PROJECT_SOURCE_DIR}/tests/dem/data/chain_v1.gdd)
 file(READ ${PROJECT_SOURCE_DIR}/tests/dem/data/chain_v1.gdd _granoo_chain)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/chain_v1_gzip "Z${_granoo_chain}")
-list(APPEND _granoo_sample_seeds ${CMAKE_CURRENT_BINARY_DIR}/chain_v1_gzip)
+list(APPEND _granoo_sample_seeds ${CMAKE_CURRENT_BINARY_DIR}/chain_v1_gzip
+     ${PROJECT_SOURCE_DIR}/tests/dem/data/chain_v7_binary.gdd)
 granoo_add_fuzzer(fuzz_sample SOURCES fuzz_sample.cpp DEPENDS GranOO::Plugins
                   SEEDS ${_granoo_sample_seeds})
 

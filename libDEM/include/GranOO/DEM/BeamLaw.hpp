@@ -170,6 +170,12 @@ public:
                         const Eigen::Quaterniond& q1, const Eigen::Vector3d& p2,
                         const Eigen::Quaterniond& q2) const override;
   BondStiffness StableStiffness(const BondArrays& bonds, std::uint32_t bond) const override;
+  // The four stiffnesses, from the Young modulus, Poisson ratio, radius and failure stress
+  // columns and the rest length (BeamStiffness::From, as Assign).
+  bool IsDerived(std::size_t column) const override {
+    return column >= Axial && column <= Torsion;
+  }
+  double Derive(std::size_t column, const BondArrays& bonds, std::uint32_t bond) const override;
 
 private:
   void ExactRecompute(const BondPass& pass, std::uint32_t bond, BondEnergy& energy) const;

@@ -82,6 +82,21 @@ public:
   void KeepIf(const std::vector<std::uint32_t>& newIndex);
   bool SameColumns(const BondLaw& other) const;
 
+  // --- derived columns: a cache of the law's other columns and the rest geometry, for its
+  // pass (Beam's stiffnesses). A .gdd file leaves out a derived column that holds exactly its
+  // derivation, and loading recomputes it.
+  virtual bool IsDerived(std::size_t column) const {
+    (void)column;
+    return false;
+  }
+  // The value of derived `column` for `bond`, a bond of this law.
+  virtual double Derive(std::size_t column, const BondArrays& bonds, std::uint32_t bond) const;
+  // Whether derived column c holds, bit for bit, its derivation for every bond whose law id is
+  // `id` and 0 for the others.
+  bool HoldsDerivation(std::size_t c, const BondArrays& bonds, std::uint8_t id) const;
+  // Sets derived column c so (the column and the bond arrays must have the same length).
+  void RestoreDerivation(std::size_t c, const BondArrays& bonds, std::uint8_t id);
+
   // --- parameters: the values of the attributes declared in the law's registration, in order
   // Throws ParameterError for a non-physical set.
   virtual void CheckParameters(const std::vector<double>& parameters) const { (void)parameters; }
