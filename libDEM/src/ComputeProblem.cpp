@@ -701,7 +701,8 @@ void ComputeProblem::CheckDiskSpace() const {
         largest = runs * bytes, heaviest = &scheduled, heaviestRuns = runs, heaviestBytes = bytes;
     }
   if (options_.checkpointEvery > 0) // the new checkpoint beside the old one while it is written
-    total += 2. * DomainFile::EstimatedSize(domain_);
+    total += 2. * DomainFile::EstimatedSize(domain_, DomainFile::Encoding::Binary,
+                                            DomainFile::Estimate::Running);
   try {
     Util::ResourceLimits::RequireDisk(
         total, outDir_, "this run",

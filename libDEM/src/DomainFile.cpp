@@ -71,6 +71,8 @@
 // (uint32 indices, one byte per flag, 8 per double): layout 0 holds every value, layout 1 one
 // value that every entry has, bit for bit (a sample's zero velocities and responses, a bond
 // set's uniform parameters: a sample's bond then takes about 110 bytes, against ~1 KB in text).
+// Counts are bounded by the body's size, a uniform array's too: only a domain of more identical,
+// coincident elements than its file has bytes would need more.
 // A set is its name then its indices.
 // Fields go through the archive one by one (no Boost class serializers), so the archive holds
 // no class-information or tracking tokens; the format version is the first line's and the
@@ -106,7 +108,9 @@
 //   6: the run state after the bond sets: a count (0 in a sample), then per record its key and
 //      its named number arrays, integer arrays and texts, each group a count then name and
 //      value pairs (a checkpoint of `granoo run --checkpoint-every`, docs/checkpoint.md).
-//   7: the binary encoding (the default) and its CRC-32; the text encoding is version 6's.
+//   7: the binary encoding (the default) and its CRC-32; in both encodings, a flag after each
+//      bond law column's name: 1 for a derived column holding its derivation, whose values are
+//      left out (recomputed on load).
 
 namespace DEM {
 
@@ -127,7 +131,8 @@ using Encoding = DomainFile::Encoding;
 // exact for the binary encoding; for the text one, a double counts 25 characters.
 class ByteCount : public Gdd::FieldWriter<ByteCount> {
 public:
-  explicit ByteCount(Encoding encoding) : binary_(encoding == Encoding::Binary) {}
+  ByteCount(Encoding encoding, DomainFile::Estimate estimate)
+      : binary_(encoding == Encoding::Binary), running_(estimate == DomainFile::Estimate::Running) {}
   double bytes = 0.;
 
   template <class T>
@@ -144,7 +149,7 @@ public:
   template <class T>
   void Integers(const std::string&, const std::vector<T>& values) {
     if (binary_) {
-      const bool uniform = Gdd::BinaryWriter::Uniform(values);
+      const bool uniform = !running_ && Gdd::BinaryWriter::Uniform(values);
       bytes += 9. + static_cast<double>(sizeof(T) * (uniform ? 1 : values.size()));
       return;
     }
@@ -154,7 +159,7 @@ public:
 
 private:
   static double Digits(double v) { return v < 10. ? 2. : std::floor(std::log10(v)) + 2.; }
-  bool binary_;
+  bool binary_, running_;
 };
 // ------------------------------------------------------------- size check (validation pass)
 
@@ -1045,8 +1050,9 @@ void DomainFile::Save(const DiscreteDomain& domain, const std::string& path,
   Util::WriteFileAtomically(path, bytes);
 }
 
-double DomainFile::EstimatedSize(const DiscreteDomain& domain, Encoding encoding) {
-  ByteCount count(encoding);
+double DomainFile::EstimatedSize(const DiscreteDomain& domain, Encoding encoding,
+                                 Estimate estimate) {
+  ByteCount count(encoding, estimate);
   WriteBody(count, domain, nullptr);
   const double frame = encoding == Encoding::Binary
                            ? static_cast<double>(BinaryArchiveHeader().size()) + 4. // CRC-32

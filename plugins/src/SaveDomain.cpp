@@ -37,7 +37,8 @@ public:
   // gzip keeps about 0.15 of a text file and 0.8 of a binary one (a cooked 30,000-element
   // sample): 0.3 and 0.9 are kept.
   double OutputBytesPerRun(const DEM::ComputeProblem& problem) const override {
-    const double plain = DEM::DomainFile::EstimatedSize(problem.Domain(), encoding_);
+    const double plain = DEM::DomainFile::EstimatedSize(problem.Domain(), encoding_,
+                                                        DEM::DomainFile::Estimate::Running);
     if (compression_ == DEM::DomainFile::Compression::None) return plain;
     return (encoding_ == DEM::DomainFile::Encoding::Text ? 0.3 : 0.9) * plain;
   }

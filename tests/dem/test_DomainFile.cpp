@@ -1205,6 +1205,30 @@ TEST_F(DomainFileTest, EstimatedSizeIsWithinFivePercentOfTheFile) {
   }
 }
 
+// The disk a run plans for its checkpoints and frames: the file of the sample once its motion
+// and its bonds' responses vary (uniform in the sample), at most what Estimate::Running says.
+TEST_F(DomainFileTest, RunningEstimateBoundsTheFileOfARunningSample) {
+  DiscreteDomain sample;
+  for (int i = 0; i < 500; ++i) sample.AddSphere({1e-3 * i, 0., 0.}, 5e-4, 2200.);
+  for (std::uint32_t i = 0; i + 1 < 500; ++i)
+    sample.MakeBeam(sample.AddBond(i, i + 1), 7e10, 0.3, 0.6, 1e8);
+  DiscreteDomain running = sample;
+  Noise noise(11);
+  auto& e = running.Elements();
+  for (auto* a : {&e.velocity, &e.angularVelocity, &e.acceleration, &e.angularAcceleration,
+                  &e.force, &e.torque, &e.position})
+    noise.Fill(*a);
+  auto& b = running.Bonds();
+  for (auto* a : {&b.force1, &b.torque1, &b.torque2}) noise.Fill(*a);
+  noise.Fill(b.axialForce);
+  noise.Fill(b.stressRatio);
+  DomainFile::Save(running, Path("running.gdd"));
+  const double size = static_cast<double>(fs::file_size(Path("running.gdd")));
+  EXPECT_LT(DomainFile::EstimatedSize(sample), size);
+  EXPECT_LE(size, DomainFile::EstimatedSize(sample, Encoding::Binary,
+                                            DomainFile::Estimate::Running));
+}
+
 // A file larger than what memory can load is refused before it is read (a sparse 1 TB file).
 TEST_F(DomainFileTest, FileTooLargeForTheMemoryIsRefusedUpFront) {
   if (Util::ResourceLimits::AvailableMemory() >= 2.5e12) GTEST_SKIP() << "2.5 TB available";

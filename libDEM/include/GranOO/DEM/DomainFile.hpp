@@ -27,9 +27,13 @@ public:
                    Compression compression = Compression::None,
                    const RunState* runState = nullptr, Encoding encoding = Encoding::Binary);
   static DiscreteDomain Load(const std::string& path, RunState* runState = nullptr);
-  // The size of the uncompressed file Save would write, bytes: exact in binary (without run
-  // state); within a few percent in text (a double takes 25 characters, an integer its digits).
-  static double EstimatedSize(const DiscreteDomain& domain, Encoding encoding = Encoding::Binary);
+  // Now: the file of the domain as it is; Running: of the domain once it runs (its per-element
+  // and per-bond arrays no longer uniform, as a sample's velocities are), to plan disk space.
+  enum class Estimate { Now, Running };
+  // The size of the uncompressed file Save would write, bytes: Now in binary, exact (without run
+  // state); in text, within a few percent (a double takes 25 characters, an integer its digits).
+  static double EstimatedSize(const DiscreteDomain& domain, Encoding encoding = Encoding::Binary,
+                              Estimate estimate = Estimate::Now);
 };
 
 } // namespace DEM
