@@ -6,6 +6,8 @@
 //  * --scene granular: a dense box of ~10,000 unbonded spheres in Hertz contact (coordination
 //    about 5.2) between six plane walls, agitated, with ResetLoad, ApplyContactLoad and the two
 //    integrators; then the same box with 5 % of its spheres three times larger.
+//  * --scene file: .gdd save and load times and sizes, binary and text, of the lattice
+//    cylinder or of --sample.
 #include "GranOO/DEM/ComputeProblem.hpp"
 #include "GranOO/DEM/ContactUpdate.hpp"
 #include "GranOO/DEM/DomainFile.hpp"
@@ -35,8 +37,8 @@
 namespace {
 
 const char* Usage =
-    "usage: granoo-bench [--scene bonded|granular] [--elements N | --sample FILE.gdd]\n"
-    "                    [--steps S] [--threads T1,T2,...]\n"
+    "usage: granoo-bench [--scene bonded|granular|file] [--elements N | --sample FILE.gdd]\n"
+    "                    [--steps S] [--threads T1,T2,...] [--repeat R]\n"
     "bonded (default): runs the quasi-static tension processing sequence (Check, ResetLoad,\n"
     "ApplyLoad, ApplyBondLoad, IntegrateAccelerationLinear/Angular, ApplyBoundaryCondition) on\n"
     "a bonded cylinder of about N elements (default 10000), or on --sample FILE.gdd (a cooked\n"
@@ -45,7 +47,10 @@ const char* Usage =
     "granular: ResetLoad, ApplyContactLoad (Hertz, damped), IntegrateAccelerationLinear/Angular\n"
     "on a dense box of about N spheres in contact (coordination about 5.2) between six plane\n"
     "walls, then on the same box with 5 % of the spheres three times larger; prints ns per\n"
-    "particle-step and the coordination.\n";
+    "particle-step and the coordination.\n"
+    "file: saves and loads the lattice cylinder, or --sample, as a .gdd file in the binary and\n"
+    "the text encodings (best of --repeat R, default 3, in the system's temporary folder) and\n"
+    "prints the times, the file sizes and the bytes per bond.\n";
 
 DEM::DiscreteDomain Cylinder(int target) {
   // Cylinder of length 4 diameters: N = (pi/4) (D/a)^2 (4 D/a) lattice points of spacing a.
@@ -298,6 +303,40 @@ void BenchGranular(const fs::path& dir, int elements, int steps, const std::vect
   }
 }
 
+template <class F>
+double Seconds(F&& f) {
+  const auto start = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The best of `repeat` saves and loads in each encoding; the bytes per bond are the file's
+// less that of the elements alone, per bond.
+void BenchFile(const fs::path& dir, const DEM::DiscreteDomain& sample, int repeat) {
+  using DEM::DomainFile;
+  DEM::DiscreteDomain elements;
+  elements.Elements() = sample.Elements();
+  std::printf("sample: %zu elements, %zu bonds\n", sample.ElementCount(), sample.BondCount());
+  const std::string path = (dir / "io.gdd").string(), alone = (dir / "elements.gdd").string();
+  for (const auto encoding : {DomainFile::Encoding::Binary, DomainFile::Encoding::Text}) {
+    double save = HUGE_VAL, load = HUGE_VAL;
+    for (int k = 0; k < repeat; ++k) {
+      save = std::min(save, Seconds([&] {
+                        DomainFile::Save(sample, path, DomainFile::Compression::None, nullptr,
+                                         encoding);
+                      }));
+      load = std::min(load, Seconds([&] { (void)DomainFile::Load(path); }));
+    }
+    DomainFile::Save(elements, alone, DomainFile::Compression::None, nullptr, encoding);
+    const double bytes = static_cast<double>(fs::file_size(path));
+    const double perBond = (bytes - static_cast<double>(fs::file_size(alone))) /
+                           static_cast<double>(std::max<std::size_t>(sample.BondCount(), 1));
+    std::printf("%-6s: %9.1f MB, %6.1f bytes per bond; save %7.3f s, load %7.3f s\n",
+                encoding == DomainFile::Encoding::Binary ? "binary" : "text", bytes / 1e6,
+                perBond, save, load);
+  }
+}
+
 // --threads T1,T2,...: each a thread count in [1, Util::CommandLine::MaxThreads].
 std::vector<int> ThreadCounts(const std::string& list) {
   std::vector<int> counts;
@@ -317,27 +356,29 @@ std::vector<int> ThreadCounts(const std::string& list) {
 } // namespace
 
 int main(int argc, char* argv[]) {
-  int elements = 10000, steps = 2000;
+  int elements = 10000, steps = 2000, repeat = 3;
   std::vector<int> threads{1, 2};
   std::string scene = "bonded", samplePath;
   try {
     const Util::CommandLine a("granoo-bench",
                               {{"--scene", 1}, {"--elements", 1}, {"--sample", 1},
-                               {"--steps", 1}, {"--threads", 1}, {"--help", 0}, {"-h", 0}},
+                               {"--steps", 1}, {"--threads", 1}, {"--repeat", 1},
+                               {"--help", 0}, {"-h", 0}},
                               argc, argv);
     if (a.Has("--help") || a.Has("-h")) {
       std::cout << Usage;
       return 0;
     }
     scene = a.Text("--scene", scene);
-    if (scene != "bonded" && scene != "granular")
-      throw Util::Error("--scene takes bonded or granular, not '" + scene + "'");
+    if (scene != "bonded" && scene != "granular" && scene != "file")
+      throw Util::Error("--scene takes bonded, granular or file, not '" + scene + "'");
     elements = static_cast<int>(a.Integer("--elements", elements, 1, 100'000'000L));
     steps = static_cast<int>(a.Integer("--steps", steps, 1, 1'000'000'000L));
+    repeat = static_cast<int>(a.Integer("--repeat", repeat, 1, 100L));
     if (a.Has("--threads")) threads = ThreadCounts(a.Text("--threads"));
     samplePath = a.Text("--sample", std::string());
-    if (!samplePath.empty() && scene != "bonded")
-      throw Util::Error("--sample is for the bonded scene");
+    if (!samplePath.empty() && scene == "granular")
+      throw Util::Error("--sample is for the bonded and file scenes");
   } catch (const std::exception& e) {
     std::cerr << "granoo-bench: error: " << e.what() << '\n';
     return 1;
@@ -346,6 +387,9 @@ int main(int argc, char* argv[]) {
     const fs::path dir = fs::temp_directory_path() / ("granoo-bench-" + std::to_string(::getpid()));
     fs::create_directories(dir);
     if (scene == "granular") BenchGranular(dir, elements, steps, threads);
+    else if (scene == "file")
+      BenchFile(dir, samplePath.empty() ? Cylinder(elements) : DEM::DomainFile::Load(samplePath),
+                repeat);
     else BenchBonded(dir, elements, samplePath, steps, threads);
     fs::remove_all(dir);
     return 0;
