@@ -796,7 +796,10 @@ std::string ReadFile(const std::string& path) {
     throw Util::Error(e.Message(), At(path), e.Hint());
   }
   std::string bytes;
-  if (info.st_size > 0) bytes.reserve(static_cast<std::size_t>(info.st_size));
+  if (info.st_size > 0) {
+    bytes.reserve(static_cast<std::size_t>(info.st_size));
+    Gdd::AdviseHugePages(bytes.data(), static_cast<std::size_t>(info.st_size));
+  }
   char buffer[1 << 16];
   for (;;) {
     const ssize_t got = ::read(fd, buffer, sizeof buffer);
@@ -938,7 +941,9 @@ std::string EncodeText(const DiscreteDomain& domain, const RunState* runState) {
 std::string EncodeBinary(const DiscreteDomain& domain, const RunState* runState) {
   namespace io = boost::iostreams;
   std::string bytes = MagicLineOf(Encoding::Binary);
-  bytes.reserve(static_cast<std::size_t>(DomainFile::EstimatedSize(domain)) + 64);
+  const auto size = static_cast<std::size_t>(DomainFile::EstimatedSize(domain)) + 64;
+  bytes.reserve(size);
+  Gdd::AdviseHugePages(bytes.data(), size);
   {
     io::stream_buffer<io::back_insert_device<std::string>> buffer(bytes);
     boost::archive::binary_oarchive ar(buffer);

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -59,11 +60,23 @@ private:
     if (layout == 0 && count > left_ / sizeof(T))
       throw FormatError("ends inside '" + name + "' (" + std::to_string(count) +
                         " entries announced)");
-    values.resize(count);
-    if (layout == 1)
-      std::fill(values.begin(), values.end(), Value<T>());
-    else
-      Load(values.data(), count * sizeof(T));
+    // Each entry written once (no zero-filling first), on huge pages where the system gives
+    // them.
+    values.clear();
+    values.shrink_to_fit();
+    values.reserve(count);
+    AdviseHugePages(values.data(), count * sizeof(T));
+    if (layout == 1) {
+      values.assign(count, Value<T>());
+      return;
+    }
+    T buffer[(1 << 16) / sizeof(T)];
+    for (std::uint64_t done = 0; done < count;) {
+      const std::uint64_t chunk = std::min<std::uint64_t>(count - done, std::size(buffer));
+      Load(buffer, chunk * sizeof(T));
+      values.insert(values.end(), buffer, buffer + chunk);
+      done += chunk;
+    }
   }
 
   boost::archive::binary_iarchive& ar_;

@@ -2,6 +2,8 @@
 
 // What the .gdd encoders and decoders share (DomainFile.cpp describes the format).
 
+#include <sys/mman.h>
+
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
@@ -40,6 +42,22 @@ T Narrow(WideOf<T> wide, const std::string& field) {
   if (!inRange)
     throw FormatError("value " + std::to_string(wide) + " out of range in '" + field + "'");
   return static_cast<T>(static_cast<U>(wide));
+}
+
+// Transparent huge pages for a block of at least 4 MB not yet touched (Linux madvise; where
+// they are off or unknown, nothing changes): on a large sample the first touch of the arrays
+// is much of a load, and huge pages make it 512 times fewer page faults (and the passes over
+// the arrays fewer TLB misses).
+inline void AdviseHugePages(void* data, std::size_t bytes) {
+#ifdef MADV_HUGEPAGE
+  constexpr std::uintptr_t page = 4096;
+  if (bytes < (std::size_t{4} << 20)) return;
+  const auto begin = (reinterpret_cast<std::uintptr_t>(data) + page - 1) & ~(page - 1);
+  const auto end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(page - 1);
+  ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#else
+  (void)data, (void)bytes;
+#endif
 }
 
 } // namespace DEM::Gdd
