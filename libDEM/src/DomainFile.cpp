@@ -132,7 +132,8 @@ using Encoding = DomainFile::Encoding;
 class ByteCount : public Gdd::FieldWriter<ByteCount> {
 public:
   ByteCount(Encoding encoding, DomainFile::Estimate estimate)
-      : binary_(encoding == Encoding::Binary), running_(estimate == DomainFile::Estimate::Running) {}
+      : binary_(encoding == Encoding::Binary),
+        running_(estimate == DomainFile::Estimate::Running) {}
   double bytes = 0.;
 
   template <class T>
@@ -272,7 +273,7 @@ void VisitLaws(IO& w, const BondArrays& b) {
   }
 }
 
-// The columns of law `name` (a law of this program) that a file holds, version >= 3.
+// The columns of law `id` (a law of this program) that a file holds, from version 3.
 template <class R>
 void ReadLawColumns(R& r, BondArrays& b, std::uint8_t id, unsigned version) {
   BondLaw& law = b.laws.Get(id);
