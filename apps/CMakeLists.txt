@@ -1,4 +1,5 @@
 add_subdirectory(run)
+add_subdirectory(cluster)
 
 # granoo: the command-line application (run, info, dump, convert, plugins, export, render).
 granoo_add_executable(granoo

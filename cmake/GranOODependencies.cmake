@@ -6,6 +6,11 @@ find_package(Boost 1.71 REQUIRED COMPONENTS serialization iostreams)
 find_package(ZLIB REQUIRED)
 find_package(OpenMP COMPONENTS CXX)
 find_package(Threads REQUIRED)
+# Optional: granoo-calibrate and granoo-lapping campaign share their runs among the ranks of
+# an mpirun launch (apps/cluster); without MPI they run on one machine.
+if(GRANOO_MPI)
+  find_package(MPI COMPONENTS CXX)
+endif()
 # The SaveHDF5 plugin (serial HDF5, C API; a private dependency of the plugins library).
 enable_language(C) # FindHDF5 probes its C component with a C compiler
 find_package(HDF5 REQUIRED COMPONENTS C)

@@ -10,6 +10,8 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(GRANOO_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GRANOO_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(GRANOO_MPI "Share campaigns among MPI ranks when Open MPI is installed (docs/scaling.md)"
+       ON)
 option(GRANOO_NATIVE "Optimise for the building machine (-march=native)" ON)
 
 # Contract checks (preconditions, frame consistency, index bounds): on in Debug, off otherwise.

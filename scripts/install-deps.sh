@@ -9,6 +9,7 @@ packages=(
   libtinyxml2-dev libhdf5-dev libgtest-dev libbenchmark-dev
   python3-matplotlib python3-numpy
   libpng-dev python3-h5py python3-vtk9
+  libopenmpi-dev openmpi-bin
 )
 
 missing=()

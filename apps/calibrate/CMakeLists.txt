@@ -4,5 +4,5 @@ configure_file(PlotScript.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/PlotScript.hpp @ONL
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS plot_calibration.py)
 granoo_add_executable(granoo-calibrate
   SOURCES main.cpp CalibrateArguments.cpp Calibration.cpp CalibrationReport.cpp SampleTests.cpp
-  DEPENDS GranOO::DEM $<$<BOOL:${OpenMP_CXX_FOUND}>:OpenMP::OpenMP_CXX>)
+  DEPENDS GranOO::DEM granoo_cluster $<$<BOOL:${OpenMP_CXX_FOUND}>:OpenMP::OpenMP_CXX>)
 target_include_directories(granoo-calibrate PRIVATE ${CMAKE_CURRENT_BINARY_DIR})

@@ -1,12 +1,15 @@
 #include "Calibration.hpp"
 
+#include "GranOO/Cluster/Ranks.hpp"
 #include "GranOO/Util/Error.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <exception>
 #include <sstream>
+#include <type_traits>
 
 namespace Calibrate {
 
@@ -16,27 +19,64 @@ double Seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
 
-// out[i] = run(i) for i < n on `threads` threads (dynamic schedule: runs differ in cost); the
-// first error is rethrown. Each run is independent, so the results do not depend on threads.
+// Appends the bytes of `value` to `out` / reads them from `in` at `at`.
+template <class T> void Put(std::string& out, const T& value) {
+  out.append(reinterpret_cast<const char*>(&value), sizeof value);
+}
+template <class T> T Take(const std::string& in, std::size_t& at) {
+  T value;
+  std::memcpy(&value, in.data() + at, sizeof value);
+  at += sizeof value;
+  return value;
+}
+
+// out[i] = run(i) for i < n: item i on rank i mod N of an mpirun launch (Cluster::Ranks), each
+// rank's items on `threads` threads (dynamic schedule: runs differ in cost), then every result
+// on every rank, so that each rank takes the calibration's next step alike. The first error is
+// rethrown (a rank's own as it was, another rank's as its text). Each run is independent, so
+// the results depend neither on threads nor on ranks.
 template <class Result, class Function>
-std::vector<Result> ParallelMap(std::size_t n, int threads, std::vector<double>& seconds,
-                                const Function& run) {
+std::vector<Result> ParallelMap(const Cluster::Ranks& ranks, std::size_t n, int threads,
+                                std::vector<double>& seconds, const Function& run) {
+  static_assert(std::is_trivially_copyable_v<Result>, "results travel between ranks as bytes");
   std::vector<Result> out(n);
   std::vector<std::exception_ptr> errors(n);
+  std::vector<std::string> errorTexts(n);
   seconds.assign(n, 0.);
-  const long count = static_cast<long>(n);
+  std::vector<std::size_t> mine;
+  for (std::size_t i = 0; i < n; ++i)
+    if (ranks.Mine(i)) mine.push_back(i);
+  const long count = static_cast<long>(mine.size());
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-  for (long i = 0; i < count; ++i) {
+  for (long k = 0; k < count; ++k) {
+    const std::size_t i = mine[static_cast<std::size_t>(k)];
     const auto start = std::chrono::steady_clock::now();
     try {
-      out[i] = run(static_cast<std::size_t>(i));
+      out[i] = run(i);
+    } catch (const std::exception& e) {
+      errors[i] = std::current_exception(), errorTexts[i] = e.what();
     } catch (...) {
-      errors[i] = std::current_exception();
+      errors[i] = std::current_exception(), errorTexts[i] = "unknown error";
     }
     seconds[i] = Seconds(start);
   }
-  for (const std::exception_ptr& e : errors)
-    if (e) std::rethrow_exception(e);
+  std::string packed;
+  for (const std::size_t i : mine) {
+    Put(packed, i), Put(packed, out[i]), Put(packed, seconds[i]);
+    Put(packed, errorTexts[i].size());
+    packed += errorTexts[i];
+  }
+  for (const std::string& from : ranks.Exchange(packed))
+    for (std::size_t at = 0; at < from.size();) {
+      const auto i = Take<std::size_t>(from, at);
+      out[i] = Take<Result>(from, at), seconds[i] = Take<double>(from, at);
+      const auto length = Take<std::size_t>(from, at);
+      errorTexts[i] = from.substr(at, length), at += length;
+    }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (errors[i]) std::rethrow_exception(errors[i]);
+    if (!errorTexts[i].empty()) throw Util::Error(errorTexts[i]);
+  }
   return out;
 }
 
@@ -77,8 +117,10 @@ double InverseInterpolation(const std::vector<std::pair<double, double>>& points
 } // namespace
 
 Calibration::Calibration(const SampleTests& tests, Targets targets, Settings settings,
+                         const Cluster::Ranks& ranks,
                          std::function<void(const std::string&)> progress)
-    : tests_(tests), targets_(targets), settings_(settings), progress_(std::move(progress)) {}
+    : tests_(tests), targets_(targets), settings_(settings), ranks_(ranks),
+      progress_(std::move(progress)) {}
 
 MicroParameters Calibration::Elastic(double radiusRatio, double youngModulus) const {
   MicroParameters m;
@@ -93,7 +135,7 @@ std::vector<ElasticResponse> Calibration::ElasticRuns(const std::string& step,
                                                       const std::vector<MicroParameters>& micro) {
   std::vector<double> seconds;
   const std::vector<ElasticResponse> out = ParallelMap<ElasticResponse>(
-      micro.size(), settings_.threads, seconds,
+      ranks_, micro.size(), settings_.threads, seconds,
       [&](std::size_t i) { return tests_.Elastic(micro[i]); });
   for (std::size_t i = 0; i < micro.size(); ++i) {
     Run run;
@@ -112,7 +154,7 @@ std::vector<ElasticResponse> Calibration::ElasticRuns(const std::string& step,
 std::vector<StrengthResponse> Calibration::StrengthRuns(const std::vector<MicroParameters>& micro) {
   std::vector<double> seconds;
   const std::vector<StrengthResponse> out = ParallelMap<StrengthResponse>(
-      micro.size(), settings_.threads, seconds,
+      ranks_, micro.size(), settings_.threads, seconds,
       [&](std::size_t i) { return tests_.Strength(micro[i]); });
   for (std::size_t i = 0; i < micro.size(); ++i) {
     Run run;

@@ -7,6 +7,10 @@
 #include <string>
 #include <vector>
 
+namespace Cluster {
+class Ranks;
+}
+
 namespace Calibrate {
 
 // Target macroscopic properties (thesis Table 1.3 for silica).
@@ -15,7 +19,8 @@ struct Targets {
 };
 
 struct Settings {
-  int threads = 1;
+  int threads = 1; // per rank
+  int ranks = 1;   // of an mpirun launch (reported; Cluster::Ranks shares the runs)
   bool quick = false;
   double microPoissonRatio = 0.3; // fixed, thesis §3.4.2 (it barely matters: Table 3.1)
   double bendingSection = 0.;     // the beams' BendingSection (0: mid-span, thesis eq 3.23)
@@ -74,8 +79,9 @@ struct Outcome {
 // (each run single-threaded); results do not depend on the thread count.
 class Calibration {
 public:
+  // The runs of each step are shared among `ranks` (one rank: this process alone).
   Calibration(const SampleTests& tests, Targets targets, Settings settings,
-              std::function<void(const std::string&)> progress);
+              const Cluster::Ranks& ranks, std::function<void(const std::string&)> progress);
   Outcome Execute();
 
 private:
@@ -90,6 +96,7 @@ private:
   const SampleTests& tests_;
   Targets targets_;
   Settings settings_;
+  const Cluster::Ranks& ranks_;
   std::function<void(const std::string&)> progress_;
   Outcome outcome_;
 };

@@ -67,6 +67,7 @@ std::string CalibrationJson(const ReportInput& in) {
     << "  \"runs\": " << o.runs.size() << ",\n"
     << "  \"quick\": " << (in.settings.quick ? "true" : "false") << ",\n"
     << "  \"threads\": " << in.settings.threads << ",\n"
+    << "  \"ranks\": " << in.settings.ranks << ",\n"
     << "  \"wall_time_s\": " << N(o.seconds) << ",\n"
     << "  \"converged\": " << (o.misses.empty() ? "true" : "false") << ",\n"
     << "  \"misses\": [";
@@ -142,7 +143,10 @@ std::string ReportMarkdown(const ReportInput& in, bool plotted) {
     << " m^2 (eqs 3.8-3.9), volume fraction f = "
     << N(o.volumeFraction) << ".\n"
     << "Mode: " << (in.settings.quick ? "quick" : "full") << ", " << in.settings.threads
-    << " thread(s), " << o.runs.size() << " runs, " << N(o.seconds) << " s.\n\n"
+    << " thread(s)"
+    << (in.settings.ranks > 1 ? " on each of " + std::to_string(in.settings.ranks) + " MPI ranks"
+                              : std::string())
+    << ", " << o.runs.size() << " runs, " << N(o.seconds) << " s.\n\n"
     << "Static tests (DEM::StaticSolver, docs/decisions.md \"Static solver\"): elastic tension "
        "by 1e-4 L0 with " << EndsText(in.tests->Ends()) << "; E_M and nu_M measured on the "
        "gauge section (docs/decisions.md \"Gauge section\"), those of the whole length "

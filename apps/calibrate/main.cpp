@@ -6,6 +6,7 @@
 #include "CalibrationReport.hpp"
 #include "SampleTests.hpp"
 
+#include "GranOO/Cluster/Ranks.hpp"
 #include "GranOO/Util/CommandLine.hpp"
 #include "GranOO/Util/Error.hpp"
 
@@ -13,6 +14,7 @@
 #include <omp.h>
 #endif
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
@@ -44,7 +46,9 @@ const char* Usage =
     "\n"
     "Options:\n"
     "  --threads T          independent runs in parallel (default: all cores); the result does\n"
-    "                       not depend on T\n"
+    "                       not depend on T. Under 'mpirun -np N' the runs of each step are\n"
+    "                       shared among the N ranks, T on each (default: the machine's cores\n"
+    "                       over its ranks), with the same result\n"
     "  --quick              fewer runs and looser tolerances (CI checks of the pipeline)\n"
     "  --micro-poisson NU   the fixed beam Poisson's ratio (default 0.3, thesis §3.4.2)\n"
     "  --radius-range A B   search bounds of r~_mu (default 0.3 1.0, the range of the\n"
@@ -100,6 +104,7 @@ int main(int argc, char* argv[]) {
   // a shared machine (see apps/cooker/main.cpp): restart once with the passive policy.
   if (!std::getenv("OMP_WAIT_POLICY") && setenv("OMP_WAIT_POLICY", "PASSIVE", 1) == 0)
     execv("/proc/self/exe", argv);
+  const Cluster::Ranks ranks(argc, argv);
   try {
     const Arguments a = Calibrate::ParseArguments(argc, argv);
     if (a.Has("--help") || argc < 2) {
@@ -107,26 +112,34 @@ int main(int argc, char* argv[]) {
       return argc < 2 ? 1 : 0;
     }
     if (a.Has("--measure")) { // every value checked before the sample is read
+      if (!ranks.Root()) return 0; // one test: the root's
       const Calibrate::MicroParameters micro = Calibrate::MeasuredOf(a);
       return Measure(micro, Calibrate::SampleTests(a.Text("--sample"), Calibrate::EndsOf(a)));
     }
     const Calibrate::Targets targets = Calibrate::TargetsOf(a);
-    const Calibrate::Settings settings = Calibrate::SettingsOf(a, Cores());
+    // Under mpirun the ranks of a machine share its cores.
+    Calibrate::Settings settings =
+        Calibrate::SettingsOf(a, std::max(1, Cores() / ranks.LocalSize()));
+    settings.ranks = ranks.Size();
     const std::string out = Calibrate::OutOf(a);
     const std::string samplePath = a.Text("--sample");
 #ifdef _OPENMP
     omp_set_max_active_levels(1); // runs in parallel, each single-threaded inside
 #endif
-    const bool quiet = a.Has("--quiet");
+    const bool quiet = a.Has("--quiet") || !ranks.Root(); // the root speaks and writes
     const Calibrate::SampleTests tests(samplePath, Calibrate::EndsOf(a));
     if (!quiet)
       std::cerr << "granoo-calibrate: " << tests.ElementCount() << " elements, "
                 << tests.BondCount() << " bonds, " << settings.threads << " thread(s)"
+                << (settings.ranks > 1 ? " on each of " + std::to_string(settings.ranks) + " ranks"
+                                       : std::string())
                 << (settings.quick ? ", quick" : "") << '\n';
-    Calibrate::Calibration calibration(tests, targets, settings, [quiet](const std::string& line) {
-      if (!quiet) std::cerr << "  " << line << std::endl;
-    });
+    Calibrate::Calibration calibration(tests, targets, settings, ranks,
+                                       [quiet](const std::string& line) {
+                                         if (!quiet) std::cerr << "  " << line << std::endl;
+                                       });
     const Calibrate::Outcome outcome = calibration.Execute();
+    if (!ranks.Root()) return outcome.misses.empty() ? 0 : 3;
     Calibrate::WriteReport(out, {samplePath, &tests, targets, settings, &outcome});
     std::cout << "E_mu = " << outcome.micro.youngModulus << " Pa, nu_mu = "
               << outcome.micro.poissonRatio << ", r~_mu = " << outcome.micro.radiusRatio
@@ -142,6 +155,7 @@ int main(int argc, char* argv[]) {
     return outcome.misses.empty() ? 0 : 3;
   } catch (const std::exception& e) {
     std::cerr << "granoo-calibrate: error: " << e.what() << '\n';
+    ranks.Abort(1);
     return 1;
   }
 }

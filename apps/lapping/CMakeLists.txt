@@ -18,6 +18,6 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
 granoo_add_executable(granoo-lapping
   SOURCES main.cpp ColumnTable.cpp LappingAnalysis.cpp LappingBlock.cpp LappingCampaign.cpp LappingReport.cpp
           LappingRun.cpp LappingScene.cpp MicroParameters.cpp
-  DEPENDS granoo_cooker_core GranOO::Plugins)
+  DEPENDS granoo_cooker_core granoo_cluster GranOO::Plugins)
 target_include_directories(granoo-lapping PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_options(granoo-lapping PRIVATE "LINKER:--no-as-needed")

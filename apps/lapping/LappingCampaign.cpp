@@ -2,6 +2,7 @@
 
 #include "CampaignScript.hpp"
 
+#include "GranOO/Cluster/Ranks.hpp"
 #include "GranOO/Util/AtomicFile.hpp"
 #include "GranOO/Util/Error.hpp"
 #include "GranOO/Util/StopSignals.hpp"
@@ -12,7 +13,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <exception>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <iostream>
 #include <sstream>
 #include <thread>
@@ -53,7 +57,7 @@ bool KeyRun(const std::string& name) {
 // Runs the commands, `jobs` at a time (each through /bin/sh, its output in its log). SIGINT or
 // SIGTERM stops the starts and is passed on to the running commands (a run writes its
 // checkpoint and stops, docs/checkpoint.md); returns that signal, or 0 when all ended.
-int RunAll(const std::vector<Job>& todo, long jobs) {
+int RunAll(const std::vector<Job>& todo, long jobs, const std::string& label) {
   const Util::StopSignals signals;
   std::vector<std::pair<pid_t, const Job*>> running;
   std::size_t next = 0, done = 0;
@@ -64,8 +68,9 @@ int RunAll(const std::vector<Job>& todo, long jobs) {
     while (next < todo.size() && static_cast<long>(running.size()) < jobs && failed.empty() &&
            stop == 0) {
       const Job& job = todo[next++];
-      std::cerr << "campaign: " << (job.restart ? "continue " : "start ") << job.dir
-                << (job.restart ? " from its checkpoint\n" : "\n");
+      // One write per line: the ranks of an mpirun launch share the terminal.
+      std::cerr << label + (job.restart ? "continue " : "start ") + job.dir +
+                       (job.restart ? " from its checkpoint\n" : "\n");
       const pid_t pid = fork();
       if (pid == 0) {
         execl("/bin/sh", "sh", "-c", job.command.c_str(), static_cast<char*>(nullptr));
@@ -95,8 +100,8 @@ int RunAll(const std::vector<Job>& todo, long jobs) {
     ++done;
     const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
     const bool stopped = forwarded != 0 && !ok;
-    std::cerr << "campaign: " << (ok ? "done " : stopped ? "stopped " : "FAILED ")
-              << it->second->dir << " (" << done << "/" << todo.size() << ")\n";
+    std::cerr << label + (ok ? "done " : stopped ? "stopped " : "FAILED ") + it->second->dir +
+                     " (" + std::to_string(done) + "/" + std::to_string(todo.size()) + ")\n";
     if (!ok && !stopped && failed.empty()) failed = it->second->dir;
     running.erase(it);
   }
@@ -108,40 +113,10 @@ int RunAll(const std::vector<Job>& todo, long jobs) {
   return std::max(forwarded, Util::StopSignals::Requested());
 }
 
-} // namespace
-
-const std::vector<CampaignRun>& LappingCampaign::Table48() {
-  static const std::vector<CampaignRun> table = {
-      {"reference", "référence", 1.6, 15., 10e-6, 1e-3, 7},
-      {"pressure-minus", "pression -", 0.8, 15., 10e-6, 1e-3, 7},
-      {"pressure-plus", "pression +", 2.4, 15., 10e-6, 1e-3, 7},
-      {"speed-minus", "vitesse -", 1.6, 5., 10e-6, 2.5e-3, 7},
-      {"speed-plus", "vitesse +", 1.6, 25., 10e-6, 1e-3, 7},
-      {"radius-minus", "rayon -", 1.6, 15., 5e-6, 1e-3, 28},
-      {"radius-plus", "rayon +", 1.6, 15., 15e-6, 1e-3, 3},
-      {"concentration-plus", "concentration +", 1.6, 15., 10e-6, 1e-3, 13},
-      {"concentration-plus-plus", "concentration ++", 1.6, 15., 10e-6, 1e-3, 19},
-  };
-  return table;
-}
-
-int LappingCampaign::Execute(const CampaignOptions& o) {
-  std::vector<CampaignRun> runs;
-  for (const CampaignRun& r : Table48())
-    if (o.runs.empty() || std::find(o.runs.begin(), o.runs.end(), r.name) != o.runs.end())
-      runs.push_back(r);
-  for (const std::string& name : o.runs)
-    if (std::none_of(Table48().begin(), Table48().end(),
-                     [&](const CampaignRun& r) { return r.name == name; }))
-      throw Util::Error("campaign: unknown run '" + name + "'", {},
-                        "the runs of Table 4.8: reference, pressure-minus, pressure-plus, "
-                        "speed-minus, speed-plus, radius-minus, radius-plus, concentration-plus, "
-                        "concentration-plus-plus");
-  fs::create_directories(o.out);
-  const std::string out = fs::absolute(o.out).string();
-  const long seedCount = std::max(o.seeds, o.keySeeds);
-  std::vector<Job> blocks, todo;
-  for (long seed = 1; seed <= seedCount && o.blockSeeds; ++seed) {
+// The blocks of --block-seeds still to cook.
+std::vector<Job> BlockJobs(const CampaignOptions& o, const std::string& out) {
+  std::vector<Job> blocks;
+  for (long seed = 1; seed <= std::max(o.seeds, o.keySeeds) && o.blockSeeds; ++seed) {
     const std::string path = out + "/blocks/block_seed" + std::to_string(seed) + ".gdd";
     if (fs::exists(path)) continue;
     fs::create_directories(out + "/blocks");
@@ -151,7 +126,13 @@ int LappingCampaign::Execute(const CampaignOptions& o) {
                                 " --quiet --out " + Quote(path) + " > " + Quote(path + ".log") +
                                 " 2>&1"});
   }
-  if (const int signal = RunAll(blocks, o.jobs)) return signal;
+  return blocks;
+}
+
+// The (run, seed) pairs without results, a stopped one continuing from its checkpoint.
+std::vector<Job> RunJobs(const CampaignOptions& o, const std::vector<CampaignRun>& runs,
+                         const std::string& out) {
+  std::vector<Job> todo;
   for (const CampaignRun& r : runs)
     for (long seed = 1; seed <= (KeyRun(r.name) ? o.keySeeds : o.seeds); ++seed) {
       const std::string dir = out + "/" + r.name + "/seed" + std::to_string(seed);
@@ -175,10 +156,111 @@ int LappingCampaign::Execute(const CampaignOptions& o) {
                           " --quiet --out " + Quote(dir) + (restart ? " >> " : " > ") +
                           Quote(dir + ".log") + " 2>&1",
                       restart});
-      fs::create_directories(fs::path(dir).parent_path());
     }
-  if (const int signal = RunAll(todo, o.jobs)) return signal;
-  for (const Job& job : todo) fs::remove(job.dir + "/checkpoint.gdd"); // finished: not needed
+  return todo;
+}
+
+std::string ReadIfExists(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// The files of a finished run that the campaign's tables read.
+const char* const TableInputs[] = {"results.json", "Damage.txt"};
+
+// The jobs that the root listed, on every rank: each rank runs its share (job k is rank
+// k mod N's) `jobs` at a time, then the ranks' outcomes meet. Returns the largest stop signal
+// of any rank; rethrows the first failure of any rank. The root receives the table inputs of
+// every finished run and writes those it does not see (a root that shares no file system with
+// the others: docs/scaling.md).
+int RunShared(const std::vector<Job>& rootList, long jobs, const Cluster::Ranks& ranks) {
+  std::vector<std::string> fields;
+  for (const Job& job : rootList)
+    fields.insert(fields.end(), {job.dir, job.command, job.restart ? "1" : "0"});
+  fields = Cluster::Ranks::Unpack(ranks.Share(Cluster::Ranks::Pack(fields)));
+  std::vector<Job> list, mine;
+  for (std::size_t k = 0; k + 2 < fields.size(); k += 3)
+    list.push_back({fields[k], fields[k + 1], fields[k + 2] == "1"});
+  for (std::size_t k = 0; k < list.size(); ++k)
+    if (ranks.Mine(k)) mine.push_back(list[k]);
+  for (const Job& job : mine) fs::create_directories(fs::path(job.dir).parent_path());
+  const std::string label = ranks.Size() > 1
+                                ? "campaign (rank " + std::to_string(ranks.Rank()) + "): "
+                                : "campaign: ";
+  int signal = 0;
+  std::exception_ptr failure;
+  std::string failureText;
+  try {
+    signal = RunAll(mine, jobs, label);
+  } catch (const std::exception& e) {
+    if (ranks.Size() == 1) throw;
+    failure = std::current_exception(), failureText = e.what();
+  }
+  if (signal == 0 && !failure) // all finished: their checkpoints are not needed
+    for (const Job& job : mine) {
+      std::error_code none; // a block's job has no directory
+      fs::remove(job.dir + "/checkpoint.gdd", none);
+    }
+  if (ranks.Size() == 1) return signal;
+  std::vector<std::string> outcome = {std::to_string(signal), failureText};
+  for (const Job& job : mine)
+    if (fs::exists(job.dir + "/results.json"))
+      for (const char* name : TableInputs)
+        outcome.insert(outcome.end(), {job.dir + "/" + name, ReadIfExists(job.dir + "/" + name)});
+  std::string firstFailure;
+  for (const std::string& message : ranks.Exchange(Cluster::Ranks::Pack(outcome))) {
+    const std::vector<std::string> from = Cluster::Ranks::Unpack(message);
+    signal = std::max(signal, std::stoi(from.at(0)));
+    if (firstFailure.empty()) firstFailure = from.at(1);
+    for (std::size_t k = 2; ranks.Root() && k + 1 < from.size(); k += 2)
+      if (!fs::exists(from[k])) {
+        fs::create_directories(fs::path(from[k]).parent_path());
+        Util::WriteFileAtomically(from[k], from[k + 1]);
+      }
+  }
+  if (failure) std::rethrow_exception(failure);
+  if (!firstFailure.empty()) throw Util::Error(firstFailure);
+  return signal;
+}
+
+} // namespace
+
+const std::vector<CampaignRun>& LappingCampaign::Table48() {
+  static const std::vector<CampaignRun> table = {
+      {"reference", "référence", 1.6, 15., 10e-6, 1e-3, 7},
+      {"pressure-minus", "pression -", 0.8, 15., 10e-6, 1e-3, 7},
+      {"pressure-plus", "pression +", 2.4, 15., 10e-6, 1e-3, 7},
+      {"speed-minus", "vitesse -", 1.6, 5., 10e-6, 2.5e-3, 7},
+      {"speed-plus", "vitesse +", 1.6, 25., 10e-6, 1e-3, 7},
+      {"radius-minus", "rayon -", 1.6, 15., 5e-6, 1e-3, 28},
+      {"radius-plus", "rayon +", 1.6, 15., 15e-6, 1e-3, 3},
+      {"concentration-plus", "concentration +", 1.6, 15., 10e-6, 1e-3, 13},
+      {"concentration-plus-plus", "concentration ++", 1.6, 15., 10e-6, 1e-3, 19},
+  };
+  return table;
+}
+
+int LappingCampaign::Execute(const CampaignOptions& o, const Cluster::Ranks& ranks) {
+  std::vector<CampaignRun> runs;
+  for (const CampaignRun& r : Table48())
+    if (o.runs.empty() || std::find(o.runs.begin(), o.runs.end(), r.name) != o.runs.end())
+      runs.push_back(r);
+  for (const std::string& name : o.runs)
+    if (std::none_of(Table48().begin(), Table48().end(),
+                     [&](const CampaignRun& r) { return r.name == name; }))
+      throw Util::Error("campaign: unknown run '" + name + "'", {},
+                        "the runs of Table 4.8: reference, pressure-minus, pressure-plus, "
+                        "speed-minus, speed-plus, radius-minus, radius-plus, concentration-plus, "
+                        "concentration-plus-plus");
+  if (ranks.Root()) fs::create_directories(o.out);
+  const std::string out = fs::absolute(o.out).string();
+  if (const int signal = RunShared(ranks.Root() ? BlockJobs(o, out) : std::vector<Job>(),
+                                   o.jobs, ranks))
+    return signal;
+  if (const int signal = RunShared(ranks.Root() ? RunJobs(o, runs, out) : std::vector<Job>(),
+                                   o.jobs, ranks))
+    return signal;
+  if (!ranks.Root()) return 0;
   Util::WriteFileAtomically(out + "/campaign_lapping.py", CampaignLappingScript);
   const std::string command = "/usr/bin/python3 " + Quote(out + "/campaign_lapping.py") + " " + Quote(out);
   if (std::system(command.c_str()) != 0)

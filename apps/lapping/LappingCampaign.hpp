@@ -4,6 +4,10 @@
 #include <string>
 #include <vector>
 
+namespace Cluster {
+class Ranks;
+}
+
 namespace Lapping {
 
 // The parametric study of thesis Table 4.8 over several seeds (a seed places the abrasives;
@@ -38,7 +42,8 @@ struct LappingCampaign {
   static const std::vector<CampaignRun>& Table48();
   // Util::Error for an unknown run name or a run that fails (its log named). SIGINT or SIGTERM
   // is passed on to the running runs, which checkpoint and stop: returns that signal (else 0).
-  static int Execute(const CampaignOptions& options);
+  // The runs are shared among `ranks` (docs/scaling.md); the root writes the tables.
+  static int Execute(const CampaignOptions& options, const Cluster::Ranks& ranks);
 };
 
 } // namespace Lapping

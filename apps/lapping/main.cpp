@@ -10,6 +10,7 @@
 #include "LappingScene.hpp"
 #include "MicroParameters.hpp"
 
+#include "GranOO/Cluster/Ranks.hpp"
 #include "GranOO/DEM/DomainFile.hpp"
 #include "GranOO/Util/CommandLine.hpp"
 #include "GranOO/Util/Error.hpp"
@@ -97,6 +98,10 @@ const char* Usage =
     "                      none). SIGINT/SIGTERM stops the campaign and its runs (exit status\n"
     "                      128 + the signal); run the same command again to go on: a stopped\n"
     "                      or killed run continues from its checkpoint\n"
+    "  Under 'mpirun -np N granoo-lapping campaign ...' the N ranks share the runs (run k on\n"
+    "  rank k mod N, J at a time on each, the machine's cores shared among its ranks), with\n"
+    "  the results of a local campaign; DIR must be on a file system every rank sees, and\n"
+    "  rank 0 writes the tables (docs/scaling.md).\n"
     "\n"
     "Common: --threads T (default: all cores), --quiet (no progress line), --help.\n";
 
@@ -224,7 +229,7 @@ int RunCommand(int argc, char* argv[]) {
   return 0;
 }
 
-int CampaignCommand(int argc, char* argv[]) {
+int Campaign(int argc, char* argv[], const Cluster::Ranks& ranks) {
   const Util::CommandLine a(
       "granoo-lapping",
       {{"--block", 1}, {"--seeds", 1}, {"--key-seeds", 1}, {"--runs", 1}, {"--jobs", 1},
@@ -245,7 +250,9 @@ int CampaignCommand(int argc, char* argv[]) {
     for (std::string name; std::getline(list, name, ',');) o.runs.push_back(name);
   }
   o.jobs = a.Count("--jobs", 1);
-  o.threads = std::max(1, static_cast<int>(a.Threads(Cores()) / o.jobs));
+  // Under mpirun the ranks of a machine share its cores.
+  o.threads = std::max(
+      1, static_cast<int>(a.Threads(std::max(1, Cores() / ranks.LocalSize())) / o.jobs));
   o.blockSize = a.Number("--size", o.blockSize);
   o.blockRadius = a.Number("--radius", o.blockRadius);
   o.durationScale = a.Number("--duration-scale", 1.);
@@ -257,13 +264,26 @@ int CampaignCommand(int argc, char* argv[]) {
   if (!o.blockSeeds) {
     Lapping::LappingBlock::CheckBlock(DEM::DomainFile::Load(o.block), o.block);
   }
-  if (const int signal = Lapping::LappingCampaign::Execute(o)) {
+  if (const int signal = Lapping::LappingCampaign::Execute(o, ranks)) {
     std::cerr << "granoo-lapping campaign: stopped by signal " << signal
               << "; the same command continues (stopped runs from their checkpoints)\n";
     return 128 + signal;
   }
-  std::cout << "campaign -> " << o.out << "/table.md, trends.md, campaign.json\n";
+  if (ranks.Root())
+    std::cout << "campaign -> " << o.out << "/table.md, trends.md, campaign.json\n";
   return 0;
+}
+
+// Only the campaign joins an mpirun launch: its runs are separate processes, which must not.
+int CampaignCommand(int argc, char* argv[]) {
+  Cluster::Ranks ranks(argc, argv);
+  try {
+    return Campaign(argc, argv, ranks);
+  } catch (const std::exception& e) {
+    std::cerr << "granoo-lapping: error: " << e.what() << '\n';
+    ranks.Abort(1);
+    return 1;
+  }
 }
 
 } // namespace

@@ -224,13 +224,17 @@ def campaign_restart(a):
     check("the restored checkpoint's run continues from it",
           "continue %s from its checkpoint" % os.path.dirname(damaged) in text)
     check("the finished runs' checkpoints are removed", not any(map(os.path.exists, checkpoints)))
-    reference = os.path.join(a.work, "campaign")
+    same_runs(os.path.join(a.work, "campaign"), out, "the uninterrupted campaign")
+
+
+def same_runs(reference, out, what):
+    """Every run of the campaign in `out` as in the campaign `reference` (but the clocks)."""
     for name in CAMPAIGN_RUNS:
         r, c = (comparable_results(os.path.join(d, name)) for d in (reference, out))
-        check("%s as in the uninterrupted campaign" % name, r == c,
+        check("%s as in %s" % (name, what), r == c,
               str([k for k in set(r) | set(c) if r.get(k) != c.get(k)]))
         r, c = (open(os.path.join(d, name, "Sensors.txt"), "rb").read() for d in (reference, out))
-        check("%s: Sensors.txt as in the uninterrupted campaign" % name, r == c)
+        check("%s: Sensors.txt as in %s" % (name, what), r == c)
 
 
 def main():
