@@ -265,8 +265,9 @@ int Campaign(int argc, char* argv[], const Cluster::Ranks& ranks) {
     Lapping::LappingBlock::CheckBlock(DEM::DomainFile::Load(o.block), o.block);
   }
   if (const int signal = Lapping::LappingCampaign::Execute(o, ranks)) {
-    std::cerr << "granoo-lapping campaign: stopped by signal " << signal
-              << "; the same command continues (stopped runs from their checkpoints)\n";
+    if (ranks.Root())
+      std::cerr << "granoo-lapping campaign: stopped by signal " << signal
+                << "; the same command continues (stopped runs from their checkpoints)\n";
     return 128 + signal;
   }
   if (ranks.Root())
