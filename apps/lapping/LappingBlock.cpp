@@ -14,7 +14,7 @@ namespace {
 CookOptions Options(const BlockOptions& b, long count) {
   CookOptions o;
   o.shape = Container::Kind::Box;
-  o.size = Eigen::Vector3d::Constant(b.size);
+  o.size = LappingBlock::Extent(b);
   o.periodic = {true, false, true};
   o.count = count;
   o.dispersion = b.dispersion;
@@ -26,11 +26,19 @@ CookOptions Options(const BlockOptions& b, long count) {
 
 } // namespace
 
+Eigen::Vector3d LappingBlock::Extent(const BlockOptions& b) {
+  const double width = b.width > 0. ? b.width : b.size;
+  return {width, b.size, width};
+}
+
 long LappingBlock::ElementCount(const BlockOptions& b) {
   if (!(b.size > 0.) || !std::isfinite(b.size))
     throw Util::Error("--size must be a positive length in m", {}, "the thesis's: --size 150e-6");
-  if (!(b.radius > 0.) || !(b.radius < b.size / 8.))
-    throw Util::Error("--radius must be positive and below an eighth of --size", {},
+  if (!(b.width >= 0.) || !std::isfinite(b.width))
+    throw Util::Error("--width must be a positive length in m", {},
+                      "e.g. --width 300e-6 for a block twice the thesis's along X and Z");
+  if (!(b.radius > 0.) || !(b.radius < Extent(b).minCoeff() / 8.))
+    throw Util::Error("--radius must be positive and below an eighth of --size and --width", {},
                       "the thesis's: --radius 4.7e-6 in a 150e-6 block");
   if (!(b.beamDamping >= 0. && b.beamDamping < 1.))
     throw Util::Error("--beam-damping must lie in [0, 1)", {}, "thesis Table 4.3: 0.01");
@@ -38,7 +46,7 @@ long LappingBlock::ElementCount(const BlockOptions& b) {
     throw Util::Error("--dispersion must lie in [0, 1] (thesis eq 3.6)", {}, "e.g. 0.25");
   // N such that the cooker's mean radius for N is the one asked: its volume fraction depends
   // weakly on N (the wall layers), so a few fixed-point steps from the bulk estimate.
-  double count = 0.63 * std::pow(b.size, 3) /
+  double count = 0.63 * Extent(b).prod() /
                  (4. / 3. * M_PI * std::pow(b.radius, 3) * (1. + b.dispersion * b.dispersion / 4.));
   char text[32];
   std::snprintf(text, sizeof text, "%.3g", count);

@@ -34,7 +34,7 @@ namespace {
 
 const char* Usage =
     "usage:\n"
-    "  granoo-lapping block [--size L] [--radius R] [--dispersion CHI] [--seed S]\n"
+    "  granoo-lapping block [--size L] [--width W] [--radius R] [--dispersion CHI] [--seed S]\n"
     "                       [--calibration DIR/calibration.json] [--threads T] --out block.gdd\n"
     "  granoo-lapping run --block block.gdd [--preload-kg M | --preload-force F]\n"
     "                     [--tool-rpm W | --tool-speed V] [--abrasive-radius R]\n"
@@ -54,6 +54,7 @@ const char* Usage =
     "  the calibrated beam of --calibration (granoo-calibrate's calibration.json; default the\n"
     "  built-in examples/micro-parameters.json); prints its element and bond counts.\n"
     "  --size L            edge of the cubic block [m] (default 150e-6, thesis Fig 4.13)\n"
+    "  --width W           or its edge along X and Z (the lapped face) when not L [m]\n"
     "  --radius R          mean element radius [m] (default 4.7e-6, thesis §4.4.5)\n"
     "  --dispersion CHI    radius dispersion (default 0.25, thesis eq 3.6)\n"
     "  --seed S            packing seed (default 1)\n"
@@ -116,13 +117,15 @@ Lapping::MicroParameters Micro(const Util::CommandLine& a) {
 }
 
 int BlockCommand(int argc, char* argv[]) {
-  const Util::CommandLine a("granoo-lapping", {{"--size", 1}, {"--radius", 1}, {"--dispersion", 1},
-                                               {"--seed", 1}, {"--calibration", 1},
+  const Util::CommandLine a("granoo-lapping", {{"--size", 1}, {"--width", 1}, {"--radius", 1},
+                                               {"--dispersion", 1}, {"--seed", 1},
+                                               {"--calibration", 1},
                                                {"--beam-damping", 1}, {"--threads", 1},
                                                {"--out", 1}, {"--quiet", 0}},
                             argc, argv, 2);
   Lapping::BlockOptions o;
   o.size = a.Number("--size", o.size);
+  o.width = a.Number("--width", o.width);
   o.radius = a.Number("--radius", o.radius);
   o.dispersion = a.Number("--dispersion", o.dispersion);
   o.seed = static_cast<std::uint64_t>(a.Count("--seed", 1));
@@ -137,7 +140,9 @@ int BlockCommand(int argc, char* argv[]) {
     std::cerr << "granoo-lapping block: cooking " << count << " elements (" << micro.source << ")\n";
   const DEM::DiscreteDomain block = Lapping::LappingBlock::Cook(o, micro);
   DEM::DomainFile::Save(block, out);
-  std::cout << "block " << o.size << " m, mean radius " << o.radius << " m: "
+  const Eigen::Vector3d extent = Lapping::LappingBlock::Extent(o);
+  std::cout << "block " << extent.x() << " x " << extent.y() << " x " << extent.z()
+            << " m, mean radius " << o.radius << " m: "
             << block.ElementCount() << " elements, " << block.BondCount() << " bonds, top wall "
             << block.GetElementSet("TopWall").Size() << " elements\n-> " << out << '\n';
   return 0;

@@ -116,6 +116,8 @@ def bad_arguments(a):
     cases = [
         ([a.lapping, "block", "--size", "-1e-4", "--out", os.path.join(a.work, "x.gdd")],
          "--size must be a positive"),
+        ([a.lapping, "block", "--width", "-3e-4", "--out", os.path.join(a.work, "x.gdd")],
+         "--width must be a positive"),
         # a 10 cm block of 4.7 um elements: 1.4e12 elements, refused with the memory it needs
         ([a.lapping, "block", "--size", "0.1", "--out", os.path.join(a.work, "x.gdd")],
          "cooking 1.43e+12 elements would need about 12.1 PB of memory"),
