@@ -30,6 +30,7 @@ granoo_add_library(granoo_dem DEM
     src/StateRecord.cpp
     src/StaticFailure.cpp
     src/StaticSolver.cpp
+    src/StorageBytes.cpp
     src/SubsurfaceDamage.cpp
     src/TensionElasticity.cpp
     src/TensionSpecimen.cpp

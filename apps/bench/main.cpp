@@ -11,6 +11,7 @@
 #include "GranOO/DEM/ComputeProblem.hpp"
 #include "GranOO/DEM/ContactUpdate.hpp"
 #include "GranOO/DEM/DomainFile.hpp"
+#include "GranOO/DEM/StorageBytes.hpp"
 #include "GranOO/DEM/VelocityVerlet.hpp"
 #include "GranOO/Util/CommandLine.hpp"
 #include "GranOO/Util/Error.hpp"
@@ -268,13 +269,19 @@ void BenchBonded(const fs::path& dir, int elements, const std::string& samplePat
   std::printf("sample: %zu elements, %zu beams, %d steps\n", sample.ElementCount(),
               sample.BondCount(), steps);
   double single = 0.;
+  DEM::DiscreteDomain end; // as the run left it: its bonds are beams
   for (int t : threads) {
-    const double ns = LoopTime(dir, "bench.inp", "cylinder.gdd", {}, t, steps);
+    const double ns = LoopTime(dir, "bench.inp", "cylinder.gdd", {}, t, steps,
+                               t == threads.front() ? &end : nullptr);
     if (t == threads.front()) single = ns;
     std::printf("threads %d: %7.1f ns per element-step, %6.1f ns per bond-step, speed-up %.2f\n",
                 t, ns / (static_cast<double>(steps) * sample.ElementCount()),
                 ns / (static_cast<double>(steps) * sample.BondCount()), single / ns);
   }
+  const DEM::StorageBytes bytes = DEM::StorageBytes::Of(end);
+  std::printf("storage: %zu bytes per element, %zu per bond (the step's arrays, StorageBytes; "
+              "%.1f MB held)\n",
+              bytes.perElement, bytes.perBond, static_cast<double>(bytes.held) / 1e6);
 }
 
 void BenchGranular(const fs::path& dir, int elements, int steps, const std::vector<int>& threads) {

@@ -2,6 +2,7 @@
 #include "GranOO/DEM/BeamBond.hpp"
 #include "GranOO/DEM/DiscreteDomain.hpp"
 #include "GranOO/DEM/DiscreteElement.hpp"
+#include "GranOO/DEM/StorageBytes.hpp"
 #include "GranOO/Util/Error.hpp"
 
 #include <gtest/gtest.h>
@@ -152,4 +153,22 @@ TEST(DiscreteDomainRemoval, ContactsBetweenRemainingElementsStayRenumbered) {
   EXPECT_EQ(c.second[0], 1u);
   EXPECT_EQ(c.overlap[0], 0.2);
   EXPECT_EQ(c.shear.Get(0), Eigen::Vector3d(0., 3e-6, 0.));
+}
+
+// The step's bytes per element and per bond, counted by hand from the declared arrays.
+TEST(StorageBytes, CountsEveryArrayOfTheStep) {
+  DiscreteDomain d = Chain(4);
+  const DEM::StorageBytes plain = DEM::StorageBytes::Of(d);
+  // ElementArrays: 8 three-vectors (24 bytes each), 2 quaternions (32), radius, density,
+  // mass and inertia (8 each), material (2), shape (1); the adjacency's start (4).
+  EXPECT_EQ(plain.perElement, 8u * 24 + 2 * 32 + 4 * 8 + 2 + 1 + 4);
+  // BondArrays: the two ends (4 each), the law (1), the rest frame's 4 three-vectors, the
+  // responses' 3 and the break point (24 each), rest length, axial force, stress ratio, break
+  // iteration and time, release length (8 each), broken (1); two adjacency entries (4 + 1).
+  EXPECT_EQ(plain.perBond, 2u * 4 + 1 + 8 * 24 + 6 * 8 + 1 + 2 * 5);
+  d.MakeBeam(0, 1e9, 0.3, 0.5, 1e7);
+  const DEM::StorageBytes beams = DEM::StorageBytes::Of(d);
+  EXPECT_EQ(beams.perBond - plain.perBond, 10u * 8); // the Beam law's ten columns
+  // What the arrays hold is at least what 4 elements and 3 bonds need.
+  EXPECT_GE(beams.held, 4 * (beams.perElement - 4) + 3 * (beams.perBond - 10));
 }

@@ -35,6 +35,20 @@ struct BondArrays {
 
   std::size_t Size() const { return first.size(); }
   const std::string& LawName(std::size_t i) const { return laws.Name(law[i]); }
+  // f(array) for every array of one entry per bond (each vector component apart; the laws'
+  // columns are the laws'): their memory (StorageBytes). A new per-bond array joins this list.
+  template <class F> void ForEachArray(F&& f) { Visit(*this, f); }
+  template <class F> void ForEachArray(F&& f) const { Visit(*this, f); }
+
+private:
+  template <class Self, class F> static void Visit(Self& b, F& f) {
+    f(b.first), f(b.second), f(b.law);
+    for (auto* v : {&b.axis1, &b.axis2, &b.reference1, &b.reference2, &b.force1, &b.torque1,
+                    &b.torque2, &b.brokenPosition})
+      f(v->x), f(v->y), f(v->z);
+    f(b.restLength), f(b.axialForce), f(b.stressRatio), f(b.broken), f(b.brokenIteration);
+    f(b.brokenTime), f(b.releaseLength);
+  }
 };
 
 } // namespace DEM

@@ -43,6 +43,11 @@ struct ElementArrays {
   PeriodicBox periodicity;
 
   std::size_t Size() const { return radius.size(); }
+  // f(array) for every array of one entry per element (each component of a vector quantity
+  // apart): what applies to all of them, their memory (StorageBytes). A new per-element array
+  // joins this list.
+  template <class F> void ForEachArray(F&& f) { Visit(*this, f); }
+  template <class F> void ForEachArray(F&& f) const { Visit(*this, f); }
   // The vector from element i to the nearest image of element j.
   Eigen::Vector3d Separation(std::uint32_t i, std::uint32_t j) const {
     return periodicity.Separation(position.Get(i), position.Get(j));
@@ -53,6 +58,15 @@ struct ElementArrays {
   // The outward unit normal of plane element i (its orientation applied to x).
   Eigen::Vector3d PlaneNormal(std::uint32_t i) const {
     return orientation.Get(i) * Eigen::Vector3d::UnitX();
+  }
+
+private:
+  template <class Self, class F> static void Visit(Self& e, F& f) {
+    for (auto* v : {&e.position, &e.velocity, &e.angularVelocity, &e.acceleration,
+                    &e.angularAcceleration, &e.force, &e.torque, &e.initialPosition})
+      f(v->x), f(v->y), f(v->z);
+    for (auto* q : {&e.orientation, &e.initialOrientation}) f(q->w), f(q->x), f(q->y), f(q->z);
+    f(e.radius), f(e.density), f(e.mass), f(e.inertia), f(e.material), f(e.shape);
   }
 };
 
