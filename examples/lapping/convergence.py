@@ -44,6 +44,7 @@ KEYS = ["cracks", "c90_likelihood", "c90_empirical", "rms", "rms_lines", "elemen
 
 
 def run(cmd, log):
+    os.makedirs(os.path.dirname(log), exist_ok=True)
     with open(log, "a") as f:
         subprocess.run(cmd, check=True, stdout=f, stderr=subprocess.STDOUT)
 
