@@ -12,6 +12,8 @@ import statistics
 import sys
 
 UM = 1e6
+# The window of the stabilised c90: the last 30 % of the run (LappingAnalysis::StableFraction).
+STABLE_FRACTION = 0.3
 # Table 4.8 in order, with the thesis's Table 4.9 (c90 um, rms um, ratio).
 RUNS = [("reference", "référence", 17, 10.8, 1.6), ("pressure-minus", "pression -", 18, 10.2, 1.8),
         ("pressure-plus", "pression +", 19, 10.5, 1.8), ("speed-minus", "vitesse -", 12, 9.0, 1.3),
@@ -50,12 +52,23 @@ def fmt(values, scale=1., digits=1):
 
 
 def at(series_t, series_y, t):
-    """y at time t, linear between the finite samples; None outside."""
+    """y at time t, linear between the finite samples, the last one up to a sampling interval
+    past it (a run's end falls between two measurements); None outside."""
     pts = [(a, b) for a, b in zip(series_t, series_y) if math.isfinite(b)]
     for (t0, y0), (t1, y1) in zip(pts, pts[1:]):
         if t0 <= t <= t1:
             return y0 + (y1 - y0) * (t - t0) / (t1 - t0) if t1 > t0 else y0
+    if len(pts) > 1 and 0. <= t - pts[-1][0] <= pts[-1][0] - pts[-2][0]:
+        return pts[-1][1]
     return None
+
+
+def stabilised(damage, column):
+    """The mean of a Damage.txt column over the last STABLE_FRACTION of the run."""
+    t = damage["Time[s]"]
+    start = t[-1] * (1. - STABLE_FRACTION)
+    v = [y for x, y in zip(t, damage[column]) if x >= start and math.isfinite(y)]
+    return statistics.mean(v) if v else None
 
 
 def load(d):
@@ -66,6 +79,9 @@ def load(d):
             r = json.load(open(path))
             r["seed"] = int(os.path.basename(os.path.dirname(path))[4:])
             r["damage"] = table(os.path.join(os.path.dirname(path), "Damage.txt"))
+            # The tables lead with the maximum-likelihood c90 (docs/decisions.md, "Lapping
+            # post-processing"), stabilised as the least-squares one is.
+            r["c90_ml"] = stabilised(r["damage"], "C90Likelihood[m]")
             seeds.append(r)
         if seeds:
             runs[name] = sorted(seeds, key=lambda r: r["seed"])
@@ -73,15 +89,15 @@ def load(d):
 
 
 def ratio(r, key="rms"):
-    return r["c90"] / r[key] if r["c90"] and r.get(key) else None
+    return r["c90_ml"] / r[key] if r["c90_ml"] and r.get(key) else None
 
 
 def main(d):
     runs = load(d)
-    lines = ["| Run | Thesis | Seeds | c90 (um) | thesis | rms (um) | rms, bare lines (um) "
-             "| thesis | c90/rms | c90/rms, lines | thesis "
-             "| R² of the fit | c90, max. likelihood (um) | wall time (s) |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    lines = ["| Run | Thesis | Seeds | c90 (um) | thesis | cracks | c90, least squares (um) "
+             "| R² of the fit | rms (um) | rms, bare lines (um) | thesis | c90/rms "
+             "| c90/rms, lines | thesis | wall time (s) |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     ratios, ratiosLines = [], []
     for name, thesis, c90, rms, rat in RUNS:
         rs = runs.get(name, [])
@@ -89,13 +105,14 @@ def main(d):
             continue
         ratios += [ratio(r) for r in rs if ratio(r)]
         ratiosLines += [ratio(r, "rms_lines") for r in rs if ratio(r, "rms_lines")]
-        lines.append(f"| {name} | {thesis} | {len(rs)} | {fmt([r['c90'] for r in rs], UM)} | "
-                     f"{c90} | {fmt([r['rms'] for r in rs], UM, 2)} | "
+        lines.append(f"| {name} | {thesis} | {len(rs)} | {fmt([r['c90_ml'] for r in rs], UM)} | "
+                     f"{c90} | {fmt([r['cracks'] for r in rs], 1., 0)} | "
+                     f"{fmt([r['c90'] for r in rs], UM)} | "
+                     f"{fmt([r['r_squared'] for r in rs], 1., 2)} | "
+                     f"{fmt([r['rms'] for r in rs], UM, 2)} | "
                      f"{fmt([r.get('rms_lines') for r in rs], UM, 2)} | {rms} | "
                      f"{fmt([ratio(r) for r in rs], 1., 2)} | "
                      f"{fmt([ratio(r, 'rms_lines') for r in rs], 1., 2)} | {rat} | "
-                     f"{fmt([r['r_squared'] for r in rs], 1., 2)} | "
-                     f"{fmt([r['c90_likelihood'] for r in rs], UM)} | "
                      f"{fmt([r['seconds'] for r in rs], 1., 0)} |")
     m, s, n = stats(ratios)
     if m is not None:
@@ -103,8 +120,9 @@ def main(d):
         lines.append(f"\nc90/rms over every run and seed: {m:.2f} ± {s:.2f} ({n} runs); with the "
                      f"rms of the bare lines: " + (f"{ml:.2f} ± {sl:.2f}" if ml else "–") +
                      " (thesis 1.6 ± 0.2). Each cell: mean ± standard deviation over the seeds; "
-                     "c90 is the stabilised value (the mean over the last 30 % of the run); the "
-                     "rms is read by a probe ball of the elements' mean radius, the bare lines' "
+                     "c90 is ln 10 / b with the maximum-likelihood decay b = 1 / mean depth, "
+                     "stabilised (its mean over the last 30 % of the run), the least-squares "
+                     "fit of the 2.5 um histogram and its R² beside it; the rms is read by a probe ball of the elements' mean radius, the bare lines' "
                      "by the thesis's lines (the lowest element each vertical line meets).")
     with open(os.path.join(d, "table.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
@@ -114,11 +132,11 @@ def main(d):
     for label, names, exp, num, fig in SERIES:
         if not all(n in runs for n in names):
             continue
-        means = [stats([r["c90"] for r in runs[n]])[0] for n in names]
+        means = [stats([r["c90_ml"] for r in runs[n]])[0] for n in names]
         seeds = sorted(set.intersection(*[{r["seed"] for r in runs[n]} for n in names]))
         up = down = other = 0
         for sd in seeds:
-            v = [next(r["c90"] for r in runs[n] if r["seed"] == sd) for n in names]
+            v = [next(r["c90_ml"] for r in runs[n] if r["seed"] == sd) for n in names]
             if all(v) and v[0] < v[1] < v[2]:
                 up += 1
             elif all(v) and v[0] > v[1] > v[2]:
@@ -138,13 +156,13 @@ def main(d):
         trends.append(f"\nAt an equal sliding distance of {distance * UM:.0f} um (c90 of each run "
                       "when the tool has slid that far, mean ± spread over the seeds):")
         for n in speed:
-            vals = [at(r["damage"]["Time[s]"], r["damage"]["C90[m]"],
+            vals = [at(r["damage"]["Time[s]"], r["damage"]["C90Likelihood[m]"],
                        distance / r["parameters"]["tool_speed"]) for r in runs[n]]
             trends.append(f"- {n} ({runs[n][0]['parameters']['tool_speed']:.3g} m/s): "
                           f"{fmt(vals, UM)} um")
     with open(os.path.join(d, "trends.md"), "w") as f:
         f.write("\n".join(trends) + "\n")
-    summary = {n: [{k: r[k] for k in ("seed", "c90", "c90_likelihood", "decay", "amplitude",
+    summary = {n: [{k: r[k] for k in ("seed", "c90_ml", "c90", "c90_likelihood", "decay", "amplitude",
                                       "r_squared", "cracks", "rms", "pv", "peak_force",
                                       "preload_force", "top_wall_drop", "quiet_peak_duration",
                                       "quiet_peak_travel_over_radius", "seconds")}
@@ -161,7 +179,7 @@ def main(d):
     fig, ax = plt.subplots(figsize=(8, 4))
     present = [n for n, *_ in RUNS if n in runs]
     for k, n in enumerate(present):
-        vals = [r["c90"] * UM for r in runs[n] if r["c90"]]
+        vals = [r["c90_ml"] * UM for r in runs[n] if r["c90_ml"]]
         ax.plot([k] * len(vals), vals, "o", color="C0", alpha=0.5)
         m, s, _ = stats(vals)
         if m is not None:
@@ -180,7 +198,8 @@ def main(d):
         for k, n in enumerate(x for x in series if x in runs):
             for j, r in enumerate(runs[n]):
                 ax.plot([t * 1e6 for t in r["damage"]["Time[s]"]],
-                        [c * UM for c in r["damage"]["C90[m]"]], color=f"C{k}", alpha=0.6,
+                        [c * UM for c in r["damage"]["C90Likelihood[m]"]], color=f"C{k}",
+                        alpha=0.6,
                         label=n if j == 0 else None)
         ax.set(xlabel="time [us]", ylabel="c90 [um]", title=f"c90 against time, {label} ({figname})")
         ax.legend(fontsize=8)
@@ -189,7 +208,7 @@ def main(d):
         plt.close(fig)
     fig, ax = plt.subplots(figsize=(5, 4))
     for k, n in enumerate(present):
-        ax.plot([r["rms"] * UM for r in runs[n]], [r["c90"] * UM if r["c90"] else math.nan
+        ax.plot([r["rms"] * UM for r in runs[n]], [r["c90_ml"] * UM if r["c90_ml"] else math.nan
                                                    for r in runs[n]], "o", color=f"C{k % 10}", label=n)
     xs = [0, max(r["rms"] * UM for rs in runs.values() for r in rs) * 1.1]
     ax.plot(xs, [1.6 * x for x in xs], "k--", label="c90 = 1.6 rms (thesis)")
