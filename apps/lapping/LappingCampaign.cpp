@@ -20,6 +20,7 @@
 #include <iostream>
 #include <sstream>
 #include <thread>
+#include <utility>
 
 #include <signal.h>
 #include <sys/wait.h>
@@ -168,19 +169,50 @@ std::string ReadIfExists(const std::string& path) {
 // The files of a finished run that the campaign's tables read.
 const char* const TableInputs[] = {"results.json", "Damage.txt"};
 
-// The jobs that the root listed, on every rank: each rank runs its share (job k is rank
-// k mod N's) `jobs` at a time, then the ranks' outcomes meet. Returns the largest stop signal
-// of any rank; rethrows the first failure of any rank. The root receives the table inputs of
-// every finished run and writes those it does not see (a root that shares no file system with
-// the others: docs/scaling.md).
-int RunShared(const std::vector<Job>& rootList, long jobs, const Cluster::Ranks& ranks) {
+// The root's list of jobs, on every rank.
+std::vector<Job> SharedList(const std::vector<Job>& rootList, const Cluster::Ranks& ranks) {
   std::vector<std::string> fields;
   for (const Job& job : rootList)
     fields.insert(fields.end(), {job.dir, job.command, job.restart ? "1" : "0"});
   fields = Cluster::Ranks::Unpack(ranks.Share(Cluster::Ranks::Pack(fields)));
-  std::vector<Job> list, mine;
+  std::vector<Job> list;
   for (std::size_t k = 0; k + 2 < fields.size(); k += 3)
     list.push_back({fields[k], fields[k + 1], fields[k + 2] == "1"});
+  return list;
+}
+
+// The ranks' outcomes meet: every rank's stop signal and first failure (returned: the largest
+// signal, the first failure's text), and the table inputs of its finished runs, which the root
+// writes where it does not see them (a root that shares no file system with the others:
+// docs/scaling.md).
+std::pair<int, std::string> MeetOutcomes(const std::vector<Job>& mine, int signal,
+                                         const std::string& failure,
+                                         const Cluster::Ranks& ranks) {
+  std::vector<std::string> outcome = {std::to_string(signal), failure};
+  for (const Job& job : mine)
+    if (fs::exists(job.dir + "/results.json"))
+      for (const char* name : TableInputs)
+        outcome.insert(outcome.end(), {job.dir + "/" + name, ReadIfExists(job.dir + "/" + name)});
+  std::string first;
+  for (const std::string& message : ranks.Exchange(Cluster::Ranks::Pack(outcome))) {
+    const std::vector<std::string> from = Cluster::Ranks::Unpack(message);
+    signal = std::max(signal, std::stoi(from.at(0)));
+    if (first.empty()) first = from.at(1);
+    for (std::size_t k = 2; ranks.Root() && k + 1 < from.size(); k += 2)
+      if (!fs::exists(from[k])) {
+        fs::create_directories(fs::path(from[k]).parent_path());
+        Util::WriteFileAtomically(from[k], from[k + 1]);
+      }
+  }
+  return {signal, first};
+}
+
+// The jobs that the root listed: each rank runs its share (job k is rank k mod N's) `jobs` at
+// a time, then the ranks' outcomes meet. Returns the largest stop signal of any rank;
+// rethrows the first failure of any rank.
+int RunShared(const std::vector<Job>& rootList, long jobs, const Cluster::Ranks& ranks) {
+  const std::vector<Job> list = SharedList(rootList, ranks);
+  std::vector<Job> mine;
   for (std::size_t k = 0; k < list.size(); ++k)
     if (ranks.Mine(k)) mine.push_back(list[k]);
   for (const Job& job : mine) fs::create_directories(fs::path(job.dir).parent_path());
@@ -202,25 +234,10 @@ int RunShared(const std::vector<Job>& rootList, long jobs, const Cluster::Ranks&
       fs::remove(job.dir + "/checkpoint.gdd", none);
     }
   if (ranks.Size() == 1) return signal;
-  std::vector<std::string> outcome = {std::to_string(signal), failureText};
-  for (const Job& job : mine)
-    if (fs::exists(job.dir + "/results.json"))
-      for (const char* name : TableInputs)
-        outcome.insert(outcome.end(), {job.dir + "/" + name, ReadIfExists(job.dir + "/" + name)});
-  std::string firstFailure;
-  for (const std::string& message : ranks.Exchange(Cluster::Ranks::Pack(outcome))) {
-    const std::vector<std::string> from = Cluster::Ranks::Unpack(message);
-    signal = std::max(signal, std::stoi(from.at(0)));
-    if (firstFailure.empty()) firstFailure = from.at(1);
-    for (std::size_t k = 2; ranks.Root() && k + 1 < from.size(); k += 2)
-      if (!fs::exists(from[k])) {
-        fs::create_directories(fs::path(from[k]).parent_path());
-        Util::WriteFileAtomically(from[k], from[k + 1]);
-      }
-  }
+  const auto [any, firstFailure] = MeetOutcomes(mine, signal, failureText, ranks);
   if (failure) std::rethrow_exception(failure);
   if (!firstFailure.empty()) throw Util::Error(firstFailure);
-  return signal;
+  return any;
 }
 
 } // namespace
@@ -262,7 +279,8 @@ int LappingCampaign::Execute(const CampaignOptions& o, const Cluster::Ranks& ran
     return signal;
   if (!ranks.Root()) return 0;
   Util::WriteFileAtomically(out + "/campaign_lapping.py", CampaignLappingScript);
-  const std::string command = "/usr/bin/python3 " + Quote(out + "/campaign_lapping.py") + " " + Quote(out);
+  const std::string command =
+      "/usr/bin/python3 " + Quote(out + "/campaign_lapping.py") + " " + Quote(out);
   if (std::system(command.c_str()) != 0)
     throw Util::Error("campaign: the tables could not be written", {},
                       "run " + command + " to see why (Debian's python3 and python3-matplotlib)");
