@@ -41,3 +41,7 @@ granoo_add_library(granoo_dem DEM
     GranOO::Geometrical GranOO::Util Boost::serialization Boost::iostreams
     $<$<BOOL:${OpenMP_CXX_FOUND}>:OpenMP::OpenMP_CXX>
   PRIVATE_DEPENDS ZLIB::ZLIB)
+# The angular step's vectorised loop and its scalar remainder must round alike wherever the
+# blocks of the threads begin (tests/dem/test_ParallelDeterminism.cpp): no contraction into
+# fused multiply-adds in that file.
+set_source_files_properties(src/VelocityVerlet.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

@@ -148,6 +148,7 @@ CAMPAIGN_RUNS = [os.path.join(r, "seed%d" % s) for r in ("reference", "speed-plu
 
 def campaign(a):
     out = os.path.join(a.work, "campaign")
+    shutil.rmtree(out, ignore_errors=True)  # runs of an older build would be kept
     args = campaign_arguments(a, out)
     run(args)
     stamp = os.path.getmtime(os.path.join(out, "reference", "seed1", "results.json"))

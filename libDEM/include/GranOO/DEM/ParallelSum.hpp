@@ -12,18 +12,15 @@ namespace DEM {
 // than it saves (and a tiny sample on a loaded machine pays the thread wake-ups every step).
 constexpr long ParallelThreshold = 2048;
 
-// Sum of term(i) for i in [0, n) over OpenMP threads, each adding a contiguous static block,
-// the partial sums then added in thread order: the result is the same on every run for a fixed
-// thread count (an OpenMP reduction clause does not promise that order).
-template <class Term>
-double ParallelSum(long n, Term&& term) {
+// Sum of block(begin, end) over contiguous static blocks of [0, n), one per OpenMP thread, the
+// partial sums then added in thread order: the result is the same on every run for a fixed
+// thread count (an OpenMP reduction clause does not promise that order). Below
+// ParallelThreshold, one block on the calling thread.
+template <class Block>
+double ParallelBlockSum(long n, Block&& block) {
   // A plain branch, not an `if` clause: libgomp still makes a futex call for a region whose
   // clause is false, which dominates the cost of a step on a tiny sample.
-  if (n < ParallelThreshold) {
-    double sum = 0.;
-    for (long i = 0; i < n; ++i) sum += term(i);
-    return sum;
-  }
+  if (n < ParallelThreshold) return block(0L, n);
 #ifdef _OPENMP
   const int slots = omp_get_max_threads() < 256 ? omp_get_max_threads() : 256;
 #else
@@ -40,13 +37,21 @@ double ParallelSum(long n, Term&& term) {
     const long chunk = (n + count - 1) / count;
     const long begin = id * chunk < n ? id * chunk : n;
     const long end = begin + chunk < n ? begin + chunk : n;
-    double sum = 0.;
-    for (long i = begin; i < end; ++i) sum += term(i);
-    partial[id] = sum;
+    partial[id] = block(begin, end);
   }
   double total = 0.;
   for (int t = 0; t < slots; ++t) total += partial[t];
   return total;
+}
+
+// Sum of term(i) for i in [0, n), each block adding its terms in order (ParallelBlockSum).
+template <class Term>
+double ParallelSum(long n, Term&& term) {
+  return ParallelBlockSum(n, [&](long begin, long end) {
+    double sum = 0.;
+    for (long i = begin; i < end; ++i) sum += term(i);
+    return sum;
+  });
 }
 
 } // namespace DEM
