@@ -23,7 +23,9 @@ struct SceneOptions {
   bool rigidWall = true;               // the top wall one body, or each element alone
   double duration = 1e-3;              // s
   std::uint64_t seed = 1;              // places the abrasives
-  double timeStepRatio = 0.15915494309189535; // 1/k of eq 4.13, k = 2 pi
+  // 1/k of eq 4.13 (the thesis's k = 2 pi: 0.159); 0.8 is 0.855 of the stability limit on the
+  // lapping block (docs/decisions.md, "Lapping scene", time step).
+  double timeStepRatio = 0.8;
   double viscosity = 1e-3;             // Pa s, water
   long frames = 0;                     // VTK frames over the run (0: the last state only)
   double sensorInterval = 0.2e-6;      // s between two rows of Sensors.txt

@@ -78,7 +78,7 @@ const char* Usage =
     "  --top-wall W        rigid (default: the top layer moves as one body) or per-element\n"
     "                      (each of its elements alone, F_pr / N each; eq 4.14)\n"
     "  --time-step-ratio Q dt = Q min sqrt(M/K) over the interactions (eq 4.13; default\n"
-    "                      1/(2 pi), the thesis's k = 2 pi)\n"
+    "                      0.8, 0.86 of the stability limit; the thesis's k = 2 pi: 0.159)\n"
     "  --checkpoint-every N  DIR/checkpoint.gdd every N steps and on SIGINT/SIGTERM (then\n"
     "                      stops, exit status 128 + the signal; docs/checkpoint.md)\n"
     "  --restart           continues the run of DIR from DIR/checkpoint.gdd (same options)\n"
