@@ -19,14 +19,13 @@ double Seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
 
-// Appends the bytes of `value` to `out` / reads them from `in` at `at`.
-template <class T> void Put(std::string& out, const T& value) {
-  out.append(reinterpret_cast<const char*>(&value), sizeof value);
+// The bytes of a trivially copyable value, and back.
+template <class T> std::string Bytes(const T& value) {
+  return std::string(reinterpret_cast<const char*>(&value), sizeof value);
 }
-template <class T> T Take(const std::string& in, std::size_t& at) {
+template <class T> T FromBytes(const std::string& bytes) {
   T value;
-  std::memcpy(&value, in.data() + at, sizeof value);
-  at += sizeof value;
+  std::memcpy(&value, bytes.data(), sizeof value);
   return value;
 }
 
@@ -60,19 +59,18 @@ std::vector<Result> ParallelMap(const Cluster::Ranks& ranks, std::size_t n, int 
     }
     seconds[i] = Seconds(start);
   }
-  std::string packed;
-  for (const std::size_t i : mine) {
-    Put(packed, i), Put(packed, out[i]), Put(packed, seconds[i]);
-    Put(packed, errorTexts[i].size());
-    packed += errorTexts[i];
-  }
-  for (const std::string& from : ranks.Exchange(packed))
-    for (std::size_t at = 0; at < from.size();) {
-      const auto i = Take<std::size_t>(from, at);
-      out[i] = Take<Result>(from, at), seconds[i] = Take<double>(from, at);
-      const auto length = Take<std::size_t>(from, at);
-      errorTexts[i] = from.substr(at, length), at += length;
+  std::vector<std::string> fields; // per item: index, result, seconds, error
+  for (const std::size_t i : mine)
+    fields.insert(fields.end(), {std::to_string(i), Bytes(out[i]), Bytes(seconds[i]),
+                                 errorTexts[i]});
+  for (const std::string& from : ranks.Exchange(Cluster::Ranks::Pack(fields))) {
+    const std::vector<std::string> f = Cluster::Ranks::Unpack(from);
+    for (std::size_t k = 0; k + 3 < f.size(); k += 4) {
+      const std::size_t i = std::stoull(f[k]);
+      out[i] = FromBytes<Result>(f[k + 1]), seconds[i] = FromBytes<double>(f[k + 2]);
+      errorTexts[i] = f[k + 3];
     }
+  }
   for (std::size_t i = 0; i < n; ++i) {
     if (errors[i]) std::rethrow_exception(errors[i]);
     if (!errorTexts[i].empty()) throw Util::Error(errorTexts[i]);

@@ -63,14 +63,6 @@ Ranks::~Ranks() {
 #endif
 }
 
-bool Ranks::Available() {
-#ifdef GRANOO_HAVE_MPI
-  return true;
-#else
-  return false;
-#endif
-}
-
 void Ranks::Abort(int status) const {
 #ifdef GRANOO_HAVE_MPI
   if (size_ > 1) MPI_Abort(MPI_COMM_WORLD, status);

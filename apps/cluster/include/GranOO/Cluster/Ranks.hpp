@@ -38,9 +38,6 @@ public:
   static std::string Pack(const std::vector<std::string>& fields);
   static std::vector<std::string> Unpack(const std::string& message);
 
-  // Whether the tools were built with MPI (GRANOO_HAVE_MPI).
-  static bool Available();
-
 private:
   void Wait() const;
   int rank_ = 0, size_ = 1, localSize_ = 1;
